@@ -1,0 +1,45 @@
+// liqcrit: one executable, subcommands `analyze` and `simulate` (design section 5).
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "commands.hpp"
+#include "liqcrit/error.hpp"
+
+namespace {
+
+void printUsage(std::ostream& os) {
+  os << "liqcrit: liquefaction criterion for heterogeneous pore-pressure maps\n\n"
+        "usage:\n"
+        "  liqcrit analyze INPUT [options]      search pressure maps for separating surfaces\n"
+        "  liqcrit simulate SCENE.ini [options] run the reference grain + pore-fluid simulator\n"
+        "  liqcrit COMMAND --help               options of a command\n"
+        "  liqcrit --version\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    printUsage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "--version") {
+      std::cout << "liqcrit " << LIQCRIT_VERSION << "\n";
+      return 0;
+    }
+    if (command == "analyze") return liqcrit::app::runAnalyze(argc - 1, argv + 1);
+    if (command == "simulate") return liqcrit::app::runSimulate(argc - 1, argv + 1);
+    std::cerr << "liqcrit: unknown command '" << command << "' (expected analyze or simulate)\n";
+    return 2;
+  } catch (const liqcrit::InputError& e) {
+    std::cerr << "liqcrit: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "liqcrit: " << command << ": " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,15 @@
+# Project-wide compile flags, applied to liqcrit targets through liqcrit_setup_target().
+add_library(liqcrit_flags INTERFACE)
+target_compile_options(liqcrit_flags INTERFACE -Wall -Wextra)
+if(LIQCRIT_WERROR)
+  target_compile_options(liqcrit_flags INTERFACE -Werror)
+endif()
+if(LIQCRIT_SANITIZE)
+  target_compile_options(liqcrit_flags INTERFACE -fsanitize=address,undefined
+                                                 -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(liqcrit_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+function(liqcrit_setup_target target)
+  target_link_libraries(${target} PRIVATE liqcrit_flags)
+endfunction()

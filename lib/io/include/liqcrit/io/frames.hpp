@@ -1,0 +1,58 @@
+// Reading pressure-map series from files: netCDF (classic and netCDF-4), plain HDF5 and CSV.
+//
+// A FrameSource is opened once (metadata, coordinates, sigma_n) and then reads one frame at a
+// time, so a long series never has to fit in memory. Values come back in Pa as double with
+// missing cells as NaN (from NaN, _FillValue or missing_value), after scale_factor/add_offset
+// and unit conversion (Pa, kPa, MPa, bar). Every problem is an InputError naming the file and the
+// variable, dimension or attribute.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "liqcrit/field.hpp"
+
+namespace liqcrit::io {
+
+struct ReadOptions {
+  std::string variable;            // variable (netCDF) or dataset path (HDF5); empty: discover
+  std::vector<std::string> dims;   // explicit dimension roles, e.g. {"time","z","x"} (HDF5)
+  std::optional<bool> periodic;    // override: periodic in x (and y); default yes
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+
+  const std::string& path() const { return path_; }
+  const std::string& variable() const { return variable_; }  // the variable actually read
+  const std::string& format() const { return format_; }      // "netcdf", "hdf5" or "csv"
+  const Grid& grid() const { return grid_; }
+  std::size_t frameCount() const { return frameCount_; }
+  // Times of the frames (s) when the file has a time coordinate; empty otherwise.
+  const std::vector<double>& times() const { return times_; }
+  // sigma_n from the file (Pa): one value, one per frame, or none.
+  const std::vector<double>& sigmaN() const { return sigmaN_; }
+
+  // Reads frame `index` (0-based, < frameCount()).
+  virtual Frame read(std::size_t index) = 0;
+
+ protected:
+  std::string path_, variable_, format_;
+  Grid grid_;
+  std::size_t frameCount_ = 0;
+  std::vector<double> times_;
+  std::vector<double> sigmaN_;
+};
+
+// Opens a file by content (netCDF/HDF5 signature; otherwise CSV if it parses as a numeric grid).
+std::unique_ptr<FrameSource> openFrames(const std::string& path, const ReadOptions& options = {});
+
+// Converts a pressure value in `units` to Pa; throws InputError for units it cannot convert.
+// Empty units are taken as Pa.
+double pressureUnitFactor(const std::string& units, const std::string& where);
+
+}  // namespace liqcrit::io

@@ -1,0 +1,27 @@
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "liqcrit/error.hpp"
+#include "liqcrit/io/frames.hpp"
+
+namespace liqcrit::io {
+
+double pressureUnitFactor(const std::string& units, const std::string& where) {
+  std::string u;
+  for (char c : units) {
+    if (!std::isspace(static_cast<unsigned char>(c))) u.push_back(c);
+  }
+  if (u.empty() || u == "Pa" || u == "pa" || u == "pascal" || u == "pascals" || u == "N/m2" ||
+      u == "Nm-2" || u == "N m-2")
+    return 1.0;
+  if (u == "kPa" || u == "kpa") return 1e3;
+  if (u == "MPa" || u == "mpa") return 1e6;
+  if (u == "GPa") return 1e9;
+  if (u == "hPa" || u == "mbar") return 1e2;
+  if (u == "bar") return 1e5;
+  throw InputError(where + ": units '" + units + "' are not a pressure unit liqcrit converts " +
+                   "(Pa, hPa, kPa, MPa, GPa, mbar, bar)");
+}
+
+}  // namespace liqcrit::io
