@@ -1,0 +1,130 @@
+// Options, slope conversion and the effective field shared by every surface search.
+#include <cmath>
+#include <sstream>
+
+#include "liqcrit/error.hpp"
+#include "liqcrit/planar.hpp"
+#include "liqcrit/surface_detail.hpp"
+
+namespace liqcrit {
+
+void SurfaceOptions::validate() const {
+  std::vector<std::string> problems;
+  if (slope < 0) problems.push_back("slope=" + std::to_string(slope) + " must be >= 0");
+  if (slope > 32767) problems.push_back("slope=" + std::to_string(slope) + " must be <= 32767");
+  if (slopeY && (*slopeY < 0 || *slopeY > 32767))
+    problems.push_back("slopeY=" + std::to_string(*slopeY) + " must be in [0, 32767]");
+  if (maxAngleDeg && !(std::isfinite(*maxAngleDeg) && *maxAngleDeg >= 0.0 && *maxAngleDeg < 90.0)) {
+    std::ostringstream s;
+    s << "max-angle=" << *maxAngleDeg << " must be in [0, 90) degrees";
+    problems.push_back(s.str());
+  }
+  if (mask == MaskPolicy::FillValue && !std::isfinite(fillValue)) {
+    std::ostringstream s;
+    s << "fill value=" << fillValue << " must be finite";
+    problems.push_back(s.str());
+  }
+  if (problems.empty()) return;
+  std::string msg = "surface options: ";
+  for (std::size_t i = 0; i < problems.size(); ++i) msg += (i ? "; " : "") + problems[i];
+  throw InputError(msg);
+}
+
+int slopeFromAngle(double angleDeg, double dAlong, double dz) {
+  const double k = std::tan(angleDeg * M_PI / 180.0) * dAlong / dz;
+  const double kf = std::floor(k + 1e-9);
+  if (!(kf >= 0.0)) return 0;
+  return kf > 32767.0 ? 32767 : static_cast<int>(kf);
+}
+
+double angleFromSlope(int k, double dAlong, double dz) {
+  return std::atan(static_cast<double>(k) * dz / dAlong) * 180.0 / M_PI;
+}
+
+namespace detail {
+
+void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfaceProblem& p) {
+  options.validate();
+  const Grid& g = *f.grid;
+  if (g.nz() == 0 || g.nx() == 0 || (g.rank() == 3 && g.ny() == 0))
+    throw InputError("surface search: the grid has no cells");
+  p.grid = &g;
+  p.nz = g.nz();
+  p.ny = g.ny();
+  p.nx = g.nx();
+  p.dz = g.z.spacing();
+  p.dx = g.x.spacing();
+  p.dy = g.rank() == 3 ? g.y.spacing() : 1.0;
+  p.periodicX = options.periodic.value_or(g.x.periodic);
+  p.periodicY = g.rank() == 3 ? options.periodic.value_or(g.y.periodic) : false;
+  if (options.maxAngleDeg) {
+    p.kx = slopeFromAngle(*options.maxAngleDeg, p.dx, p.dz);
+    p.ky = g.rank() == 3 ? slopeFromAngle(*options.maxAngleDeg, p.dy, p.dz) : 0;
+  } else {
+    p.kx = options.slope;
+    p.ky = g.rank() == 3 ? options.slopeY.value_or(options.slope) : 0;
+  }
+  const int top = static_cast<int>(p.nz) - 1;
+  p.kxEff = std::min(p.kx, top);
+  p.kyEff = std::min(p.ky, top);
+
+  // Row means of the valid cells, for MaskPolicy::FillRowMean.
+  std::vector<double> rowMean;
+  if (options.mask == MaskPolicy::FillRowMean) rowMean = rowProfile(f);
+  const std::size_t nc = p.columns();
+  p.value.resize(nc * p.nz);
+  p.filledCells = 0;
+  for (std::size_t k = 0; k < p.nz; ++k) {
+    const double* row = f.values + k * nc;
+    for (std::size_t c = 0; c < nc; ++c) {
+      double v = row[c];
+      if (isMissing(v)) {
+        switch (options.mask) {
+          case MaskPolicy::Impassable:
+            v = kImpassable;
+            break;
+          case MaskPolicy::FillValue:
+            v = options.fillValue;
+            ++p.filledCells;
+            break;
+          case MaskPolicy::FillRowMean:
+            // A row without any valid cell stays impassable: there is no mean to fill with.
+            v = isMissing(rowMean[k]) ? kImpassable : rowMean[k];
+            if (!isMissing(rowMean[k])) ++p.filledCells;
+            break;
+        }
+      }
+      p.value[c * p.nz + k] = v;
+    }
+  }
+}
+
+double projectedAverage(const SurfaceProblem& p, const std::vector<int>& rows) {
+  double sum = 0.0;
+  const std::size_t nc = p.columns();
+  for (std::size_t c = 0; c < nc; ++c) sum += p.value[c * p.nz + static_cast<std::size_t>(rows[c])];
+  return sum / static_cast<double>(nc);
+}
+
+void finishResult(const SurfaceProblem& p, SurfaceResult& r) {
+  r.slope = p.kx;
+  r.slopeY = p.ky;
+  r.slopeAngleDeg = angleFromSlope(p.kx, p.dx, p.dz);
+  r.slopeAngleYDeg = p.grid->rank() == 3 ? angleFromSlope(p.ky, p.dy, p.dz) : 0.0;
+  r.periodic = p.periodicX;
+  r.filledCells = p.filledCells;
+  if (!r.admissible) {
+    r.rows.clear();
+    r.z.clear();
+    r.average = kMissing;
+    r.projectedAverage = kMissing;
+    return;
+  }
+  r.z.resize(r.rows.size());
+  for (std::size_t c = 0; c < r.rows.size(); ++c)
+    r.z[c] = p.grid->z.centres[static_cast<std::size_t>(r.rows[c])];
+  r.projectedAverage = projectedAverage(p, r.rows);
+}
+
+}  // namespace detail
+}  // namespace liqcrit
