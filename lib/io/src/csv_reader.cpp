@@ -1,0 +1,179 @@
+// CSV reader: one frame, rows are z from the bottom (row 0 of the file is z index 0), columns are
+// x. Separators: comma, semicolon, or tabs/spaces. Missing cells: empty, nan, NaN, NA, null.
+// An optional first line with a non-numeric field is a header and skipped. Lines starting with
+// '#' are comments; "# key: value" (or "key = value") comments may set units, dx, dz, sigma_n
+// and periodic. Documented in docs/io.md.
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "liqcrit/error.hpp"
+#include "reader_common.hpp"
+#include "readers.hpp"
+
+namespace liqcrit::io::detail {
+namespace {
+
+bool isMissingToken(const std::string& f) {
+  const std::string l = lower(f);
+  return l.empty() || l == "nan" || l == "-nan" || l == "na" || l == "n/a" || l == "null" ||
+         l == "missing";
+}
+
+// Parses a whole field as a number; false when it is not one.
+bool parseNumber(const std::string& f, double& v) {
+  const char* first = f.data();
+  const char* last = f.data() + f.size();
+  if (first != last && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  return ec == std::errc() && ptr == last;
+}
+
+std::vector<std::string> splitFields(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  if (sep == ' ') {
+    std::istringstream ss(line);
+    std::string f;
+    while (ss >> f) out.push_back(f);
+    return out;
+  }
+  std::string cur;
+  for (char c : line) {
+    if (c == sep) {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur.push_back(c);
+    }
+  }
+  out.push_back(trim(cur));
+  return out;
+}
+
+class CsvSource final : public FrameSource {
+ public:
+  CsvSource(const std::string& path, const ReadOptions& options) {
+    path_ = path;
+    format_ = "csv";
+    variable_ = "csv";
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open");
+    std::string line, units;
+    double dx = 1.0, dz = 1.0;
+    std::optional<bool> periodic;
+    char sep = 0;
+    std::size_t lineNo = 0, firstDataLine = 0;
+    bool headerChecked = false;
+    std::size_t ncol = 0;
+    while (std::getline(in, line)) {
+      ++lineNo;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      const std::string t = trim(line);
+      if (t.empty()) continue;
+      if (t[0] == '#') {
+        parseComment(t.substr(1), lineNo, units, dx, dz, periodic);
+        continue;
+      }
+      if (sep == 0)
+        sep = t.find(',') != std::string::npos ? ',' : t.find(';') != std::string::npos ? ';' : ' ';
+      const std::vector<std::string> fields = splitFields(t, sep);
+      std::vector<double> row(fields.size());
+      std::size_t bad = fields.size();
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (isMissingToken(fields[i])) {
+          row[i] = kMissing;
+        } else if (parseNumber(fields[i], row[i])) {
+          if (!std::isfinite(row[i])) row[i] = kMissing;
+        } else if (bad == fields.size()) {
+          bad = i;
+        }
+      }
+      if (bad < fields.size()) {
+        if (!headerChecked) {  // the first line may be a header of column names
+          headerChecked = true;
+          continue;
+        }
+        throw InputError(path + ": not a netCDF, HDF5 or CSV pressure grid: line " +
+                         std::to_string(lineNo) + ", field " + std::to_string(bad + 1) + " '" +
+                         fields[bad] + "' is not a number");
+      }
+      headerChecked = true;
+      if (rows_ == 0) {
+        ncol = fields.size();
+        firstDataLine = lineNo;
+      } else if (fields.size() != ncol) {
+        throw InputError(path + ": line " + std::to_string(lineNo) + " has " +
+                         std::to_string(fields.size()) + " values but line " +
+                         std::to_string(firstDataLine) + " has " + std::to_string(ncol) +
+                         " (every row of the CSV grid needs the same number of columns)");
+      }
+      values_.insert(values_.end(), row.begin(), row.end());
+      ++rows_;
+    }
+    if (rows_ == 0) throw InputError(path + ": no rows of numbers (empty grid)");
+    const double f = pressureUnitFactor(units, path + ": '# units'");
+    for (double& v : values_) v *= f;
+    grid_.z = Axis::uniform("z", rows_, dz);
+    grid_.x = Axis::uniform("x", ncol, dx, 0.0, options.periodic.value_or(periodic.value_or(true)));
+    frameCount_ = 1;
+  }
+
+  Frame read(std::size_t index) override {
+    if (index >= frameCount_)
+      throw InputError(path_ + ": frame " + std::to_string(index) +
+                       " is out of range (a CSV grid has 1 frame)");
+    Frame f;
+    f.index = 0;
+    if (!sigmaN_.empty()) f.sigmaN = sigmaN_[0];
+    f.values = values_;
+    return f;
+  }
+
+ private:
+  void parseComment(const std::string& text, std::size_t lineNo, std::string& units, double& dx,
+                    double& dz, std::optional<bool>& periodic) {
+    std::size_t colon = text.find(':');
+    const std::size_t eq = text.find('=');
+    if (colon == std::string::npos || (eq != std::string::npos && eq < colon)) colon = eq;
+    if (colon == std::string::npos) return;
+    const std::string key = lower(trim(text.substr(0, colon)));
+    const std::string value = trim(text.substr(colon + 1));
+    const std::string where = path_ + ": line " + std::to_string(lineNo) + ": '# " + key + "'";
+    auto length = [&](double& out) {
+      const std::string v = trim(value);
+      std::size_t i = 0;
+      while (i < v.size() && !std::isspace(static_cast<unsigned char>(v[i]))) ++i;
+      double x = 0.0;
+      if (!parseNumber(v.substr(0, i), x) || !(x > 0.0) || !std::isfinite(x))
+        throw InputError(where + ": '" + value + "' is not a positive length");
+      out = x * lengthUnitFactor(v.substr(i), where);
+    };
+    if (key == "units") units = value;
+    if (key == "dx") length(dx);
+    if (key == "dz") length(dz);
+    if (key == "sigma_n") sigmaN_ = {parsePressureText(value, where)};
+    if (key == "periodic") {
+      const std::string l = lower(value);
+      if (l == "yes" || l == "true" || l == "1")
+        periodic = true;
+      else if (l == "no" || l == "false" || l == "0")
+        periodic = false;
+      else
+        throw InputError(where + ": '" + value + "' is not yes or no");
+    }
+  }
+
+  std::vector<double> values_;
+  std::size_t rows_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> openCsv(const std::string& path, const ReadOptions& options) {
+  return std::make_unique<CsvSource>(path, options);
+}
+
+}  // namespace liqcrit::io::detail

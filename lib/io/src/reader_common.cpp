@@ -1,0 +1,372 @@
+#include "reader_common.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "liqcrit/error.hpp"
+
+namespace liqcrit::io::detail {
+
+const char* roleName(Role r) {
+  switch (r) {
+    case Role::Time:
+      return "time";
+    case Role::Z:
+      return "z";
+    case Role::Y:
+      return "y";
+    case Role::X:
+      return "x";
+  }
+  return "?";
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string trim(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+bool containsPressure(std::string_view s) {
+  const std::string l = lower(s);
+  return l.find("pressure") != std::string::npos || l.find("pore_p") != std::string::npos;
+}
+
+std::optional<Role> roleFromName(std::string_view name) {
+  // Names researchers' tools actually use for these axes; anything else needs an `axis` or
+  // `standard_name` attribute, or explicit dims. Kept short so that a dimension that means
+  // something else (a species, a sensor) is never taken for a grid axis by accident.
+  static const std::set<std::string> kTime = {
+      "time", "t",    "times", "frame",    "frames",    "record",    "rec",
+      "nt",   "step", "steps", "snapshot", "snapshots", "frame_time"};
+  static const std::set<std::string> kZ = {"z",     "zc",       "z_c",      "nz",   "height",
+                                           "depth", "level",    "lev",      "row",  "rows",
+                                           "layer", "z_centre", "z_center", "zdim", "z_dim"};
+  static const std::set<std::string> kY = {"y",        "yc",       "y_c",  "ny",
+                                           "y_centre", "y_center", "ydim", "y_dim"};
+  static const std::set<std::string> kX = {"x",        "xc",       "x_c",    "nx",
+                                           "col",      "cols",     "column", "columns",
+                                           "x_centre", "x_center", "xdim",   "x_dim"};
+  const std::string n = lower(trim(name));
+  if (kTime.count(n)) return Role::Time;
+  if (kZ.count(n)) return Role::Z;
+  if (kY.count(n)) return Role::Y;
+  if (kX.count(n)) return Role::X;
+  return std::nullopt;
+}
+
+std::optional<Role> roleFromAxis(std::string_view axis) {
+  const std::string a = lower(trim(axis));
+  if (a == "x") return Role::X;
+  if (a == "y") return Role::Y;
+  if (a == "z") return Role::Z;
+  if (a == "t") return Role::Time;
+  return std::nullopt;
+}
+
+std::optional<Role> roleFromStandardName(std::string_view standardName) {
+  const std::string s = lower(trim(standardName));
+  if (s == "time") return Role::Time;
+  if (s == "projection_x_coordinate") return Role::X;
+  if (s == "projection_y_coordinate") return Role::Y;
+  if (s == "height" || s == "depth" || s == "altitude" || s.rfind("height_above", 0) == 0 ||
+      s.rfind("depth_below", 0) == 0)
+    return Role::Z;
+  return std::nullopt;
+}
+
+Role roleFromOption(const std::string& s, const std::string& where) {
+  const std::string l = lower(trim(s));
+  if (l == "time" || l == "t" || l == "frame") return Role::Time;
+  if (l == "z") return Role::Z;
+  if (l == "y") return Role::Y;
+  if (l == "x") return Role::X;
+  throw InputError(where + ": dimension role '" + s + "' is not one of time, z, y, x");
+}
+
+double lengthUnitFactor(const std::string& units, const std::string& where) {
+  const std::string u = lower(trim(units));
+  if (u.empty() || u == "m" || u == "meter" || u == "meters" || u == "metre" || u == "metres")
+    return 1.0;
+  if (u == "mm" || u == "millimeter" || u == "millimeters" || u == "millimetre" ||
+      u == "millimetres")
+    return 1e-3;
+  if (u == "cm" || u == "centimeter" || u == "centimeters" || u == "centimetre" ||
+      u == "centimetres")
+    return 1e-2;
+  if (u == "dm") return 1e-1;
+  if (u == "km" || u == "kilometer" || u == "kilometers" || u == "kilometre" || u == "kilometres")
+    return 1e3;
+  if (u == "um" || u == "\xc2\xb5m" || u == "micrometer" || u == "micrometre" || u == "micron" ||
+      u == "microns")
+    return 1e-6;
+  throw InputError(where + ": units '" + units +
+                   "' are not a length unit liqcrit converts (m, mm, cm, dm, km, um)");
+}
+
+double timeUnitFactor(const std::string& units, const std::string& where) {
+  std::string u = lower(trim(units));
+  const std::size_t since = u.find(" since ");
+  if (since != std::string::npos) u = trim(u.substr(0, since));
+  if (u.empty() || u == "s" || u == "sec" || u == "secs" || u == "second" || u == "seconds")
+    return 1.0;
+  if (u == "ms" || u == "msec" || u == "millisecond" || u == "milliseconds") return 1e-3;
+  if (u == "us" || u == "microsecond" || u == "microseconds") return 1e-6;
+  if (u == "min" || u == "mins" || u == "minute" || u == "minutes") return 60.0;
+  if (u == "h" || u == "hr" || u == "hrs" || u == "hour" || u == "hours") return 3600.0;
+  if (u == "d" || u == "day" || u == "days") return 86400.0;
+  throw InputError(where + ": units '" + units +
+                   "' are not a time unit liqcrit converts (s, ms, us, min, h, d, or '<unit> "
+                   "since <date>')");
+}
+
+double parsePressureText(const std::string& text, const std::string& where) {
+  const std::string t = trim(text);
+  double v = 0.0;
+  const char* first = t.data();
+  const char* last = t.data() + t.size();
+  if (first != last && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc() || !std::isfinite(v))
+    throw InputError(where + ": '" + text + "' is not a number");
+  const std::string rest = trim(std::string_view(ptr, static_cast<std::size_t>(last - ptr)));
+  return v * pressureUnitFactor(rest, where);
+}
+
+double ValueDecoder::decode(double raw) const {
+  if (std::isnan(raw)) return kMissing;
+  for (double m : missing) {
+    if (raw == m) return kMissing;
+  }
+  if (unsignedBits > 0 && raw < 0.0) raw += std::ldexp(1.0, unsignedBits);
+  if (validMin && raw < *validMin) return kMissing;
+  if (validMax && raw > *validMax) return kMissing;
+  const double v = (raw * scale + offset) * unitFactor;
+  return std::isfinite(v) ? v : kMissing;
+}
+
+FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& options,
+                         const std::string& where) {
+  const std::size_t rank = dims.size();
+  if (rank < 2 || rank > 4)
+    throw InputError(where + " has rank " + std::to_string(rank) +
+                     "; a pressure map needs 2 to 4 dimensions ((time,) z, (y,) x)");
+  std::vector<Role> roles(rank);
+  if (!options.dims.empty()) {
+    if (options.dims.size() != rank)
+      throw InputError(where + " has " + std::to_string(rank) + " dimensions but " +
+                       std::to_string(options.dims.size()) + " dimension roles were given (" +
+                       joinList(options.dims) + ")");
+    for (std::size_t d = 0; d < rank; ++d) roles[d] = roleFromOption(options.dims[d], where);
+  } else {
+    for (std::size_t d = 0; d < rank; ++d) {
+      if (!dims[d].role)
+        throw InputError(where + ": dimension '" + dims[d].name +
+                         "' is not recognised as time, z, y or x (rename it, give its coordinate "
+                         "variable an axis attribute, or pass the dimension roles with --dims)");
+      roles[d] = *dims[d].role;
+    }
+  }
+  int pos[4] = {-1, -1, -1, -1};
+  for (std::size_t d = 0; d < rank; ++d) {
+    const int r = static_cast<int>(roles[d]);
+    if (pos[r] >= 0)
+      throw InputError(where + ": dimensions '" + dims[static_cast<std::size_t>(pos[r])].name +
+                       "' and '" + dims[d].name + "' are both taken as " + roleName(roles[d]));
+    pos[r] = static_cast<int>(d);
+  }
+  if (pos[static_cast<int>(Role::Z)] < 0 || pos[static_cast<int>(Role::X)] < 0) {
+    std::vector<std::string> names;
+    for (const auto& d : dims) names.push_back(d.name);
+    throw InputError(where + ": dimensions (" + joinList(names) + ") do not include both z and x");
+  }
+  timeDim_ = pos[static_cast<int>(Role::Time)];
+
+  lengths_.resize(rank);
+  for (std::size_t d = 0; d < rank; ++d) {
+    lengths_[d] = dims[d].length;
+    if (dims[d].length == 0)
+      throw InputError(where + ": dimension '" + dims[d].name + "' has length 0 (" +
+                       (roles[d] == Role::Time ? "no frames" : "empty grid") + ")");
+  }
+
+  // A corrupt header can claim absurd sizes; refuse before allocating (2^31 cells = 16 GiB).
+  std::size_t cells = 1;
+  for (std::size_t d = 0; d < rank; ++d) {
+    if (static_cast<int>(d) == timeDim_) continue;
+    if (lengths_[d] > (std::size_t{1} << 31) / cells)
+      throw InputError(where + ": one frame would have more than 2^31 cells (dimension '" +
+                       dims[d].name + "' has length " + std::to_string(lengths_[d]) + ")");
+    cells *= lengths_[d];
+  }
+
+  // Axes: coordinates checked, decreasing ones flipped.
+  std::vector<bool> reversed(rank, false);
+  auto makeAxis = [&](Role role, bool defaultPeriodic) {
+    Axis a;
+    const int d = pos[static_cast<int>(role)];
+    if (d < 0) return a;
+    const DimSpec& spec = dims[static_cast<std::size_t>(d)];
+    a.name = spec.name;
+    if (spec.coords) {
+      const std::vector<double>& c = *spec.coords;
+      if (c.size() != spec.length)
+        throw InputError(where + ": coordinate '" + spec.name + "' has " +
+                         std::to_string(c.size()) + " values for a dimension of length " +
+                         std::to_string(spec.length));
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        if (!std::isfinite(c[i]))
+          throw InputError(where + ": coordinate '" + spec.name +
+                           "' has a missing value at index " + std::to_string(i));
+      }
+      const bool decreasing = c.size() > 1 && c[1] < c[0];
+      for (std::size_t i = 1; i < c.size(); ++i) {
+        if (decreasing ? !(c[i] < c[i - 1]) : !(c[i] > c[i - 1]))
+          throw InputError(where + ": coordinate '" + spec.name +
+                           "' is not strictly monotone (index " + std::to_string(i - 1) + ": " +
+                           std::to_string(c[i - 1]) + ", index " + std::to_string(i) + ": " +
+                           std::to_string(c[i]) + ")");
+      }
+      a.centres = c;
+      if (decreasing) {
+        std::reverse(a.centres.begin(), a.centres.end());
+        reversed[static_cast<std::size_t>(d)] = true;
+      }
+    } else {
+      a.centres = Axis::uniform(spec.name, spec.length, 1.0).centres;
+    }
+    if (role != Role::Z) {
+      a.periodic = options.periodic.value_or(spec.periodic.value_or(defaultPeriodic));
+    }
+    return a;
+  };
+  grid_.z = makeAxis(Role::Z, false);
+  grid_.y = makeAxis(Role::Y, true);
+  grid_.x = makeAxis(Role::X, true);
+
+  if (timeDim_ >= 0) {
+    const DimSpec& t = dims[static_cast<std::size_t>(timeDim_)];
+    frameCount_ = t.length;
+    if (t.coords) {
+      if (t.coords->size() != t.length)
+        throw InputError(where + ": time coordinate '" + t.name + "' has " +
+                         std::to_string(t.coords->size()) + " values for " +
+                         std::to_string(t.length) + " frames");
+      times_ = *t.coords;
+    }
+  }
+
+  outStride_.assign(rank, 0);
+  const auto nx = static_cast<std::ptrdiff_t>(grid_.nx());
+  const auto ny = static_cast<std::ptrdiff_t>(grid_.ny());
+  for (std::size_t d = 0; d < rank; ++d) {
+    std::ptrdiff_t s = 0;
+    if (roles[d] == Role::X) s = 1;
+    if (roles[d] == Role::Y) s = nx;
+    if (roles[d] == Role::Z) s = nx * ny;
+    if (reversed[d]) {
+      outBase_ += static_cast<std::ptrdiff_t>(lengths_[d] - 1) * s;
+      s = -s;
+    }
+    outStride_[d] = s;
+  }
+}
+
+std::vector<std::size_t> FrameLayout::start(std::size_t index) const {
+  std::vector<std::size_t> s(rank(), 0);
+  if (timeDim_ >= 0) s[static_cast<std::size_t>(timeDim_)] = index;
+  return s;
+}
+
+std::vector<std::size_t> FrameLayout::count() const {
+  std::vector<std::size_t> c = lengths_;
+  if (timeDim_ >= 0) c[static_cast<std::size_t>(timeDim_)] = 1;
+  return c;
+}
+
+void FrameLayout::scatter(const double* raw, const ValueDecoder& decoder,
+                          std::vector<double>& out) const {
+  out.assign(grid_.cells(), kMissing);
+  const std::vector<std::size_t> n = count();
+  const std::size_t r = n.size();
+  std::vector<std::size_t> idx(r, 0);
+  std::ptrdiff_t o = outBase_;
+  const std::size_t total = grid_.cells();
+  // Odometer over the stored order (last dimension fastest), tracking the output offset.
+  for (std::size_t c = 0; c < total; ++c) {
+    out[static_cast<std::size_t>(o)] = decoder.decode(raw[c]);
+    for (std::size_t d = r; d-- > 0;) {
+      if (++idx[d] < n[d]) {
+        o += outStride_[d];
+        break;
+      }
+      o -= outStride_[d] * static_cast<std::ptrdiff_t>(n[d] - 1);
+      idx[d] = 0;
+    }
+  }
+}
+
+void LayoutSource::adopt(FrameLayout layout) {
+  grid_ = layout.grid();
+  frameCount_ = layout.frameCount();
+  times_ = layout.times();
+  layout_.emplace(std::move(layout));
+}
+
+Frame LayoutSource::read(std::size_t index) {
+  if (index >= frameCount_)
+    throw InputError(path_ + ": variable '" + variable_ + "': frame " + std::to_string(index) +
+                     " is out of range (the file has " + std::to_string(frameCount_) + " frames)");
+  const std::vector<std::size_t> cnt = layout_->count();
+  std::size_t n = 1;
+  for (std::size_t c : cnt) n *= c;
+  raw_.resize(n);
+  readRaw(layout_->start(index), cnt, raw_);
+  Frame f;
+  f.index = index;
+  if (index < times_.size() && std::isfinite(times_[index])) f.time = times_[index];
+  if (sigmaN_.size() == 1 && std::isfinite(sigmaN_[0])) f.sigmaN = sigmaN_[0];
+  if (sigmaN_.size() == frameCount_ && frameCount_ > 1 && std::isfinite(sigmaN_[index]))
+    f.sigmaN = sigmaN_[index];
+  layout_->scatter(raw_.data(), decoder_, f.values);
+  return f;
+}
+
+std::string joinList(const std::vector<std::string>& items) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i) s += ", ";
+    s += items[i];
+  }
+  return s;
+}
+
+std::size_t choosePressureCandidate(const std::vector<std::string>& names,
+                                    const std::vector<bool>& pressureLike,
+                                    const std::vector<std::string>& described,
+                                    const std::string& path, const std::string& kind) {
+  if (names.size() == 1) return 0;
+  std::size_t chosen = names.size(), count = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (pressureLike[i]) {
+      chosen = i;
+      ++count;
+    }
+  }
+  if (count == 1) return chosen;
+  throw InputError(path + ": several " + kind + "s could be the pressure map (" +
+                   joinList(described) + "); choose one with --var");
+}
+
+}  // namespace liqcrit::io::detail

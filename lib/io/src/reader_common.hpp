@@ -1,0 +1,124 @@
+// Shared pieces of the netCDF and HDF5 readers (internal to liqcrit::io).
+//
+// Both formats are reduced to the same description: a numeric array whose dimensions each have a
+// role (time, z, y, x), a length and perhaps coordinates, plus the attributes that turn stored
+// numbers into Pa. From that, `FrameLayout` builds the Grid (checking coordinates, flipping
+// decreasing axes) and scatters one stored frame into the [z][y][x] order the core expects.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "liqcrit/field.hpp"
+#include "liqcrit/io/frames.hpp"
+
+namespace liqcrit::io::detail {
+
+enum class Role { Time, Z, Y, X };
+
+const char* roleName(Role r);
+std::string lower(std::string_view s);
+std::string trim(std::string_view s);
+bool containsPressure(std::string_view s);
+
+// Role from a dimension (or coordinate variable) name: x/y/z/time and the aliases in docs/io.md.
+std::optional<Role> roleFromName(std::string_view name);
+// Role from a CF `axis` attribute (X, Y, Z, T).
+std::optional<Role> roleFromAxis(std::string_view axis);
+// Role from a CF `standard_name`.
+std::optional<Role> roleFromStandardName(std::string_view standardName);
+// Roles given by the user (ReadOptions::dims): "time"/"t", "z", "y", "x". Throws for others.
+Role roleFromOption(const std::string& s, const std::string& where);
+
+// Metres per unit of a length `units` string (m, mm, cm, km, um; empty = m). Throws otherwise.
+double lengthUnitFactor(const std::string& units, const std::string& where);
+// Seconds per unit of a time `units` string (s, ms, min, h, d; "<unit> since <date>" gives the
+// offsets from that date; empty = s). Throws otherwise.
+double timeUnitFactor(const std::string& units, const std::string& where);
+// A pressure given as text ("2.4e6", "2.4 MPa"); throws if it is not a number with a pressure
+// unit.
+double parsePressureText(const std::string& text, const std::string& where);
+
+// One dimension of the stored array as the format reader found it.
+struct DimSpec {
+  std::string name;
+  std::optional<Role> role;
+  std::size_t length = 0;
+  std::optional<std::vector<double>> coords;  // already in m (or s for time)
+  std::optional<bool> periodic;               // from a `periodic` attribute on the coordinate
+};
+
+// Turns stored numbers into Pa: missing markers, valid range, packing and units (CF rules:
+// markers and the valid range are compared against the stored, packed value).
+struct ValueDecoder {
+  std::vector<double> missing;  // _FillValue and missing_value, as stored
+  std::optional<double> validMin, validMax;
+  double scale = 1.0, offset = 0.0;  // scale_factor, add_offset
+  double unitFactor = 1.0;           // Pa per unit
+  int unsignedBits = 0;              // _Unsigned = "true" on a signed integer type: its width
+
+  double decode(double raw) const;
+};
+
+// Where each stored dimension goes in the frame, and the grid it describes.
+class FrameLayout {
+ public:
+  // Checks roles (unique; z and x present; time optional and only with rank > 2), lengths
+  // (non-zero) and coordinates (finite, strictly monotone). Decreasing spatial coordinates are
+  // flipped so that index 0 is the smallest coordinate (z: the bottom). `where` starts every
+  // message ("file: variable 'p'").
+  FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& options,
+              const std::string& where);
+
+  const Grid& grid() const { return grid_; }
+  std::size_t frameCount() const { return frameCount_; }
+  int timeDim() const { return timeDim_; }  // index of the time dimension, -1 if none
+  const std::vector<double>& times() const { return times_; }
+  std::size_t rank() const { return lengths_.size(); }
+
+  // Hyperslab of frame `index` in stored dimension order.
+  std::vector<std::size_t> start(std::size_t index) const;
+  std::vector<std::size_t> count() const;
+  // Scatters one stored frame (count() values in stored order) into [z][y][x] and decodes it.
+  void scatter(const double* raw, const ValueDecoder& decoder, std::vector<double>& out) const;
+
+ private:
+  Grid grid_;
+  std::size_t frameCount_ = 1;
+  int timeDim_ = -1;
+  std::vector<double> times_;
+  std::vector<std::size_t> lengths_;
+  std::vector<std::ptrdiff_t> outStride_;  // per stored dim; 0 for time
+  std::ptrdiff_t outBase_ = 0;             // output offset of stored index (0, 0, ...)
+};
+
+// A frame source whose frames come from a FrameLayout plus a format-specific hyperslab read.
+class LayoutSource : public FrameSource {
+ public:
+  Frame read(std::size_t index) override;
+
+ protected:
+  // Reads the hyperslab (start, count) as doubles into `raw` (resized by the caller).
+  virtual void readRaw(const std::vector<std::size_t>& start, const std::vector<std::size_t>& count,
+                       std::vector<double>& raw) = 0;
+  // Fills grid_, frameCount_, times_ from the layout.
+  void adopt(FrameLayout layout);
+
+  std::optional<FrameLayout> layout_;
+  ValueDecoder decoder_;
+  std::vector<double> raw_;  // reused between frames
+};
+
+// Chooses the variable among candidates: the only one, else the only pressure-like one; throws
+// naming all candidates otherwise. `described` are "name(dims)" strings for the message.
+std::size_t choosePressureCandidate(const std::vector<std::string>& names,
+                                    const std::vector<bool>& pressureLike,
+                                    const std::vector<std::string>& described,
+                                    const std::string& path, const std::string& kind);
+
+std::string joinList(const std::vector<std::string>& items);
+
+}  // namespace liqcrit::io::detail

@@ -1,0 +1,24 @@
+// The format readers behind openFrames (internal to liqcrit::io).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "liqcrit/io/frames.hpp"
+
+namespace liqcrit::io::detail {
+
+std::unique_ptr<FrameSource> openNetcdf(const std::string& path, const ReadOptions& options);
+std::unique_ptr<FrameSource> openHdf5(const std::string& path, const ReadOptions& options);
+std::unique_ptr<FrameSource> openCsv(const std::string& path, const ReadOptions& options);
+
+// True when an HDF5 file carries netCDF-4 metadata (_NCProperties, or netCDF's dimension
+// bookkeeping attributes). Throws InputError when HDF5 cannot open it at all.
+bool isNetcdf4(const std::string& path);
+
+// Classic/64-bit-offset/CDF5 files: netCDF reads missing bytes of a cut file as zeros, so the
+// header is parsed here and the file size compared with the data it describes. Throws
+// InputError for a truncated file; silently accepts a header it cannot parse (netCDF decides).
+void checkClassicSize(const std::string& path);
+
+}  // namespace liqcrit::io::detail
