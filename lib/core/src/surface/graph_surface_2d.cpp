@@ -245,9 +245,79 @@ struct GraphSurfaceSearch2D::Workspace {
     }
   }
 
-  // Optimal surfaces for every start row in (lo, hi), inside the band [A, B].
+  // Upper bounds per start row s on the best closed surface starting at s (both relaxations
+  // drop the closure): ubEnd(s) = best surface from any start ending within K of s (forward DP),
+  // ubStart(s) = best surface from s ending anywhere (backward DP). Rounded addition is monotone,
+  // so the forward bound holds exactly for left-to-right sums; the backward one sums right to
+  // left and gets a rigorous rounding margin 2 Nx eps sum|P| before it is trusted.
+  std::vector<double> ub, fa, fb;
+  void upperBounds() {
+    const SurfaceProblem& p = prob;
+    const std::size_t nz = p.nz, nx = p.nx;
+    const int k = p.kxEff;
+    fa.resize(nz);
+    fb.resize(nz);
+    ub.assign(nz, kImpassable);
+    double maxAbs = 0.0;
+    for (double v : p.value)
+      if (v != kImpassable) maxAbs = std::max(maxAbs, std::abs(v));
+    // fa/fb hold rows at index r + k, with k cells of kImpassable padding on either side.
+    fa.assign(nz + 2 * static_cast<std::size_t>(k), kImpassable);
+    fb.assign(nz + 2 * static_cast<std::size_t>(k), kImpassable);
+    auto sweep = [&](bool forward) {
+      const std::size_t first = forward ? 0 : nx - 1;
+      std::copy_n(p.column(first), nz, fa.data() + k);
+      for (std::size_t step = 1; step < nx; ++step) {
+        const double* v = p.column(forward ? step : nx - 1 - step);
+        const double* a = fa.data() + k;
+        double* b = fb.data() + k;
+        if (k == 1) {
+          for (std::size_t z = 0; z < nz; ++z)
+            b[z] = v[z] + std::max(std::max(a[z - 1], a[z]), a[z + 1]);
+        } else {
+          for (std::size_t z = 0; z < nz; ++z) {
+            double m = a[z];
+            for (int d = 1; d <= k; ++d) m = std::max(m, std::max(a[z - d], a[z + d]));
+            b[z] = v[z] + m;
+          }
+        }
+        std::swap(fa, fb);
+      }
+    };
+    sweep(true);
+    for (int s = 0; s < static_cast<int>(nz); ++s) {
+      double m = kImpassable;
+      const int l = std::max(0, s - k), h = std::min(static_cast<int>(nz) - 1, s + k);
+      if (nx == 1) {
+        m = fa[static_cast<std::size_t>(s + k)];
+      } else {
+        for (int r = l; r <= h; ++r) m = std::max(m, fa[static_cast<std::size_t>(r + k)]);
+      }
+      ub[static_cast<std::size_t>(s)] = m;
+    }
+    sweep(false);
+    const double margin =
+        2.0 * static_cast<double>(nx) * 2.3e-16 * static_cast<double>(nx) * maxAbs;
+    for (std::size_t s = 0; s < nz; ++s) {
+      const double back = fa[s + static_cast<std::size_t>(k)];
+      ub[s] = std::min(ub[s], back == kImpassable ? kImpassable : back + margin);
+    }
+  }
+  // No start in (lo, hi) can beat (or tie lower than) the incumbent.
+  bool pruned(int lo, int hi) const {
+    for (int s = lo + 1; s < hi; ++s) {
+      const double u = ub[static_cast<std::size_t>(s)];
+      if (u > bestValue || (u == bestValue && s < bestStart)) return false;
+      if (u != kImpassable && bestStart < 0) return false;
+    }
+    return true;
+  }
+
+  // Optimal surfaces for every start row in (lo, hi), inside the band [A, B]; subtrees whose
+  // upper bounds cannot reach the incumbent are skipped.
   void divide(int lo, int hi, const int* A, const int* B, std::size_t depth) {
     if (hi - lo <= 1) return;
+    if (pruned(lo, hi)) return;
     const int mid = lo + (hi - lo) / 2;
     if (pool.size() <= depth) pool.resize(depth + 1);
     std::vector<int>& path = pool[depth];
@@ -295,7 +365,23 @@ void projectedFast(GraphSurfaceSearch2D::Workspace& w, SurfaceResult& r) {
   w.bestValue = kImpassable;
   w.bestStart = -1;
   if (p.periodicX) {
-    w.divide(-1, static_cast<int>(p.nz), w.wallLow.data(), w.wallHigh.data(), 0);
+    // The start with the best upper bound first (a strong incumbent for pruning), on the full
+    // band; then divide and conquer on both sides of it.
+    w.upperBounds();
+    const int nz = static_cast<int>(p.nz);
+    const int first = static_cast<int>(std::max_element(w.ub.begin(), w.ub.end()) - w.ub.begin());
+    if (w.ub[static_cast<std::size_t>(first)] != kImpassable) {
+      if (w.pool.empty()) w.pool.resize(1);
+      std::vector<int>& path = w.pool[0];
+      path.resize(nx);
+      const double v = w.dp.run(p.value.data(), p.nz, nx, p.kxEff, first, true, w.wallLow.data(),
+                                w.wallHigh.data(), path.data());
+      const bool ok = v != kImpassable;
+      if (ok) w.consider(v, first, path);
+      const int* mid = ok ? path.data() : nullptr;
+      w.divide(-1, first, w.wallLow.data(), ok ? mid : w.wallHigh.data(), 1);
+      w.divide(first, nz, ok ? mid : w.wallLow.data(), w.wallHigh.data(), 1);
+    }
     r.algorithm = "divide-and-conquer";
   } else {
     w.bestRows.resize(nx);

@@ -71,30 +71,39 @@ void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfacePr
   // Row means of the valid cells, for MaskPolicy::FillRowMean.
   std::vector<double> rowMean;
   if (options.mask == MaskPolicy::FillRowMean) rowMean = rowProfile(f);
-  const std::size_t nc = p.columns();
-  p.value.resize(nc * p.nz);
+  const std::size_t nc = p.columns(), nz = p.nz;
+  p.value.resize(nc * nz);
   p.filledCells = 0;
-  for (std::size_t k = 0; k < p.nz; ++k) {
-    const double* row = f.values + k * nc;
-    for (std::size_t c = 0; c < nc; ++c) {
-      double v = row[c];
-      if (isMissing(v)) {
-        switch (options.mask) {
-          case MaskPolicy::Impassable:
-            v = kImpassable;
-            break;
-          case MaskPolicy::FillValue:
-            v = options.fillValue;
-            ++p.filledCells;
-            break;
-          case MaskPolicy::FillRowMean:
-            // A row without any valid cell stays impassable: there is no mean to fill with.
-            v = isMissing(rowMean[k]) ? kImpassable : rowMean[k];
-            if (!isMissing(rowMean[k])) ++p.filledCells;
-            break;
+  // Transpose [k][c] -> [c][k] in cache-sized tiles; masked cells take the policy's value.
+  constexpr std::size_t kTile = 32;
+  for (std::size_t k0 = 0; k0 < nz; k0 += kTile) {
+    const std::size_t k1 = std::min(nz, k0 + kTile);
+    for (std::size_t c0 = 0; c0 < nc; c0 += kTile) {
+      const std::size_t c1 = std::min(nc, c0 + kTile);
+      for (std::size_t k = k0; k < k1; ++k) {
+        const double* row = f.values + k * nc;
+        double* dst = p.value.data() + k;
+        for (std::size_t c = c0; c < c1; ++c) {
+          double v = row[c];
+          if (isMissing(v)) [[unlikely]] {
+            switch (options.mask) {
+              case MaskPolicy::Impassable:
+                v = kImpassable;
+                break;
+              case MaskPolicy::FillValue:
+                v = options.fillValue;
+                ++p.filledCells;
+                break;
+              case MaskPolicy::FillRowMean:
+                // A row without any valid cell stays impassable: there is no mean to fill with.
+                v = isMissing(rowMean[k]) ? kImpassable : rowMean[k];
+                if (!isMissing(rowMean[k])) ++p.filledCells;
+                break;
+            }
+          }
+          dst[c * nz] = v;
         }
       }
-      p.value[c * p.nz + k] = v;
     }
   }
 }
