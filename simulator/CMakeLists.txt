@@ -1,9 +1,17 @@
 # liqcrit::sim: the reference simulator (2D DEM grains + grid pore pressure). Depends on io, core.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 file(GLOB_RECURSE LIQCRIT_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(LIQCRIT_SIM_SOURCES)
   add_library(liqcrit_sim ${LIQCRIT_SIM_SOURCES})
   add_library(liqcrit::sim ALIAS liqcrit_sim)
   target_include_directories(liqcrit_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(liqcrit_sim PUBLIC liqcrit::io liqcrit::core)
+  target_link_libraries(liqcrit_sim PUBLIC liqcrit::io liqcrit::core
+                        PRIVATE OpenMP::OpenMP_CXX Boost::program_options)
+  # Bit-identical results across builds: no fused multiply-add contraction.
+  target_compile_options(liqcrit_sim PRIVATE -ffp-contract=off)
   liqcrit_setup_target(liqcrit_sim)
+endif()
+if(LIQCRIT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
 endif()

@@ -1,0 +1,60 @@
+// Description of the pore fluid of a scene: plain structs with documented defaults (the paper's
+// water), checked once by validate() which reports every problem in one InputError.
+#pragma once
+
+#include <string>
+
+namespace liqcrit::sim::fluid {
+
+// Which pressure model runs (scene key fluid.model = none|lumped|grid|auto).
+enum class FluidModel { None, Lumped, Grid, Auto };
+// Wall condition (fluid.boundary): drained P = P_wall (0 unless set), undrained no flux.
+enum class FluidBoundary { Drained, Undrained };
+// Which porosity enters the storage term beta*Phi (see storage_porosity.hpp).
+enum class StoragePorosity { Porosity2D, Porosity3D };
+enum class PermeabilityModel { CarmanKozeny, Imposed };
+// Linear solver for the implicit step. Direct = reference (SimplicialLDLT, full factorisation
+// every step); DirectReuse = same factorisation, symbolic analysis once, numeric refactorisation
+// skipped when the matrix did not change; ConjugateGradient = incomplete-Cholesky PCG warm-started
+// from the previous pressure; FftPcg = PCG preconditioned by the x-averaged operator solved
+// exactly with FFTs along the periodic x axis (FFTW). Auto = DirectReuse below 4096 cells, FftPcg
+// above.
+enum class PressureSolverKind { Auto, Direct, DirectReuse, ConjugateGradient, FftPcg };
+
+struct PermeabilityOptions {
+  PermeabilityModel model = PermeabilityModel::CarmanKozeny;
+  double imposed = 1e-14;         // m^2, used when model == Imposed (paper's drained run)
+  double grainDiameter = 2e-3;    // m, mean grain diameter d in k = d^2 Phi^3 / (C (1-Phi)^2)
+  double kozenyConstant = 180.0;  // C, dimensionless (Carman 1937 for spheres)
+  double minimum = 1e-20;         // m^2, clamp: no cell less permeable (keeps the matrix regular)
+  double maximum = 1e-8;          // m^2, clamp: near-empty cells do not short-circuit the grid
+};
+
+struct FluidOptions {
+  FluidModel model = FluidModel::Auto;
+  FluidBoundary bottom = FluidBoundary::Undrained;
+  FluidBoundary top = FluidBoundary::Undrained;
+  double bottomPressure = 0.0;       // Pa, wall value when bottom is drained
+  double topPressure = 0.0;          // Pa, wall value when top is drained
+  double compressibility = 4.5e-10;  // beta, 1/Pa (water)
+  double viscosity = 1e-3;           // eta, Pa s (water)
+  StoragePorosity storage = StoragePorosity::Porosity3D;
+  PermeabilityOptions permeability;
+  double cellSize = 4e-3;    // m, target pressure cell (about two grain diameters)
+  double porosityMin = 0.1;  // clamp of the 2D porosity used in k and beta*Phi (sphere: 0.1)
+  double porosityMax = 0.9;  // upper clamp (sphere: 0.9)
+  PressureSolverKind solver = PressureSolverKind::Auto;
+  double cgRelTolerance = 1e-12;  // relative residual of the iterative solvers
+  int cgMaxIterations = 2000;
+  // Auto model choice: lumped when both walls are undrained and the slowest pressure mode
+  // relaxes within this many time steps (ratio tau_1 / dt, see pore_pressure_model.hpp).
+  double lumpedRatioMax = 1.0;
+
+  // Throws liqcrit::InputError naming every bad key ("fluid.<key> = value: why"), all at once.
+  void validate() const;
+};
+
+std::string toString(FluidModel m);
+std::string toString(FluidBoundary b);
+
+}  // namespace liqcrit::sim::fluid

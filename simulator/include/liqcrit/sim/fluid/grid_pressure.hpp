@@ -1,0 +1,67 @@
+// The grid pore-pressure model: P on the FluidGrid, advanced by the implicit step of
+// pressure_step.hpp from the fields deposited from the grains.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "liqcrit/sim/fluid/darcy_flux.hpp"
+#include "liqcrit/sim/fluid/fluid_force.hpp"
+#include "liqcrit/sim/fluid/pore_pressure_model.hpp"
+#include "liqcrit/sim/fluid/pressure_step.hpp"
+#include "liqcrit/sim/fluid/solid_fields.hpp"
+
+namespace liqcrit::sim::fluid {
+
+class GridPressureModel final : public PorePressureModel {
+ public:
+  // options must be valid (validate()); the grid fixes nx, nz and lx for the run.
+  GridPressureModel(const FluidOptions& options, const FluidGrid& grid);
+
+  FluidModel kind() const override { return FluidModel::Grid; }
+  void advance(const GrainsView& grains, const WallsState& walls, double dt) override;
+  void addGrainForces(const GrainsView& grains, GrainForcesOut out) const override;
+  double topWallForce() const override;
+  double meanPressure() const override;
+  double maxPressure() const override;
+  const FluidGrid& grid() const override { return grid_; }
+  void pressureMap(std::vector<double>& out) const override { out = pressure_; }
+  void porosityMap(const GrainsView& grains, std::vector<double>& out) const override;
+
+  // Deposits grains on the grid at the given walls (advance() does this itself).
+  void deposit(const GrainsView& grains, const WallsState& walls);
+  // Advances P by dt with the fields of the last deposit.
+  void solve(const WallsState& walls, double dt);
+
+  // State, for tests and diagnostics.
+  std::vector<double>& pressure() { return pressure_; }  // Pa, [z][x]; settable initial state
+  const std::vector<double>& pressure() const { return pressure_; }
+  const SolidFields& solid() const { return solid_; }
+  const std::vector<double>& permeability() const { return k_; }
+  const std::vector<double>& storage() const { return storage_; }  // beta Phi per cell
+  const std::vector<double>& divergence() const { return divergence_; }
+  const std::vector<double>& gradX() const { return gx_; }
+  const std::vector<double>& gradZ() const { return gz_; }
+  const PressureSystem& system() const { return system_; }
+  const PressureLinearSolver& solver() const { return solver_; }
+  WallPressures wallPressures() const;
+  // Volume balance of the last step (m^2/s per metre): sum_c beta Phi_c A_c dP_c/dt + s_c A_c
+  // minus the wall inflow; zero up to solver tolerance (mass conservation diagnostic).
+  double lastBalanceResidual() const { return balanceResidual_; }
+  double lastBalanceScale() const { return balanceScale_; }
+
+ private:
+  void updateGradient();
+
+  FluidOptions options_;
+  FluidGrid grid_;
+  SolidFields solid_;
+  std::vector<double> k_, storage_, divergence_, pressure_, gx_, gz_;
+  FaceTransmissibilities faces_;
+  PressureSystem system_;
+  PressureLinearSolver solver_;
+  Eigen::VectorXd x_;
+  double balanceResidual_ = 0.0, balanceScale_ = 0.0;
+};
+
+}  // namespace liqcrit::sim::fluid

@@ -1,0 +1,51 @@
+// The lumped (uniform) pore-pressure model for sealed layers in which pressure diffuses much
+// faster than it is generated.
+//
+// Integrating beta Phi dP/dt = div((k/eta) grad P) - div(u_s) over a sealed domain of area A
+// (no flux through either wall) with P uniform gives, because sum_c s_c A_c = dA/dt and the
+// grains are incompressible (dA_pore/dt = dA/dt):
+//
+//   dP/dt = -(1 / (beta Phi)) (1/A) dA/dt,         Phi the mean storage porosity.
+//
+// With Phi = Phi_2D = A_pore / A this is dP = -(1/beta) dA_pore / A_pore, integrated exactly per
+// step: P^{n+1} = P^n - (1/beta) ln(A_pore^{n+1} / A_pore^n), which equals the undrained
+// compaction law P - P0 = -(1/beta) ln[Phi (1 - Phi0) / (Phi0 (1 - Phi))]. With Phi = Phi_3D
+// (the default, storage_porosity.hpp) the step uses the cell mean of Phi_3D at the end of the
+// step (first order in dt, as the grid model): P^{n+1} = P^n - ln(A^{n+1} / A^n) / (beta Phi_3D).
+// Units: Pa. The fluid force on grains is zero (grad P = 0); the top wall feels +lx P. Reference:
+// notes/physics.md sections 1.1, 4.3.
+#pragma once
+
+#include "liqcrit/sim/fluid/pore_pressure_model.hpp"
+#include "liqcrit/sim/fluid/solid_fields.hpp"
+
+namespace liqcrit::sim::fluid {
+
+class LumpedPressureModel final : public PorePressureModel {
+ public:
+  LumpedPressureModel(const FluidOptions& options, const FluidGrid& outputGrid,
+                      const GrainsView& grains);
+
+  FluidModel kind() const override { return FluidModel::Lumped; }
+  void advance(const GrainsView& grains, const WallsState& walls, double dt) override;
+  void addGrainForces(const GrainsView&, GrainForcesOut) const override {}
+  double topWallForce() const override { return grid_.lx * pressure_; }
+  double meanPressure() const override { return pressure_; }
+  double maxPressure() const override { return pressure_; }
+  const FluidGrid& grid() const override { return grid_; }
+  void pressureMap(std::vector<double>& out) const override;
+  void porosityMap(const GrainsView& grains, std::vector<double>& out) const override;
+
+  double pressure() const { return pressure_; }
+  void setPressure(double p) { pressure_ = p; }
+  double porosity2D() const { return 1.0 - solidArea_ / (grid_.lx * grid_.height()); }
+
+ private:
+  FluidOptions options_;
+  FluidGrid grid_;     // its walls follow the layer; used for the output maps only
+  SolidFields solid_;  // scratch for the Phi_3D mean
+  double solidArea_ = 0.0;
+  double pressure_ = 0.0;
+};
+
+}  // namespace liqcrit::sim::fluid

@@ -1,0 +1,65 @@
+// Fluid force on grains F_i = -V_i grad(P)(x_i) / (1 - Phi), N per metre, interpolated with the
+// tent kernel of the deposit; cell-centred gradient with wall ghost values (fluid_force.hpp).
+// Reference: McNamara et al. (2000); Goren et al. (2011).
+#include "liqcrit/sim/fluid/fluid_force.hpp"
+
+#include <numbers>
+
+#include "liqcrit/sim/fluid/tent_kernel.hpp"
+
+namespace liqcrit::sim::fluid {
+
+double bottomFacePressure(const FluidGrid& grid, const std::vector<double>& p,
+                          const WallPressures& walls, int i) {
+  return walls.drainedBottom ? walls.bottom : p[grid.index(0, i)];
+}
+
+double topFacePressure(const FluidGrid& grid, const std::vector<double>& p,
+                       const WallPressures& walls, int i) {
+  return walls.drainedTop ? walls.top : p[grid.index(grid.nz - 1, i)];
+}
+
+void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p,
+                             const WallPressures& walls, std::vector<double>& gx,
+                             std::vector<double>& gz) {
+  gx.assign(grid.cells(), 0.0);
+  gz.assign(grid.cells(), 0.0);
+  const double dx = grid.dx(), dz = grid.dz();
+  for (int kz = 0; kz < grid.nz; ++kz) {
+    for (int i = 0; i < grid.nx; ++i) {
+      const std::size_t c = grid.index(kz, i);
+      if (grid.nx > 1) {
+        const double pe = p[grid.index(kz, (i + 1) % grid.nx)];
+        const double pw = p[grid.index(kz, (i + grid.nx - 1) % grid.nx)];
+        gx[c] = (pe - pw) / (2.0 * dx);
+      }
+      // Ghosts: drained P_g = 2 P_wall - P_c (face value P_wall), undrained P_g = P_c.
+      const double pn = kz + 1 < grid.nz ? p[grid.index(kz + 1, i)]
+                                         : 2.0 * topFacePressure(grid, p, walls, i) - p[c];
+      const double ps =
+          kz > 0 ? p[grid.index(kz - 1, i)] : 2.0 * bottomFacePressure(grid, p, walls, i) - p[c];
+      gz[c] = (pn - ps) / (2.0 * dz);
+    }
+  }
+}
+
+void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
+                    const std::vector<double>& gz, const std::vector<double>& solidFraction,
+                    const GrainsView& grains, GrainForcesOut out) {
+  for (std::size_t p = 0; p < grains.count; ++p) {
+    const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
+    const TentStencil s = tentStencil(grid, grains.x[p], grains.z[p]);
+    double fx = 0.0, fz = 0.0;
+    for (int j = 0; j < 4; ++j) {
+      const double rho = solidFraction[s.cell[j]];
+      // A cell this grain deposits on has rho >= w V / A > 0 unless w == 0.
+      if (s.weight[j] == 0.0 || rho <= 0.0) continue;
+      fx -= s.weight[j] * gx[s.cell[j]] / rho;
+      fz -= s.weight[j] * gz[s.cell[j]] / rho;
+    }
+    out.fx[p] += v * fx;
+    out.fz[p] += v * fz;
+  }
+}
+
+}  // namespace liqcrit::sim::fluid

@@ -1,0 +1,84 @@
+// FluidOptions::validate(): every problem in one InputError, each naming its scene key.
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "liqcrit/error.hpp"
+#include "liqcrit/sim/fluid/fluid_options.hpp"
+
+namespace liqcrit::sim::fluid {
+
+std::string toString(FluidModel m) {
+  switch (m) {
+    case FluidModel::None:
+      return "none";
+    case FluidModel::Lumped:
+      return "lumped";
+    case FluidModel::Grid:
+      return "grid";
+    case FluidModel::Auto:
+      return "auto";
+  }
+  return "?";
+}
+
+std::string toString(FluidBoundary b) {
+  return b == FluidBoundary::Drained ? "drained" : "undrained";
+}
+
+namespace {
+
+// The range the stability stress test covers (docs/fluid.md); outside it a run is refused.
+constexpr double kPermeabilityLow = 1e-20, kPermeabilityHigh = 1e-5;
+constexpr double kCompressibilityLow = 1e-13, kCompressibilityHigh = 1e-6;
+
+void requireRange(std::vector<std::string>& problems, const char* key, double v, double lo,
+                  double hi, const char* why) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+    std::ostringstream s;
+    s << "fluid." << key << " = " << v << ": must be in [" << lo << ", " << hi << "] (" << why
+      << ")";
+    problems.push_back(s.str());
+  }
+}
+
+}  // namespace
+
+void FluidOptions::validate() const {
+  if (model == FluidModel::None) return;
+  std::vector<std::string> problems;
+  requireRange(problems, "compressibility", compressibility, kCompressibilityLow,
+               kCompressibilityHigh, "1/Pa, tested stable range");
+  requireRange(problems, "viscosity", viscosity, 1e-7, 1e3, "Pa s");
+  const PermeabilityOptions& k = permeability;
+  if (k.model == PermeabilityModel::Imposed) {
+    requireRange(problems, "permeability", k.imposed, kPermeabilityLow, kPermeabilityHigh,
+                 "m^2, tested stable range");
+  } else {
+    requireRange(problems, "grain_diameter", k.grainDiameter, 1e-7, 1.0, "m");
+    requireRange(problems, "kozeny_constant", k.kozenyConstant, 1e-3, 1e6, "dimensionless");
+  }
+  requireRange(problems, "permeability_min", k.minimum, kPermeabilityLow, kPermeabilityHigh, "m^2");
+  requireRange(problems, "permeability_max", k.maximum, kPermeabilityLow, kPermeabilityHigh, "m^2");
+  if (k.minimum > k.maximum) problems.push_back("fluid.permeability_min > fluid.permeability_max");
+  requireRange(problems, "porosity_min", porosityMin, 1e-3, 0.999, "2D porosity clamp");
+  requireRange(problems, "porosity_max", porosityMax, 1e-3, 0.999, "2D porosity clamp");
+  if (porosityMin >= porosityMax) problems.push_back("fluid.porosity_min >= fluid.porosity_max");
+  requireRange(problems, "cell_size", cellSize, 1e-7, 10.0, "m");
+  requireRange(problems, "solver_tolerance", cgRelTolerance, 1e-16, 1e-2, "relative residual");
+  if (cgMaxIterations < 1) problems.push_back("fluid.solver_max_iterations must be >= 1");
+  requireRange(problems, "lumped_ratio_max", lumpedRatioMax, 0.0, 1e6, "dimensionless");
+  if (!std::isfinite(bottomPressure) || !std::isfinite(topPressure))
+    problems.push_back("fluid.bottom_pressure / fluid.top_pressure must be finite");
+  if (model == FluidModel::Lumped &&
+      (bottom == FluidBoundary::Drained || top == FluidBoundary::Drained))
+    problems.push_back(
+        "fluid.model = lumped needs fluid.boundary = undrained (a drained wall makes P "
+        "non-uniform)");
+  if (problems.empty()) return;
+  std::string msg = "invalid fluid options: " + problems.front();
+  for (std::size_t i = 1; i < problems.size(); ++i) msg += "; " + problems[i];
+  throw InputError(msg);
+}
+
+}  // namespace liqcrit::sim::fluid

@@ -1,0 +1,114 @@
+// The grid pore-pressure model: deposit -> k, beta Phi, div u_s -> implicit step -> grad P
+// (grid_pressure.hpp, pressure_step.hpp).
+#include "liqcrit/sim/fluid/grid_pressure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "liqcrit/sim/fluid/permeability.hpp"
+#include "liqcrit/sim/fluid/solid_divergence.hpp"
+#include "liqcrit/sim/fluid/storage_porosity.hpp"
+
+namespace liqcrit::sim::fluid {
+
+GridPressureModel::GridPressureModel(const FluidOptions& options, const FluidGrid& grid)
+    : options_(options),
+      grid_(grid),
+      solver_(options.solver, options.cgRelTolerance, options.cgMaxIterations) {
+  pressure_.assign(grid.cells(), 0.0);
+  gx_.assign(grid.cells(), 0.0);
+  gz_.assign(grid.cells(), 0.0);
+  solid_.solidFraction.assign(grid.cells(), 0.0);
+}
+
+WallPressures GridPressureModel::wallPressures() const {
+  WallPressures w;
+  w.drainedBottom = options_.bottom == FluidBoundary::Drained;
+  w.drainedTop = options_.top == FluidBoundary::Drained;
+  w.bottom = options_.bottomPressure;
+  w.top = options_.topPressure;
+  return w;
+}
+
+void GridPressureModel::deposit(const GrainsView& grains, const WallsState& walls) {
+  grid_.zBottom = walls.zBottom;
+  grid_.zTop = walls.zTop;
+  depositSolid(grid_, grains, solid_);
+  computeSolidDivergence(grid_, solid_, walls, divergence_);
+}
+
+void GridPressureModel::solve(const WallsState& walls, double dt) {
+  (void)walls;
+  const std::size_t n = grid_.cells();
+  computePermeability(options_, solid_.solidFraction, k_);
+  storage_.resize(n);
+  for (std::size_t c = 0; c < n; ++c)
+    storage_[c] = options_.compressibility * storagePorosity(options_, solid_.solidFraction[c]);
+  const WallPressures wp = wallPressures();
+  computeTransmissibilities(grid_, k_, options_.viscosity, wp.drainedBottom, wp.drainedTop, faces_);
+  system_.assemble(grid_, storage_, faces_, divergence_, wp, dt, pressure_);
+
+  x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
+  solver_.solve(system_, x_);
+
+  // Volume balance: storage change + source + wall outflow = 0 (the Laplacian sums to zero).
+  const double area = grid_.cellArea();
+  double residual = 0.0, scale = 0.0;
+  for (std::size_t c = 0; c < n; ++c) {
+    const double store =
+        system_.storageDiagonal()[c] * (x_[static_cast<Eigen::Index>(c)] - pressure_[c]);
+    residual += store + divergence_[c] * area;
+    scale += std::abs(store) + std::abs(divergence_[c] * area);
+  }
+  for (int i = 0; i < grid_.nx; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const double out0 =
+        faces_.bottomWall[ui] * (x_[static_cast<Eigen::Index>(grid_.index(0, i))] - wp.bottom);
+    const double out1 =
+        faces_.topWall[ui] * (x_[static_cast<Eigen::Index>(grid_.index(grid_.nz - 1, i))] - wp.top);
+    residual += out0 + out1;
+    scale += std::abs(out0) + std::abs(out1);
+  }
+  balanceResidual_ = residual;
+  balanceScale_ = scale;
+
+  std::copy(x_.data(), x_.data() + n, pressure_.begin());
+  updateGradient();
+}
+
+void GridPressureModel::updateGradient() {
+  computePressureGradient(grid_, pressure_, wallPressures(), gx_, gz_);
+}
+
+void GridPressureModel::advance(const GrainsView& grains, const WallsState& walls, double dt) {
+  deposit(grains, walls);
+  solve(walls, dt);
+}
+
+void GridPressureModel::addGrainForces(const GrainsView& grains, GrainForcesOut out) const {
+  addFluidForces(grid_, gx_, gz_, solid_.solidFraction, grains, out);
+}
+
+double GridPressureModel::topWallForce() const {
+  const WallPressures wp = wallPressures();
+  double f = 0.0;
+  for (int i = 0; i < grid_.nx; ++i) f += topFacePressure(grid_, pressure_, wp, i);
+  return f * grid_.dx();
+}
+
+double GridPressureModel::meanPressure() const {
+  double s = 0.0;
+  for (double p : pressure_) s += p;
+  return pressure_.empty() ? 0.0 : s / static_cast<double>(pressure_.size());
+}
+
+double GridPressureModel::maxPressure() const {
+  return pressure_.empty() ? 0.0 : *std::max_element(pressure_.begin(), pressure_.end());
+}
+
+void GridPressureModel::porosityMap(const GrainsView&, std::vector<double>& out) const {
+  out.resize(solid_.solidFraction.size());
+  for (std::size_t c = 0; c < out.size(); ++c) out[c] = 1.0 - solid_.solidFraction[c];
+}
+
+}  // namespace liqcrit::sim::fluid
