@@ -11,6 +11,9 @@ if(LIQCRIT_SIM_SOURCES)
   # Bit-identical results across builds: no fused multiply-add contraction.
   target_compile_options(liqcrit_sim PRIVATE -ffp-contract=off)
   liqcrit_setup_target(liqcrit_sim)
+  # Pore fluid (src/fluid): FFTW for the FFT-preconditioned pressure solve along periodic x.
+  find_library(FFTW3_LIBRARY fftw3 REQUIRED)
+  target_link_libraries(liqcrit_sim PRIVATE ${FFTW3_LIBRARY})
 endif()
 if(LIQCRIT_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
