@@ -47,8 +47,8 @@ std::vector<double> rowProfile(const FieldView& f, std::vector<std::size_t>* row
   return profile;
 }
 
-std::vector<ZInterval> profileIntervals(const std::vector<double>& zc,
-                                        const std::vector<double>& p, double threshold) {
+std::vector<ZInterval> profileIntervals(const std::vector<double>& zc, const std::vector<double>& p,
+                                        double threshold) {
   std::vector<ZInterval> out;
   const std::size_t n = p.size();
   std::size_t k = 0;

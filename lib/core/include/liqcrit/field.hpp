@@ -16,13 +16,15 @@
 namespace liqcrit {
 
 inline constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
-inline bool isMissing(double v) { return std::isnan(v); }
+inline bool isMissing(double v) {
+  return std::isnan(v);
+}
 
 // One axis: cell-centre coordinates (strictly increasing), in metres.
 struct Axis {
-  std::string name;               // "x", "y" or "z" (or the file's own name)
-  std::vector<double> centres;    // strictly increasing, m
-  bool periodic = false;          // wraps around (x and y default to periodic, z never)
+  std::string name;             // "x", "y" or "z" (or the file's own name)
+  std::vector<double> centres;  // strictly increasing, m
+  bool periodic = false;        // wraps around (x and y default to periodic, z never)
 
   std::size_t size() const { return centres.size(); }
   // Mean spacing (uniform grids: the spacing); 1 for a one-cell axis.
@@ -69,10 +71,10 @@ struct FieldView {
 
 // One owning frame of a series.
 struct Frame {
-  std::size_t index = 0;             // position in the source series
-  std::optional<double> time;        // s, when the source knows it
-  std::optional<double> sigmaN;      // Pa, when the source carries it
-  std::vector<double> values;        // [z][y][x], Pa, NaN = missing
+  std::size_t index = 0;         // position in the source series
+  std::optional<double> time;    // s, when the source knows it
+  std::optional<double> sigmaN;  // Pa, when the source carries it
+  std::vector<double> values;    // [z][y][x], Pa, NaN = missing
 
   FieldView view(const Grid& g) const { return FieldView{&g, values.data()}; }
 };

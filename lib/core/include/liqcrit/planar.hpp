@@ -22,8 +22,8 @@ namespace liqcrit {
 
 struct BasicMetrics {
   std::size_t validCells = 0;
-  double mean = kMissing;  // Pa; NaN when no cell is valid
-  double max = kMissing;   // Pa
+  double mean = kMissing;                    // Pa; NaN when no cell is valid
+  double max = kMissing;                     // Pa
   std::size_t maxK = 0, maxJ = 0, maxI = 0;  // cell indices of the maximum (j = 0 in 2D)
 };
 
@@ -36,14 +36,14 @@ struct ZInterval {
 };
 
 struct PlanarResult {
-  std::vector<double> profile;          // Pa per row; NaN for a row without valid cells
-  std::vector<std::size_t> rowValid;    // valid cells per row
-  std::size_t bestRow = 0;              // lowest row attaining the best average
-  double bestAverage = kMissing;        // Pa; NaN when no row is valid
-  double bestZ = kMissing;              // m, centre of bestRow
-  std::vector<ZInterval> intervals;     // increasing, disjoint
-  bool liquefied = false;               // bestAverage >= sigma_n
-  double margin = kMissing;             // (bestAverage - sigma_n) / sigma_n
+  std::vector<double> profile;        // Pa per row; NaN for a row without valid cells
+  std::vector<std::size_t> rowValid;  // valid cells per row
+  std::size_t bestRow = 0;            // lowest row attaining the best average
+  double bestAverage = kMissing;      // Pa; NaN when no row is valid
+  double bestZ = kMissing;            // m, centre of bestRow
+  std::vector<ZInterval> intervals;   // increasing, disjoint
+  bool liquefied = false;             // bestAverage >= sigma_n
+  double margin = kMissing;           // (bestAverage - sigma_n) / sigma_n
 };
 
 // Row means of a frame (NaN for empty rows); rowValid receives the valid counts when non-null.
@@ -51,8 +51,8 @@ std::vector<double> rowProfile(const FieldView& f, std::vector<std::size_t>* row
 
 // The intervals of z (row centres zc, values p, NaN = gap) where the linear interpolant of p is
 // >= threshold. Crossings are interpolated linearly inside each segment.
-std::vector<ZInterval> profileIntervals(const std::vector<double>& zc,
-                                        const std::vector<double>& p, double threshold);
+std::vector<ZInterval> profileIntervals(const std::vector<double>& zc, const std::vector<double>& p,
+                                        double threshold);
 
 // sigmaN must be > 0 (the caller validates it).
 PlanarResult computePlanar(const FieldView& f, double sigmaN);

@@ -1,0 +1,24 @@
+// `analyze --figure FILE.svg`: one frame's pressure map with a colour scale, axes in metres, the
+// sigma_n contour and the best plane (and best surface when computed), with the planar profile
+// <P>_h(z) beside it. Plain SVG 1.1: opens in any browser, Inkscape or a LaTeX toolchain.
+#pragma once
+
+#include <string>
+
+#include "frame_report.hpp"
+#include "liqcrit/field.hpp"
+
+namespace liqcrit::app {
+
+struct FigureInput {
+  const Grid* grid = nullptr;
+  FieldView view;
+  const FrameReport* report = nullptr;
+  std::string source;    // file name, for the title
+  std::string variable;  // variable name, for the title
+};
+
+// Throws InputError when `path` cannot be written or does not end in .svg.
+void writeFigureSvg(const std::string& path, const FigureInput& in);
+
+}  // namespace liqcrit::app

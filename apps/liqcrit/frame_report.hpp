@@ -1,0 +1,32 @@
+// Everything `analyze` computes for one frame; shared by the table, JSON, netCDF and figure
+// outputs so that each metric is computed once.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "liqcrit/field.hpp"
+#include "liqcrit/percolation.hpp"
+#include "liqcrit/planar.hpp"
+#include "liqcrit/surface.hpp"
+
+namespace liqcrit::app {
+
+struct FrameReport {
+  std::size_t index = 0;
+  std::optional<double> time;
+  double sigmaN = 0.0;
+  BasicMetrics basic;
+  PlanarResult planar;
+  std::optional<SurfaceResult> surface;  // exact best surface (projected average)
+  std::optional<Decision> decision;      // --decide: the surface criterion by certificates
+  std::optional<SurfaceResult> arc;      // arc-length-weighted diagnostic
+  std::optional<PercolationResult> percolation;
+
+  bool surfaceLiquefied() const {
+    if (decision) return decision->liquefied;
+    return surface && surface->admissible && surface->average >= sigmaN;
+  }
+};
+
+}  // namespace liqcrit::app

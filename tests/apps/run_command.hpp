@@ -1,0 +1,57 @@
+// Runs the liqcrit executable (or any shell command) and captures its exit code and output.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace liqcrit::test {
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+inline CommandResult runShell(const std::string& command, const std::filesystem::path& dir) {
+  const auto out = dir / "cmd.out", err = dir / "cmd.err";
+  const std::string full = command + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(full.c_str());
+  CommandResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+inline std::string sourceDir() {
+  const char* s = std::getenv("LIQCRIT_SOURCE_DIR");
+  return s ? s : ".";
+}
+
+// A fresh empty directory for one test.
+inline std::filesystem::path scratchDir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("liqcrit-test-" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+inline bool havePython(const std::string& modules) {
+  return std::system(("/usr/bin/python3 -c 'import " + modules + "' >/dev/null 2>&1").c_str()) == 0;
+}
+
+}  // namespace liqcrit::test

@@ -1,0 +1,139 @@
+// `liqcrit analyze` end to end: the shipped reference maps, outputs in every format, and a
+// one-line error with a non-zero exit for every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "run_command.hpp"
+
+namespace liqcrit::test {
+namespace {
+
+const std::string kExe = LIQCRIT_EXE;
+
+std::string maps() {
+  return sourceDir() + "/datasets/maps/";
+}
+
+CommandResult analyze(const std::string& args, const std::filesystem::path& dir) {
+  return runShell(kExe + " analyze " + args, dir);
+}
+
+// The error contract: non-zero exit, exactly one line on stderr, naming `needle`.
+void expectOneLineError(const CommandResult& r, const std::string& needle) {
+  EXPECT_NE(r.exitCode, 0) << r.out;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "message lacks '" << needle << "': " << r.err;
+  EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
+}
+
+TEST(AnalyzeCli, HelpListsTheOptions) {
+  auto d = scratchDir("help");
+  auto r = analyze("--help", d);
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* opt :
+       {"--var", "--sigma-n", "--frames", "--json", "--out", "--figure", "--periodic"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+TEST(AnalyzeCli, ReferenceSeriesShowsThePlanarEvent) {
+  auto d = scratchDir("series");
+  auto r = analyze(maps() + "band_series.nc --json " + (d / "r.json").string() + " --out " +
+                       (d / "r.nc").string() + " --figure " + (d / "f.svg").string(),
+                   d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // Table: a header and one line per frame.
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 61);
+  const std::string svg = slurp(d / "f.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  if (!havePython("json, netCDF4")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  // Check the JSON and netCDF contents against an independent computation in numpy.
+  const std::string py =
+      "import json, netCDF4, numpy as np\n"
+      "d = json.load(open('" +
+      (d / "r.json").string() +
+      "'))\n"
+      "src = netCDF4.Dataset('" +
+      maps() +
+      "band_series.nc')\n"
+      "p = src['pore_pressure'][:].astype(float)\n"
+      "out = netCDF4.Dataset('" +
+      (d / "r.nc").string() +
+      "')\n"
+      "assert len(d['frames']) == p.shape[0]\n"
+      "for k, f in enumerate(d['frames']):\n"
+      "    prof = p[k].mean(axis=1)\n"
+      "    assert f['index'] == k\n"
+      "    assert abs(f['mean'] - p[k].mean()) <= 1e-9 * abs(p[k].mean())\n"
+      "    assert f['max'] == p[k].max()\n"
+      "    assert abs(f['planar']['best_average'] - prof.max()) <= 1e-9 * prof.max()\n"
+      "    assert f['planar']['liquefied'] == bool(prof.max() >= 2.4e6)\n"
+      "    assert abs(out['planar_best_average'][k] - prof.max()) <= 1e-9 * prof.max()\n"
+      "    assert np.allclose(out['planar_profile'][k], prof, rtol=1e-12)\n"
+      "liq = [f['planar']['liquefied'] for f in d['frames']]\n"
+      "assert not any(liq[:20]) and all(liq[20:40]) and not any(liq[40:]), liq\n"
+      "assert abs(d['frames'][30]['time'] - 0.15) < 1e-12\n";
+  std::ofstream(d / "check.py") << py;
+  auto c = runShell("/usr/bin/python3 " + (d / "check.py").string(), d);
+  EXPECT_EQ(c.exitCode, 0) << c.err;
+}
+
+TEST(AnalyzeCli, FrameSelectionAndJsonToStdout) {
+  auto d = scratchDir("frames");
+  auto r = analyze(maps() + "band_series.nc --frames 25:28 --json -", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"index\": 25"), std::string::npos);
+  EXPECT_NE(r.out.find("\"index\": 27"), std::string::npos);
+  EXPECT_EQ(r.out.find("\"index\": 28"), std::string::npos);
+  EXPECT_EQ(r.out.find("plane_best"), std::string::npos) << "no table with --json -";
+}
+
+TEST(AnalyzeCli, CsvNeedsSigmaN) {
+  auto d = scratchDir("csv");
+  expectOneLineError(analyze(maps() + "small_grid.csv", d), "sigma_n");
+  auto r = analyze(maps() + "small_grid.csv --sigma-n 2.4e6", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+TEST(AnalyzeCli, BadInputGetsOneLineErrors) {
+  auto d = scratchDir("bad");
+  expectOneLineError(analyze("", d), "INPUT");
+  expectOneLineError(analyze((d / "nope.nc").string(), d), "nope.nc");
+  std::ofstream(d / "junk.nc") << "\x01\x02 this is not a pressure map \xff\n";
+  expectOneLineError(analyze((d / "junk.nc").string(), d), "junk.nc");
+  expectOneLineError(analyze(maps() + "band_series.nc --sigma-n -5", d), "sigma");
+  expectOneLineError(analyze(maps() + "band_series.nc --sigma-n 0", d), "sigma");
+  expectOneLineError(analyze(maps() + "band_series.nc --frames 70:80", d), "--frames");
+  expectOneLineError(analyze(maps() + "band_series.nc --frames x", d), "--frames");
+  expectOneLineError(analyze(maps() + "band_series.nc --var nosuch", d), "nosuch");
+  expectOneLineError(analyze(maps() + "band_series.nc --periodic maybe", d), "--periodic");
+  expectOneLineError(analyze(maps() + "band_series.nc --no-such-option", d), "no-such-option");
+  expectOneLineError(analyze(maps() + "band_series.nc --figure " + (d / "f.pdf").string(), d),
+                     "svg");
+  expectOneLineError(analyze(maps() + "band_series.nc --json /nonexistent/dir/r.json", d),
+                     "/nonexistent/dir/r.json");
+}
+
+TEST(AnalyzeCli, AllMissingFrameIsAnError) {
+  if (!havePython("netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  auto d = scratchDir("allmissing");
+  const std::string py =
+      "import netCDF4, numpy as np\n"
+      "ds = netCDF4.Dataset('" +
+      (d / "m.nc").string() +
+      "', 'w')\n"
+      "ds.createDimension('time', 2); ds.createDimension('z', 3); ds.createDimension('x', 4)\n"
+      "v = ds.createVariable('p', 'f8', ('time', 'z', 'x'), fill_value=-999.0)\n"
+      "v.units = 'Pa'\n"
+      "v[0] = np.ones((3, 4)); v[1] = -999.0\n"
+      "ds.sigma_n = 1.0\n"
+      "ds.close()\n";
+  std::ofstream(d / "make.py") << py;
+  ASSERT_EQ(runShell("/usr/bin/python3 " + (d / "make.py").string(), d).exitCode, 0);
+  expectOneLineError(analyze((d / "m.nc").string(), d), "frame 1");
+}
+
+}  // namespace
+}  // namespace liqcrit::test
