@@ -12,3 +12,5 @@ liqcrit_setup_target(liqcrit_core)
 
 # liqcrit::io: file formats (netCDF, HDF5, CSV). Depends on core.
 add_subdirectory(io)
+# liqcrit::surface3d: exact 3D surfaces by minimum cut (core + max-flow libraries).
+add_subdirectory(surface3d)
