@@ -80,6 +80,42 @@ TEST(AnalyzeCli, ReferenceSeriesShowsThePlanarEvent) {
   EXPECT_EQ(c.exitCode, 0) << c.err;
 }
 
+// An HDF5 file as lab software writes it with h5py: chunked, gzip, float32, no netCDF
+// conventions, dimension labels only; sigma_n as an attribute in kPa units on a dataset.
+TEST(AnalyzeCli, ChunkedGzipHdf5FromH5py) {
+  if (!havePython("h5py, numpy, json")) GTEST_SKIP() << "no /usr/bin/python3 with h5py";
+  auto d = scratchDir("h5py");
+  const std::string h5 = (d / "lab.h5").string(), js = (d / "r.json").string();
+  const std::string make =
+      "import h5py, numpy as np\n"
+      "rng = np.random.default_rng(5)\n"
+      "p = rng.uniform(0, 3.0, size=(7, 9, 13)).astype(np.float32)\n"
+      "with h5py.File('" + h5 + "', 'w') as f:\n"
+      "    g = f.create_group('acq')\n"
+      "    ds = g.create_dataset('p', data=p, chunks=(1, 9, 13), compression='gzip')\n"
+      "    ds.dims[0].label = 'time'; ds.dims[1].label = 'z'; ds.dims[2].label = 'x'\n"
+      "    ds.attrs['units'] = 'MPa'\n"
+      "np.save('" + (d / "p.npy").string() + "', p)\n";
+  std::ofstream(d / "make.py") << make;
+  ASSERT_EQ(runShell("/usr/bin/python3 " + (d / "make.py").string(), d).exitCode, 0);
+  auto r = analyze(h5 + " --sigma-n 2e6 --json " + js, d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string check =
+      "import json, numpy as np\n"
+      "p = np.load('" + (d / "p.npy").string() + "').astype(float) * 1e6\n"
+      "d = json.load(open('" + js + "'))\n"
+      "assert len(d['frames']) == 7\n"
+      "for k, f in enumerate(d['frames']):\n"
+      "    prof = p[k].mean(axis=1)\n"
+      "    assert abs(f['planar']['best_average'] - prof.max()) <= 1e-9 * prof.max()\n"
+      "    assert f['max'] == p[k].max(), (f['max'], p[k].max())\n"
+      "    assert f['surface']['best_average'] >= prof.max() * (1 - 1e-12)\n"
+      "    assert f['surface']['best_average'] <= p[k].max(axis=0).mean() * (1 + 1e-12)\n";
+  std::ofstream(d / "check.py") << check;
+  auto c = runShell("/usr/bin/python3 " + (d / "check.py").string(), d);
+  EXPECT_EQ(c.exitCode, 0) << c.err;
+}
+
 TEST(AnalyzeCli, FrameSelectionAndJsonToStdout) {
   auto d = scratchDir("frames");
   auto r = analyze(maps() + "band_series.nc --frames 25:28 --json -", d);
