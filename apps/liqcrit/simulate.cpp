@@ -1,13 +1,238 @@
-// `liqcrit simulate`: not built yet (the reference simulator is issue work in progress).
+// `liqcrit simulate SCENE.ini [--set section.key=value ...] [--out RUN.nc]`: the reference
+// simulator. Reads the scene, prepares (or loads) the packing, shears, writes the run file.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/sim/fluid_stage.hpp"
+#include "liqcrit/sim/packing.hpp"
+#include "liqcrit/sim/protocol.hpp"
+#include "liqcrit/sim/run_file.hpp"
+#include "liqcrit/sim/scene_def.hpp"
+#include "liqcrit/sim/world.hpp"
 
 namespace liqcrit::app {
 
-int runSimulate(int, char**) {
-  throw InputError("simulate: the reference simulator is not available in this build yet");
+namespace {
+
+namespace po = boost::program_options;
+using Clock = std::chrono::steady_clock;
+
+std::string readText(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(std::string(what) + " " + path + ": cannot open");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::string clockText(double seconds) {
+  char buf[32];
+  const long s = static_cast<long>(seconds + 0.5);
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+// Progress on stderr: redrawn twice a second on a terminal, one line a minute otherwise.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {}
+  void update(const char* phase, double t, double total, std::uint64_t steps, std::size_t grains) {
+    if (quiet_) return;
+    const Clock::time_point now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (since < (tty_ ? 0.5 : 60.0)) return;
+    const double rate = static_cast<double>(steps - lastSteps_) / since;
+    last_ = now;
+    lastSteps_ = steps;
+    const double dtPerStep = steps > 0 ? t / static_cast<double>(steps) : 0.0;
+    const double left = rate > 0 && dtPerStep > 0 ? (total - t) / dtPerStep / rate : 0.0;
+    std::fprintf(stderr, "%s%s t = %.4g / %.4g s  %.0f steps/s  %.3g particle-steps/s  left %s%s",
+                 tty_ ? "\r" : "", phase, t, total, rate, rate * static_cast<double>(grains),
+                 total > 0 ? clockText(left).c_str() : "?", tty_ ? "   " : "\n");
+    dirty_ = tty_;
+  }
+  void reset(std::uint64_t steps) {
+    lastSteps_ = steps;
+    last_ = Clock::now();
+  }
+  void done() {
+    if (dirty_) std::fputc('\n', stderr);
+    dirty_ = false;
+  }
+
+ private:
+  bool quiet_, tty_, dirty_ = false;
+  Clock::time_point last_ = Clock::now();
+  std::uint64_t lastSteps_ = 0;
+};
+
+class Observer : public sim::ShearObserver {
+ public:
+  Observer(sim::RunFile* file, Progress& progress, double duration)
+      : file_(file), progress_(progress), duration_(duration) {}
+  void series(const sim::World& w, const sim::SeriesRecord& r) override {
+    if (file_) file_->series(w, r);
+    if (r.time >= 0.5 * duration_) {
+      muSum_ += r.mu_a;
+      ++muCount_;
+    }
+    last_ = r;
+  }
+  void frame(sim::World& w, double t) override {
+    if (file_) file_->frame(w, t);
+  }
+  bool progress(const sim::World& w, double t) override {
+    progress_.update("shear", t, duration_, w.stepCount() - startSteps_, w.grainCount());
+    return true;
+  }
+  std::uint64_t startSteps_ = 0;
+  double muSum_ = 0.0;
+  std::size_t muCount_ = 0;
+  sim::SeriesRecord last_;
+
+ private:
+  sim::RunFile* file_;
+  Progress& progress_;
+  double duration_;
+};
+
+void printProfile(const sim::World& world, double wall) {
+  const sim::StepProfile& p = world.profile();
+  double sum = 0.0;
+  for (double s : p.seconds) sum += s;
+  std::fprintf(stderr,
+               "\nstep profile (%llu steps, %llu neighbour rebuilds, %.3g s in stages, "
+               "%.3g s wall):\n",
+               static_cast<unsigned long long>(p.steps),
+               static_cast<unsigned long long>(p.neighbourRebuilds), sum, wall);
+  std::fprintf(stderr, "  %-20s %10s %12s %7s\n", "stage", "seconds", "us/step", "share");
+  for (int k = 0; k < static_cast<int>(sim::Stage::kCount); ++k) {
+    const double s = p.seconds[static_cast<std::size_t>(k)];
+    std::fprintf(
+        stderr, "  %-20s %10.4f %12.3f %6.1f%%\n", sim::stageName(static_cast<sim::Stage>(k)), s,
+        p.steps ? 1e6 * s / static_cast<double>(p.steps) : 0.0, sum > 0 ? 100.0 * s / sum : 0.0);
+  }
+}
+
+}  // namespace
+
+int runSimulate(int argc, char** argv) {
+  po::options_description opts(
+      "usage: liqcrit simulate SCENE.ini [--set section.key=value ...] [--out RUN.nc]\n\n"
+      "Runs the reference 2D grain simulator: prepares a packing (or loads one), compacts it\n"
+      "under shear.normal_stress, shears it for shear.duration and writes a CF netCDF-4 run\n"
+      "file (time series over `time`, grain snapshots over `frame`). Options");
+  std::vector<std::string> sets;
+  std::string out, packing, savePacking, scenePath;
+  int threads = 1;
+  opts.add_options()("help,h", "this help, then every scene key with its default")(
+      "set", po::value(&sets)->composing(), "override a scene key: section.key=value (repeatable)")(
+      "out,o", po::value(&out), "run file to write (netCDF-4); default: none, summary only")(
+      "packing", po::value(&packing), "start from this prepared packing (= grains.packing)")(
+      "save-packing", po::value(&savePacking), "save the prepared packing (= output.packing)")(
+      "threads,j", po::value(&threads)->default_value(1),
+      "threads (results do not depend on the count)")(
+      "profile", "print the time spent in each stage of the step")("quiet,q",
+                                                                   "no progress display");
+  po::options_description hidden;
+  hidden.add_options()("scene", po::value(&scenePath));
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description pos;
+  pos.add("scene", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw InputError(std::string("simulate: ") + e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << opts << "\nScene keys and defaults (INI sections; --set section.key=value):\n"
+              << sim::formatScene(sim::SceneDef{});
+    return 0;
+  }
+  if (scenePath.empty()) throw InputError("simulate: no scene file given (see --help)");
+  if (!packing.empty()) sets.push_back("grains.packing=" + packing);
+  if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
+  const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
+  const std::string sceneText = sim::formatScene(scene);
+  const bool quiet = vm.count("quiet") > 0;
+  sim::WorldOptions wo;
+  wo.threads = threads;
+  wo.profile = vm.count("profile") > 0;
+  Progress progress(quiet);
+  const Clock::time_point start = Clock::now();
+
+  std::unique_ptr<sim::World> world;
+  if (!scene.grains.packing.empty()) {
+    const sim::Packing p =
+        sim::parsePacking(readText(scene.grains.packing, "packing"), scene.grains.packing);
+    std::size_t nFree = 0;
+    for (const sim::PackedGrain& g : p.grains) nFree += g.kind == sim::GrainKind::kFree;
+    const std::size_t want = static_cast<std::size_t>(scene.grains.columns) *
+                             static_cast<std::size_t>(scene.grains.rows);
+    if (nFree != want)
+      throw InputError(
+          "packing " + scene.grains.packing + ": " + std::to_string(nFree) +
+          " free grains, the scene has grains.columns * grains.rows = " + std::to_string(want));
+    world = std::make_unique<sim::World>(scene, p, wo);
+    if (!quiet)
+      std::fprintf(stderr, "packing %s: %zu grains\n", scene.grains.packing.c_str(),
+                   p.grains.size());
+  } else {
+    world = std::make_unique<sim::World>(scene, sim::generateLoosePacking(scene), wo);
+    progress.reset(0);
+    const sim::CompactionResult c = sim::compact(*world, [&](const sim::World& w, double) {
+      progress.update("compaction", w.time(), scene.shear.compaction_max_time, w.stepCount(),
+                      w.grainCount());
+    });
+    progress.done();
+    if (!quiet || !c.settled)
+      std::fprintf(stderr,
+                   "compaction: %s after %.4g s (%llu steps), porosity %.4f, height %.4g m\n",
+                   c.settled ? "settled" : "WARNING: not settled", c.time,
+                   static_cast<unsigned long long>(c.steps), c.porosity, c.wallHeight);
+    if (!scene.output.packing.empty()) {
+      std::ofstream os(scene.output.packing, std::ios::binary);
+      os << sim::formatPacking(world->packing());
+      if (!os) throw InputError("output.packing " + scene.output.packing + ": cannot write");
+    }
+  }
+  world->setFluidCoupling(sim::makeFluidStage(scene, *world));
+
+  std::unique_ptr<sim::RunFile> file;
+  if (!out.empty()) file = std::make_unique<sim::RunFile>(out, *world, sceneText);
+  Observer obs(file.get(), progress, scene.shear.duration);
+  obs.startSteps_ = world->stepCount();
+  progress.reset(0);
+  const Clock::time_point shearStart = Clock::now();
+  const std::uint64_t steps = sim::shear(*world, obs);
+  const double shearWall = std::chrono::duration<double>(Clock::now() - shearStart).count();
+  progress.done();
+  if (file) file->close();
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  if (!quiet) {
+    std::fprintf(stderr,
+                 "shear: %llu steps of %.4g s in %.3g s (%.3g particle-steps/s); mean mu_a over "
+                 "the second half %.4f; final porosity %.4f\n",
+                 static_cast<unsigned long long>(steps), world->timeStep(), shearWall,
+                 shearWall > 0 ? static_cast<double>(steps * world->grainCount()) / shearWall : 0.0,
+                 obs.muCount_ ? obs.muSum_ / static_cast<double>(obs.muCount_) : 0.0,
+                 obs.last_.porosity);
+    if (file) std::fprintf(stderr, "wrote %s\n", out.c_str());
+  }
+  if (wo.profile) printProfile(*world, wall);
+  return 0;
 }
 
 }  // namespace liqcrit::app

@@ -1,0 +1,79 @@
+// RunWriter: a generic, incremental CF netCDF-4 writer for simulator runs.
+//
+// Define dimensions (length 0 = unlimited, i.e. a record dimension such as `time` or `frame`)
+// and variables with their CF attributes, then append records one at a time. Every record
+// call can be followed by sync() (nc_sync), so a run that is killed leaves a valid file that
+// holds every record written so far. Definitions may be added after data was written (the
+// file re-enters define mode as netCDF-4 allows), so later stages can add their variables.
+//
+//   io::RunWriter w("run.nc");
+//   w.addDimension("time", 0);
+//   io::VariableSpec v;  v.name = "mu_a";  v.dims = {"time"};  v.units = "1";
+//   w.addVariable(v);
+//   w.setAttribute("seed", 7LL);
+//   w.writeRecord("mu_a", 0, {{0.3}});  w.sync();
+//
+// Values are given as double and converted by netCDF to the variable's type. Errors throw
+// liqcrit::InputError naming the file and the variable.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace liqcrit::io {
+
+enum class VarType { kDouble, kFloat, kInt, kByte };
+
+struct VariableSpec {
+  std::string name;
+  std::vector<std::string> dims;  // outermost first; a record dimension must come first
+  VarType type = VarType::kDouble;
+  std::string units;                                            // CF `units` (empty: none)
+  std::string longName;                                         // CF `long_name`
+  std::string standardName;                                     // CF `standard_name` (empty: none)
+  std::vector<std::pair<std::string, std::string>> attributes;  // further text attributes
+  bool fill = true;  // set _FillValue (NaN for float types, the netCDF default otherwise)
+};
+
+class RunWriter {
+ public:
+  explicit RunWriter(const std::string& path);  // creates (overwrites) a netCDF-4 file
+  ~RunWriter();                                 // closes; never throws
+  RunWriter(const RunWriter&) = delete;
+  RunWriter& operator=(const RunWriter&) = delete;
+
+  void addDimension(const std::string& name, std::size_t length);
+  void addVariable(const VariableSpec& spec);
+  void setAttribute(const std::string& name, const std::string& value);  // global attributes
+  void setAttribute(const std::string& name, double value);
+  void setAttribute(const std::string& name, long long value);
+  void setVariableAttribute(const std::string& var, const std::string& name,
+                            const std::string& value);
+  void setVariableAttribute(const std::string& var, const std::string& name, double value);
+
+  // Whole contents of a variable without a record dimension.
+  void write(const std::string& var, std::span<const double> values);
+  // Record `record` of a variable whose first dimension is a record dimension; `values`
+  // covers the remaining dimensions (row-major).
+  void writeRecord(const std::string& var, std::size_t record, std::span<const double> values);
+  // Number of records written along a record dimension so far.
+  std::size_t recordCount(const std::string& dim) const;
+
+  void sync();   // flush to disk (nc_sync)
+  void close();  // idempotent
+  const std::string& path() const { return path_; }
+
+ private:
+  int varId(const std::string& var) const;
+  void defineMode(bool on);
+  void check(int status, const std::string& what) const;
+
+  std::string path_;
+  int ncid_ = -1;
+  bool defining_ = true;
+};
+
+}  // namespace liqcrit::io

@@ -1,0 +1,178 @@
+// RunWriter on the netCDF-C API (netCDF-4/HDF5 storage, CF attributes).
+#include "liqcrit/io/run_writer.hpp"
+
+#include <netcdf.h>
+
+#include <cmath>
+#include <limits>
+
+#include "liqcrit/error.hpp"
+
+namespace liqcrit::io {
+
+namespace {
+
+nc_type ncType(VarType t) {
+  switch (t) {
+    case VarType::kDouble:
+      return NC_DOUBLE;
+    case VarType::kFloat:
+      return NC_FLOAT;
+    case VarType::kInt:
+      return NC_INT;
+    case VarType::kByte:
+      return NC_BYTE;
+  }
+  return NC_DOUBLE;
+}
+
+}  // namespace
+
+RunWriter::RunWriter(const std::string& path) : path_(path) {
+  check(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &ncid_), "cannot create");
+  check(nc_put_att_text(ncid_, NC_GLOBAL, "Conventions", 6, "CF-1.8"), "Conventions");
+}
+
+RunWriter::~RunWriter() {
+  if (ncid_ >= 0) nc_close(ncid_);
+}
+
+void RunWriter::check(int status, const std::string& what) const {
+  if (status != NC_NOERR)
+    throw InputError("netCDF " + path_ + ": " + what + ": " + nc_strerror(status));
+}
+
+void RunWriter::defineMode(bool on) {
+  if (on == defining_) return;
+  check(on ? nc_redef(ncid_) : nc_enddef(ncid_), on ? "redef" : "enddef");
+  defining_ = on;
+}
+
+int RunWriter::varId(const std::string& var) const {
+  int id = -1;
+  check(nc_inq_varid(ncid_, var.c_str(), &id), "variable " + var);
+  return id;
+}
+
+void RunWriter::addDimension(const std::string& name, std::size_t length) {
+  defineMode(true);
+  int id;
+  check(nc_def_dim(ncid_, name.c_str(), length == 0 ? NC_UNLIMITED : length, &id),
+        "dimension " + name);
+}
+
+void RunWriter::addVariable(const VariableSpec& spec) {
+  defineMode(true);
+  std::vector<int> dims;
+  for (const std::string& d : spec.dims) {
+    int id;
+    check(nc_inq_dimid(ncid_, d.c_str(), &id), "variable " + spec.name + ": dimension " + d);
+    dims.push_back(id);
+  }
+  int id;
+  check(nc_def_var(ncid_, spec.name.c_str(), ncType(spec.type), static_cast<int>(dims.size()),
+                   dims.data(), &id),
+        "variable " + spec.name);
+  auto text = [&](const char* name, const std::string& v) {
+    if (!v.empty())
+      check(nc_put_att_text(ncid_, id, name, v.size(), v.c_str()), spec.name + ":" + name);
+  };
+  text("units", spec.units);
+  text("long_name", spec.longName);
+  text("standard_name", spec.standardName);
+  for (const auto& [k, v] : spec.attributes) text(k.c_str(), v);
+  if (spec.fill && spec.type == VarType::kDouble) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    check(nc_def_var_fill(ncid_, id, 0, &nan), spec.name + ":_FillValue");
+  } else if (spec.fill && spec.type == VarType::kFloat) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    check(nc_def_var_fill(ncid_, id, 0, &nan), spec.name + ":_FillValue");
+  }
+}
+
+void RunWriter::setAttribute(const std::string& name, const std::string& value) {
+  defineMode(true);
+  check(nc_put_att_text(ncid_, NC_GLOBAL, name.c_str(), value.size(), value.c_str()), name);
+}
+void RunWriter::setAttribute(const std::string& name, double value) {
+  defineMode(true);
+  check(nc_put_att_double(ncid_, NC_GLOBAL, name.c_str(), NC_DOUBLE, 1, &value), name);
+}
+void RunWriter::setAttribute(const std::string& name, long long value) {
+  defineMode(true);
+  check(nc_put_att_longlong(ncid_, NC_GLOBAL, name.c_str(), NC_INT64, 1, &value), name);
+}
+void RunWriter::setVariableAttribute(const std::string& var, const std::string& name,
+                                     const std::string& value) {
+  defineMode(true);
+  check(nc_put_att_text(ncid_, varId(var), name.c_str(), value.size(), value.c_str()),
+        var + ":" + name);
+}
+void RunWriter::setVariableAttribute(const std::string& var, const std::string& name,
+                                     double value) {
+  defineMode(true);
+  check(nc_put_att_double(ncid_, varId(var), name.c_str(), NC_DOUBLE, 1, &value), var + ":" + name);
+}
+
+void RunWriter::write(const std::string& var, std::span<const double> values) {
+  defineMode(false);
+  const int id = varId(var);
+  int ndims = 0;
+  check(nc_inq_varndims(ncid_, id, &ndims), var);
+  std::vector<int> dims(static_cast<std::size_t>(ndims));
+  check(nc_inq_vardimid(ncid_, id, dims.data()), var);
+  std::size_t total = 1;
+  for (int d : dims) {
+    std::size_t len;
+    check(nc_inq_dimlen(ncid_, d, &len), var);
+    total *= len;
+  }
+  if (values.size() != total)
+    throw InputError("netCDF " + path_ + ": variable " + var + ": " +
+                     std::to_string(values.size()) + " values for " + std::to_string(total));
+  check(nc_put_var_double(ncid_, id, values.data()), "writing " + var);
+}
+
+void RunWriter::writeRecord(const std::string& var, std::size_t record,
+                            std::span<const double> values) {
+  defineMode(false);
+  const int id = varId(var);
+  int ndims = 0;
+  check(nc_inq_varndims(ncid_, id, &ndims), var);
+  if (ndims < 1) throw InputError("netCDF " + path_ + ": variable " + var + " has no record dim");
+  std::vector<int> dims(static_cast<std::size_t>(ndims));
+  check(nc_inq_vardimid(ncid_, id, dims.data()), var);
+  std::vector<std::size_t> start(dims.size(), 0), count(dims.size(), 1);
+  start[0] = record;
+  std::size_t total = 1;
+  for (std::size_t k = 1; k < dims.size(); ++k) {
+    check(nc_inq_dimlen(ncid_, dims[k], &count[k]), var);
+    total *= count[k];
+  }
+  if (values.size() != total)
+    throw InputError("netCDF " + path_ + ": variable " + var + ": record of " +
+                     std::to_string(values.size()) + " values for " + std::to_string(total));
+  check(nc_put_vara_double(ncid_, id, start.data(), count.data(), values.data()), "writing " + var);
+}
+
+std::size_t RunWriter::recordCount(const std::string& dim) const {
+  int id;
+  check(nc_inq_dimid(ncid_, dim.c_str(), &id), "dimension " + dim);
+  std::size_t len = 0;
+  check(nc_inq_dimlen(ncid_, id, &len), "dimension " + dim);
+  return len;
+}
+
+void RunWriter::sync() {
+  defineMode(false);
+  check(nc_sync(ncid_), "sync");
+}
+
+void RunWriter::close() {
+  if (ncid_ < 0) return;
+  const int status = nc_close(ncid_);
+  ncid_ = -1;
+  check(status, "close");
+}
+
+}  // namespace liqcrit::io

@@ -1,0 +1,54 @@
+// The run protocol (design section 4): compact a loose packing under sigma_n until the
+// porosity settles, then shear at constant velocity, recording a time series and snapshots.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "liqcrit/sim/world.hpp"
+
+namespace liqcrit::sim {
+
+// Compaction criterion: every shear.compaction_window of simulated time the porosity is
+// compared with its value one window earlier; the packing has settled when the change is below
+// shear.compaction_tolerance (after at least two windows). Stops unsettled after
+// shear.compaction_max_time. The top wall does not move in x; its vertical speed is capped.
+struct CompactionResult {
+  bool settled = false;
+  double time = 0.0;      // simulated compaction time (s)
+  double porosity = 0.0;  // at the end
+  double wallHeight = 0.0;
+  std::uint64_t steps = 0;
+};
+CompactionResult compact(World& world,
+                         const std::function<void(const World&, double porosity)>& onWindow = {});
+
+// One time-series record (design section 5 names).
+struct SeriesRecord {
+  double time = 0.0;           // s since shear start
+  double mu_a = 0.0;           // shear_stress / sigma_n (applied)
+  double shear_stress = 0.0;   // Pa: shear force on the top wall / lx, averaged over the interval
+  double normal_stress = 0.0;  // Pa: measured normal force on the top wall / lx, averaged
+  double wall_height = 0.0;    // m
+  double porosity = 0.0;       // 1 - 2D solid area fraction
+  double volumetric_strain =
+      0.0;                      // (H - H0) / H0, H0 the wall height at shear start (> 0 dilation)
+  double kinetic_energy = 0.0;  // J/m
+  double coordination_number = 0.0;
+};
+
+class ShearObserver {
+ public:
+  virtual ~ShearObserver() = default;
+  virtual void series(const World&, const SeriesRecord&) {}
+  // A snapshot is due at shear time `time` (s); frame 0 is the prepared packing.
+  virtual void frame(World&, double /*time*/) {}
+  // Called every few hundred steps, for progress displays. Return false to stop early.
+  virtual bool progress(const World&, double /*shearTime*/) { return true; }
+};
+
+// Shears for shear.duration, with series records every output.series_interval and frames
+// every output.frame_interval (none when 0). Returns the number of steps taken.
+std::uint64_t shear(World& world, ShearObserver& observer);
+
+}  // namespace liqcrit::sim

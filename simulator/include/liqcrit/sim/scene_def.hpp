@@ -1,0 +1,157 @@
+// SceneDef: the plain description of a simulator run (design section 5), with documented
+// defaults. A SceneDef is filled from an INI scene (parseScene), checked once by validate(), and
+// only then turned into a World. Every field maps to one INI key `section.key` (the key is given
+// in the comment); `seed` has no section.
+//
+// Units: SI. The model is two-dimensional: grains are discs of unit depth, so masses are per
+// metre of depth (kg/m), forces per metre (N/m), stiffnesses per metre (N/m^2). See
+// docs/simulator.md "Units and masses" for why (the 2D pore-fluid coupling needs 2D volumes).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace liqcrit::sim {
+
+// How values of the Gaussian that fall outside [diameter_min, diameter_max] are treated.
+enum class SizeClip {
+  kRedraw,  // `redraw`: draw again (a truncated Gaussian; the default)
+  kClamp,   // `clamp`: set to the nearest bound (with sd = mean this piles 84% onto the bounds)
+};
+
+struct GrainsDef {
+  /// grains.columns: Lx = columns * diameter_mean (m); the paper's layer is 70 grains long.
+  int columns = 70;
+  /// grains.rows: free grains = columns * rows; the paper's layer is 24 grains thick.
+  int rows = 24;
+  /// grains.diameter_mean, grains.diameter_sd (m): the Gaussian the diameters are drawn from.
+  /// The paper gives these as diameters (mean 1 mm, sd 1 mm); the issue text says radii, but
+  /// 1 mm radii would not fit the paper's 24 x 70 grains into its ~24 mm x 70 mm layer.
+  double diameter_mean = 1e-3;
+  double diameter_sd = 1e-3;
+  /// grains.diameter_min, grains.diameter_max (m): clip bounds.
+  double diameter_min = 0.8e-3;
+  double diameter_max = 1.2e-3;
+  /// grains.size_clip: redraw | clamp.
+  SizeClip size_clip = SizeClip::kRedraw;
+  /// grains.density (kg/m^3): quartz.
+  double density = 2650.0;
+  /// grains.gravity (m/s^2, acting towards -z); 0 in the paper's runs.
+  double gravity = 0.0;
+  /// grains.initial_spacing: loose packing lattice pitch in units of diameter_max.
+  double initial_spacing = 1.1;
+  /// grains.initial_speed (m/s): scale of random initial velocities (breaks lattice order).
+  double initial_speed = 0.1;
+  /// grains.packing: start from this prepared packing file instead of generating and
+  /// compacting one (empty: generate). Read by the app, not by the engine.
+  std::string packing;
+};
+
+struct ContactDef {
+  /// contact.stiffness_number: kappa = k_n / (sigma_n d), d = diameter_mean, k_n the stiffness of
+  /// a slice of depth d (N/m). Per unit depth: k_n' = kappa * sigma_n (N/m^2). Typical overlap
+  /// is about d / kappa.
+  double stiffness_number = 100.0;
+  /// contact.stiffness_ratio: k_t / k_n.
+  double stiffness_ratio = 2.0 / 7.0;
+  /// contact.friction: Coulomb coefficient mu_p.
+  double friction = 0.5;
+  /// contact.restitution: normal restitution coefficient e of a binary collision with the force
+  /// law as implemented (clamped at zero); sets the damping ratio. Range [0.21, 1].
+  double restitution = 0.5;
+  /// contact.tangential_damping_ratio: gamma_t / gamma_n.
+  double tangential_damping_ratio = 0.5;
+  /// contact.steps_per_contact: time step = t_c / steps_per_contact, with t_c the duration of a
+  /// collision of two of the lightest grains.
+  double steps_per_contact = 20.0;
+  /// contact.time_step (s): explicit time step; 0 means automatic (from steps_per_contact).
+  double time_step = 0.0;
+  /// contact.skin: Verlet skin in units of diameter_mean.
+  double skin = 0.1;
+};
+
+struct WallsDef {
+  /// walls.top_mass_scale: top wall mass = scale * total mass of its glued grains.
+  double top_mass_scale = 1.0;
+};
+
+struct ShearDef {
+  /// shear.normal_stress (Pa): sigma_n applied on the top wall.
+  double normal_stress = 2.4e6;
+  /// shear.velocity (m/s): imposed horizontal velocity of the top wall.
+  double velocity = 0.76;
+  /// shear.duration (s): shear time after preparation.
+  double duration = 0.5;
+  /// shear.compaction_window (s), shear.compaction_tolerance: compaction ends when the porosity
+  /// changed by less than the tolerance over the last window (and at least two windows ran).
+  double compaction_window = 1e-3;
+  double compaction_tolerance = 1e-4;
+  /// shear.compaction_max_time (s): give up settling after this long (the run goes on, warned).
+  double compaction_max_time = 0.2;
+  /// shear.compaction_speed (m/s): cap on the top wall's speed while compacting.
+  double compaction_speed = 1.0;
+};
+
+enum class FluidModel { kNone, kLumped, kGrid, kAuto };
+enum class FluidBoundary { kDrained, kUndrained };
+
+// Pore-fluid keys. Parsed and stored here; used by the fluid stage (simulator/src/fluid/).
+struct FluidDef {
+  /// fluid.model: none | lumped | grid | auto.
+  FluidModel model = FluidModel::kNone;
+  /// fluid.boundary: drained | undrained.
+  FluidBoundary boundary = FluidBoundary::kUndrained;
+  /// fluid.permeability: m^2, or `carman-kozeny` (then permeability_carman_kozeny is true).
+  bool permeability_carman_kozeny = true;
+  double permeability = 0.0;
+  /// fluid.viscosity (Pa s), fluid.compressibility (1/Pa): water.
+  double viscosity = 1e-3;
+  double compressibility = 4.5e-10;
+  /// fluid.grid_spacing (m): pressure grid cell, about two grain diameters.
+  double grid_spacing = 2e-3;
+};
+
+struct OutputDef {
+  /// output.series_interval (s): time between time-series records.
+  double series_interval = 1e-4;
+  /// output.frame_interval (s): time between grain snapshots (0: none).
+  double frame_interval = 5e-3;
+  /// output.packing: save the prepared (compacted) packing to this file (empty: do not).
+  std::string packing;
+};
+
+struct SceneDef {
+  /// seed: the run's random seed (liqcrit::Rng streams: radii, positions, velocities, walls).
+  std::uint64_t seed = 1;
+  GrainsDef grains;
+  ContactDef contact;
+  WallsDef walls;
+  ShearDef shear;
+  FluidDef fluid;
+  OutputDef output;
+};
+
+// Every problem with the scene, as one message each naming the key and value. Empty: valid.
+std::vector<std::string> validate(const SceneDef& scene);
+
+// Throws liqcrit::InputError listing every problem (prefixed with `source`) unless valid.
+void requireValid(const SceneDef& scene, const std::string& source);
+
+// Parses an INI scene (Boost.Program_options config syntax) and applies `overrides`, each
+// "section.key=value" as given to `--set`. Unknown keys, bad values and duplicate keys are
+// appended to `problems` (keys with bad values keep their defaults). Does not validate.
+SceneDef parseScene(const std::string& text, const std::vector<std::string>& overrides,
+                    std::vector<std::string>& problems);
+
+// parseScene + validate: throws one liqcrit::InputError naming `source` with every problem.
+SceneDef loadScene(const std::string& text, const std::vector<std::string>& overrides,
+                   const std::string& source);
+
+// The resolved scene as INI text (every key, in sections); parseScene(formatScene(s)) == s.
+std::string formatScene(const SceneDef& scene);
+
+// All keys, in the order formatScene writes them (for --help and tests).
+std::vector<std::string> sceneKeys();
+
+}  // namespace liqcrit::sim

@@ -1,0 +1,173 @@
+// World: the running 2D discrete-element layer built from a validated SceneDef and a Packing.
+//
+// One call to step() advances one time step dt by velocity Verlet (kick-drift-kick) and reads
+// as its list of stages (each timed in StepProfile when profiling is on):
+//
+//   integratePositions   half kick + drift of free grains, rigid motion of the top wall
+//   updateNeighbours     Verlet list rebuild (cell list, spatial sort) when the skin is used up
+//   computeContacts      one pass over the pair list: contact law per pair (contact_law.hpp)
+//   gatherForces         per-grain sums of pair forces in a fixed order; wall resultants
+//   fluidForces          <- THE FLUID STAGE GOES HERE: FluidCoupling::addForces (see below)
+//   bodyForces           gravity (only when the scene has it)
+//   integrateVelocities  second half kick of free grains; top-wall servo holding sigma_n
+//
+// Fluid hook: a pore-fluid model implements FluidCoupling and is attached with
+// setFluidCoupling(). It is called once per step after the contact forces are summed and
+// before the velocities are integrated, with the grain state (positions at t + dt, half-step
+// velocities) and writable force accumulators; it adds fluid forces to grains and may add a
+// vertical force on the top wall (FluidStepContext::topWallForceZ), which the servo then feels.
+//
+// Results do not depend on the number of threads: every pair force is computed independently
+// and each grain sums its pair forces in an order fixed by the pair list (tested).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "liqcrit/sim/contact_law.hpp"
+#include "liqcrit/sim/packing.hpp"
+#include "liqcrit/sim/scene_def.hpp"
+
+namespace liqcrit::sim {
+
+// Contact scales derived from a scene (all per unit depth).
+struct ContactScales {
+  LinearSpringDashpot law;
+  double massMin = 0.0;      // lightest free grain (kg/m)
+  double contactTime = 0.0;  // t_c of a collision of two lightest grains (s)
+  double timeStep = 0.0;     // dt used (s)
+  // Stability limit of the explicit integration, dt_max = sqrt(m_min / k_max) with
+  // k_max = max(k_n, 3 k_t): 2 / omega at the band edge omega = 2 sqrt(k/m) of a chain of the
+  // lightest grains; the factor 3 is the tangential mode of a disc (1/m + r^2/I = 3/m).
+  double stabilityLimit = 0.0;
+};
+ContactScales deriveScales(const SceneDef& scene);
+
+enum class Stage : int {
+  kIntegratePositions,
+  kUpdateNeighbours,
+  kComputeContacts,
+  kGatherForces,
+  kFluidForces,
+  kBodyForces,
+  kIntegrateVelocities,
+  kCount
+};
+const char* stageName(Stage stage);
+
+struct StepProfile {
+  std::array<double, static_cast<int>(Stage::kCount)> seconds{};  // wall time per stage
+  std::uint64_t steps = 0;
+  std::uint64_t neighbourRebuilds = 0;
+};
+
+// A non-owning view of the grain state for the fluid stage. Indices [0, freeCount) are free
+// grains, then the bottom wall's grains, then the top wall's. Order changes when the neighbour
+// list is rebuilt (grains are spatially sorted); `id` gives each grain's permanent number.
+struct GrainView {
+  std::size_t count = 0, freeCount = 0;
+  const double* x = nullptr;  // m (x is not wrapped into [0, lx) between rebuilds)
+  const double* z = nullptr;
+  const double* vx = nullptr;  // m/s, half-step velocities during the fluid stage
+  const double* vz = nullptr;
+  const double* spin = nullptr;
+  const double* radius = nullptr;
+  const double* mass = nullptr;  // kg/m (free grains; 0 for wall grains)
+  const std::uint32_t* id = nullptr;
+  double* fx = nullptr;  // N/m force accumulators; add to them
+  double* fz = nullptr;
+};
+
+struct FluidStepContext {
+  double time = 0.0, dt = 0.0;  // time at the end of this step, step length (s)
+  double lx = 0.0;              // periodic length (m)
+  double bottomZ = 0.0;         // bottom wall centre line (m)
+  double topZ = 0.0;            // top wall centre line (m), at t + dt
+  double topVz = 0.0;           // top wall vertical velocity (m/s), half step
+  GrainView grains;
+  double topWallForceZ = 0.0;  // out: vertical fluid force on the top wall (N/m), +z up
+};
+
+class FluidCoupling {
+ public:
+  virtual ~FluidCoupling() = default;
+  virtual void addForces(FluidStepContext& context) = 0;
+};
+
+enum class Phase {
+  kCompaction,  // top wall held at x, vertical speed capped by shear.compaction_speed
+  kShear,       // top wall moves at shear.velocity
+};
+
+struct WorldOptions {
+  int threads = 1;       // OpenMP threads for the pair loop, gather and integration
+  bool profile = false;  // time every stage
+};
+
+// Instantaneous state of the layer (computed on request, not every step).
+struct LayerDiagnostics {
+  double wallHeight = 0.0;          // top minus bottom wall centre line (m)
+  double porosity = 0.0;            // 1 - solid area fraction between the centre lines
+  double kineticEnergy = 0.0;       // free grains, translation + rotation (J/m)
+  double coordinationNumber = 0.0;  // contacts per free grain (wall contacts count)
+};
+
+// Forces on the top wall from the grains, averaged over the steps since the last take.
+struct WallForceAverage {
+  double shearForce = 0.0;   // -sum F_x on the top wall's grains (N/m): resists the shear
+  double normalForce = 0.0;  // sum F_z on the top wall's grains (N/m): pushes it up
+  std::uint64_t steps = 0;
+};
+
+// Per-grain state in id order, for snapshots.
+struct GrainSnapshot {
+  std::vector<double> x, z, vx, vz, spin, angle, radius, contactForce;  // x wrapped to [0, lx)
+  std::vector<std::uint8_t> kind;                                       // GrainKind
+};
+
+class World {
+ public:
+  // `scene` must be valid (requireValid); `packing` gives grains and walls.
+  World(const SceneDef& scene, const Packing& packing, WorldOptions options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  void step();
+  void setPhase(Phase phase);
+  Phase phase() const;
+  void setFluidCoupling(std::unique_ptr<FluidCoupling> fluid);
+
+  double time() const;
+  std::uint64_t stepCount() const;
+  double timeStep() const;
+  const ContactScales& scales() const;
+  const SceneDef& scene() const;
+  double lx() const;
+  std::size_t grainCount() const;
+  std::size_t freeGrainCount() const;
+
+  LayerDiagnostics diagnostics() const;
+  WallForceAverage takeWallForceAverage();
+  GrainSnapshot snapshot() const;
+  Packing packing() const;
+  GrainView grains();
+  const StepProfile& profile() const;
+  // Total energy terms for verification: kinetic (free grains) + elastic normal springs
+  // (1/2 k_n delta^2 summed over contacts) + gravitational potential (J/m).
+  double totalMechanicalEnergy() const;
+  // FNV-1a hash of positions, velocities and spins in id order (bit-exact determinism).
+  std::uint64_t stateHash() const;
+
+  struct State;                   // internal (src/world_state.hpp)
+  State& state() { return *s_; }  // for the stage functions and white-box tests
+  const State& state() const { return *s_; }
+
+ private:
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace liqcrit::sim

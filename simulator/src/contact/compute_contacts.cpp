@@ -1,0 +1,88 @@
+// The pair loop: the contact law (contact_law.hpp, linear spring-dashpot + Cundall-Strack) for
+// every pair of the Verlet list, then the per-grain gather. Each pair writes only its own slots
+// and each grain sums its pairs in list order, so the result is bit-identical for any number
+// of threads.
+#include "../world_state.hpp"
+
+namespace liqcrit::sim {
+
+void computeContacts(World::State& s) {
+  PairList& p = s.pairs;
+  const long np = static_cast<long>(p.size());
+  if (np == 0) return;
+  const LinearSpringDashpot law = s.scales.law;
+  const double dt = s.scales.timeStep;
+  const std::uint32_t* pi = p.i.data();
+  const std::uint32_t* pj = p.j.data();
+  const double* sx = p.shiftX.data();
+  const double* gn = p.gammaN.data();
+  double* xi = p.xi.data();
+  double* fx = p.fx.data();
+  double* fz = p.fz.data();
+  double* ti = p.ti.data();
+  double* tj = p.tj.data();
+  const double* x = s.g.x.data();
+  const double* z = s.g.z.data();
+  const double* vx = s.g.vx.data();
+  const double* vz = s.g.vz.data();
+  const double* w = s.g.spin.data();
+  const double* r = s.g.radius.data();
+#pragma omp parallel for num_threads(s.options.threads) schedule(static)
+  for (long k = 0; k < np; ++k) {
+    const std::uint32_t a = pi[k], b = pj[k];
+    ContactForce f;
+    evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
+                    vz[a] - vz[b], w[a], w[b], xi[k], f);
+    fx[k] = f.fx;
+    fz[k] = f.fz;
+    ti[k] = f.ti;
+    tj[k] = f.tj;
+  }
+}
+
+void gatherForces(World::State& s) {
+  const PairList& p = s.pairs;
+  const long n = static_cast<long>(s.g.size());
+  const std::uint32_t* fb = p.firstBegin.data();
+  const std::uint32_t* sb = p.secondBegin.data();
+  const std::uint32_t* sp = p.secondPair.data();
+  const double* pfx = p.fx.data();
+  const double* pfz = p.fz.data();
+  const double* pti = p.ti.data();
+  const double* ptj = p.tj.data();
+  double* fx = s.g.fx.data();
+  double* fz = s.g.fz.data();
+  double* tq = s.g.torque.data();
+  const long nFree = static_cast<long>(s.nFree);
+#pragma omp parallel for num_threads(s.options.threads) schedule(static)
+  for (long g = 0; g < n; ++g) {
+    double sfx = 0.0, sfz = 0.0, st = 0.0;
+    if (g < nFree) {
+      for (std::uint32_t k = fb[g]; k < fb[g + 1]; ++k) {
+        sfx += pfx[k];
+        sfz += pfz[k];
+        st += pti[k];
+      }
+    }
+    for (std::uint32_t q = sb[g]; q < sb[g + 1]; ++q) {
+      const std::uint32_t k = sp[q];
+      sfx -= pfx[k];
+      sfz -= pfz[k];
+      st += ptj[k];
+    }
+    fx[g] = sfx;
+    fz[g] = sfz;
+    tq[g] = st;
+  }
+  // Top wall resultant, in grain order (fixed).
+  double wx = 0.0, wz = 0.0;
+  for (std::size_t k = s.nFree + s.nBottom; k < s.g.size(); ++k) {
+    wx += fx[k];
+    wz += fz[k];
+  }
+  s.top.contactFx = wx;
+  s.top.contactFz = wz;
+  s.top.fluidFz = 0.0;
+}
+
+}  // namespace liqcrit::sim

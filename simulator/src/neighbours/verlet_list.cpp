@@ -1,0 +1,210 @@
+// Neighbour search: a Verlet list (pairs closer than r_i + r_j + skin) built from a cell list,
+// periodic in x, rebuilt when some grain has moved more than skin/2 since the last build (then
+// no pair can have come into contact unlisted). At each rebuild the free grains are sorted by
+// cell (row-major in z, x) so that neighbours sit close in memory, and the tangential contact
+// history is carried over by permanent grain ids.
+// Reference: Allen & Tildesley, Computer Simulation of Liquids (2nd ed., 2017), section 5.3.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "../world_state.hpp"
+
+namespace liqcrit::sim {
+
+namespace {
+
+std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+double wrap(double x, double lx) {
+  x -= lx * std::floor(x / lx);
+  return x >= lx ? x - lx : x;  // floor rounding can leave x == lx
+}
+
+bool bothWalls(const World::State& s, std::size_t a, std::size_t b) {
+  return a >= s.nFree && b >= s.nFree;
+}
+
+// Minimum-image shift of b relative to a.
+double imageShift(double dx, double lx) {
+  if (dx > 0.5 * lx) return -lx;
+  if (dx < -0.5 * lx) return lx;
+  return 0.0;
+}
+
+}  // namespace
+
+bool needsNeighbourRebuild(const World::State& s) {
+  const double* x = s.g.x.data();
+  const double* z = s.g.z.data();
+  const double* x0 = s.g.x0.data();
+  const double* z0 = s.g.z0.data();
+  double maxD2 = 0.0;
+  for (std::size_t k = 0; k < s.nFree; ++k) {
+    const double dx = x[k] - x0[k], dz = z[k] - z0[k];
+    maxD2 = std::max(maxD2, dx * dx + dz * dz);
+  }
+  if (s.nTop > 0) {
+    const std::size_t k = s.nFree + s.nBottom;
+    const double dx = x[k] - x0[k], dz = z[k] - z0[k];
+    maxD2 = std::max(maxD2, dx * dx + dz * dz);
+  }
+  return 4.0 * maxD2 > s.skin * s.skin;
+}
+
+void rebuildNeighbours(World::State& s) {
+  GrainArrays& g = s.g;
+  PairList& p = s.pairs;
+  const std::size_t n = g.size();
+  const double lx = s.lx;
+
+  // 1. Keep the history of touching pairs, keyed by permanent ids.
+  s.history.clear();
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (p.xi[k] != 0.0) s.history.emplace_back(pairKey(g.id[p.i[k]], g.id[p.j[k]]), p.xi[k]);
+  std::sort(s.history.begin(), s.history.end());
+
+  // 2. Wrap x into [0, lx) and lay the cell grid over the current extent.
+  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (std::size_t k = 0; k < n; ++k) {
+    g.x[k] = wrap(g.x[k], lx);
+    zmin = std::min(zmin, g.z[k]);
+    zmax = std::max(zmax, g.z[k]);
+  }
+  const double cut = 2.0 * s.maxRadius + s.skin;
+  const long ncx = std::max(1L, static_cast<long>(std::floor(lx / cut)));
+  const double cw = lx / static_cast<double>(ncx);
+  const long ncz = static_cast<long>(std::floor((zmax - zmin) / cut)) + 1;
+  const std::size_t ncell = static_cast<std::size_t>(ncx * ncz);
+  auto cellOf = [&](std::size_t k) {
+    const long cx = std::min(ncx - 1, static_cast<long>(g.x[k] / cw));
+    const long cz = std::min(ncz - 1, static_cast<long>((g.z[k] - zmin) / cut));
+    return static_cast<std::uint32_t>(cz * ncx + cx);
+  };
+
+  // 3. Spatial sort of the free grains (counting sort by cell; stable, so deterministic).
+  s.cellStart.assign(ncell + 1, 0);
+  s.cellOf.resize(n);
+  for (std::size_t k = 0; k < s.nFree; ++k) s.cellStart[(s.cellOf[k] = cellOf(k)) + 1] += 1;
+  for (std::size_t c = 0; c < ncell; ++c) s.cellStart[c + 1] += s.cellStart[c];
+  s.order.resize(s.nFree);
+  {
+    s.cellGrains.assign(s.cellStart.begin(), s.cellStart.end() - 1);  // fill cursors
+    for (std::size_t k = 0; k < s.nFree; ++k) s.order[s.cellGrains[s.cellOf[k]]++] = k;
+  }
+  g.permuteFront(s.order, s.scratch, s.scratchId);
+
+  // 4. Bin every grain (free grains land in index order within a cell).
+  s.cellStart.assign(ncell + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) s.cellStart[(s.cellOf[k] = cellOf(k)) + 1] += 1;
+  for (std::size_t c = 0; c < ncell; ++c) s.cellStart[c + 1] += s.cellStart[c];
+  s.cellGrains.resize(n);
+  {
+    s.order.assign(s.cellStart.begin(), s.cellStart.end() - 1);  // reuse as cursors
+    for (std::size_t k = 0; k < n; ++k) s.cellGrains[s.order[s.cellOf[k]]++] = k;
+  }
+
+  // 5. Pairs: each free grain i against grains j > i in the 3 x 3 cells around it.
+  p.i.clear();
+  p.j.clear();
+  p.shiftX.clear();
+  p.firstBegin.assign(n + 1, 0);
+  long dxs[3] = {-1, 0, 1};
+  int ndx = ncx >= 3 ? 3 : static_cast<int>(ncx);  // fewer columns: visit each once
+  const long dxStart = ncx >= 3 ? 0 : 1;
+  for (std::size_t a = 0; a < s.nFree; ++a) {
+    p.firstBegin[a] = static_cast<std::uint32_t>(p.i.size());
+    const long cz = static_cast<long>(s.cellOf[a]) / ncx, cx = static_cast<long>(s.cellOf[a]) % ncx;
+    for (long dz = -1; dz <= 1; ++dz) {
+      const long z = cz + dz;
+      if (z < 0 || z >= ncz) continue;
+      for (int q = 0; q < ndx; ++q) {
+        const long xcell = ((cx + dxs[dxStart + q]) % ncx + ncx) % ncx;
+        const std::uint32_t c = static_cast<std::uint32_t>(z * ncx + xcell);
+        for (std::uint32_t m = s.cellStart[c]; m < s.cellStart[c + 1]; ++m) {
+          const std::uint32_t b = s.cellGrains[m];
+          if (b <= a || bothWalls(s, a, b)) continue;
+          double dx = g.x[b] - g.x[a];
+          const double shift = imageShift(dx, lx);
+          dx += shift;
+          const double dz2 = g.z[b] - g.z[a];
+          const double reach = g.radius[a] + g.radius[b] + s.skin;
+          if (dx * dx + dz2 * dz2 < reach * reach) {
+            p.i.push_back(static_cast<std::uint32_t>(a));
+            p.j.push_back(b);
+            p.shiftX.push_back(shift);
+          }
+        }
+      }
+    }
+  }
+  const std::size_t np = p.i.size();
+  for (std::size_t a = s.nFree; a <= n; ++a) p.firstBegin[a] = static_cast<std::uint32_t>(np);
+
+  // 6. Per-pair damping, carried-over history, gather index.
+  p.gammaN.resize(np);
+  p.xi.resize(np);
+  p.fx.assign(np, 0.0);
+  p.fz.assign(np, 0.0);
+  p.ti.assign(np, 0.0);
+  p.tj.assign(np, 0.0);
+  p.secondBegin.assign(n + 1, 0);
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::uint32_t a = p.i[k], b = p.j[k];
+    const double ma = g.mass[a];
+    const double reduced = b < s.nFree ? ma * g.mass[b] / (ma + g.mass[b]) : ma;
+    p.gammaN[k] = s.scales.law.gammaN(reduced);
+    const std::uint64_t key = pairKey(g.id[a], g.id[b]);
+    auto it = std::lower_bound(s.history.begin(), s.history.end(),
+                               std::make_pair(key, -std::numeric_limits<double>::infinity()));
+    p.xi[k] = (it != s.history.end() && it->first == key) ? it->second : 0.0;
+    p.secondBegin[b + 1] += 1;
+  }
+  for (std::size_t k = 0; k < n; ++k) p.secondBegin[k + 1] += p.secondBegin[k];
+  p.secondPair.resize(np);
+  s.order.assign(p.secondBegin.begin(), p.secondBegin.end() - 1);
+  for (std::size_t k = 0; k < np; ++k)
+    p.secondPair[s.order[p.j[k]]++] = static_cast<std::uint32_t>(k);
+
+  g.x0 = g.x;
+  g.z0 = g.z;
+  s.profile.neighbourRebuilds += 1;
+}
+
+std::vector<PairKey> bruteForcePairs(const World::State& s) {
+  std::vector<PairKey> out;
+  const GrainArrays& g = s.g;
+  for (std::size_t a = 0; a < g.size(); ++a)
+    for (std::size_t b = a + 1; b < g.size(); ++b) {
+      if (bothWalls(s, a, b)) continue;
+      double dx = wrap(g.x[b], s.lx) - wrap(g.x[a], s.lx);
+      const double shift = imageShift(dx, s.lx);
+      dx += shift;
+      const double dz = g.z[b] - g.z[a];
+      const double reach = g.radius[a] + g.radius[b] + s.skin;
+      if (dx * dx + dz * dz < reach * reach) {
+        const bool swap = g.id[a] > g.id[b];
+        out.push_back({swap ? g.id[b] : g.id[a], swap ? g.id[a] : g.id[b], swap ? -shift : shift});
+      }
+    }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<PairKey> listedPairs(const World::State& s) {
+  std::vector<PairKey> out;
+  const GrainArrays& g = s.g;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const std::uint32_t a = g.id[s.pairs.i[k]], b = g.id[s.pairs.j[k]];
+    const double shift = s.pairs.shiftX[k];
+    out.push_back({std::min(a, b), std::max(a, b), a < b ? shift : -shift});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace liqcrit::sim

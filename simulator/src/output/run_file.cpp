@@ -1,0 +1,130 @@
+#include "liqcrit/sim/run_file.hpp"
+
+namespace liqcrit::sim {
+
+namespace {
+
+struct SeriesVar {
+  const char* name;
+  const char* units;
+  const char* longName;
+  double SeriesRecord::*field;
+};
+
+const SeriesVar kSeries[] = {
+    {"mu_a", "1", "apparent friction: shear stress on the top wall / applied sigma_n",
+     &SeriesRecord::mu_a},
+    {"shear_stress", "Pa", "shear force on the top wall per length, averaged over the interval",
+     &SeriesRecord::shear_stress},
+    {"normal_stress", "Pa", "measured normal force on the top wall per length, averaged",
+     &SeriesRecord::normal_stress},
+    {"wall_height", "m", "distance between the wall centre lines", &SeriesRecord::wall_height},
+    {"porosity", "1", "2D porosity: 1 - solid area fraction between the walls",
+     &SeriesRecord::porosity},
+    {"volumetric_strain", "1", "(H - H0) / H0, positive for dilation",
+     &SeriesRecord::volumetric_strain},
+    {"kinetic_energy", "J m-1", "kinetic energy of the free grains per unit depth",
+     &SeriesRecord::kinetic_energy},
+    {"coordination_number", "1", "contacts per free grain", &SeriesRecord::coordination_number},
+};
+
+struct FrameVar {
+  const char* name;
+  const char* units;
+  const char* longName;
+  std::vector<double> GrainSnapshot::*field;
+};
+
+const FrameVar kFrame[] = {
+    {"grain_x", "m", "grain centre x (wrapped into [0, lx))", &GrainSnapshot::x},
+    {"grain_z", "m", "grain centre z", &GrainSnapshot::z},
+    {"grain_vx", "m s-1", "grain velocity x", &GrainSnapshot::vx},
+    {"grain_vz", "m s-1", "grain velocity z", &GrainSnapshot::vz},
+    {"grain_spin", "rad s-1", "grain angular velocity (counter-clockwise)", &GrainSnapshot::spin},
+    {"grain_angle", "rad", "grain rotation since generation", &GrainSnapshot::angle},
+    {"grain_contact_force", "N m-1", "sum of contact force magnitudes on the grain",
+     &GrainSnapshot::contactForce},
+};
+
+io::VariableSpec spec(const std::string& name, std::vector<std::string> dims,
+                      const std::string& units, const std::string& longName,
+                      const std::string& standardName = "",
+                      std::vector<std::pair<std::string, std::string>> attributes = {}) {
+  io::VariableSpec s;
+  s.name = name;
+  s.dims = std::move(dims);
+  s.units = units;
+  s.longName = longName;
+  s.standardName = standardName;
+  s.attributes = std::move(attributes);
+  return s;
+}
+
+}  // namespace
+
+RunFile::RunFile(const std::string& path, const World& world, const std::string& sceneText)
+    : writer_(std::make_unique<io::RunWriter>(path)) {
+  io::RunWriter& w = *writer_;
+  const std::size_t n = world.grainCount();
+  w.addDimension("time", 0);
+  w.addDimension("frame", 0);
+  w.addDimension("grain", n);
+  io::VariableSpec time =
+      spec("time", {"time"}, "s", "time since the start of shear", "time", {{"axis", "T"}});
+  time.fill = false;  // CF: coordinate variables have no missing values
+  w.addVariable(time);
+  for (const SeriesVar& v : kSeries) w.addVariable(spec(v.name, {"time"}, v.units, v.longName));
+  io::VariableSpec frameTime =
+      spec("frame_time", {"frame"}, "s", "time of the snapshot since the start of shear");
+  frameTime.fill = false;
+  w.addVariable(frameTime);
+  for (const FrameVar& v : kFrame) {
+    io::VariableSpec s =
+        spec(v.name, {"frame", "grain"}, v.units, v.longName, "", {{"coordinates", "frame_time"}});
+    s.type = io::VarType::kFloat;
+    w.addVariable(s);
+  }
+  w.addVariable(spec("grain_radius", {"grain"}, "m", "grain radius"));
+  io::VariableSpec kind = spec("grain_kind", {"grain"}, "1", "0 free, 1 bottom wall, 2 top wall",
+                               "", {{"flag_meanings", "free bottom_wall top_wall"}});
+  kind.type = io::VarType::kByte;
+  kind.fill = false;
+  w.addVariable(kind);
+  w.setAttribute("title", std::string("liqcrit simulate: 2D sheared granular layer"));
+  w.setAttribute("source", std::string("liqcrit simulate"));
+  w.setAttribute("time_step", world.timeStep());
+  w.setAttribute("grain_count", static_cast<long long>(n));
+  w.setAttribute("free_grain_count", static_cast<long long>(world.freeGrainCount()));
+  w.setAttribute("seed", static_cast<long long>(world.scene().seed));
+  w.setAttribute("sigma_n", world.scene().shear.normal_stress);
+  w.setAttribute("lx", world.lx());
+  w.setAttribute("scene", sceneText);
+  const GrainSnapshot snap = world.snapshot();
+  w.write("grain_radius", snap.radius);
+  const std::vector<double> kinds(snap.kind.begin(), snap.kind.end());
+  w.write("grain_kind", kinds);
+  w.sync();
+}
+
+void RunFile::series(const World& world, const SeriesRecord& r) {
+  io::RunWriter& w = *writer_;
+  const std::size_t k = seriesCount_;
+  w.writeRecord("time", k, {{r.time}});
+  for (const SeriesVar& v : kSeries) w.writeRecord(v.name, k, {{r.*(v.field)}});
+  for (const Hook& h : seriesHooks_) h(w, k, world);
+  w.sync();
+  ++seriesCount_;
+}
+
+void RunFile::frame(World& world, double time) {
+  io::RunWriter& w = *writer_;
+  const std::size_t k = frameCount_;
+  const GrainSnapshot snap = world.snapshot();
+  w.writeRecord("frame_time", k, {{time}});
+  for (const FrameVar& v : kFrame) w.writeRecord(v.name, k, snap.*(v.field));
+  for (const Hook& h : frameHooks_) h(w, k, world);
+  w.sync();
+  ++frameCount_;
+}
+
+}  // namespace liqcrit::sim

@@ -1,0 +1,80 @@
+// Compaction and shear protocol; triggers for series and frame output.
+#include "liqcrit/sim/protocol.hpp"
+
+#include <cmath>
+
+namespace liqcrit::sim {
+
+CompactionResult compact(World& world, const std::function<void(const World&, double)>& onWindow) {
+  const ShearDef& sh = world.scene().shear;
+  world.setPhase(Phase::kCompaction);
+  const double dt = world.timeStep();
+  const std::uint64_t perWindow = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(sh.compaction_window / dt)));
+  const std::uint64_t maxWindows =
+      static_cast<std::uint64_t>(std::ceil(sh.compaction_max_time / sh.compaction_window));
+  CompactionResult r;
+  const double t0 = world.time();
+  double previous = world.diagnostics().porosity;
+  for (std::uint64_t w = 1; w <= maxWindows; ++w) {
+    for (std::uint64_t k = 0; k < perWindow; ++k) world.step();
+    r.steps += perWindow;
+    const double now = world.diagnostics().porosity;
+    if (onWindow) onWindow(world, now);
+    if (w >= 2 && std::abs(now - previous) < sh.compaction_tolerance) {
+      r.settled = true;
+      previous = now;
+      break;
+    }
+    previous = now;
+  }
+  const LayerDiagnostics d = world.diagnostics();
+  r.time = world.time() - t0;
+  r.porosity = d.porosity;
+  r.wallHeight = d.wallHeight;
+  return r;
+}
+
+std::uint64_t shear(World& world, ShearObserver& observer) {
+  const SceneDef& scene = world.scene();
+  world.setPhase(Phase::kShear);
+  const double dt = world.timeStep();
+  const std::uint64_t total = static_cast<std::uint64_t>(std::llround(scene.shear.duration / dt));
+  // Triggers by step number: record when the step count reaches the next multiple.
+  const double seriesEvery = scene.output.series_interval / dt;
+  const double frameEvery = scene.output.frame_interval / dt;
+  const double h0 = world.diagnostics().wallHeight;
+  world.takeWallForceAverage();  // start averaging at the shear start
+  if (frameEvery > 0.0) observer.frame(world, 0.0);
+  std::uint64_t nextSeries = 1, nextFrame = 1;
+  const double sigmaN = scene.shear.normal_stress;
+  for (std::uint64_t k = 1; k <= total; ++k) {
+    world.step();
+    const double t = static_cast<double>(k) * dt;
+    if (static_cast<double>(k) + 0.5 >= static_cast<double>(nextSeries) * seriesEvery) {
+      ++nextSeries;
+      const WallForceAverage f = world.takeWallForceAverage();
+      const LayerDiagnostics d = world.diagnostics();
+      SeriesRecord r;
+      r.time = t;
+      r.shear_stress = f.shearForce / world.lx();
+      r.normal_stress = f.normalForce / world.lx();
+      r.mu_a = r.shear_stress / sigmaN;
+      r.wall_height = d.wallHeight;
+      r.porosity = d.porosity;
+      r.volumetric_strain = (d.wallHeight - h0) / h0;
+      r.kinetic_energy = d.kineticEnergy;
+      r.coordination_number = d.coordinationNumber;
+      observer.series(world, r);
+    }
+    if (frameEvery > 0.0 &&
+        static_cast<double>(k) + 0.5 >= static_cast<double>(nextFrame) * frameEvery) {
+      ++nextFrame;
+      observer.frame(world, t);
+    }
+    if (k % 256 == 0 && !observer.progress(world, t)) return k;
+  }
+  return total;
+}
+
+}  // namespace liqcrit::sim

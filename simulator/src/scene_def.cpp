@@ -1,0 +1,363 @@
+// Scene keys: parsing (Boost.Program_options config syntax), formatting and validation.
+#include "liqcrit/sim/scene_def.hpp"
+
+#include <boost/program_options.hpp>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "liqcrit/error.hpp"
+#include "liqcrit/sim/contact_law.hpp"
+#include "liqcrit/sim/world.hpp"
+
+namespace liqcrit::sim {
+
+namespace {
+
+namespace po = boost::program_options;
+
+std::string formatReal(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+bool parseReal(const std::string& text, double& out) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  while (b < e && *b == ' ') ++b;
+  while (e > b && e[-1] == ' ') --e;
+  if (b < e && *b == '+') ++b;
+  auto res = std::from_chars(b, e, out);
+  return res.ec == std::errc() && res.ptr == e && std::isfinite(out);
+}
+
+template <class T>
+bool parseInteger(const std::string& text, T& out) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  while (b < e && *b == ' ') ++b;
+  while (e > b && e[-1] == ' ') --e;
+  auto res = std::from_chars(b, e, out);
+  return res.ec == std::errc() && res.ptr == e;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+struct Key {
+  std::string name;
+  std::function<std::string(SceneDef&, const std::string&)> set;  // "" or a reason
+  std::function<std::string(const SceneDef&)> get;
+};
+
+template <class Ref>
+Key real(const char* name, Ref ref) {
+  return {name,
+          [ref](SceneDef& s, const std::string& v) -> std::string {
+            double d;
+            if (!parseReal(v, d)) return "not a number";
+            ref(s) = d;
+            return "";
+          },
+          [ref](const SceneDef& s) { return formatReal(ref(const_cast<SceneDef&>(s))); }};
+}
+
+template <class Ref>
+Key integer(const char* name, Ref ref) {
+  return {name,
+          [ref](SceneDef& s, const std::string& v) -> std::string {
+            auto& dst = ref(s);
+            std::remove_reference_t<decltype(dst)> value{};
+            if (!parseInteger(v, value)) return "not an integer";
+            dst = value;
+            return "";
+          },
+          [ref](const SceneDef& s) { return std::to_string(ref(const_cast<SceneDef&>(s))); }};
+}
+
+template <class Ref>
+Key text(const char* name, Ref ref) {
+  return {name,
+          [ref](SceneDef& s, const std::string& v) -> std::string {
+            ref(s) = trim(v);
+            return "";
+          },
+          [ref](const SceneDef& s) { return ref(const_cast<SceneDef&>(s)); }};
+}
+
+template <class E, class Ref>
+Key choice(const char* name, Ref ref, std::vector<std::pair<const char*, E>> names) {
+  return {name,
+          [ref, names](SceneDef& s, const std::string& v) -> std::string {
+            const std::string t = trim(v);
+            std::string all;
+            for (const auto& [n, e] : names) {
+              if (t == n) {
+                ref(s) = e;
+                return "";
+              }
+              if (!all.empty()) all.push_back('|');
+              all.append(n);
+            }
+            return "expected " + all;
+          },
+          [ref, names](const SceneDef& s) -> std::string {
+            for (const auto& [n, e] : names)
+              if (ref(const_cast<SceneDef&>(s)) == e) return n;
+            return "?";
+          }};
+}
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> table = {
+      integer("seed", [](SceneDef& s) -> std::uint64_t& { return s.seed; }),
+      integer("grains.columns", [](SceneDef& s) -> int& { return s.grains.columns; }),
+      integer("grains.rows", [](SceneDef& s) -> int& { return s.grains.rows; }),
+      real("grains.diameter_mean", [](SceneDef& s) -> double& { return s.grains.diameter_mean; }),
+      real("grains.diameter_sd", [](SceneDef& s) -> double& { return s.grains.diameter_sd; }),
+      real("grains.diameter_min", [](SceneDef& s) -> double& { return s.grains.diameter_min; }),
+      real("grains.diameter_max", [](SceneDef& s) -> double& { return s.grains.diameter_max; }),
+      choice<SizeClip>("grains.size_clip",
+                       [](SceneDef& s) -> SizeClip& { return s.grains.size_clip; },
+                       {{"redraw", SizeClip::kRedraw}, {"clamp", SizeClip::kClamp}}),
+      real("grains.density", [](SceneDef& s) -> double& { return s.grains.density; }),
+      real("grains.gravity", [](SceneDef& s) -> double& { return s.grains.gravity; }),
+      real("grains.initial_spacing",
+           [](SceneDef& s) -> double& { return s.grains.initial_spacing; }),
+      real("grains.initial_speed", [](SceneDef& s) -> double& { return s.grains.initial_speed; }),
+      text("grains.packing", [](SceneDef& s) -> std::string& { return s.grains.packing; }),
+      real("contact.stiffness_number",
+           [](SceneDef& s) -> double& { return s.contact.stiffness_number; }),
+      real("contact.stiffness_ratio",
+           [](SceneDef& s) -> double& { return s.contact.stiffness_ratio; }),
+      real("contact.friction", [](SceneDef& s) -> double& { return s.contact.friction; }),
+      real("contact.restitution", [](SceneDef& s) -> double& { return s.contact.restitution; }),
+      real("contact.tangential_damping_ratio",
+           [](SceneDef& s) -> double& { return s.contact.tangential_damping_ratio; }),
+      real("contact.steps_per_contact",
+           [](SceneDef& s) -> double& { return s.contact.steps_per_contact; }),
+      real("contact.time_step", [](SceneDef& s) -> double& { return s.contact.time_step; }),
+      real("contact.skin", [](SceneDef& s) -> double& { return s.contact.skin; }),
+      real("walls.top_mass_scale", [](SceneDef& s) -> double& { return s.walls.top_mass_scale; }),
+      real("shear.normal_stress", [](SceneDef& s) -> double& { return s.shear.normal_stress; }),
+      real("shear.velocity", [](SceneDef& s) -> double& { return s.shear.velocity; }),
+      real("shear.duration", [](SceneDef& s) -> double& { return s.shear.duration; }),
+      real("shear.compaction_window",
+           [](SceneDef& s) -> double& { return s.shear.compaction_window; }),
+      real("shear.compaction_tolerance",
+           [](SceneDef& s) -> double& { return s.shear.compaction_tolerance; }),
+      real("shear.compaction_max_time",
+           [](SceneDef& s) -> double& { return s.shear.compaction_max_time; }),
+      real("shear.compaction_speed",
+           [](SceneDef& s) -> double& { return s.shear.compaction_speed; }),
+      choice<FluidModel>("fluid.model", [](SceneDef& s) -> FluidModel& { return s.fluid.model; },
+                         {{"none", FluidModel::kNone},
+                          {"lumped", FluidModel::kLumped},
+                          {"grid", FluidModel::kGrid},
+                          {"auto", FluidModel::kAuto}}),
+      choice<FluidBoundary>(
+          "fluid.boundary", [](SceneDef& s) -> FluidBoundary& { return s.fluid.boundary; },
+          {{"drained", FluidBoundary::kDrained}, {"undrained", FluidBoundary::kUndrained}}),
+      Key{"fluid.permeability",
+          [](SceneDef& s, const std::string& v) -> std::string {
+            if (trim(v) == "carman-kozeny") {
+              s.fluid.permeability_carman_kozeny = true;
+              return "";
+            }
+            double d;
+            if (!parseReal(v, d)) return "expected a permeability in m^2 or carman-kozeny";
+            s.fluid.permeability_carman_kozeny = false;
+            s.fluid.permeability = d;
+            return "";
+          },
+          [](const SceneDef& s) -> std::string {
+            return s.fluid.permeability_carman_kozeny ? "carman-kozeny"
+                                                      : formatReal(s.fluid.permeability);
+          }},
+      real("fluid.viscosity", [](SceneDef& s) -> double& { return s.fluid.viscosity; }),
+      real("fluid.compressibility", [](SceneDef& s) -> double& { return s.fluid.compressibility; }),
+      real("fluid.grid_spacing", [](SceneDef& s) -> double& { return s.fluid.grid_spacing; }),
+      real("output.series_interval",
+           [](SceneDef& s) -> double& { return s.output.series_interval; }),
+      real("output.frame_interval", [](SceneDef& s) -> double& { return s.output.frame_interval; }),
+      text("output.packing", [](SceneDef& s) -> std::string& { return s.output.packing; }),
+  };
+  return table;
+}
+
+const Key* findKey(const std::string& name) {
+  for (const Key& k : keys())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+void apply(SceneDef& s, const std::string& key, const std::string& value, const std::string& where,
+           std::vector<std::string>& problems) {
+  const Key* k = findKey(key);
+  if (!k) {
+    problems.push_back(where + "unknown key '" + key + "'");
+    return;
+  }
+  const std::string why = k->set(s, value);
+  if (!why.empty()) problems.push_back(where + key + " = '" + trim(value) + "': " + why);
+}
+
+}  // namespace
+
+std::vector<std::string> sceneKeys() {
+  std::vector<std::string> out;
+  for (const Key& k : keys()) out.push_back(k.name);
+  return out;
+}
+
+SceneDef parseScene(const std::string& textIn, const std::vector<std::string>& overrides,
+                    std::vector<std::string>& problems) {
+  SceneDef s;
+  po::options_description desc;
+  for (const Key& k : keys()) desc.add_options()(k.name.c_str(), po::value<std::string>());
+  std::istringstream is(textIn);
+  std::map<std::string, int> seen;
+  try {
+    const po::parsed_options parsed = po::parse_config_file(is, desc, true);
+    for (const po::option& o : parsed.options) {
+      const std::string value = o.value.empty() ? std::string() : o.value.front();
+      if (++seen[o.string_key] == 2) problems.push_back("key '" + o.string_key + "' given twice");
+      apply(s, o.string_key, value, "", problems);
+    }
+  } catch (const po::error& e) {
+    problems.push_back(std::string("syntax: ") + e.what());
+  }
+  for (const std::string& ov : overrides) {
+    const auto eq = ov.find('=');
+    if (eq == std::string::npos) {
+      problems.push_back("--set '" + ov + "': expected section.key=value");
+      continue;
+    }
+    apply(s, trim(ov.substr(0, eq)), ov.substr(eq + 1), "--set ", problems);
+  }
+  return s;
+}
+
+std::string formatScene(const SceneDef& scene) {
+  std::ostringstream os;
+  std::string section;
+  for (const Key& k : keys()) {
+    const auto dot = k.name.find('.');
+    const std::string sec = dot == std::string::npos ? "" : k.name.substr(0, dot);
+    const std::string name = dot == std::string::npos ? k.name : k.name.substr(dot + 1);
+    if (sec != section) {
+      os << "\n[" << sec << "]\n";
+      section = sec;
+    }
+    os << name << " = " << k.get(scene) << "\n";
+  }
+  return os.str();
+}
+
+std::vector<std::string> validate(const SceneDef& s) {
+  std::vector<std::string> bad;
+  auto need = [&](bool ok, const std::string& key, const std::string& value, const char* why) {
+    if (!ok) bad.push_back(key + " = " + value + ": " + why);
+  };
+  auto r = formatReal;
+  const GrainsDef& g = s.grains;
+  need(g.columns >= 3, "grains.columns", std::to_string(g.columns), "must be >= 3");
+  need(g.rows >= 1, "grains.rows", std::to_string(g.rows), "must be >= 1");
+  need(g.diameter_min > 0.0, "grains.diameter_min", r(g.diameter_min), "must be > 0");
+  need(g.diameter_max >= g.diameter_min, "grains.diameter_max", r(g.diameter_max),
+       "must be >= grains.diameter_min");
+  need(g.diameter_mean >= g.diameter_min && g.diameter_mean <= g.diameter_max,
+       "grains.diameter_mean", r(g.diameter_mean),
+       "must lie in [grains.diameter_min, grains.diameter_max]");
+  need(g.diameter_sd >= 0.0, "grains.diameter_sd", r(g.diameter_sd), "must be >= 0");
+  need(g.density > 0.0, "grains.density", r(g.density), "must be > 0");
+  need(g.gravity >= 0.0, "grains.gravity", r(g.gravity), "must be >= 0 (it acts towards -z)");
+  need(g.initial_spacing >= 1.0, "grains.initial_spacing", r(g.initial_spacing), "must be >= 1");
+  need(g.initial_speed >= 0.0, "grains.initial_speed", r(g.initial_speed), "must be >= 0");
+  const ContactDef& c = s.contact;
+  need(c.stiffness_number > 0.0, "contact.stiffness_number", r(c.stiffness_number), "must be > 0");
+  need(c.stiffness_ratio > 0.0, "contact.stiffness_ratio", r(c.stiffness_ratio), "must be > 0");
+  need(c.friction >= 0.0, "contact.friction", r(c.friction), "must be >= 0");
+  const double eMin = clampedRestitution(0.999);
+  need(c.restitution >= eMin && c.restitution <= 1.0, "contact.restitution", r(c.restitution),
+       "must lie in [0.21, 1] (the clamped spring-dashpot cannot give less)");
+  need(c.tangential_damping_ratio >= 0.0, "contact.tangential_damping_ratio",
+       r(c.tangential_damping_ratio), "must be >= 0");
+  need(c.steps_per_contact > 0.0, "contact.steps_per_contact", r(c.steps_per_contact),
+       "must be > 0");
+  need(c.time_step >= 0.0, "contact.time_step", r(c.time_step), "must be >= 0 (0: automatic)");
+  need(c.skin > 0.0, "contact.skin", r(c.skin), "must be > 0");
+  need(s.walls.top_mass_scale > 0.0, "walls.top_mass_scale", r(s.walls.top_mass_scale),
+       "must be > 0");
+  const ShearDef& sh = s.shear;
+  need(sh.normal_stress > 0.0, "shear.normal_stress", r(sh.normal_stress), "must be > 0");
+  need(sh.duration >= 0.0, "shear.duration", r(sh.duration), "must be >= 0");
+  need(sh.compaction_window > 0.0, "shear.compaction_window", r(sh.compaction_window),
+       "must be > 0");
+  need(sh.compaction_tolerance > 0.0, "shear.compaction_tolerance", r(sh.compaction_tolerance),
+       "must be > 0");
+  need(sh.compaction_max_time >= 2.0 * sh.compaction_window, "shear.compaction_max_time",
+       r(sh.compaction_max_time), "must be >= 2 * shear.compaction_window");
+  need(sh.compaction_speed > 0.0, "shear.compaction_speed", r(sh.compaction_speed), "must be > 0");
+  const FluidDef& f = s.fluid;
+  need(f.permeability_carman_kozeny || f.permeability > 0.0, "fluid.permeability",
+       r(f.permeability), "must be > 0 (m^2) or carman-kozeny");
+  need(f.viscosity > 0.0, "fluid.viscosity", r(f.viscosity), "must be > 0");
+  need(f.compressibility > 0.0, "fluid.compressibility", r(f.compressibility), "must be > 0");
+  need(f.grid_spacing > 0.0, "fluid.grid_spacing", r(f.grid_spacing), "must be > 0");
+  need(s.output.series_interval > 0.0, "output.series_interval", r(s.output.series_interval),
+       "must be > 0");
+  need(s.output.frame_interval >= 0.0, "output.frame_interval", r(s.output.frame_interval),
+       "must be >= 0 (0: no frames)");
+  // The time step against the stability limit (only meaningful when the inputs are sane).
+  if (bad.empty()) {
+    const ContactScales sc = deriveScales(s);
+    if (!(sc.timeStep <= sc.stabilityLimit)) {
+      const std::string limit =
+          "the stability limit sqrt(m_min/k_max) = " + r(sc.stabilityLimit) + " s";
+      if (c.time_step > 0.0)
+        bad.push_back("contact.time_step = " + r(c.time_step) + " s: above " + limit);
+      else
+        bad.push_back("contact.steps_per_contact = " + r(c.steps_per_contact) +
+                      " gives a time step " + r(sc.timeStep) + " s above " + limit);
+    }
+    if (s.output.series_interval < sc.timeStep)
+      bad.push_back("output.series_interval = " + r(s.output.series_interval) +
+                    ": shorter than the time step " + r(sc.timeStep) + " s");
+    const double cut = g.diameter_max + c.skin * g.diameter_mean;
+    if (g.columns * g.diameter_mean < 2.0 * cut)
+      bad.push_back("grains.columns = " + std::to_string(g.columns) +
+                    ": the layer is shorter than twice the neighbour cut-off");
+  }
+  return bad;
+}
+
+void requireValid(const SceneDef& scene, const std::string& source) {
+  const std::vector<std::string> bad = validate(scene);
+  if (bad.empty()) return;
+  std::string msg = "scene " + source + ": " + std::to_string(bad.size()) +
+                    (bad.size() == 1 ? " problem: " : " problems: ");
+  for (std::size_t k = 0; k < bad.size(); ++k) msg += (k ? "; " : "") + bad[k];
+  throw InputError(msg);
+}
+
+SceneDef loadScene(const std::string& text, const std::vector<std::string>& overrides,
+                   const std::string& source) {
+  std::vector<std::string> bad;
+  SceneDef s = parseScene(text, overrides, bad);
+  const std::vector<std::string> more = validate(s);
+  bad.insert(bad.end(), more.begin(), more.end());
+  if (bad.empty()) return s;
+  std::string msg = "scene " + source + ": " + std::to_string(bad.size()) +
+                    (bad.size() == 1 ? " problem: " : " problems: ");
+  for (std::size_t k = 0; k < bad.size(); ++k) msg += (k ? "; " : "") + bad[k];
+  throw InputError(msg);
+}
+
+}  // namespace liqcrit::sim

@@ -1,0 +1,102 @@
+// Velocity Verlet (kick-drift-kick) for the free grains and the top wall.
+//   v(t + dt/2) = v(t) + (dt/2) F(t)/m          w(t + dt/2) = w(t) + (dt/2) T(t)/I
+//   x(t + dt)   = x(t) + dt v(t + dt/2)         angle(t + dt) = angle(t) + dt w(t + dt/2)
+//   v(t + dt)   = v(t + dt/2) + (dt/2) F(t + dt)/m
+// Velocity-dependent (dashpot) forces are evaluated with the half-step velocities, as most DEM
+// codes do; without damping the scheme is symplectic (energy error bounded, O(dt^2)).
+// Units: m, s, kg/m, N/m. Discs: I = m r^2 / 2. Reference: Allen & Tildesley, Computer
+// Simulation of Liquids (2nd ed., 2017), section 3.2.
+#include <algorithm>
+
+#include "../world_state.hpp"
+
+namespace liqcrit::sim {
+
+namespace {
+
+// Top wall: the vertical servo. The wall is a rigid body of mass M carrying the applied load:
+//   M dv_z/dt = F_z(grains) + F_z(fluid) - sigma_n lx - M g
+// so on average the grains push back with sigma_n lx. While compacting, |v_z| is capped so the
+// wall does not crash into the loose packing.
+double topWallAcceleration(const World::State& s) {
+  if (s.top.mass <= 0.0) return 0.0;
+  const double load = s.scene.shear.normal_stress * s.lx;
+  return (s.top.contactFz + s.top.fluidFz - load) / s.top.mass - s.scene.grains.gravity;
+}
+
+void kickTopWall(World::State& s, double h) {
+  if (s.top.mass <= 0.0) return;
+  s.top.vz += h * topWallAcceleration(s);
+  if (s.phase == Phase::kCompaction) {
+    const double cap = s.scene.shear.compaction_speed;
+    s.top.vz = std::clamp(s.top.vz, -cap, cap);
+  }
+}
+
+}  // namespace
+
+void integratePositions(World::State& s) {
+  const double dt = s.scales.timeStep, h = 0.5 * dt;
+  GrainArrays& g = s.g;
+  const long n = static_cast<long>(s.nFree);
+  double* x = g.x.data();
+  double* z = g.z.data();
+  double* vx = g.vx.data();
+  double* vz = g.vz.data();
+  double* w = g.spin.data();
+  double* a = g.angle.data();
+  const double* fx = g.fx.data();
+  const double* fz = g.fz.data();
+  const double* tq = g.torque.data();
+  const double* im = g.invMass.data();
+  const double* ii = g.invInertia.data();
+#pragma omp parallel for num_threads(s.options.threads) schedule(static) if (n > 4096)
+  for (long k = 0; k < n; ++k) {
+    vx[k] += h * fx[k] * im[k];
+    vz[k] += h * fz[k] * im[k];
+    w[k] += h * tq[k] * ii[k];
+    x[k] += dt * vx[k];
+    z[k] += dt * vz[k];
+    a[k] += dt * w[k];
+  }
+  // Top wall: half kick with last step's forces, then rigid drift of its grains.
+  kickTopWall(s, h);
+  s.top.vx = s.phase == Phase::kShear ? s.scene.shear.velocity : 0.0;
+  s.top.z += dt * s.top.vz;
+  const std::size_t topBegin = s.nFree + s.nBottom;
+  for (std::size_t k = topBegin; k < g.size(); ++k) {
+    g.x[k] += dt * s.top.vx;
+    g.z[k] += dt * s.top.vz;
+    g.vx[k] = s.top.vx;
+    g.vz[k] = s.top.vz;
+  }
+  s.time += dt;
+}
+
+void integrateVelocities(World::State& s) {
+  const double h = 0.5 * s.scales.timeStep;
+  GrainArrays& g = s.g;
+  const long n = static_cast<long>(s.nFree);
+  double* vx = g.vx.data();
+  double* vz = g.vz.data();
+  double* w = g.spin.data();
+  const double* fx = g.fx.data();
+  const double* fz = g.fz.data();
+  const double* tq = g.torque.data();
+  const double* im = g.invMass.data();
+  const double* ii = g.invInertia.data();
+#pragma omp parallel for num_threads(s.options.threads) schedule(static) if (n > 4096)
+  for (long k = 0; k < n; ++k) {
+    vx[k] += h * fx[k] * im[k];
+    vz[k] += h * fz[k] * im[k];
+    w[k] += h * tq[k] * ii[k];
+  }
+  kickTopWall(s, h);
+  const std::size_t topBegin = s.nFree + s.nBottom;
+  for (std::size_t k = topBegin; k < g.size(); ++k) g.vz[k] = s.top.vz;
+  s.top.sumShear += -s.top.contactFx;
+  s.top.sumNormal += s.top.contactFz;
+  s.top.sumSteps += 1;
+}
+
+}  // namespace liqcrit::sim

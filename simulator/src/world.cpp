@@ -1,0 +1,385 @@
+// World: construction from a Packing, the step as a list of stages, and on-request outputs.
+#include "liqcrit/sim/world.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "liqcrit/error.hpp"
+#include "world_state.hpp"
+
+namespace liqcrit::sim {
+
+ContactScales deriveScales(const SceneDef& scene) {
+  ContactScales c;
+  const ContactDef& k = scene.contact;
+  c.law.kn = k.stiffness_number * scene.shear.normal_stress;
+  c.law.kt = k.stiffness_ratio * c.law.kn;
+  c.law.friction = k.friction;
+  c.law.zeta = dampingRatioForRestitution(k.restitution);
+  c.law.gammaTRatio = k.tangential_damping_ratio;
+  const double rmin = 0.5 * scene.grains.diameter_min;
+  c.massMin = scene.grains.density * M_PI * rmin * rmin;
+  const double omega0 = std::sqrt(c.law.kn / (0.5 * c.massMin));
+  c.contactTime = clampedContactPhase(c.law.zeta) / omega0;
+  c.timeStep = k.time_step > 0.0 ? k.time_step : c.contactTime / k.steps_per_contact;
+  c.stabilityLimit = std::sqrt(c.massMin / std::max(c.law.kn, 3.0 * c.law.kt));
+  return c;
+}
+
+const char* stageName(Stage stage) {
+  switch (stage) {
+    case Stage::kIntegratePositions:
+      return "integratePositions";
+    case Stage::kUpdateNeighbours:
+      return "updateNeighbours";
+    case Stage::kComputeContacts:
+      return "computeContacts";
+    case Stage::kGatherForces:
+      return "gatherForces";
+    case Stage::kFluidForces:
+      return "fluidForces";
+    case Stage::kBodyForces:
+      return "bodyForces";
+    case Stage::kIntegrateVelocities:
+      return "integrateVelocities";
+    case Stage::kCount:
+      break;
+  }
+  return "?";
+}
+
+void GrainArrays::resize(std::size_t n) {
+  for (auto* v : {&x, &z, &vx, &vz, &spin, &fx, &fz, &torque, &angle, &radius, &mass, &invMass,
+                  &invInertia, &x0, &z0})
+    v->assign(n, 0.0);
+  id.assign(n, 0);
+}
+
+void GrainArrays::permuteFront(const std::vector<std::uint32_t>& order,
+                               std::vector<double>& scratch, std::vector<std::uint32_t>& sid) {
+  const std::size_t n = order.size();
+  scratch.resize(n);
+  for (auto* v : {&x, &z, &vx, &vz, &spin, &fx, &fz, &torque, &angle, &radius, &mass, &invMass,
+                  &invInertia, &x0, &z0}) {
+    for (std::size_t k = 0; k < n; ++k) scratch[k] = (*v)[order[k]];
+    std::copy(scratch.begin(), scratch.end(), v->begin());
+  }
+  sid.resize(n);
+  for (std::size_t k = 0; k < n; ++k) sid[k] = id[order[k]];
+  std::copy(sid.begin(), sid.end(), id.begin());
+}
+
+namespace {
+
+void evaluateForces(World::State& s) {
+  computeContacts(s);
+  gatherForces(s);
+  applyGravity(s);
+}
+
+}  // namespace
+
+World::World(const SceneDef& scene, const Packing& packing, WorldOptions options)
+    : s_(std::make_unique<State>()) {
+  State& s = *s_;
+  s.scene = scene;
+  s.scales = deriveScales(scene);
+  s.options = options;
+  if (s.options.threads < 1) s.options.threads = 1;
+  s.lx = packing.lx;
+  s.bottomZ = packing.bottomZ;
+  s.top.z = packing.topZ;
+  s.top.vz = packing.topVz;
+  s.skin = scene.contact.skin * scene.grains.diameter_mean;
+  const std::size_t n = packing.grains.size();
+  s.g.resize(n);
+  // Free grains first, then bottom, then top; each group in id order.
+  std::size_t slot = 0;
+  for (GrainKind kind : {GrainKind::kFree, GrainKind::kBottom, GrainKind::kTop}) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const PackedGrain& pg = packing.grains[k];
+      if (pg.kind != kind) continue;
+      GrainArrays& g = s.g;
+      g.x[slot] = pg.x;
+      g.z[slot] = pg.z;
+      g.vx[slot] = pg.vx;
+      g.vz[slot] = pg.vz;
+      g.spin[slot] = pg.spin;
+      g.angle[slot] = pg.angle;
+      g.radius[slot] = pg.radius;
+      g.id[slot] = static_cast<std::uint32_t>(k);
+      const double m = scene.grains.density * M_PI * pg.radius * pg.radius;
+      if (kind == GrainKind::kFree) {
+        g.mass[slot] = m;
+        g.invMass[slot] = 1.0 / m;
+        g.invInertia[slot] = 2.0 / (m * pg.radius * pg.radius);
+        ++s.nFree;
+      } else if (kind == GrainKind::kBottom) {
+        ++s.nBottom;
+      } else {
+        s.top.mass += scene.walls.top_mass_scale * m;
+        ++s.nTop;
+      }
+      s.maxRadius = std::max(s.maxRadius, pg.radius);
+      ++slot;
+    }
+  }
+  const double cut = 2.0 * s.maxRadius + s.skin;
+  if (!(s.lx >= 2.0 * cut))
+    throw InputError("packing: periodic length " + std::to_string(s.lx) +
+                     " m is shorter than twice the neighbour cut-off " + std::to_string(cut) +
+                     " m");
+  rebuildNeighbours(s);
+  evaluateForces(s);
+  s.top.sumShear = s.top.sumNormal = 0.0;
+  s.top.sumSteps = 0;
+  s.forcesValid = true;
+}
+
+World::~World() = default;
+
+void World::step() {
+  State& s = *s_;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point t0 = s.options.profile ? Clock::now() : Clock::time_point{};
+  auto mark = [&](Stage stage) {
+    if (!s.options.profile) return;
+    const Clock::time_point t1 = Clock::now();
+    s.profile.seconds[static_cast<int>(stage)] += std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+  };
+
+  integratePositions(s);
+  mark(Stage::kIntegratePositions);
+  if (needsNeighbourRebuild(s)) rebuildNeighbours(s);
+  mark(Stage::kUpdateNeighbours);
+  computeContacts(s);
+  mark(Stage::kComputeContacts);
+  gatherForces(s);
+  mark(Stage::kGatherForces);
+  if (s.fluid) {
+    FluidStepContext ctx;
+    ctx.time = s.time;
+    ctx.dt = s.scales.timeStep;
+    ctx.lx = s.lx;
+    ctx.bottomZ = s.bottomZ;
+    ctx.topZ = s.top.z;
+    ctx.topVz = s.top.vz;
+    ctx.grains = grains();
+    s.fluid->addForces(ctx);
+    s.top.fluidFz = ctx.topWallForceZ;
+    mark(Stage::kFluidForces);
+  }
+  if (s.scene.grains.gravity != 0.0) {
+    applyGravity(s);
+    mark(Stage::kBodyForces);
+  }
+  integrateVelocities(s);
+  mark(Stage::kIntegrateVelocities);
+  s.steps += 1;
+  s.profile.steps += 1;
+}
+
+void World::setPhase(Phase phase) {
+  s_->phase = phase;
+}
+Phase World::phase() const {
+  return s_->phase;
+}
+void World::setFluidCoupling(std::unique_ptr<FluidCoupling> fluid) {
+  s_->fluid = std::move(fluid);
+}
+double World::time() const {
+  return s_->time;
+}
+std::uint64_t World::stepCount() const {
+  return s_->steps;
+}
+double World::timeStep() const {
+  return s_->scales.timeStep;
+}
+const ContactScales& World::scales() const {
+  return s_->scales;
+}
+const SceneDef& World::scene() const {
+  return s_->scene;
+}
+double World::lx() const {
+  return s_->lx;
+}
+std::size_t World::grainCount() const {
+  return s_->g.size();
+}
+std::size_t World::freeGrainCount() const {
+  return s_->nFree;
+}
+const StepProfile& World::profile() const {
+  return s_->profile;
+}
+
+GrainView World::grains() {
+  State& s = *s_;
+  GrainView v;
+  v.count = s.g.size();
+  v.freeCount = s.nFree;
+  v.x = s.g.x.data();
+  v.z = s.g.z.data();
+  v.vx = s.g.vx.data();
+  v.vz = s.g.vz.data();
+  v.spin = s.g.spin.data();
+  v.radius = s.g.radius.data();
+  v.mass = s.g.mass.data();
+  v.id = s.g.id.data();
+  v.fx = s.g.fx.data();
+  v.fz = s.g.fz.data();
+  return v;
+}
+
+LayerDiagnostics World::diagnostics() const {
+  const State& s = *s_;
+  LayerDiagnostics d;
+  d.wallHeight = s.top.z - s.bottomZ;
+  double solid = 0.0, ke = 0.0;
+  for (std::size_t k = 0; k < s.g.size(); ++k) {
+    const double r = s.g.radius[k];
+    const double area = M_PI * r * r;
+    solid += k < s.nFree ? area : 0.5 * area;  // a wall grain's centre sits on the line
+  }
+  for (std::size_t k = 0; k < s.nFree; ++k) {
+    const double m = s.g.mass[k], r = s.g.radius[k];
+    ke += 0.5 * m * (s.g.vx[k] * s.g.vx[k] + s.g.vz[k] * s.g.vz[k]) +
+          0.25 * m * r * r * s.g.spin[k] * s.g.spin[k];
+  }
+  d.porosity = s.nTop > 0 ? 1.0 - solid / (s.lx * d.wallHeight) : 0.0;
+  d.kineticEnergy = ke;
+  std::size_t ends = 0;  // contact ends on free grains
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const std::uint32_t a = s.pairs.i[k], b = s.pairs.j[k];
+    const double dx = s.g.x[b] + s.pairs.shiftX[k] - s.g.x[a], dz = s.g.z[b] - s.g.z[a];
+    const double rs = s.g.radius[a] + s.g.radius[b];
+    if (dx * dx + dz * dz < rs * rs) ends += b < s.nFree ? 2 : 1;
+  }
+  d.coordinationNumber = s.nFree ? static_cast<double>(ends) / static_cast<double>(s.nFree) : 0.0;
+  return d;
+}
+
+WallForceAverage World::takeWallForceAverage() {
+  TopWall& t = s_->top;
+  WallForceAverage a;
+  a.steps = t.sumSteps;
+  if (t.sumSteps > 0) {
+    a.shearForce = t.sumShear / static_cast<double>(t.sumSteps);
+    a.normalForce = t.sumNormal / static_cast<double>(t.sumSteps);
+  }
+  t.sumShear = t.sumNormal = 0.0;
+  t.sumSteps = 0;
+  return a;
+}
+
+namespace {
+
+GrainKind kindOf(const World::State& s, std::size_t k) {
+  if (k < s.nFree) return GrainKind::kFree;
+  return k < s.nFree + s.nBottom ? GrainKind::kBottom : GrainKind::kTop;
+}
+
+double wrapped(double x, double lx) {
+  x -= lx * std::floor(x / lx);
+  return x >= lx ? x - lx : x;
+}
+
+}  // namespace
+
+GrainSnapshot World::snapshot() const {
+  const State& s = *s_;
+  const std::size_t n = s.g.size();
+  GrainSnapshot o;
+  for (auto* v : {&o.x, &o.z, &o.vx, &o.vz, &o.spin, &o.angle, &o.radius, &o.contactForce})
+    v->assign(n, 0.0);
+  o.kind.assign(n, 0);
+  std::vector<double> force(n, 0.0);
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const double f = std::hypot(s.pairs.fx[k], s.pairs.fz[k]);
+    force[s.pairs.i[k]] += f;
+    force[s.pairs.j[k]] += f;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t id = s.g.id[k];
+    o.x[id] = wrapped(s.g.x[k], s.lx);
+    o.z[id] = s.g.z[k];
+    o.vx[id] = s.g.vx[k];
+    o.vz[id] = s.g.vz[k];
+    o.spin[id] = s.g.spin[k];
+    o.angle[id] = s.g.angle[k];
+    o.radius[id] = s.g.radius[k];
+    o.contactForce[id] = force[k];
+    o.kind[id] = static_cast<std::uint8_t>(kindOf(s, k));
+  }
+  return o;
+}
+
+Packing World::packing() const {
+  const State& s = *s_;
+  const GrainSnapshot snap = snapshot();
+  Packing p;
+  p.lx = s.lx;
+  p.bottomZ = s.bottomZ;
+  p.topZ = s.top.z;
+  p.topVz = s.top.vz;
+  p.time = s.time;
+  p.grains.resize(snap.x.size());
+  for (std::size_t id = 0; id < snap.x.size(); ++id) {
+    PackedGrain& g = p.grains[id];
+    g.x = snap.x[id];
+    g.z = snap.z[id];
+    g.vx = snap.vx[id];
+    g.vz = snap.vz[id];
+    g.spin = snap.spin[id];
+    g.angle = snap.angle[id];
+    g.radius = snap.radius[id];
+    g.kind = static_cast<GrainKind>(snap.kind[id]);
+  }
+  return p;
+}
+
+double World::totalMechanicalEnergy() const {
+  const State& s = *s_;
+  double e = diagnostics().kineticEnergy;
+  const double gacc = s.scene.grains.gravity;
+  for (std::size_t k = 0; k < s.nFree; ++k) e += s.g.mass[k] * gacc * s.g.z[k];
+  const double kn = s.scales.law.kn;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const std::uint32_t a = s.pairs.i[k], b = s.pairs.j[k];
+    const double dx = s.g.x[b] + s.pairs.shiftX[k] - s.g.x[a], dz = s.g.z[b] - s.g.z[a];
+    const double delta = s.g.radius[a] + s.g.radius[b] - std::sqrt(dx * dx + dz * dz);
+    if (delta > 0.0)
+      e += 0.5 * kn * delta * delta + 0.5 * s.scales.law.kt * s.pairs.xi[k] * s.pairs.xi[k];
+  }
+  if (s.top.mass > 0.0)
+    e += 0.5 * s.top.mass * s.top.vz * s.top.vz +
+         (s.scene.shear.normal_stress * s.lx + s.top.mass * gacc) * s.top.z;
+  return e;
+}
+
+std::uint64_t World::stateHash() const {
+  const GrainSnapshot snap = snapshot();
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const std::vector<double>& v) {
+    for (double d : v) {
+      unsigned char b[sizeof(double)];
+      std::memcpy(b, &d, sizeof d);
+      for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+    }
+  };
+  mix(snap.x);
+  mix(snap.z);
+  mix(snap.vx);
+  mix(snap.vz);
+  mix(snap.spin);
+  mix({s_->top.z});
+  return h;
+}
+
+}  // namespace liqcrit::sim

@@ -1,0 +1,97 @@
+// Internal state of a World and the stage functions that World::step calls in order.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "liqcrit/sim/world.hpp"
+
+namespace liqcrit::sim {
+
+// Hot grain state: read and written by every stage every step. Free grains first, then the
+// bottom wall's grains, then the top wall's.
+struct GrainArrays {
+  std::vector<double> x, z, vx, vz, spin, fx, fz, torque;
+  std::vector<double> angle;  // integrated rotation, read only for snapshots
+  // Properties: read every step, written only when grains are reordered.
+  std::vector<double> radius, mass, invMass, invInertia;
+  // Bookkeeping: permanent id; reference positions at the last neighbour rebuild.
+  std::vector<std::uint32_t> id;
+  std::vector<double> x0, z0;
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n);
+  // Reorders the first `count` grains: new grain k is old grain order[k].
+  void permuteFront(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
+                    std::vector<std::uint32_t>& scratchId);
+};
+
+// Verlet pair list (i < j; i is always a free grain) and the per-pair contact state.
+struct PairList {
+  std::vector<std::uint32_t> i, j;
+  std::vector<double> shiftX;          // periodic image of j relative to i (0 or +-lx)
+  std::vector<double> gammaN;          // normal damping of this pair (N s/m^2)
+  std::vector<double> xi;              // tangential spring elongation (m): the contact history
+  std::vector<double> fx, fz, ti, tj;  // this step's force on i and torques on i, j
+  // Gather index: pairs with first grain g are firstBegin[g] .. firstBegin[g+1]; pairs whose
+  // second grain is g are secondPair[secondBegin[g] .. secondBegin[g+1]].
+  std::vector<std::uint32_t> firstBegin, secondBegin, secondPair;
+  std::size_t size() const { return i.size(); }
+};
+
+struct TopWall {
+  double z = 0.0, vz = 0.0;                 // centre line and vertical velocity
+  double vx = 0.0;                          // imposed horizontal velocity
+  double mass = 0.0;                        // kg/m (0: no top wall)
+  double contactFx = 0.0, contactFz = 0.0;  // this step's resultant from the grains (N/m)
+  double fluidFz = 0.0;                     // this step's fluid force (N/m)
+  double sumShear = 0.0, sumNormal = 0.0;   // for WallForceAverage
+  std::uint64_t sumSteps = 0;
+};
+
+struct World::State {
+  SceneDef scene;
+  ContactScales scales;
+  WorldOptions options;
+  Phase phase = Phase::kCompaction;
+  double lx = 0.0, bottomZ = 0.0;
+  double time = 0.0;
+  std::uint64_t steps = 0;
+  std::size_t nFree = 0, nBottom = 0, nTop = 0;
+  GrainArrays g;
+  PairList pairs;
+  TopWall top;
+  double skin = 0.0;       // m
+  double maxRadius = 0.0;  // m
+  bool forcesValid = false;
+  std::unique_ptr<FluidCoupling> fluid;
+  StepProfile profile;
+  // Scratch reused across rebuilds (no allocation per step).
+  std::vector<std::uint32_t> cellStart, cellGrains, cellOf, order, scratchId;
+  std::vector<double> scratch;
+  std::vector<std::pair<std::uint64_t, double>> history;  // (id pair key, xi) at a rebuild
+};
+
+// Stages (one file each under src/stages/ or src/contact/).
+void integratePositions(World::State& s);  // first half kick + drift; returns nothing
+bool needsNeighbourRebuild(const World::State& s);
+void rebuildNeighbours(World::State& s);  // wrap, sort, bin, build pairs, carry history
+void computeContacts(World::State& s);
+void gatherForces(World::State& s);
+void applyGravity(World::State& s);
+void integrateVelocities(World::State& s);  // second half kick + servo
+
+// The slow obvious reference for the pair list: all pairs by brute force with the minimum
+// image in x, the same inclusion rule as rebuildNeighbours. Returns (id_i, id_j, shift) as
+// sorted keys for comparison in tests.
+struct PairKey {
+  std::uint32_t a, b;  // ids, a < b
+  double shift;        // image shift of b relative to a
+  bool operator<(const PairKey& o) const { return a != o.a ? a < o.a : b < o.b; }
+};
+std::vector<PairKey> bruteForcePairs(const World::State& s);
+std::vector<PairKey> listedPairs(const World::State& s);
+
+}  // namespace liqcrit::sim
