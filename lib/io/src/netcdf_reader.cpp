@@ -377,7 +377,8 @@ class NetcdfSource final : public LayoutSource {
 
   void readCoordinate(const CoordVar& cv, Role role, DimSpec& spec) {
     const std::string cname = nc_.varName(cv.gid, cv.varid);
-    const std::string where = path_ + ": coordinate variable '" + cname + "'";
+    const std::string where =
+        path_ + ": variable '" + variable_ + "': coordinate variable '" + cname + "'";
     std::vector<double> c(spec.length);
     nc_.check(nc_get_var_double(cv.gid, cv.varid, c.data()),
               "cannot read coordinate variable '" + cname + "'");
@@ -535,10 +536,19 @@ void checkClassicSize(const std::string& path) {
   const int w = version == 5 ? 8 : 4;    // counts and lengths
   const int off = version == 1 ? 4 : 8;  // begin offsets
   const std::uint64_t numrecs = h.get(w);
-  if (!h.ok || numrecs == (w == 8 ? ~0ull : 0xffffffffull)) return;  // streaming: unknown size
+  if (numrecs == (w == 8 ? ~0ull : 0xffffffffull)) return;  // streaming: size unknown
+  // A header that runs past the end of the file, or holds impossible values, is corrupt; only
+  // judged when the whole file was read (a header beyond 16 MiB is left to netCDF).
+  const bool whole = keep == fileSize;
+  auto corrupt = [&](const char* why) {
+    if (!whole) return;
+    throw InputError(path + ": corrupt or truncated netCDF header (" + why + ")");
+  };
+  if (!h.ok) return corrupt("too short");
   auto skipName = [&] { h.skip(pad4(h.get(w))); };
   auto skipAttrs = [&] {
     const std::uint64_t tag = h.get(4), n = h.get(w);
+    if (tag != 0 && tag != 0x0C) h.ok = false;
     if (tag == 0) return;
     for (std::uint64_t a = 0; a < n && h.ok; ++a) {
       skipName();
@@ -552,7 +562,7 @@ void checkClassicSize(const std::string& path) {
   std::vector<std::uint64_t> dimLen;
   {
     const std::uint64_t tag = h.get(4), n = h.get(w);
-    if (tag != 0 && n > fileSize) return;
+    if ((tag != 0 && tag != 0x0A) || n > fileSize) return corrupt("bad dimension list");
     for (std::uint64_t d = 0; tag != 0 && d < n && h.ok; ++d) {
       skipName();
       dimLen.push_back(h.get(w));
@@ -566,15 +576,15 @@ void checkClassicSize(const std::string& path) {
   std::vector<Var> vars;
   {
     const std::uint64_t tag = h.get(4), n = h.get(w);
-    if (tag != 0 && n > fileSize) return;
+    if ((tag != 0 && tag != 0x0B) || n > fileSize) return corrupt("bad variable list");
     for (std::uint64_t v = 0; tag != 0 && v < n && h.ok; ++v) {
       skipName();
       const std::uint64_t nd = h.get(w);
-      if (nd > 1024) return;
+      if (nd > 1024) return corrupt("bad variable rank");
       Var var{false, 1, 0};
       for (std::uint64_t d = 0; d < nd && h.ok; ++d) {
         const std::uint64_t id = h.get(w);
-        if (id >= dimLen.size()) return;
+        if (id >= dimLen.size()) return corrupt("bad dimension id");
         if (d == 0 && dimLen[id] == 0) {
           var.record = true;
         } else {
@@ -583,14 +593,14 @@ void checkClassicSize(const std::string& path) {
       }
       skipAttrs();
       const int size = classicTypeSize(h.get(4));
-      if (size == 0) return;
+      if (size == 0) return corrupt("bad variable type");
       var.size *= static_cast<std::uint64_t>(size);
       h.get(w);  // vsize (may be clipped for huge variables; recomputed above)
       var.begin = h.get(off);
       vars.push_back(var);
     }
   }
-  if (!h.ok) return;
+  if (!h.ok) return corrupt("header runs past the end of the file");
   std::uint64_t recsize = 0;
   int recordVars = 0;
   for (const Var& v : vars) {
