@@ -20,8 +20,12 @@ double pressureUnitFactor(const std::string& units, const std::string& where) {
   if (u == "GPa") return 1e9;
   if (u == "hPa" || u == "mbar") return 1e2;
   if (u == "bar") return 1e5;
+  if (u == "dbar") return 1e4;               // oceanographic pressure
+  if (u == "atm") return 101325.0;           // standard atmosphere
+  if (u == "psi") return 6894.757293168361;  // lbf/in^2 (NIST SP 811)
+  if (u == "kgm-1s-2" || u == "N/m^2" || u == "Nm^-2") return 1.0;
   throw InputError(where + ": units '" + units + "' are not a pressure unit liqcrit converts " +
-                   "(Pa, hPa, kPa, MPa, GPa, mbar, bar)");
+                   "(Pa, hPa, kPa, MPa, GPa, mbar, bar, dbar, atm, psi)");
 }
 
 }  // namespace liqcrit::io
