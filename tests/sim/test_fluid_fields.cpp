@@ -198,7 +198,7 @@ TEST(FluidForce, SumOfGrainForcesIsMinusIntegralOfGradP) {
     Rng rng(22);
     for (double& p : f.model.pressure()) p = 2e6 * (rng.uniform() - 0.5);
     std::vector<double> gx, gz;
-    computePressureGradient(g, f.model.pressure(), f.model.wallPressures(), gx, gz);
+    computePressureGradient(g, f.model.pressure(), gx, gz);
     GrainForcesOut out = f.grains.forces();
     addFluidForces(g, gx, gz, f.model.solid().solidFraction, f.grains.view(), out);
     double fx = 0.0, fz = 0.0, mag = 0.0, ix = 0.0, iz = 0.0;
@@ -213,52 +213,85 @@ TEST(FluidForce, SumOfGrainForcesIsMinusIntegralOfGradP) {
     }
     EXPECT_NEAR(fx, -ix, kSumRel * mag);
     EXPECT_NEAR(fz, -iz, kSumRel * mag);
-    // The z integral telescopes to the wall-face pressures.
-    double faces = 0.0;
-    for (int i = 0; i < g.nx; ++i)
-      faces += g.dx() * (topFacePressure(g, f.model.pressure(), f.model.wallPressures(), i) -
-                         bottomFacePressure(g, f.model.pressure(), f.model.wallPressures(), i));
-    EXPECT_NEAR(fz, -faces, kSumRel * mag);
+    // The z integral telescopes to the boundary rows: grains + wall plates feel no net force.
+    const double walls =
+        topWallFluidForce(g, f.model.pressure()) + bottomWallFluidForce(g, f.model.pressure());
+    EXPECT_NEAR(fz + walls, 0.0, kSumRel * mag);
   }
 }
 
+TEST(FluidForce, WorkOfFluidForcesEqualsPressureTimesDivergence) {
+  // sum_i F_i . v_i + (wall forces) . (wall velocities) = sum_c P_c (div u_s)_c A_c: the force
+  // is the adjoint of the source term, so the coupling exchanges energy consistently.
+  const FluidGrid g = testGrid();
+  test::TestGrains grains = test::jitteredPacking(23, g.lx, g.zBottom, g.zTop, 1.7e-3, 0.8e-3, 0.9);
+  Rng rng(24);
+  for (std::size_t p = 0; p < grains.x.size(); ++p) {
+    grains.vx[p] = rng.normal();
+    grains.vz[p] = rng.normal();
+  }
+  const WallsState walls{g.zBottom, g.zTop, 0.3, -0.7};
+  SolidFields solid;
+  depositSolid(g, grains.view(), solid);
+  std::vector<double> p(g.cells()), div, gx, gz;
+  for (double& v : p) v = 1e6 * rng.normal();
+  computeSolidDivergence(g, solid, walls, div);
+  computePressureGradient(g, p, gx, gz);
+  GrainForcesOut out = grains.forces();
+  addFluidForces(g, gx, gz, solid.solidFraction, grains.view(), out);
+  double power =
+      topWallFluidForce(g, p) * walls.vzTop + bottomWallFluidForce(g, p) * walls.vzBottom;
+  double magnitude = std::abs(power);
+  for (std::size_t i = 0; i < grains.x.size(); ++i) {
+    power += grains.fx[i] * grains.vx[i] + grains.fz[i] * grains.vz[i];
+    magnitude += std::abs(grains.fx[i] * grains.vx[i]) + std::abs(grains.fz[i] * grains.vz[i]);
+  }
+  double pdiv = 0.0;
+  for (std::size_t c = 0; c < g.cells(); ++c) pdiv += p[c] * div[c] * g.cellArea();
+  EXPECT_NEAR(power, pdiv, kSumRel * magnitude);
+  EXPECT_GT(std::abs(pdiv), 1e-3 * magnitude);  // not trivially zero
+}
+
 TEST(FluidForce, LinearPressureGivesForceMinusGradPOverSolidFraction) {
-  // Drained walls at the values of P = P0 - G (z - zb): the ghost gradient is exact, and a grain
-  // at each cell centre feels -V G / rho = -G A_cell.
+  // P = P0 + G (z - zb): in interior rows the central gradient is exact and a grain at each cell
+  // centre feels -V G / rho = -G A_cell. Boundary rows use the cell itself as ghost (adjoint
+  // gradient), so they see G / 2; the other half acts on the wall plates.
   const FluidGrid g = testGrid();
   const double gradient = -4e7, p0 = 1e6;
   FluidOptions o;
-  o.bottom = o.top = FluidBoundary::Drained;
-  o.bottomPressure = p0;
-  o.topPressure = p0 + gradient * g.height();
   ForceFixture f(o, test::cellCentredGrains(g, 0.75));
   for (int k = 0; k < g.nz; ++k)
     for (int i = 0; i < g.nx; ++i)
       f.model.pressure()[g.index(k, i)] = p0 + gradient * (g.zCentre(k) - g.zBottom);
   std::vector<double> gx, gz;
-  computePressureGradient(g, f.model.pressure(), f.model.wallPressures(), gx, gz);
-  for (std::size_t c = 0; c < g.cells(); ++c) {
-    EXPECT_NEAR(gz[c], gradient, 1e-9 * std::abs(gradient));
-    EXPECT_NEAR(gx[c], 0.0, 1e-9 * std::abs(gradient));
-  }
+  computePressureGradient(g, f.model.pressure(), gx, gz);
   GrainForcesOut out = f.grains.forces();
   addFluidForces(g, gx, gz, f.model.solid().solidFraction, f.grains.view(), out);
-  for (std::size_t p = 0; p < f.grains.x.size(); ++p) {
-    EXPECT_NEAR(f.grains.fz[p], -gradient * g.cellArea(), 1e-9 * std::abs(gradient) * g.cellArea());
-    EXPECT_NEAR(f.grains.fx[p], 0.0, 1e-9 * std::abs(gradient) * g.cellArea());
+  const double tol = 1e-9 * std::abs(gradient) * g.cellArea();
+  for (int k = 0; k < g.nz; ++k) {
+    const double expected = (k == 0 || k == g.nz - 1) ? 0.5 * gradient : gradient;
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = g.index(k, i);
+      EXPECT_NEAR(gz[c], expected, 1e-9 * std::abs(gradient));
+      EXPECT_NEAR(gx[c], 0.0, 1e-9 * std::abs(gradient));
+      EXPECT_NEAR(f.grains.fz[c], -expected * g.cellArea(), tol);  // grain c sits in cell c
+      EXPECT_NEAR(f.grains.fx[c], 0.0, tol);
+    }
   }
 }
 
-TEST(FluidForce, TopWallFeelsTheTopFacePressure) {
+TEST(FluidForce, TopWallFeelsTheTopRowPressure) {
   const FluidGrid g = testGrid();
-  FluidOptions o;  // undrained
-  ForceFixture f(o, test::cellCentredGrains(g, 0.8));
-  for (double& p : f.model.pressure()) p = 2.4e6;
-  EXPECT_TRUE(relClose(f.model.topWallForce(), 2.4e6 * g.lx, kExactRel));
-  o.top = FluidBoundary::Drained;
-  ForceFixture d(o, test::cellCentredGrains(g, 0.8));
-  for (double& p : d.model.pressure()) p = 2.4e6;
-  EXPECT_EQ(d.model.topWallForce(), 0.0);
+  for (const FluidBoundary b : {FluidBoundary::Undrained, FluidBoundary::Drained}) {
+    FluidOptions o;
+    o.top = b;
+    ForceFixture f(o, test::cellCentredGrains(g, 0.8));
+    for (int k = 0; k < g.nz; ++k)
+      for (int i = 0; i < g.nx; ++i) f.model.pressure()[g.index(k, i)] = (k + 1) * 1e6 + i * 1e3;
+    double top = 0.0;
+    for (int i = 0; i < g.nx; ++i) top += (g.nz * 1e6 + i * 1e3) * g.dx();
+    EXPECT_TRUE(relClose(f.model.topWallForce(), top, kExactRel));
+  }
 }
 
 }  // namespace

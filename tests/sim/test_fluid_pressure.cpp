@@ -417,12 +417,19 @@ TEST(FluidStability, CouplingCheckRefusesATimeStepAboveTheFluidLimit) {
   c.minGrainRadius = 0.8e-3;
   c.minGrainMass = 2650.0 * std::numbers::pi * 0.8e-3 * 0.8e-3;
   c.cellSize = 4e-3;
+  o.permeability.model = PermeabilityModel::Imposed;
+  o.permeability.imposed = 1e-18;  // no diffusion relief: k_eff = k_f
   const double kf = fluidGrainStiffness(o, c.minGrainRadius, c.cellSize, c.porosity);
   const double limit = std::sqrt(c.minGrainMass / kf);
   c.dt = 0.9 * limit;
   EXPECT_NO_THROW(checkStability(o, c));
   c.dt = 1.1 * limit;
   EXPECT_THROW(checkStability(o, c), InputError);
+  // Fast diffusion relieves the stiffness: the same step is accepted with k = 1e-9 m^2.
+  o.permeability.imposed = 1e-9;
+  EXPECT_LT(effectiveFluidGrainStiffness(o, c.minGrainRadius, c.cellSize, c.porosity, c.dt),
+            1e-3 * kf);
+  EXPECT_NO_THROW(checkStability(o, c));
 }
 
 }  // namespace

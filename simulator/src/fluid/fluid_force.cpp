@@ -9,19 +9,20 @@
 
 namespace liqcrit::sim::fluid {
 
-double bottomFacePressure(const FluidGrid& grid, const std::vector<double>& p,
-                          const WallPressures& walls, int i) {
-  return walls.drainedBottom ? walls.bottom : p[grid.index(0, i)];
+double topWallFluidForce(const FluidGrid& grid, const std::vector<double>& p) {
+  double f = 0.0;
+  for (int i = 0; i < grid.nx; ++i) f += p[grid.index(grid.nz - 1, i)];
+  return f * grid.dx();
 }
 
-double topFacePressure(const FluidGrid& grid, const std::vector<double>& p,
-                       const WallPressures& walls, int i) {
-  return walls.drainedTop ? walls.top : p[grid.index(grid.nz - 1, i)];
+double bottomWallFluidForce(const FluidGrid& grid, const std::vector<double>& p) {
+  double f = 0.0;
+  for (int i = 0; i < grid.nx; ++i) f += p[grid.index(0, i)];
+  return -f * grid.dx();
 }
 
 void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p,
-                             const WallPressures& walls, std::vector<double>& gx,
-                             std::vector<double>& gz) {
+                             std::vector<double>& gx, std::vector<double>& gz) {
   gx.assign(grid.cells(), 0.0);
   gz.assign(grid.cells(), 0.0);
   const double dx = grid.dx(), dz = grid.dz();
@@ -33,11 +34,9 @@ void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p
         const double pw = p[grid.index(kz, (i + grid.nx - 1) % grid.nx)];
         gx[c] = (pe - pw) / (2.0 * dx);
       }
-      // Ghosts: drained P_g = 2 P_wall - P_c (face value P_wall), undrained P_g = P_c.
-      const double pn = kz + 1 < grid.nz ? p[grid.index(kz + 1, i)]
-                                         : 2.0 * topFacePressure(grid, p, walls, i) - p[c];
-      const double ps =
-          kz > 0 ? p[grid.index(kz - 1, i)] : 2.0 * bottomFacePressure(grid, p, walls, i) - p[c];
+      // Ghost = boundary cell (adjoint of the divergence with wall face velocities).
+      const double pn = kz + 1 < grid.nz ? p[grid.index(kz + 1, i)] : p[c];
+      const double ps = kz > 0 ? p[grid.index(kz - 1, i)] : p[c];
       gz[c] = (pn - ps) / (2.0 * dz);
     }
   }

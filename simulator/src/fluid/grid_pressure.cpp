@@ -77,7 +77,7 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
 }
 
 void GridPressureModel::updateGradient() {
-  computePressureGradient(grid_, pressure_, wallPressures(), gx_, gz_);
+  computePressureGradient(grid_, pressure_, gx_, gz_);
 }
 
 void GridPressureModel::advance(const GrainsView& grains, const WallsState& walls, double dt) {
@@ -90,10 +90,7 @@ void GridPressureModel::addGrainForces(const GrainsView& grains, GrainForcesOut 
 }
 
 double GridPressureModel::topWallForce() const {
-  const WallPressures wp = wallPressures();
-  double f = 0.0;
-  for (int i = 0; i < grid_.nx; ++i) f += topFacePressure(grid_, pressure_, wp, i);
-  return f * grid_.dx();
+  return topWallFluidForce(grid_, pressure_);
 }
 
 double GridPressureModel::meanPressure() const {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/sim/fluid/permeability.hpp"
 
 namespace liqcrit::sim::fluid {
 
@@ -20,6 +21,14 @@ double fluidGrainStiffness(const FluidOptions& options, double grainRadius, doub
   return v * v / (options.compressibility * porosity * (1.0 - porosity) * a * cellSize * cellSize);
 }
 
+double effectiveFluidGrainStiffness(const FluidOptions& options, double grainRadius,
+                                    double cellSize, double porosity, double dt) {
+  const double k = cellPermeability(options, porosity);
+  const double tauCell =
+      options.compressibility * porosity * options.viscosity * cellSize * cellSize / k;
+  return fluidGrainStiffness(options, grainRadius, cellSize, porosity) / (1.0 + 4.0 * dt / tauCell);
+}
+
 std::string checkStability(const FluidOptions& options, const CouplingCheck& check) {
   options.validate();
   std::ostringstream s;
@@ -28,8 +37,8 @@ std::string checkStability(const FluidOptions& options, const CouplingCheck& che
     throw InputError(s.str());
   }
   if (check.minGrainMass > 0.0 && check.minGrainRadius > 0.0 && check.cellSize > 0.0) {
-    const double kf =
-        fluidGrainStiffness(options, check.minGrainRadius, check.cellSize, check.porosity);
+    const double kf = effectiveFluidGrainStiffness(options, check.minGrainRadius, check.cellSize,
+                                                   check.porosity, check.dt);
     const double dtMax = 0.5 * 2.0 * std::sqrt(check.minGrainMass / kf);
     if (check.dt > dtMax) {
       s << "time step = " << check.dt << " s is above the fluid-coupling limit " << dtMax

@@ -6,8 +6,11 @@
 //    8 max(T); with ratio above 1e14 the direct solve loses all digits of the mean pressure;
 //  - the explicit coupling to the grains: an undrained cell acts on a grain as a spring of
 //    stiffness k_f ~ V^2 / (beta Phi (1 - Phi) A dz^2) (N/m per metre; notes/physics.md 5.1),
-//    and explicit DEM integration needs dt < 2 sqrt(m / (k_contact + k_f)); refused when the
-//    given DEM step is above 0.5 * 2 sqrt(m_min / k_f) (safety factor 0.5).
+//    relieved within the step by diffusion out of the cell: backward Euler responds to a
+//    displacement with the factor 1 / (1 + 4 dt / tau_cell), tau_cell = beta Phi eta dz^2 / k,
+//    so k_eff = k_f / (1 + 4 dt / tau_cell). Explicit DEM integration needs
+//    dt < 2 sqrt(m / (k_contact + k_eff)); refused when dt > sqrt(m_min / k_eff) (safety factor
+//    0.5 on 2 sqrt(m / k)). The stability stress test (docs/fluid.md) checks this boundary.
 #pragma once
 
 #include <string>
@@ -27,6 +30,10 @@ struct CouplingCheck {
 // Fluid-added stiffness of the grain-in-a-sealed-cell mode, N/m per metre.
 double fluidGrainStiffness(const FluidOptions& options, double grainRadius, double cellSize,
                            double porosity);
+
+// k_f reduced by the diffusion relief within one step dt (see above).
+double effectiveFluidGrainStiffness(const FluidOptions& options, double grainRadius,
+                                    double cellSize, double porosity, double dt);
 
 // Throws InputError if the coupling is outside the stable range; returns a one-line summary.
 std::string checkStability(const FluidOptions& options, const CouplingCheck& check);
