@@ -209,5 +209,33 @@ data: p = 1, 2, 3, 4, 5, 6 ;
   EXPECT_EQ(f.values, (std::vector<double>{1, 3, 5, 2, 4, 6}));
 }
 
+// The simulator's run-file layout (design section 5): a scalar series over `time` beside maps
+// over `frame` whose times are in `frame_time`; sigma_n as a global attribute.
+TEST_F(Ncgen, RunFileLayoutFramesWithFrameTime) {
+  const std::string path = ncgen(dir, "run", R"(netcdf run {
+dimensions: time = UNLIMITED ; frame = UNLIMITED ; z = 2 ; x = 3 ;
+variables:
+  double time(time) ; time:units = "s" ;
+  double mu_a(time) ;
+  double frame_time(frame) ; frame_time:units = "s" ;
+  double x(x) ; x:units = "m" ; double z(z) ; z:units = "m" ;
+  float pore_pressure(frame, z, x) ; pore_pressure:units = "Pa" ;
+  :sigma_n = 2.4e6 ;
+data:
+  time = 0, 0.1, 0.2, 0.3 ; mu_a = 0.3, 0.4, 0.5, 0.6 ;
+  frame_time = 0.05, 0.25 ;
+  x = 0.001, 0.003, 0.005 ; z = 0.001, 0.003 ;
+  pore_pressure = 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 ;
+}
+)",
+                                 "nc4");
+  auto src = io::openFrames(path);
+  EXPECT_EQ(src->variable(), "pore_pressure");
+  ASSERT_EQ(src->frameCount(), 2u);
+  EXPECT_EQ(src->times(), (std::vector<double>{0.05, 0.25}));
+  EXPECT_EQ(src->sigmaN(), (std::vector<double>{2.4e6}));
+  EXPECT_EQ(src->read(1).values[0], 7.0);
+}
+
 }  // namespace
 }  // namespace liqcrit::test

@@ -201,5 +201,35 @@ with h5py.File("labels.h5", "w") as f:
   EXPECT_EQ(f.values[g.index(2, 1, 3)], formula(0, 2, 3, 1));
 }
 
+TEST_F(H5py, BadHdf5InputsAreNamed) {
+  ASSERT_EQ(runPython(dir, "make", R"(
+import numpy as np, h5py
+with h5py.File("bad.h5", "w") as f:
+    f.create_group("grp")
+    f.create_dataset("names", data=np.array([b"a", b"b"]))
+    d = f.create_dataset("sensors", data=np.zeros((3, 4)))
+    d.dims[0].label = "sensor"; d.dims[1].label = "x"
+    e = f.create_dataset("wiggly", data=np.zeros((2, 3)))
+    x = f.create_dataset("xw", data=np.array([0.0, 2.0, 1.0])); x.make_scale("x")
+    e.dims[0].label = "z"; e.dims[1].attach_scale(x)
+    f.create_dataset("lzf", data=np.zeros((4, 4)), chunks=(2, 2), compression="lzf")
+    k = f.create_dataset("kelvin", data=np.zeros((2, 2))); k.attrs["units"] = "K"
+)"),
+            0);
+  const std::string path = dir.file("bad.h5");
+  io::ReadOptions o;
+  auto err = [&](const std::string& var) {
+    o.variable = var;
+    return inputErrorOf([&] { io::openFrames(path, o); });
+  };
+  expectMessage(err("/grp"), path, {"'/grp'", "not a dataset"});
+  expectMessage(err("/names"), path, {"'/names'", "not numeric"});
+  expectMessage(err("/nothing"), path, {"no dataset '/nothing'", "/sensors[3x4]"});
+  expectMessage(err("/sensors"), path, {"dataset '/sensors'", "dimension 'sensor'"});
+  expectMessage(err("/wiggly"), path, {"dataset '/wiggly'", "'x'", "not strictly monotone"});
+  expectMessage(err("/lzf"), path, {"dataset '/lzf'", "filter 32000"});
+  expectMessage(err("/kelvin"), path, {"dataset '/kelvin'", "units 'K'"});
+}
+
 }  // namespace
 }  // namespace liqcrit::test
