@@ -74,8 +74,9 @@ TEST(Surface3D, MinCutGivesTheLowestOptimalSurfaceUnderTies) {
 }
 
 TEST(Surface3D, EveryBackendAgrees) {
-  for (MaxFlowBackend b : {MaxFlowBackend::LemonPreflow, MaxFlowBackend::BoostBoykovKolmogorov,
-                           MaxFlowBackend::BoostPushRelabel}) {
+  for (MaxFlowBackend b :
+       {MaxFlowBackend::Native, MaxFlowBackend::LemonPreflow, MaxFlowBackend::BoostBoykovKolmogorov,
+        MaxFlowBackend::BoostPushRelabel}) {
     for (bool pre : {false, true}) {
       for (std::uint64_t seed = 0; seed < 150; ++seed)
         check(randomCase(seed + 90000, seed % 2 == 0), MinCutOptions{b, pre});

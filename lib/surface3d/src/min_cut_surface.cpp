@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <lemon/preflow.h>
@@ -34,6 +35,7 @@
 #include "liqcrit/error.hpp"
 #include "liqcrit/surface3d.hpp"
 #include "liqcrit/surface_detail.hpp"
+#include "push_relabel.hpp"
 
 namespace liqcrit {
 
@@ -98,7 +100,9 @@ std::vector<std::vector<Neighbour>> neighbours(const SurfaceProblem& p) {
   return nb;
 }
 
-ClosureGraph buildGraph(const SurfaceProblem& p, bool columnPreflow) {
+// flip: build the graph of the field mirrored in z (row k holds row nz-1-k), whose HIGHEST
+// optimal surface is the original's lowest.
+ClosureGraph buildGraph(const SurfaceProblem& p, bool columnPreflow, bool flip = false) {
   const std::size_t nz = p.nz, nc = p.columns();
   ClosureGraph g;
   g.n = nz * nc;
@@ -112,7 +116,7 @@ ClosureGraph buildGraph(const SurfaceProblem& p, bool columnPreflow) {
   if (!(lo <= hi)) lo = hi = 0.0;
   const double bigM = static_cast<double>(nc) * (std::abs(lo) + std::abs(hi)) + std::abs(lo) + 1.0;
   auto cost = [&](std::size_t c, std::size_t k) {
-    const double v = p.value[c * nz + k];
+    const double v = p.value[c * nz + (flip ? nz - 1 - k : k)];
     return v == kImpassable ? bigM : -v;
   };
   // Terminal capacities a (from s) and b (to t), then the optional in-column pre-flow.
@@ -277,6 +281,47 @@ std::vector<std::uint8_t> solveLemon(const ClosureGraph& g) {
   return seen;
 }
 
+std::vector<std::uint8_t> solveNative(const ClosureGraph& cg) {
+  detail::PreflowGraph g;
+  const std::size_t n = cg.n, s = cg.n, t = cg.n + 1;
+  g.n = n;
+  g.excess.assign(n, 0.0);
+  g.sinkCap.assign(n, 0.0);
+  g.first.assign(n + 1, 0);
+  for (std::size_t e = 0; e < cg.from.size(); ++e) {
+    if (cg.from[e] == s || cg.to[e] == t) continue;
+    ++g.first[cg.from[e] + 1];
+    ++g.first[cg.to[e] + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) g.first[v + 1] += g.first[v];
+  const std::size_t m = g.first[n];
+  g.head.resize(m);
+  g.rev.resize(m);
+  g.res.resize(m);
+  std::vector<std::uint32_t> fill(g.first.begin(), g.first.end() - 1);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < cg.from.size(); ++e) {
+    const std::uint32_t a = cg.from[e], b = cg.to[e];
+    if (a == s) {
+      g.excess[b] += cg.cap[e];
+    } else if (b == t) {
+      g.sinkCap[a] += cg.cap[e];
+    } else {
+      const std::uint32_t ab = fill[a]++, ba = fill[b]++;
+      g.head[ab] = b;
+      g.head[ba] = a;
+      g.rev[ab] = ba;
+      g.rev[ba] = ab;
+      g.res[ab] = cg.cap[e] >= cg.inf ? kInf : cg.cap[e];
+      g.res[ba] = cg.revCap[e];
+    }
+  }
+  std::vector<std::uint8_t> side = detail::maximalSourceSide(g, 1e-13 * std::max(1.0, cg.scale));
+  side.resize(n + 2, 0);
+  side[s] = 1;
+  return side;
+}
+
 using BoostTraits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
 using BoostGraph = boost::adjacency_list<
     boost::vecS, boost::vecS, boost::directedS,
@@ -344,13 +389,15 @@ SurfaceResult searchSurface3D(const FieldView& f, const SurfaceOptions& options,
         "(arc length / surface area is a non-separable ratio)");
   SurfaceProblem p;
   detail::resolveProblem(f, options, p);
-  const ClosureGraph g = buildGraph(p, minCut.columnPreflow);
+  const bool native = minCut.backend == MaxFlowBackend::Native;
+  const ClosureGraph g = buildGraph(p, minCut.columnPreflow, native);
   if (stats) {
     stats->nodes = g.n + 2;
     stats->arcs = g.from.size();
     stats->graphBytes = static_cast<double>(g.from.size()) * (4 + 4 + 8 + 8);
   }
-  const std::vector<std::uint8_t> source = minCut.backend == MaxFlowBackend::LemonPreflow
+  const std::vector<std::uint8_t> source = native ? solveNative(g)
+                                           : minCut.backend == MaxFlowBackend::LemonPreflow
                                                ? solveLemon(g)
                                                : solveBoost(g, minCut.backend);
   SurfaceResult r;
@@ -361,12 +408,16 @@ SurfaceResult searchSurface3D(const FieldView& f, const SurfaceOptions& options,
     int top = -1;
     for (std::size_t k = 0; k < nz; ++k)
       if (source[c * nz + k]) top = static_cast<int>(k);
-    r.rows[c] = std::max(top, 0);
+    // The native solver ran on the z-mirrored field: its highest surface is our lowest.
+    r.rows[c] = native ? static_cast<int>(nz) - 1 - std::max(top, 0) : std::max(top, 0);
     if (p.value[c * nz + static_cast<std::size_t>(r.rows[c])] == kImpassable) r.admissible = false;
   }
   r.objective = "projected";
   r.iterations = 1;
   switch (minCut.backend) {
+    case MaxFlowBackend::Native:
+      r.algorithm = "min-cut:native-push-relabel";
+      break;
     case MaxFlowBackend::LemonPreflow:
       r.algorithm = "min-cut:lemon-preflow";
       break;
