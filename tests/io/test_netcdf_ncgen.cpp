@@ -237,5 +237,21 @@ data:
   EXPECT_EQ(src->read(1).values[0], 7.0);
 }
 
+// A scalar sigma_n variable with its own units wins over a global attribute.
+TEST_F(Ncgen, ScalarSigmaNVariableWinsOverAttribute) {
+  const std::string path = ncgen(dir, "sig", R"(netcdf sig {
+dimensions: z = 2 ; x = 2 ;
+variables: double p(z, x) ; double sigma_n ; sigma_n:units = "kPa" ;
+  :sigma_n = 1. ;
+data: p = 1, 2, 3, 4 ; sigma_n = 2400 ;
+}
+)",
+                                 "nc3");
+  auto src = io::openFrames(path);
+  EXPECT_EQ(src->variable(), "p");
+  EXPECT_EQ(src->sigmaN(), (std::vector<double>{2.4e6}));
+  EXPECT_EQ(src->read(0).sigmaN, 2.4e6);
+}
+
 }  // namespace
 }  // namespace liqcrit::test
