@@ -253,5 +253,19 @@ data: p = 1, 2, 3, 4 ; sigma_n = 2400 ;
   EXPECT_EQ(src->read(0).sigmaN, 2.4e6);
 }
 
+// A 1-D variable over x whose name mentions time is not taken as the x coordinate.
+TEST_F(Ncgen, TimeNamedVariableOverXIsNotACoordinate) {
+  const std::string path = ncgen(dir, "arr", R"(netcdf arr {
+dimensions: z = 2 ; x = 2 ;
+variables: double p(z, x) ; double arrival_time(x) ; arrival_time:units = "s" ;
+data: p = 1, 2, 3, 4 ; arrival_time = 5, 3 ;
+}
+)",
+                                 "nc3");
+  auto src = io::openFrames(path);
+  EXPECT_EQ(src->grid().x.centres, (std::vector<double>{0.5, 1.5}));
+  EXPECT_EQ(src->read(0).values, (std::vector<double>{1, 2, 3, 4}));
+}
+
 }  // namespace
 }  // namespace liqcrit::test

@@ -229,6 +229,8 @@ class NetcdfSource final : public LayoutSource {
       if (nc_inq_grp_parent(g, &parent) != NC_NOERR) break;
       g = parent;
     }
+    // The time-like fallback is for time dimensions only (never for a dimension named x or z).
+    if (auto r = roleFromName(name); r && *r != Role::Time) return std::nullopt;
     int nvars = 0;
     nc_.check(nc_inq_nvars(gid_, &nvars), "cannot list variables");
     std::optional<CoordVar> found;
@@ -367,7 +369,9 @@ class NetcdfSource final : public LayoutSource {
       for (std::size_t d = 0; d < dims.size(); ++d) {
         if (!dims[d].role || dims[d].length == 0) continue;
         if (auto cv = coordinateOf(dimids[d])) {
-          readCoordinate(*cv, *dims[d].role, dims[d]);
+          // A variable found by the time-like fallback only serves a time dimension.
+          const bool sameName = nc_.varName(cv->gid, cv->varid) == dims[d].name;
+          if (sameName || *dims[d].role == Role::Time) readCoordinate(*cv, *dims[d].role, dims[d]);
         }
       }
     }
