@@ -74,6 +74,11 @@ struct World::State {
   std::vector<std::pair<std::uint64_t, double>> history;  // (id pair key, xi) at a rebuild
 };
 
+// Threads for a loop over `items` (1 below WorldOptions::parallelMinItems).
+inline int threadsFor(const World::State& s, std::size_t items) {
+  return items >= s.options.parallelMinItems ? s.options.threads : 1;
+}
+
 // Stages (one file each under src/stages/ or src/contact/).
 void integratePositions(World::State& s);  // first half kick + drift; returns nothing
 bool needsNeighbourRebuild(const World::State& s);

@@ -8,7 +8,18 @@ if(LIQCRIT_FLUID_TESTS)
                    LABELS unit)
 endif()
 if(LIQCRIT_SIM_TESTS)
-  liqcrit_add_test(liqcrit_sim_tests SOURCES ${LIQCRIT_SIM_TESTS} LIBS liqcrit::sim LABELS unit)
+  find_library(LIQCRIT_NETCDF_C netcdf REQUIRED)
+  liqcrit_add_test(liqcrit_sim_tests SOURCES ${LIQCRIT_SIM_TESTS}
+                   LIBS liqcrit::sim ${LIQCRIT_NETCDF_C} LABELS unit)
+endif()
+
+# Opt-in DEM validation (the dry layer's steady friction against mu(I), docs/simulator.md):
+#   ctest --test-dir build/release -L validation -R DryFriction --output-on-failure -V
+file(GLOB LIQCRIT_DEM_VALIDATION CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/validation/validation_dem*.cpp)
+if(LIQCRIT_DEM_VALIDATION)
+  liqcrit_add_test(liqcrit_dem_validation SOURCES ${LIQCRIT_DEM_VALIDATION}
+                   LIBS liqcrit::sim LABELS validation)
 endif()
 
 # Opt-in pore-fluid validations that print the tables of docs/fluid.md:

@@ -27,7 +27,8 @@ void computeContacts(World::State& s) {
   const double* vz = s.g.vz.data();
   const double* w = s.g.spin.data();
   const double* r = s.g.radius.data();
-#pragma omp parallel for num_threads(s.options.threads) schedule(static)
+  const int nt = threadsFor(s, p.size());
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
   for (long k = 0; k < np; ++k) {
     const std::uint32_t a = pi[k], b = pj[k];
     ContactForce f;
@@ -54,7 +55,8 @@ void gatherForces(World::State& s) {
   double* fz = s.g.fz.data();
   double* tq = s.g.torque.data();
   const long nFree = static_cast<long>(s.nFree);
-#pragma omp parallel for num_threads(s.options.threads) schedule(static)
+  const int nt = threadsFor(s, s.g.size());
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
   for (long g = 0; g < n; ++g) {
     double sfx = 0.0, sfz = 0.0, st = 0.0;
     if (g < nFree) {

@@ -50,7 +50,8 @@ void integratePositions(World::State& s) {
   const double* tq = g.torque.data();
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
-#pragma omp parallel for num_threads(s.options.threads) schedule(static) if (n > 4096)
+  const int nt = threadsFor(s, s.nFree);
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
   for (long k = 0; k < n; ++k) {
     vx[k] += h * fx[k] * im[k];
     vz[k] += h * fz[k] * im[k];
@@ -85,7 +86,8 @@ void integrateVelocities(World::State& s) {
   const double* tq = g.torque.data();
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
-#pragma omp parallel for num_threads(s.options.threads) schedule(static) if (n > 4096)
+  const int nt = threadsFor(s, s.nFree);
+#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
   for (long k = 0; k < n; ++k) {
     vx[k] += h * fx[k] * im[k];
     vz[k] += h * fz[k] * im[k];

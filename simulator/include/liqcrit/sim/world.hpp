@@ -105,6 +105,9 @@ enum class Phase {
 struct WorldOptions {
   int threads = 1;       // OpenMP threads for the pair loop, gather and integration
   bool profile = false;  // time every stage
+  // Loops with fewer items than this run on one thread (a parallel region costs about a
+  // microsecond, and far more when the cores are shared with other work).
+  std::size_t parallelMinItems = 1024;
 };
 
 // Instantaneous state of the layer (computed on request, not every step).
