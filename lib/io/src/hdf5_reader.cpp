@@ -359,6 +359,8 @@ class Hdf5Source final : public LayoutSource {
                        " dimensions (" + joinList(*dimsAttr) + ") for rank " +
                        std::to_string(rank));
 
+    const std::optional<std::vector<std::string>> labels =
+        attrStrings(ds_.get(), "DIMENSION_LABELS");
     std::vector<DimSpec> dims(rank);
     std::vector<Hid> scales(rank);
     std::vector<bool> generatedName(rank, false);
@@ -386,15 +388,13 @@ class Hdf5Source final : public LayoutSource {
           anyLabel = true;
         }
       }
-      // Dimension label (DIMENSION_LABELS attribute).
-      if (!s.role) {
-        char label[256] = {};
-        const ssize_t n = H5DSget_label(ds_.get(), ud, label, sizeof label);
-        if (n > 0) {
-          if (s.name.empty()) s.name = label;
-          s.role = roleFromName(label);
-          anyLabel = true;
-        }
+      // Dimension label: the DIMENSION_LABELS attribute (what H5DSset_label and h5py's
+      // dims[i].label write), read directly rather than through H5DSget_label, which
+      // mishandles a damaged attribute in HDF5 1.10.
+      if (!s.role && labels && labels->size() == rank && !(*labels)[d].empty()) {
+        if (s.name.empty()) s.name = (*labels)[d];
+        s.role = roleFromName((*labels)[d]);
+        anyLabel = true;
       }
       if (!s.role && dimsAttr) {
         if (s.name.empty()) s.name = (*dimsAttr)[d];
