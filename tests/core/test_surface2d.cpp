@@ -284,3 +284,38 @@ TEST(Surface2D, ValidateReportsEveryProblemAtOnce) {
 
 }  // namespace
 }  // namespace liqcrit
+
+namespace liqcrit {
+namespace {
+
+// Why arc length is not the default: on a blob of high pressure the projected optimum does not
+// depend on K once the surface can reach the blob, while the arc-length optimum keeps growing
+// with K (longer zig-zags inside the blob), towards max P.
+TEST(Surface2D, ArcLengthRewardsZigZagsProjectedDoesNot) {
+  const std::size_t nz = 24, nx = 40;
+  Grid g = Grid::uniform2D(nz, nx, 1.0, 1.0);
+  std::vector<double> v(g.cells(), 0.5);
+  for (std::size_t k = 8; k < 16; ++k) {
+    for (std::size_t i = 10; i < 22; ++i) v[k * nx + i] = 1.0;
+  }
+  const FieldView f{&g, v.data()};
+  SurfaceOptions o;
+  std::vector<double> projected, arc;
+  for (int k : {1, 4, 8}) {
+    o.slope = k;
+    o.objective = SurfaceObjective::Projected;
+    projected.push_back(searchSurface2D(f, o).average);
+    o.objective = SurfaceObjective::ArcLength;
+    const SurfaceResult a = searchSurface2D(f, o);
+    EXPECT_EQ(a.objective, "arc-length");
+    EXPECT_GE(a.iterations, 1);
+    arc.push_back(a.average);
+  }
+  EXPECT_DOUBLE_EQ(projected[0], projected[2]);
+  EXPECT_LT(arc[0], arc[1]);
+  EXPECT_LT(arc[1], arc[2]);
+  EXPECT_GT(arc[2], projected[2] + 0.05);
+}
+
+}  // namespace
+}  // namespace liqcrit
