@@ -51,7 +51,7 @@ struct AnalyzeOptions {
   std::string dims;
   std::optional<double> sigmaN;
   std::string frames;
-  std::string periodic = "auto";
+  std::string periodic;  // empty: the file's `periodic` attribute, else periodic
   std::string json;
   std::string out;
   std::string figure;
@@ -104,7 +104,7 @@ SurfaceOptions surfaceOptions(const AnalyzeOptions& opt) {
   so.slope = opt.slope;
   so.slopeY = opt.slopeY;
   so.maxAngleDeg = opt.maxAngle;
-  so.periodic = opt.periodic == "yes";
+  // Periodicity comes from the grid's axes (the reader applies --periodic to them).
   if (opt.mask == "impassable") {
     so.mask = MaskPolicy::Impassable;
   } else if (opt.mask == "row-mean") {
@@ -314,7 +314,7 @@ int runAnalyze(int argc, char** argv) {
     ("max-angle", po::value(&maxAngle), "surface slope as a maximum angle in degrees, converted to K with the grid spacing (overrides --slope)")
     ("mask", po::value(&opt.mask)->default_value("impassable"), "masked cells for surfaces: impassable, row-mean (take the row's mean) or fill:VALUE (Pa)")
     ("decide", po::bool_switch(&opt.decide), "surface criterion as a decision only: cheap bounds prove liquefied / not liquefied, the exact search runs only when they cannot")
-    ("periodic", po::value(&opt.periodic)->default_value("yes"), "yes|no: the layer wraps around along x (and y); no: side walls, surfaces run wall to wall")
+    ("periodic", po::value(&opt.periodic), "yes|no: the layer wraps around along x (and y); no: side walls, surfaces run wall to wall (default: the file's `periodic` attribute, else yes)")
     ("json", po::value(&opt.json), "write the results as JSON to FILE (- for stdout; then no table)")
     ("out", po::value(&opt.out), "write per-frame profiles and metrics as CF netCDF to FILE.nc")
     ("figure", po::value(&opt.figure), "draw one frame (map, sigma_n contour, best plane, profile) to FILE.svg")
@@ -344,13 +344,13 @@ int runAnalyze(int argc, char** argv) {
   if (vm.count("figure-frame")) opt.figureFrame = figureFrame;
   if (vm.count("slope-y")) opt.slopeY = slopeY;
   if (vm.count("max-angle")) opt.maxAngle = maxAngle;
-  if (opt.periodic != "yes" && opt.periodic != "no")
+  if (!opt.periodic.empty() && opt.periodic != "yes" && opt.periodic != "no")
     throw InputError("--periodic '" + opt.periodic + "': expected yes or no");
 
   io::ReadOptions ro;
   ro.variable = opt.variable;
   ro.dims = splitList(opt.dims);
-  ro.periodic = opt.periodic == "yes";
+  if (!opt.periodic.empty()) ro.periodic = opt.periodic == "yes";
   std::unique_ptr<io::FrameSource> src = io::openFrames(opt.input, ro);
   const Grid& grid = src->grid();
   const FrameRange range = opt.frames.empty() ? FrameRange{0, src->frameCount()}
