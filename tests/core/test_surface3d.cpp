@@ -129,6 +129,37 @@ TEST(Surface3D, DecisionAgreesWithTheExactCut) {
   EXPECT_GT(exact, 5);
 }
 
+// A sinuous high-pressure sheet z = zc(x, y), 3 cells thick, 1.2 sigma inside, 0.5 sigma outside,
+// climbing at most one row per cell along x and y: a K = 1 surface stays inside it everywhere,
+// no plane does.
+TEST(Surface3D, SinuousSheetLiquefiesOnASurfaceButNotOnAPlane) {
+  const double sigma = 2e4;
+  const std::size_t nz = 24, ny = 32, nx = 32;
+  Grid g = Grid::uniform3D(nz, ny, nx, 1.0, 1.0, 1.0);
+  std::vector<double> v(g.cells());
+  for (std::size_t k = 0; k < nz; ++k) {
+    for (std::size_t j = 0; j < ny; ++j) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        const double zc = 12.0 + 4.5 * std::sin(2.0 * M_PI * static_cast<double>(i) / nx) *
+                                     std::cos(2.0 * M_PI * static_cast<double>(j) / ny);
+        v[g.index(k, j, i)] =
+            std::abs(static_cast<double>(k) - zc) <= 1.5 ? 1.2 * sigma : 0.5 * sigma;
+      }
+    }
+  }
+  const FieldView f{&g, v.data()};
+  EXPECT_FALSE(computePlanar(f, sigma).liquefied);
+  SurfaceOptions o;
+  o.slope = 1;
+  const SurfaceResult s = searchSurface3D(f, o);
+  ASSERT_TRUE(s.admissible);
+  EXPECT_DOUBLE_EQ(s.average, 1.2 * sigma);
+  const Decision d = decide3D(f, sigma, o);
+  EXPECT_TRUE(d.liquefied);
+  o.slope = 0;
+  EXPECT_FALSE(decide3D(f, sigma, o).liquefied);
+}
+
 TEST(Surface3D, ArcLengthIsRejectedIn3D) {
   Grid g = Grid::uniform3D(2, 2, 2, 1.0, 1.0, 1.0);
   std::vector<double> v(8, 1.0);
