@@ -31,6 +31,27 @@ namespace {
 using detail::kImpassable;
 using detail::SurfaceProblem;
 
+// One DP column: cur[z] = v[z] + max_{|d| <= K} prev[z + d], keeping the lowest argmax d.
+// KC >= 0 fixes K at compile time (unrolled); KC = -1 reads it from k.
+template <int KC>
+inline void stepColumn(const double* prev, const double* v, double* cur, std::int16_t* bp, int l,
+                       int h, int k) {
+  const int kk = KC >= 0 ? KC : k;
+  for (int z = l; z <= h; ++z) {
+    double m = prev[z - kk];
+    int d = -kk;
+    for (int dd = -kk + 1; dd <= kk; ++dd) {
+      const double c = prev[z + dd];
+      if (c > m) {
+        m = c;
+        d = dd;
+      }
+    }
+    cur[z] = v[z] + m;
+    bp[z] = static_cast<std::int16_t>(d);
+  }
+}
+
 // One column-banded DP. Band rows [lo[i], hi[i]] per column (K-Lipschitz bounds).
 struct BandDP {
   std::vector<std::size_t> off;
@@ -73,34 +94,25 @@ struct BandDP {
       const double* v = val + i * nz;
       std::int16_t* bp = back.data() + off[i] - static_cast<std::size_t>(lo[i]);
       const int l = lo[i], h = hi[i];
-      if (k == 1) {
-        for (int z = l; z <= h; ++z) {
-          double m = prev[z - 1];
-          std::int16_t d = -1;
-          if (prev[z] > m) {
-            m = prev[z];
-            d = 0;
-          }
-          if (prev[z + 1] > m) {
-            m = prev[z + 1];
-            d = 1;
-          }
-          cur[z] = v[z] + m;
-          bp[z] = d;
-        }
-      } else {
-        for (int z = l; z <= h; ++z) {
-          double m = prev[z - k];
-          std::int16_t d = static_cast<std::int16_t>(-k);
-          for (int dd = -k + 1; dd <= k; ++dd) {
-            if (prev[z + dd] > m) {
-              m = prev[z + dd];
-              d = static_cast<std::int16_t>(dd);
-            }
-          }
-          cur[z] = v[z] + m;
-          bp[z] = d;
-        }
+      switch (k) {
+        case 0:
+          stepColumn<0>(prev, v, cur, bp, l, h, 0);
+          break;
+        case 1:
+          stepColumn<1>(prev, v, cur, bp, l, h, 1);
+          break;
+        case 2:
+          stepColumn<2>(prev, v, cur, bp, l, h, 2);
+          break;
+        case 3:
+          stepColumn<3>(prev, v, cur, bp, l, h, 3);
+          break;
+        case 4:
+          stepColumn<4>(prev, v, cur, bp, l, h, 4);
+          break;
+        default:
+          stepColumn<-1>(prev, v, cur, bp, l, h, k);
+          break;
       }
       padColumn(cur, l, h);
       std::swap(prev, cur);
