@@ -51,7 +51,7 @@ struct ClosureGraph {
   std::vector<std::uint32_t> from, to;
   std::vector<double> cap, revCap;  // revCap: residual of the reverse arc (column pre-flow)
   double inf = 0.0;
-  double scale = 0.0;  // largest finite terminal capacity (tolerances)
+  double scale = 0.0;  // range of the finite costs (tolerances scale with it)
 
   void add(std::size_t a, std::size_t b, double c, double rc = 0.0) {
     from.push_back(static_cast<std::uint32_t>(a));
@@ -160,6 +160,8 @@ ClosureGraph buildGraph(const SurfaceProblem& p, bool columnPreflow, bool flip =
     }
   }
   g.inf = 2.0 * sumAbs + 1.0;
+  // Tolerances follow the finite pressure range, not the big-M weights of impassable cells.
+  g.scale = hi > lo ? hi - lo : std::max(1.0, std::abs(hi));
   const auto nb = neighbours(p);
   g.from.reserve(g.n * 6);
   g.to.reserve(g.n * 6);
@@ -170,7 +172,6 @@ ClosureGraph buildGraph(const SurfaceProblem& p, bool columnPreflow, bool flip =
       const std::size_t v = c * nz + k;
       if (a[v] > 0.0) g.add(s, v, a[v]);
       if (b[v] > 0.0) g.add(v, t, b[v]);
-      g.scale = std::max({g.scale, a[v], b[v]});
       if (k >= 1) g.add(v, v - 1, g.inf, down[v]);
       for (const auto& e : nb[c]) {
         if (k == 0) {
@@ -253,7 +254,7 @@ std::vector<std::uint8_t> solveLemon(const ClosureGraph& g) {
   using Flow = lemon::Preflow<lemon::SmartDigraph, lemon::SmartDigraph::ArcMap<double>>;
   Flow flow(dg, cap, dg.nodeFromId(static_cast<int>(g.n)),
             dg.nodeFromId(static_cast<int>(g.n + 1)));
-  const double eps = 1e-13 * std::max(1.0, g.scale);
+  const double eps = 1e-13 * g.scale;
   flow.tolerance(lemon::Tolerance<double>(eps));
   flow.run();
   // Residual reachability on LEMON's own graph (it includes the pre-flow reverse arcs).
@@ -316,7 +317,7 @@ std::vector<std::uint8_t> solveNative(const ClosureGraph& cg) {
       g.res[ba] = cg.revCap[e];
     }
   }
-  std::vector<std::uint8_t> side = detail::maximalSourceSide(g, 1e-13 * std::max(1.0, cg.scale));
+  std::vector<std::uint8_t> side = detail::maximalSourceSide(g, 1e-13 * cg.scale);
   side.resize(n + 2, 0);
   side[s] = 1;
   return side;
@@ -365,7 +366,7 @@ std::vector<std::uint8_t> solveBoost(const ClosureGraph& input, MaxFlowBackend b
     revMap[ba] = ab;
     fwd[e] = ab;
   }
-  const double eps = 1e-13 * std::max(1.0, g.scale);
+  const double eps = 1e-13 * g.scale;
   if (backend == MaxFlowBackend::BoostBoykovKolmogorov) {
     boost::boykov_kolmogorov_max_flow(bg, g.n, g.n + 1);
   } else {

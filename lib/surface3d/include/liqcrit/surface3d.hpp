@@ -6,7 +6,10 @@
 // Construction (Wu & Chen, ICALP 2002; Li, Wu, Chen & Sonka, IEEE TPAMI 28(1), 2006): node
 // weights w(k) = c(k) - c(k-1) with c = -P, infinite arcs down each column and from (p, k) to
 // (q, k - K) for each neighbour q, a strongly connected bottom layer; the minimum closed set is a
-// minimum s-t cut (Picard 1976), and its minimal source side gives the LOWEST optimal surface.
+// minimum s-t cut (Picard 1976), and its minimal source side gives the LOWEST optimal surface
+// (the native backend reads the maximal source side of the z-mirrored graph: the same surface).
+// Impassable (masked) cells carry a big-M cost; capacities then mix M with the pressure scale,
+// so masked 3D frames are exact up to ~1e-16 M.
 // Lives in its own target so that liqcrit_core stays Eigen-only.
 #pragma once
 
