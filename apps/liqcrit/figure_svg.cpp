@@ -110,8 +110,9 @@ void writeFigureSvg(const std::string& path, const FigureInput& in) {
   const double z1 = g.z.centres.back() + 0.5 * g.z.cellWidth(nz - 1);
 
   // Layout: map panel sized to the physical aspect within limits, then the profile panel.
-  const double maxW = 520, maxH = 560, minSide = 140;
+  // Long thin layers get a wider panel so that they stay readable at their true aspect.
   const double aspect = (x1 - x0) / (z1 - z0);
+  const double maxW = aspect > 2.0 ? 720 : 520, maxH = 560, minSide = 140;
   double mapW = maxW, mapH = maxW / aspect;
   if (mapH > maxH) {
     mapH = maxH;

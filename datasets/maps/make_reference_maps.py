@@ -3,14 +3,15 @@
 
     /usr/bin/python3 datasets/maps/make_reference_maps.py
 
-band_series.nc: 60 frames of a 2D layer on the paper's fluid grid (35 rows x 24 columns of 2 mm
-cells, 70 mm x 48 mm), sigma_n = 2.4 MPa, written with xarray (netCDF-4, CF-1.8).
+band_series.nc: 60 frames of a 2D layer on the paper's fluid grid (12 rows x 35 columns of 2 mm
+cells: a layer 24 mm thick and 70 mm long, as the simulator's paper scenes), sigma_n = 2.4 MPa,
+written with xarray (netCDF-4, CF-1.8).
 Each frame is a smooth random background (sum of a few sine modes, fixed seed) plus a horizontal
 band of high excess pore pressure whose amplitude ramps up over time:
 
   frames  0-19  the band builds up; no plane reaches sigma_n
   frames 20-39  the band is flat: a planar liquefaction event (best plane >= sigma_n)
-  frames 40-59  the band turns sinuous (amplitude 8 mm, one wavelength across the layer) and its
+  frames 40-59  the band turns sinuous (amplitude 5 mm, one wavelength along the layer) and its
                 plane average drops below sigma_n while its crest line still carries more
                 than sigma_n: only a non-planar surface finds it
 
@@ -39,23 +40,23 @@ def smooth_background(nz, nx, z, x, lz, lx, amplitude):
 
 
 def band_series():
-    nz, nx, d = 35, 24, 0.002
+    nz, nx, d = 12, 35, 0.002
     z = (np.arange(nz) + 0.5) * d
     x = (np.arange(nx) + 0.5) * d
     lz, lx = nz * d, nx * d
     nt = 60
     time = np.arange(nt) * 0.005  # s
-    width = 0.004  # band half-width (Gaussian sd), m
-    z_band = 0.035
+    width = 0.0025  # band half-width (Gaussian sd), m
+    z_band = 0.012
     p = np.empty((nt, nz, nx))
     for t in range(nt):
         bg = smooth_background(nz, nx, z, x, lz, lx, 0.25e6)
         if t < 20:
             amp, wiggle = 0.6e6 + 1.0e6 * t / 19, 0.0
         elif t < 40:
-            amp, wiggle = 1.85e6 + 0.15e6 * np.sin(np.pi * (t - 20) / 19), 0.0
+            amp, wiggle = 2.0e6 + 0.15e6 * np.sin(np.pi * (t - 20) / 19), 0.0
         else:
-            amp, wiggle = 2.1e6, 0.008 * min(1.0, (t - 38) / 4)
+            amp, wiggle = 2.1e6, 0.005 * min(1.0, (t - 38) / 4)
         centre = z_band + wiggle * np.sin(2 * np.pi * x / lx)
         band = amp * np.exp(-0.5 * ((z[:, None] - centre[None, :]) / width) ** 2)
         p[t] = 0.6e6 + bg + band
