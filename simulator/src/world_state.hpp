@@ -66,12 +66,14 @@ struct World::State {
   double skin = 0.0;       // m
   double maxRadius = 0.0;  // m
   bool forcesValid = false;
+  bool forcesScattered = false;  // computeContacts already summed the grain forces
   std::unique_ptr<FluidCoupling> fluid;
   StepProfile profile;
   // Scratch reused across rebuilds (no allocation per step).
   std::vector<std::uint32_t> cellStart, cellGrains, cellOf, order, scratchId;
   std::vector<double> scratch;
-  std::vector<std::pair<std::uint64_t, double>> history;  // (id pair key, xi) at a rebuild
+  std::vector<std::uint32_t> cursor;
+  PairList oldPairs;  // the previous list during a rebuild, to carry the contact history
 };
 
 // Threads for a loop over `items` (1 below WorldOptions::parallelMinItems).

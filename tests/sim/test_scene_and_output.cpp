@@ -209,7 +209,7 @@ std::uint64_t runSmallScene(int threads, const std::string& out = "", double dur
 
 // Golden hash of the small layer scene after compaction and 2 ms of shear (x86-64, gcc,
 // -ffp-contract=off). A change means results changed: check why before updating it.
-constexpr std::uint64_t kSmallSceneGoldenHash = 9049407475447510382ull;
+constexpr std::uint64_t kSmallSceneGoldenHash = 12984447926506659651ull;
 
 TEST(Determinism, SameSeedGivesBitIdenticalStateForAnyThreadCount) {
   const std::uint64_t a = runSmallScene(1), b = runSmallScene(1);

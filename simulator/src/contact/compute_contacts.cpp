@@ -1,7 +1,11 @@
 // The pair loop: the contact law (contact_law.hpp, linear spring-dashpot + Cundall-Strack) for
 // every pair of the Verlet list, then the per-grain gather. Each pair writes only its own slots
 // and each grain sums its pairs in list order, so the result is bit-identical for any number
-// of threads.
+// of threads. (A branch-free variant of the law measured slower: a pair's touch and slide
+// outcomes change slowly, so the branches predict well.)
+#include <algorithm>
+#include <cmath>
+
 #include "../world_state.hpp"
 
 namespace liqcrit::sim {
@@ -28,6 +32,35 @@ void computeContacts(World::State& s) {
   const double* w = s.g.spin.data();
   const double* r = s.g.radius.data();
   const int nt = threadsFor(s, p.size());
+  if (nt == 1) {
+    // One thread: scatter each pair force straight onto its two grains. For every grain this
+    // adds the same terms in the same order as gatherForces (pairs where the grain is second
+    // all precede those where it is first), so the result is bit-identical to the threaded path.
+    double* gfx = s.g.fx.data();
+    double* gfz = s.g.fz.data();
+    double* gtq = s.g.torque.data();
+    std::fill(s.g.fx.begin(), s.g.fx.end(), 0.0);
+    std::fill(s.g.fz.begin(), s.g.fz.end(), 0.0);
+    std::fill(s.g.torque.begin(), s.g.torque.end(), 0.0);
+    for (long k = 0; k < np; ++k) {
+      const std::uint32_t a = pi[k], b = pj[k];
+      ContactForce f;
+      evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
+                      vz[a] - vz[b], w[a], w[b], xi[k], f);
+      fx[k] = f.fx;
+      fz[k] = f.fz;
+      ti[k] = f.ti;
+      tj[k] = f.tj;
+      gfx[a] += f.fx;
+      gfz[a] += f.fz;
+      gtq[a] += f.ti;
+      gfx[b] -= f.fx;
+      gfz[b] -= f.fz;
+      gtq[b] += f.tj;
+    }
+    s.forcesScattered = true;
+    return;
+  }
 #pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
   for (long k = 0; k < np; ++k) {
     const std::uint32_t a = pi[k], b = pj[k];
@@ -39,6 +72,7 @@ void computeContacts(World::State& s) {
     ti[k] = f.ti;
     tj[k] = f.tj;
   }
+  s.forcesScattered = false;
 }
 
 void gatherForces(World::State& s) {
@@ -56,25 +90,27 @@ void gatherForces(World::State& s) {
   double* tq = s.g.torque.data();
   const long nFree = static_cast<long>(s.nFree);
   const int nt = threadsFor(s, s.g.size());
+  if (!s.forcesScattered) {
 #pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
-  for (long g = 0; g < n; ++g) {
-    double sfx = 0.0, sfz = 0.0, st = 0.0;
-    if (g < nFree) {
-      for (std::uint32_t k = fb[g]; k < fb[g + 1]; ++k) {
-        sfx += pfx[k];
-        sfz += pfz[k];
-        st += pti[k];
+    for (long g = 0; g < n; ++g) {
+      double sfx = 0.0, sfz = 0.0, st = 0.0;
+      for (std::uint32_t q = sb[g]; q < sb[g + 1]; ++q) {  // pairs where g is second first
+        const std::uint32_t k = sp[q];
+        sfx -= pfx[k];
+        sfz -= pfz[k];
+        st += ptj[k];
       }
+      if (g < nFree) {
+        for (std::uint32_t k = fb[g]; k < fb[g + 1]; ++k) {
+          sfx += pfx[k];
+          sfz += pfz[k];
+          st += pti[k];
+        }
+      }
+      fx[g] = sfx;
+      fz[g] = sfz;
+      tq[g] = st;
     }
-    for (std::uint32_t q = sb[g]; q < sb[g + 1]; ++q) {
-      const std::uint32_t k = sp[q];
-      sfx -= pfx[k];
-      sfz -= pfz[k];
-      st += ptj[k];
-    }
-    fx[g] = sfx;
-    fz[g] = sfz;
-    tq[g] = st;
   }
   // Top wall resultant, in grain order (fixed).
   double wx = 0.0, wz = 0.0;

@@ -2,7 +2,7 @@
 // periodic in x, rebuilt when some grain has moved more than skin/2 since the last build (then
 // no pair can have come into contact unlisted). At each rebuild the free grains are sorted by
 // cell (row-major in z, x) so that neighbours sit close in memory, and the tangential contact
-// history is carried over by permanent grain ids.
+// history is carried over through the permutation.
 // Reference: Allen & Tildesley, Computer Simulation of Liquids (2nd ed., 2017), section 5.3.
 #include <algorithm>
 #include <cmath>
@@ -14,11 +14,6 @@
 namespace liqcrit::sim {
 
 namespace {
-
-std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
 
 double wrap(double x, double lx) {
   x -= lx * std::floor(x / lx);
@@ -33,6 +28,20 @@ bool bothWalls(const World::State& s, std::size_t a, std::size_t b) {
 double imageShift(double dx, double lx) {
   if (dx > 0.5 * lx) return -lx;
   if (dx < -0.5 * lx) return lx;
+  return 0.0;
+}
+
+// The tangential history of new pair (a, b) (indices after the re-sort) in the previous list:
+// the old index of free grain a is order[a] (walls keep theirs); the pair was stored under
+// either grain as first, so both short per-grain ranges are scanned.
+double previousHistory(const World::State& s, std::uint32_t a, std::uint32_t b) {
+  const PairList& old = s.oldPairs;
+  const std::uint32_t oa = a < s.nFree ? s.order[a] : a;
+  const std::uint32_t ob = b < s.nFree ? s.order[b] : b;
+  for (std::uint32_t k = old.firstBegin[oa]; k < old.firstBegin[oa + 1]; ++k)
+    if (old.j[k] == ob) return old.xi[k];
+  for (std::uint32_t q = old.secondBegin[oa]; q < old.secondBegin[oa + 1]; ++q)
+    if (old.i[old.secondPair[q]] == ob) return old.xi[old.secondPair[q]];
   return 0.0;
 }
 
@@ -62,11 +71,15 @@ void rebuildNeighbours(World::State& s) {
   const std::size_t n = g.size();
   const double lx = s.lx;
 
-  // 1. Keep the history of touching pairs, keyed by permanent ids.
-  s.history.clear();
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (p.xi[k] != 0.0) s.history.emplace_back(pairKey(g.id[p.i[k]], g.id[p.j[k]]), p.xi[k]);
-  std::sort(s.history.begin(), s.history.end());
+  // 1. Keep the previous list (indices before the re-sort) to carry the contact history over.
+  PairList& old = s.oldPairs;
+  std::swap(old.i, p.i);
+  std::swap(old.j, p.j);
+  std::swap(old.xi, p.xi);
+  std::swap(old.firstBegin, p.firstBegin);
+  std::swap(old.secondBegin, p.secondBegin);
+  std::swap(old.secondPair, p.secondPair);
+  const bool haveOld = old.firstBegin.size() == n + 1;
 
   // 2. Wrap x into [0, lx) and lay the cell grid over the current extent.
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
@@ -93,8 +106,8 @@ void rebuildNeighbours(World::State& s) {
   for (std::size_t c = 0; c < ncell; ++c) s.cellStart[c + 1] += s.cellStart[c];
   s.order.resize(s.nFree);
   {
-    s.cellGrains.assign(s.cellStart.begin(), s.cellStart.end() - 1);  // fill cursors
-    for (std::size_t k = 0; k < s.nFree; ++k) s.order[s.cellGrains[s.cellOf[k]]++] = k;
+    s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
+    for (std::size_t k = 0; k < s.nFree; ++k) s.order[s.cursor[s.cellOf[k]]++] = k;
   }
   g.permuteFront(s.order, s.scratch, s.scratchId);
 
@@ -104,8 +117,8 @@ void rebuildNeighbours(World::State& s) {
   for (std::size_t c = 0; c < ncell; ++c) s.cellStart[c + 1] += s.cellStart[c];
   s.cellGrains.resize(n);
   {
-    s.order.assign(s.cellStart.begin(), s.cellStart.end() - 1);  // reuse as cursors
-    for (std::size_t k = 0; k < n; ++k) s.cellGrains[s.order[s.cellOf[k]]++] = k;
+    s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) s.cellGrains[s.cursor[s.cellOf[k]]++] = k;
   }
 
   // 5. Pairs: each free grain i against grains j > i in the 3 x 3 cells around it.
@@ -123,7 +136,8 @@ void rebuildNeighbours(World::State& s) {
       const long z = cz + dz;
       if (z < 0 || z >= ncz) continue;
       for (int q = 0; q < ndx; ++q) {
-        const long xcell = ((cx + dxs[dxStart + q]) % ncx + ncx) % ncx;
+        long xcell = cx + dxs[dxStart + q];
+        xcell += xcell < 0 ? ncx : (xcell >= ncx ? -ncx : 0);
         const std::uint32_t c = static_cast<std::uint32_t>(z * ncx + xcell);
         for (std::uint32_t m = s.cellStart[c]; m < s.cellStart[c + 1]; ++m) {
           const std::uint32_t b = s.cellGrains[m];
@@ -158,10 +172,7 @@ void rebuildNeighbours(World::State& s) {
     const double ma = g.mass[a];
     const double reduced = b < s.nFree ? ma * g.mass[b] / (ma + g.mass[b]) : ma;
     p.gammaN[k] = s.scales.law.gammaN(reduced);
-    const std::uint64_t key = pairKey(g.id[a], g.id[b]);
-    auto it = std::lower_bound(s.history.begin(), s.history.end(),
-                               std::make_pair(key, -std::numeric_limits<double>::infinity()));
-    p.xi[k] = (it != s.history.end() && it->first == key) ? it->second : 0.0;
+    p.xi[k] = haveOld ? previousHistory(s, a, b) : 0.0;
     p.secondBegin[b + 1] += 1;
   }
   for (std::size_t k = 0; k < n; ++k) p.secondBegin[k + 1] += p.secondBegin[k];

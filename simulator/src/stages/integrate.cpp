@@ -50,7 +50,7 @@ void integratePositions(World::State& s) {
   const double* tq = g.torque.data();
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
-  const int nt = threadsFor(s, s.nFree);
+  const int nt = threadsFor(s, s.nFree / 8);  // ~3 ns per grain: threads pay late
 #pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
   for (long k = 0; k < n; ++k) {
     vx[k] += h * fx[k] * im[k];
@@ -86,7 +86,7 @@ void integrateVelocities(World::State& s) {
   const double* tq = g.torque.data();
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
-  const int nt = threadsFor(s, s.nFree);
+  const int nt = threadsFor(s, s.nFree / 8);  // ~3 ns per grain: threads pay late
 #pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
   for (long k = 0; k < n; ++k) {
     vx[k] += h * fx[k] * im[k];
