@@ -22,14 +22,12 @@ using detail::kImpassable;
 using detail::SurfaceProblem;
 
 // Best 2D surface average over a derived (z, along) field given as [k][a] values with NaN for
-// impassable cells.
-double best2D(const Axis& z, const Axis& along, bool periodic, int k, std::vector<double>& values,
+// impassable cells; `search` carries the slope bound and periodicity of that direction.
+double best2D(const Axis& z, const Axis& along, std::vector<double>& values,
               GraphSurfaceSearch2D& search) {
   Grid g;
   g.z = z;
   g.x = along;
-  g.x.periodic = periodic;
-  (void)k;
   const SurfaceResult& r = search.run(FieldView{&g, values.data()});
   return r.admissible ? r.average : kImpassable;
 }
@@ -84,8 +82,8 @@ void threeDBounds(const SurfaceProblem& p, SurfaceBounds& b) {
       vy[k * ny + j] = valueOrNaN(s / static_cast<double>(nx));
     }
   }
-  const double lx = best2D(g.z, g.x, p.periodicX, p.kx, vx, sx);
-  const double ly = best2D(g.z, g.y, p.periodicY, p.ky, vy, sy);
+  const double lx = best2D(g.z, g.x, vx, sx);
+  const double ly = best2D(g.z, g.y, vy, sy);
   b.invariantLower = std::max(lx, ly) == kImpassable ? kMissing : std::max(lx, ly);
   // Decoupled rows: every x-row (fixed j) alone, and every y-row (fixed i) alone.
   double ux = 0.0, uy = 0.0;
@@ -93,13 +91,13 @@ void threeDBounds(const SurfaceProblem& p, SurfaceBounds& b) {
     for (std::size_t k = 0; k < nz; ++k)
       for (std::size_t i = 0; i < nx; ++i)
         vx[k * nx + i] = valueOrNaN(p.value[(j * nx + i) * nz + k]);
-    ux += best2D(g.z, g.x, p.periodicX, p.kx, vx, sx);
+    ux += best2D(g.z, g.x, vx, sx);
   }
   for (std::size_t i = 0; i < nx; ++i) {
     for (std::size_t k = 0; k < nz; ++k)
       for (std::size_t j = 0; j < ny; ++j)
         vy[k * ny + j] = valueOrNaN(p.value[(j * nx + i) * nz + k]);
-    uy += best2D(g.z, g.y, p.periodicY, p.ky, vy, sy);
+    uy += best2D(g.z, g.y, vy, sy);
   }
   const double u = std::min(ux / static_cast<double>(ny), uy / static_cast<double>(nx));
   b.decoupledUpper = u == kImpassable ? kMissing : u;
