@@ -8,7 +8,7 @@ preset=${1:-release}
 packages=(build-essential cmake pkg-config libeigen3-dev libhdf5-dev libnetcdf-dev
   libnetcdf-c++4-dev netcdf-bin hdf5-tools libfftw3-dev libboost-program-options-dev
   libboost-graph-dev libgtest-dev libbenchmark-dev python3 python3-numpy python3-netcdf4
-  python3-h5py python3-xarray liblemon-dev python3-skimage)
+  python3-h5py python3-xarray liblemon-dev python3-skimage lammps)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
