@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/sim/fluid/world_stage.hpp"
 #include "liqcrit/sim/fluid_stage.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/protocol.hpp"
@@ -166,6 +167,7 @@ int runSimulate(int argc, char** argv) {
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
   const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
   const std::string sceneText = sim::formatScene(scene);
+  sim::fluid::checkSceneFluid(scene);  // refuse an unstable fluid before compaction starts
   const bool quiet = vm.count("quiet") > 0;
   sim::WorldOptions wo;
   wo.threads = threads;
@@ -208,10 +210,14 @@ int runSimulate(int argc, char** argv) {
       if (!os) throw InputError("output.packing " + scene.output.packing + ": cannot write");
     }
   }
-  world->setFluidCoupling(sim::makeFluidStage(scene, *world));
+  std::unique_ptr<sim::FluidCoupling> fluidStage = sim::makeFluidStage(scene, *world);
+  sim::FluidCoupling* fluid = fluidStage.get();
+  if (fluid && !quiet) std::fprintf(stderr, "%s\n", sim::fluid::describeFluidStage(*fluid).c_str());
+  world->setFluidCoupling(std::move(fluidStage));
 
   std::unique_ptr<sim::RunFile> file;
   if (!out.empty()) file = std::make_unique<sim::RunFile>(out, *world, sceneText);
+  if (file && fluid) sim::fluid::addFluidOutputs(*fluid, *file, *world);
   Observer obs(file.get(), progress, scene.shear.duration);
   obs.startSteps_ = world->stepCount();
   progress.reset(0);

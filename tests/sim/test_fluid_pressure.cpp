@@ -150,6 +150,7 @@ TEST(FluidUndrained, GridCompactionFollowsTheLogFormulaAtFirstOrder) {
       FluidOptions o;
       o.storage = StoragePorosity::Porosity2D;
       o.porosityMin = 0.01;
+      o.coefficientTolerance = 0.0;  // refresh every step: the first-order check below
       o.permeability.model = PermeabilityModel::Imposed;
       o.permeability.imposed = jitter ? 1e-9 : 1e-14;  // uniform source: any k gives uniform P
       Compaction c(4, 6, 0.78, jitter);
@@ -175,11 +176,40 @@ TEST(FluidUndrained, GridCompactionFollowsTheLogFormulaAtFirstOrder) {
   }
 }
 
+TEST(FluidUndrained, FrozenCoefficientsStayWithinTheirTolerance) {
+  // Coefficients refreshed only on a relative change > tol: fewer refactorisations, and the
+  // pressure differs from the every-step refresh by about tol (the stale beta Phi, dz, k).
+  double reference = 0.0;
+  for (const double tol : {0.0, 1e-3}) {
+    FluidOptions o;
+    o.porosityMin = 0.01;
+    o.coefficientTolerance = tol;
+    o.solver = PressureSolverKind::DirectReuse;
+    o.permeability.model = PermeabilityModel::Imposed;  // CK k moves ~11x faster than Phi
+    o.permeability.imposed = 1e-12;
+    Compaction c(4, 6, 0.78, true);
+    const double h1 = 0.99 * c.h0, tEnd = 1e-3, hdot = (h1 - c.h0) / tEnd;
+    GridPressureModel m(o, c.grid);
+    const int steps = 200;
+    for (int s = 1; s <= steps; ++s)
+      m.advance(c.grains.view(), c.at(c.h0 + hdot * tEnd * s / steps, hdot), tEnd / steps);
+    if (tol == 0.0) {
+      reference = m.meanPressure();
+      EXPECT_EQ(m.coefficientRefreshes(), steps);
+    } else {
+      EXPECT_LT(m.coefficientRefreshes(), steps / 5);
+      EXPECT_TRUE(relClose(m.meanPressure(), reference, 2.0 * tol));
+      EXPECT_FALSE(relClose(m.meanPressure(), reference, 1e-9));  // it did change something
+    }
+  }
+}
+
 TEST(FluidUndrained, LumpedIsExactFor2DStorageAndMatchesQuadratureFor3D) {
   for (const auto storage : {StoragePorosity::Porosity2D, StoragePorosity::Porosity3D}) {
     FluidOptions o;
     o.storage = storage;
     o.porosityMin = 0.01;
+    o.coefficientTolerance = 0.0;
     // Cell-centred grains keep a uniform solid fraction under affine compaction, so the cell
     // mean of Phi_3D is Phi_3D of the mean (jittered grains for the exact 2D case).
     const bool twoD = storage == StoragePorosity::Porosity2D;
@@ -218,6 +248,7 @@ TEST(FluidUndrained, LumpedAndGridAgreeWhenDiffusionIsFast) {
     o.porosityMin = 0.01;
     o.permeability.model = PermeabilityModel::Imposed;
     o.permeability.imposed = 1e-9;
+    o.coefficientTolerance = 0.0;
     Compaction c(6, 8, 0.8, true);
     GridPressureModel grid(o, c.grid);
     LumpedPressureModel lumped(o, c.grid, c.grains.view());

@@ -45,16 +45,24 @@ void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p
 void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
                     const std::vector<double>& gz, const std::vector<double>& solidFraction,
                     const GrainsView& grains, GrainForcesOut out) {
+  // Per cell grad P / rho once; a cell a grain deposits on has rho >= w V / A > 0 unless w = 0,
+  // so an empty cell (rho = 0) never receives weight and its value is irrelevant.
+  thread_local std::vector<double> ax, az;
+  ax.resize(grid.cells());
+  az.resize(grid.cells());
+  for (std::size_t c = 0; c < grid.cells(); ++c) {
+    const double rho = solidFraction[c];
+    ax[c] = rho > 0.0 ? gx[c] / rho : 0.0;
+    az[c] = rho > 0.0 ? gz[c] / rho : 0.0;
+  }
+  const TentKernel kernel(grid);
   for (std::size_t p = 0; p < grains.count; ++p) {
     const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
-    const TentStencil s = tentStencil(grid, grains.x[p], grains.z[p]);
+    const TentStencil s = kernel(grains.x[p], grains.z[p]);
     double fx = 0.0, fz = 0.0;
     for (int j = 0; j < 4; ++j) {
-      const double rho = solidFraction[s.cell[j]];
-      // A cell this grain deposits on has rho >= w V / A > 0 unless w == 0.
-      if (s.weight[j] == 0.0 || rho <= 0.0) continue;
-      fx -= s.weight[j] * gx[s.cell[j]] / rho;
-      fz -= s.weight[j] * gz[s.cell[j]] / rho;
+      fx -= s.weight[j] * ax[s.cell[j]];
+      fz -= s.weight[j] * az[s.cell[j]];
     }
     out.fx[p] += v * fx;
     out.fz[p] += v * fz;

@@ -66,6 +66,11 @@ void FluidOptions::validate() const {
   if (porosityMin >= porosityMax) problems.push_back("fluid.porosity_min >= fluid.porosity_max");
   requireRange(problems, "cell_size", cellSize, 1e-7, 10.0, "m");
   requireRange(problems, "solver_tolerance", cgRelTolerance, 1e-16, 1e-2, "relative residual");
+  requireRange(problems, "coefficient_tolerance", coefficientTolerance, 0.0, 0.1,
+               "relative change before the matrix is refreshed");
+  if (substeps < 0 || substeps > 1000)
+    problems.push_back("fluid.substeps = " + std::to_string(substeps) +
+                       ": must be in [0, 1000] (0 = automatic)");
   if (cgMaxIterations < 1) problems.push_back("fluid.solver_max_iterations must be >= 1");
   requireRange(problems, "lumped_ratio_max", lumpedRatioMax, 0.0, 1e6, "dimensionless");
   if (!std::isfinite(bottomPressure) || !std::isfinite(topPressure))

@@ -37,22 +37,51 @@ void GridPressureModel::deposit(const GrainsView& grains, const WallsState& wall
   computeSolidDivergence(grid_, solid_, walls, divergence_);
 }
 
+namespace {
+
+// max_c |a_c - b_c| / |b_c|
+double maxRelativeChange(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t c = 0; c < a.size(); ++c)
+    m = std::max(m, std::abs(a[c] - b[c]) / std::max(std::abs(b[c]), 1e-300));
+  return m;
+}
+
+}  // namespace
+
 void GridPressureModel::solve(const WallsState& walls, double dt) {
   (void)walls;
   const std::size_t n = grid_.cells();
-  computePermeability(options_, solid_.solidFraction, k_);
-  storage_.resize(n);
+  computePermeability(options_, solid_.solidFraction, kFresh_);
+  storageFresh_.resize(n);
   for (std::size_t c = 0; c < n; ++c)
-    storage_[c] = options_.compressibility * storagePorosity(options_, solid_.solidFraction[c]);
+    storageFresh_[c] =
+        options_.compressibility * storagePorosity(options_, solid_.solidFraction[c]);
+  const double tol = options_.coefficientTolerance;
+  const bool refresh = !matrixValid_ || tol <= 0.0 || std::abs(dt - matrixDt_) > tol * matrixDt_ ||
+                       std::abs(grid_.dz() - matrixGrid_.dz()) > tol * matrixGrid_.dz() ||
+                       maxRelativeChange(kFresh_, k_) > tol ||
+                       maxRelativeChange(storageFresh_, storage_) > tol;
   const WallPressures wp = wallPressures();
-  computeTransmissibilities(grid_, k_, options_.viscosity, wp.drainedBottom, wp.drainedTop, faces_);
-  system_.assemble(grid_, storage_, faces_, divergence_, wp, dt, pressure_);
+  if (refresh) {
+    k_.swap(kFresh_);
+    storage_.swap(storageFresh_);
+    matrixGrid_ = grid_;
+    matrixDt_ = dt;
+    matrixValid_ = true;
+    ++refreshes_;
+    computeTransmissibilities(grid_, k_, options_.viscosity, wp.drainedBottom, wp.drainedTop,
+                              faces_);
+  }
+  // Between refreshes the matrix (and its factorisation) stays that of the last refresh; the
+  // step length used is the refreshed one, within the tolerance of the true one.
+  system_.assemble(matrixGrid_, storage_, faces_, divergence_, wp, matrixDt_, pressure_);
 
   x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
   solver_.solve(system_, x_);
 
   // Volume balance: storage change + source + wall outflow = 0 (the Laplacian sums to zero).
-  const double area = grid_.cellArea();
+  const double area = matrixGrid_.cellArea();
   double residual = 0.0, scale = 0.0;
   for (std::size_t c = 0; c < n; ++c) {
     const double store =

@@ -25,13 +25,20 @@ void LumpedPressureModel::advance(const GrainsView& grains, const WallsState& wa
   if (options_.storage == StoragePorosity::Porosity2D) {
     pressure_ -= std::log((area1 - solidArea_) / (area0 - solidArea_)) / beta;
   } else {
-    // Mean of Phi_3D over the deposited cells (as the grid model's sum of beta Phi_c A_c), at
-    // the end of the step: Phi_3D is non-linear in the local solid fraction, so Phi_3D of the
-    // mean solid fraction would differ from it in a heterogeneous packing.
-    depositSolid(grid_, grains, solid_);
-    double phi = 0.0;
-    for (double rho : solid_.solidFraction) phi += storagePorosity(options_, rho);
-    phi /= static_cast<double>(solid_.solidFraction.size());
+    // Mean of Phi_3D over the deposited cells (as the grid model's sum of beta Phi_c A_c):
+    // Phi_3D is non-linear in the local solid fraction, so Phi_3D of the mean solid fraction
+    // would differ from it in a heterogeneous packing. Re-deposited only when the area has
+    // changed by more than coefficientTolerance / 3 since (Phi_3D moves about 3x faster than
+    // the area), which keeps the stale storage within the tolerance and the step O(1).
+    if (!(phi3DArea_ > 0.0) ||
+        std::abs(area1 - phi3DArea_) > options_.coefficientTolerance / 3.0 * phi3DArea_) {
+      depositSolid(grid_, grains, solid_);
+      phi3D_ = 0.0;
+      for (double rho : solid_.solidFraction) phi3D_ += storagePorosity(options_, rho);
+      phi3D_ /= static_cast<double>(solid_.solidFraction.size());
+      phi3DArea_ = area1;
+    }
+    const double phi = phi3D_;
     pressure_ -= std::log(area1 / area0) / (beta * phi);
   }
 }

@@ -20,9 +20,10 @@ void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& 
   out.ux.assign(n, 0.0);
   out.uz.assign(n, 0.0);
   // Accumulate sum w V (in solidFraction) and sum w V v (in ux, uz), then normalise.
+  const TentKernel kernel(grid);
   for (std::size_t p = 0; p < grains.count; ++p) {
     const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
-    const TentStencil s = tentStencil(grid, grains.x[p], grains.z[p]);
+    const TentStencil s = kernel(grains.x[p], grains.z[p]);
     for (int j = 0; j < 4; ++j) {
       const double wv = s.weight[j] * v;
       out.solidFraction[s.cell[j]] += wv;

@@ -95,6 +95,8 @@ struct ShearDef {
 
 enum class FluidModel { kNone, kLumped, kGrid, kAuto };
 enum class FluidBoundary { kDrained, kUndrained };
+enum class FluidStorage { k2D, k3D };
+enum class FluidSolver { kAuto, kDirect, kDirectReuse, kCg, kFftPcg };
 
 // Pore-fluid keys. Parsed and stored here; used by the fluid stage (simulator/src/fluid/).
 struct FluidDef {
@@ -110,6 +112,21 @@ struct FluidDef {
   double compressibility = 4.5e-10;
   /// fluid.grid_spacing (m): pressure grid cell, about two grain diameters.
   double grid_spacing = 2e-3;
+  /// fluid.storage_porosity: 2d | 3d, the porosity in beta*Phi (docs/fluid.md; 3d: the
+  /// 3D-equivalent porosity of the Carman-Kozeny mapping).
+  FluidStorage storage_porosity = FluidStorage::k3D;
+  /// fluid.kozeny_constant: C in k = d^2 Phi^3 / (C (1 - Phi)^2), d = grains.diameter_mean.
+  double kozeny_constant = 180.0;
+  /// fluid.lumped_ratio_max: fluid.model = auto runs the lumped model for a sealed layer when
+  /// tau_1 / dt is at most this (tau_1 the decay time of the slowest pressure mode).
+  double lumped_ratio_max = 1.0;
+  /// fluid.solver: auto | direct | direct-reuse | cg | fft-pcg (pressure linear solver).
+  FluidSolver solver = FluidSolver::kAuto;
+  /// fluid.substeps: advance the fluid every this many DEM steps (0: automatic).
+  int substeps = 0;
+  /// fluid.coefficient_tolerance: relative change of k, beta Phi, dz or dt before the pressure
+  /// matrix is refreshed and refactorised (0: every fluid step).
+  double coefficient_tolerance = 1e-3;
 };
 
 struct OutputDef {

@@ -24,7 +24,7 @@ enum class PressureSolverKind { Auto, Direct, DirectReuse, ConjugateGradient, Ff
 struct PermeabilityOptions {
   PermeabilityModel model = PermeabilityModel::CarmanKozeny;
   double imposed = 1e-14;         // m^2, used when model == Imposed (paper's drained run)
-  double grainDiameter = 2e-3;    // m, mean grain diameter d in k = d^2 Phi^3 / (C (1-Phi)^2)
+  double grainDiameter = 1e-3;    // m, mean grain diameter d in k = d^2 Phi^3 / (C (1-Phi)^2)
   double kozenyConstant = 180.0;  // C, dimensionless (Carman 1937 for spheres)
   double minimum = 1e-20;         // m^2, clamp: no cell less permeable (keeps the matrix regular)
   double maximum = 1e-8;          // m^2, clamp: near-empty cells do not short-circuit the grid
@@ -40,10 +40,19 @@ struct FluidOptions {
   double viscosity = 1e-3;           // eta, Pa s (water)
   StoragePorosity storage = StoragePorosity::Porosity3D;
   PermeabilityOptions permeability;
-  double cellSize = 4e-3;    // m, target pressure cell (about two grain diameters)
+  double cellSize = 2e-3;    // m, target pressure cell (about two grain diameters)
   double porosityMin = 0.1;  // clamp of the 2D porosity used in k and beta*Phi (sphere: 0.1)
   double porosityMax = 0.9;  // upper clamp (sphere: 0.9)
   PressureSolverKind solver = PressureSolverKind::Auto;
+  // The matrix coefficients (k, beta Phi, cell height, dt) are refreshed, and the matrix
+  // refactorised, only when one of them has changed by more than this relative amount since the
+  // last refresh (0: every step). Between refreshes only the right-hand side (source, P^n)
+  // changes, so the direct solver reuses its factorisation.
+  double coefficientTolerance = 1e-3;
+  // The fluid is advanced every `substeps` DEM steps with dt_f = substeps * dt and the grains'
+  // mean velocity over the interval (world_stage.cpp); 0 or 1 = every step. N > 1 holds the
+  // fluid force for N steps, which is anti-damped on stiff couplings and checked before use.
+  int substeps = 0;
   double cgRelTolerance = 1e-12;  // relative residual of the iterative solvers
   int cgMaxIterations = 2000;
   // Auto model choice: lumped when both walls are undrained and the slowest pressure mode

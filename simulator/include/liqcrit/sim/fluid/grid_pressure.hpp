@@ -44,6 +44,7 @@ class GridPressureModel final : public PorePressureModel {
   const std::vector<double>& gradZ() const { return gz_; }
   const PressureSystem& system() const { return system_; }
   const PressureLinearSolver& solver() const { return solver_; }
+  int coefficientRefreshes() const { return refreshes_; }
   WallPressures wallPressures() const;
   // Volume balance of the last step (m^2/s per metre): sum_c beta Phi_c A_c dP_c/dt + s_c A_c
   // minus the wall inflow; zero up to solver tolerance (mass conservation diagnostic).
@@ -58,6 +59,12 @@ class GridPressureModel final : public PorePressureModel {
   SolidFields solid_;
   std::vector<double> k_, storage_, divergence_, pressure_, gx_, gz_;
   FaceTransmissibilities faces_;
+  // Coefficients of the current matrix (coefficientTolerance) and the fresh values.
+  std::vector<double> kFresh_, storageFresh_;
+  FluidGrid matrixGrid_;
+  double matrixDt_ = 0.0;
+  bool matrixValid_ = false;
+  int refreshes_ = 0;
   PressureSystem system_;
   PressureLinearSolver solver_;
   Eigen::VectorXd x_;

@@ -44,6 +44,7 @@ class LumpedPressureModel final : public PorePressureModel {
   FluidOptions options_;
   FluidGrid grid_;     // its walls follow the layer; used for the output maps only
   SolidFields solid_;  // scratch for the Phi_3D mean
+  double phi3D_ = 0.0, phi3DArea_ = 0.0;
   double solidArea_ = 0.0;
   double pressure_ = 0.0;
 };

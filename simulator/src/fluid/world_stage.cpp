@@ -1,0 +1,320 @@
+// The pore fluid as the World's fluid stage, and its run-file outputs (world_stage.hpp).
+// The part of a disc of radius r inside a wall line at signed distance h (inside > 0) has area
+//   A(h) = r^2 acos(-h / r) + h sqrt(r^2 - h^2)       for |h| < r (pi r^2 for h >= r, 0 below)
+// so a wall grain centred on the line counts half. Units: m, m^2.
+#include "liqcrit/sim/fluid/world_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "../world_state.hpp"
+#include "liqcrit/error.hpp"
+#include "liqcrit/sim/fluid/pore_pressure_model.hpp"
+#include "liqcrit/sim/fluid/stability.hpp"
+
+namespace liqcrit::sim::fluid {
+
+FluidOptions fluidOptionsFromScene(const SceneDef& scene) {
+  const FluidDef& f = scene.fluid;
+  FluidOptions o;
+  switch (f.model) {
+    case sim::FluidModel::kNone:
+      o.model = FluidModel::None;
+      break;
+    case sim::FluidModel::kLumped:
+      o.model = FluidModel::Lumped;
+      break;
+    case sim::FluidModel::kGrid:
+      o.model = FluidModel::Grid;
+      break;
+    case sim::FluidModel::kAuto:
+      o.model = FluidModel::Auto;
+      break;
+  }
+  o.bottom = o.top = f.boundary == sim::FluidBoundary::kDrained ? FluidBoundary::Drained
+                                                                : FluidBoundary::Undrained;
+  o.compressibility = f.compressibility;
+  o.viscosity = f.viscosity;
+  o.storage = f.storage_porosity == FluidStorage::k2D ? StoragePorosity::Porosity2D
+                                                      : StoragePorosity::Porosity3D;
+  o.permeability.model =
+      f.permeability_carman_kozeny ? PermeabilityModel::CarmanKozeny : PermeabilityModel::Imposed;
+  if (!f.permeability_carman_kozeny) o.permeability.imposed = f.permeability;
+  o.permeability.grainDiameter = scene.grains.diameter_mean;
+  o.permeability.kozenyConstant = f.kozeny_constant;
+  o.cellSize = f.grid_spacing;
+  o.lumpedRatioMax = f.lumped_ratio_max;
+  o.substeps = f.substeps;
+  o.coefficientTolerance = f.coefficient_tolerance;
+  switch (f.solver) {
+    case FluidSolver::kAuto:
+      o.solver = PressureSolverKind::Auto;
+      break;
+    case FluidSolver::kDirect:
+      o.solver = PressureSolverKind::Direct;
+      break;
+    case FluidSolver::kDirectReuse:
+      o.solver = PressureSolverKind::DirectReuse;
+      break;
+    case FluidSolver::kCg:
+      o.solver = PressureSolverKind::ConjugateGradient;
+      break;
+    case FluidSolver::kFftPcg:
+      o.solver = PressureSolverKind::FftPcg;
+      break;
+  }
+  return o;
+}
+
+namespace {
+
+double areaInside(double r, double h) {
+  if (h >= r) return std::numbers::pi * r * r;
+  if (h <= -r) return 0.0;
+  return r * r * std::acos(-h / r) + h * std::sqrt(r * r - h * h);
+}
+
+// Coupling stability at the scene's step and lightest grain, with fluid step dtFluid.
+bool couplingStable(const SceneDef& scene, const FluidOptions& o, const ContactScales& scales,
+                    double porosity, double dtFluid, std::string* message) {
+  CouplingCheck check;
+  check.dt = dtFluid;
+  check.minGrainMass = scales.massMin;
+  check.minGrainRadius = 0.5 * scene.grains.diameter_min;
+  check.cellSize = o.cellSize;
+  check.porosity = std::clamp(porosity, o.porosityMin, o.porosityMax);
+  try {
+    checkStability(o, check);
+    return true;
+  } catch (const InputError& e) {
+    if (message) *message = std::string("scene [fluid]: ") + e.what();
+    return false;
+  }
+}
+
+// Sub-cycling (fluid.substeps = N > 1): P and the grain forces are held for N steps. A held
+// (delayed) restoring force F(t) = -k x(t - tau) ~ -k x + k tau v is anti-damped with growth
+// rate omega_f^2 tau / 2, tau ~ N dt / 2: in the paper's drained layer (k = 1e-14 m^2) N = 4
+// already blew the layer apart, while N = 1 is stable. So automatic (0) means 1, and N > 1 is
+// accepted only when the coupling check passes at 10 N dt (then omega_f N dt <~ 0.1).
+int chooseSubsteps(const SceneDef& scene, const FluidOptions& o, const World& world) {
+  if (o.substeps <= 1) return 1;
+  std::string message;
+  if (!couplingStable(scene, o, world.scales(), world.diagnostics().porosity,
+                      10.0 * o.substeps * world.timeStep(), &message))
+    throw InputError("fluid.substeps = " + std::to_string(o.substeps) +
+                     ": held fluid forces would be anti-damped (" + message +
+                     " at 10 x substeps x dt); use fluid.substeps = 1");
+  return o.substeps;
+}
+
+class WorldFluidStage final : public FluidCoupling {
+ public:
+  WorldFluidStage(const SceneDef& scene, const FluidOptions& options, World& world)
+      : options_(options) {
+    const World::State& s = world.state();
+    const WallsState walls{s.bottomZ, s.top.z, 0.0, s.top.vz};
+    const GrainView g = world.grains();
+    view(g, walls, g.vx, g.vz);
+    dt_ = world.timeStep();
+    choice_ = chooseModel(options_, view_, walls, s.lx, dt_);
+    model_ = makePorePressureModel(options_, view_, walls, s.lx, dt_);
+    substeps_ = chooseSubsteps(scene, options_, world);
+    // Positions at the last fluid update, by permanent grain id.
+    std::uint32_t maxId = 0;
+    for (std::size_t k = 0; k < g.count; ++k) maxId = std::max(maxId, g.id[k]);
+    lastX_.assign(maxId + 1, 0.0);
+    lastZ_.assign(maxId + 1, 0.0);
+    forceX_.assign(maxId + 1, 0.0);
+    forceZ_.assign(maxId + 1, 0.0);
+    remember(g, walls);
+    lx_ = s.lx;
+  }
+
+  void addForces(FluidStepContext& ctx) override {
+    const GrainView& g = ctx.grains;
+    if (++sinceUpdate_ == substeps_) update(ctx);
+    for (std::size_t k = 0; k < g.freeCount; ++k) {
+      g.fx[k] += forceX_[g.id[k]];
+      g.fz[k] += forceZ_[g.id[k]];
+    }
+    ctx.topWallForceZ += topForce_;
+  }
+
+  const PorePressureModel& model() const { return *model_; }
+  const ModelChoice& choice() const { return choice_; }
+  int substeps() const { return substeps_; }
+  // Grains at the last fluid update (for the porosity map).
+  const GrainsView& grains() const { return view_; }
+
+ private:
+  // One fluid step over the last `substeps_` DEM steps, with the grains' mean velocity over
+  // that interval (displacement / interval: exact pore-area bookkeeping, smooth in time; equal
+  // to the half-step velocity when substeps = 1).
+  void update(FluidStepContext& ctx) {
+    const GrainView& g = ctx.grains;
+    const double interval = substeps_ * ctx.dt;
+    velX_.resize(g.count);
+    velZ_.resize(g.count);
+    for (std::size_t k = 0; k < g.count; ++k) {
+      double dx = g.x[k] - lastX_[g.id[k]];
+      dx -= lx_ * std::round(dx / lx_);  // x is re-wrapped at neighbour rebuilds
+      velX_[k] = dx / interval;
+      velZ_[k] = (g.z[k] - lastZ_[g.id[k]]) / interval;
+    }
+    const WallsState walls{ctx.bottomZ, ctx.topZ, (ctx.bottomZ - lastBottomZ_) / interval,
+                           (ctx.topZ - lastTopZ_) / interval};
+    view(g, walls, velX_.data(), velZ_.data());
+    model_->advance(view_, walls, interval);
+    fx_.assign(g.count, 0.0);
+    fz_.assign(g.count, 0.0);
+    model_->addGrainForces(view_, GrainForcesOut{fx_.data(), fz_.data()});
+    // Wall grains are not integrated: the top wall's share goes to the wall's resultant.
+    const double middle = 0.5 * (ctx.bottomZ + ctx.topZ);
+    double onTopGrains = 0.0;
+    for (std::size_t k = 0; k < g.count; ++k) {
+      forceX_[g.id[k]] = fx_[k];
+      forceZ_[g.id[k]] = fz_[k];
+      if (k >= g.freeCount && g.z[k] > middle) onTopGrains += fz_[k];
+    }
+    topForce_ = model_->topWallForce() + onTopGrains;
+    remember(g, walls);
+    sinceUpdate_ = 0;
+  }
+
+  void remember(const GrainView& g, const WallsState& walls) {
+    for (std::size_t k = 0; k < g.count; ++k) {
+      lastX_[g.id[k]] = g.x[k];
+      lastZ_[g.id[k]] = g.z[k];
+    }
+    lastBottomZ_ = walls.zBottom;
+    lastTopZ_ = walls.zTop;
+  }
+
+  // The fluid's view of the grains: radii reduced to the area inside [zBottom, zTop].
+  void view(const GrainView& g, const WallsState& walls, const double* vx, const double* vz) {
+    radius_.resize(g.count);
+    for (std::size_t k = 0; k < g.count; ++k) {
+      const double r = g.radius[k];
+      const double inside = std::min(g.z[k] - walls.zBottom, walls.zTop - g.z[k]);
+      radius_[k] = inside >= r ? r : std::sqrt(areaInside(r, inside) / std::numbers::pi);
+    }
+    view_ = GrainsView{g.count, g.x, g.z, radius_.data(), vx, vz};
+  }
+
+  FluidOptions options_;
+  double dt_ = 0.0, lx_ = 0.0;
+  ModelChoice choice_;
+  std::unique_ptr<PorePressureModel> model_;
+  int substeps_ = 1, sinceUpdate_ = 0;
+  std::vector<double> radius_, fx_, fz_, velX_, velZ_;
+  std::vector<double> lastX_, lastZ_, forceX_, forceZ_;  // by grain id
+  double lastBottomZ_ = 0.0, lastTopZ_ = 0.0, topForce_ = 0.0;
+  GrainsView view_;
+};
+
+}  // namespace
+
+void checkSceneFluid(const SceneDef& scene) {
+  const FluidOptions o = fluidOptionsFromScene(scene);
+  if (o.model == FluidModel::None) return;
+  try {
+    o.validate();
+  } catch (const InputError& e) {
+    throw InputError(std::string("scene [fluid]: ") + e.what());
+  }
+  // Before compaction: a dense 2D packing has a porosity of about 0.16-0.2.
+  std::string message;
+  const ContactScales scales = deriveScales(scene);
+  if (!couplingStable(scene, o, scales, 0.18, scales.timeStep, &message)) throw InputError(message);
+  if (o.substeps > 1 &&
+      !couplingStable(scene, o, scales, 0.18, 10.0 * o.substeps * scales.timeStep, &message))
+    throw InputError("fluid.substeps = " + std::to_string(o.substeps) +
+                     ": held fluid forces would be anti-damped (" + message +
+                     " at 10 x substeps x dt); use fluid.substeps = 1");
+}
+
+std::unique_ptr<FluidCoupling> makeWorldFluidStage(const SceneDef& scene, World& world) {
+  const FluidOptions o = fluidOptionsFromScene(scene);
+  if (o.model == FluidModel::None) return nullptr;
+  o.validate();
+  std::string message;
+  if (!couplingStable(scene, o, world.scales(), world.diagnostics().porosity, world.timeStep(),
+                      &message))
+    throw InputError(message);
+  return std::make_unique<WorldFluidStage>(scene, o, world);
+}
+
+std::string describeFluidStage(const FluidCoupling& stage) {
+  const auto* s = dynamic_cast<const WorldFluidStage*>(&stage);
+  if (!s) return "";
+  const FluidGrid& g = s->model().grid();
+  std::ostringstream os;
+  os << "fluid: " << toString(s->model().kind()) << " model on " << g.nz << " x " << g.nx
+     << " cells, updated every " << s->substeps() << " step(s) (" << s->choice().reason << ")";
+  return os.str();
+}
+
+void addFluidOutputs(FluidCoupling& stage, RunFile& file, const World& world) {
+  auto* s = dynamic_cast<WorldFluidStage*>(&stage);
+  if (!s) return;
+  io::RunWriter& w = file.writer();
+  const FluidGrid g0 = s->model().grid();
+  w.addDimension("z", static_cast<std::size_t>(g0.nz));
+  w.addDimension("x", static_cast<std::size_t>(g0.nx));
+  const auto var = [](const std::string& name, std::vector<std::string> dims,
+                      const std::string& units, const std::string& longName) {
+    io::VariableSpec v;
+    v.name = name;
+    v.dims = std::move(dims);
+    v.units = units;
+    v.longName = longName;
+    return v;
+  };
+  io::VariableSpec x = var("x", {"x"}, "m", "pressure cell centre along the layer (periodic)");
+  x.attributes = {{"axis", "X"}};
+  x.fill = false;
+  io::VariableSpec z = var("z", {"z"}, "m",
+                           "pressure cell centre across the layer at the start of shear (the "
+                           "cells stretch with the top wall; see fluid_layer_height)");
+  z.attributes = {{"axis", "Z"}, {"positive", "up"}};
+  z.fill = false;
+  w.addVariable(x);
+  w.addVariable(z);
+  std::vector<double> xs(static_cast<std::size_t>(g0.nx)), zs(static_cast<std::size_t>(g0.nz));
+  for (int i = 0; i < g0.nx; ++i) xs[static_cast<std::size_t>(i)] = g0.xCentre(i);
+  for (int k = 0; k < g0.nz; ++k) zs[static_cast<std::size_t>(k)] = g0.zCentre(k);
+  w.write("x", xs);
+  w.write("z", zs);
+  io::VariableSpec p =
+      var("pore_pressure", {"frame", "z", "x"}, "Pa", "excess pore-fluid pressure at cell centres");
+  p.attributes = {{"coordinates", "frame_time"}};
+  w.addVariable(p);
+  w.setVariableAttribute("pore_pressure", "sigma_n", world.scene().shear.normal_stress);
+  io::VariableSpec phi = var("porosity_map", {"frame", "z", "x"}, "1",
+                             "2D porosity 1 - deposited solid fraction at cell centres");
+  phi.attributes = {{"coordinates", "frame_time"}};
+  w.addVariable(phi);
+  w.addVariable(var("fluid_layer_height", {"frame"}, "m", "height spanned by the pressure cells"));
+  w.addVariable(var("p_mean", {"time"}, "Pa", "mean pore pressure over the layer"));
+  w.addVariable(var("p_max", {"time"}, "Pa", "maximum pore pressure in the layer"));
+  w.setAttribute("fluid_model", toString(s->model().kind()));
+  w.setAttribute("fluid_choice", s->choice().reason);
+  file.onSeries([s](io::RunWriter& wr, std::size_t k, const World&) {
+    wr.writeRecord("p_mean", k, {{s->model().meanPressure()}});
+    wr.writeRecord("p_max", k, {{s->model().maxPressure()}});
+  });
+  file.onFrame([s](io::RunWriter& wr, std::size_t k, const World&) {
+    std::vector<double> map;
+    s->model().pressureMap(map);
+    wr.writeRecord("pore_pressure", k, map);
+    s->model().porosityMap(s->grains(), map);
+    wr.writeRecord("porosity_map", k, map);
+    wr.writeRecord("fluid_layer_height", k, {{s->model().grid().height()}});
+  });
+}
+
+}  // namespace liqcrit::sim::fluid
