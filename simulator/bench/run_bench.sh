@@ -10,7 +10,7 @@ out=${1:-$root/build/bench-shear}
 steps=${2:-20000}
 bench=$root/build/release/simulator/bench/liqcrit_bench_shear
 mkdir -p "$out"
-export LIQCRIT_SOURCE_DIR=$root OMP_PROC_BIND=${OMP_PROC_BIND:-true}
+export LIQCRIT_SOURCE_DIR=$root OMP_PROC_BIND=${OMP_PROC_BIND:-true} OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-active}
 packing=()
 [[ -f $out/prepared.packing ]] && packing=(--packing "$out/prepared.packing")
 "$bench" "${packing[@]}" --steps "$steps" --threads 1,2 --csv "$out/liqcrit.csv" \

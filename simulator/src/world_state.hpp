@@ -80,6 +80,15 @@ struct World::State {
 inline int threadsFor(const World::State& s, std::size_t items) {
   return items >= s.options.parallelMinItems ? s.options.threads : 1;
 }
+// Threads of a step: decided by the pair count, the same for every stage of the step so that
+// each thread keeps working on its own block of grains.
+inline int stepThreads(const World::State& s) {
+  return threadsFor(s, s.pairs.size());
+}
+// Start of thread t's block when n items are split into nt contiguous blocks.
+inline std::size_t blockBegin(std::size_t n, int nt, int t) {
+  return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+}
 
 // Stages (one file each under src/stages/ or src/contact/).
 void integratePositions(World::State& s);  // first half kick + drift; returns nothing

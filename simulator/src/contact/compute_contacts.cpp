@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "../world_state.hpp"
 
 namespace liqcrit::sim {
@@ -61,18 +63,57 @@ void computeContacts(World::State& s) {
     s.forcesScattered = true;
     return;
   }
-#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
-  for (long k = 0; k < np; ++k) {
-    const std::uint32_t a = pi[k], b = pj[k];
-    ContactForce f;
-    evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
-                    vz[a] - vz[b], w[a], w[b], xi[k], f);
-    fx[k] = f.fx;
-    fz[k] = f.fz;
-    ti[k] = f.ti;
-    tj[k] = f.tj;
+  // Threads: thread t owns the block of free grains ownedBlock(t) (the same block it integrates,
+  // so a grain's data stays in one core's cache), computes the pairs whose first grain is in
+  // it, then sums the forces of its grains (and a share of the wall grains) in list order.
+  const std::uint32_t* fb = p.firstBegin.data();
+  const std::uint32_t* sb = p.secondBegin.data();
+  const std::uint32_t* sp = p.secondPair.data();
+  double* gfx = s.g.fx.data();
+  double* gfz = s.g.fz.data();
+  double* gtq = s.g.torque.data();
+  const std::size_t nFree = s.nFree, nAll = s.g.size();
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const std::size_t g0 = blockBegin(nFree, nt, t), g1 = blockBegin(nFree, nt, t + 1);
+    for (std::uint32_t k = fb[g0]; k < fb[g1]; ++k) {
+      const std::uint32_t a = pi[k], b = pj[k];
+      ContactForce f;
+      evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
+                      vz[a] - vz[b], w[a], w[b], xi[k], f);
+      fx[k] = f.fx;
+      fz[k] = f.fz;
+      ti[k] = f.ti;
+      tj[k] = f.tj;
+    }
+#pragma omp barrier
+    auto gather = [&](std::size_t g) {
+      double sfx = 0.0, sfz = 0.0, st = 0.0;
+      for (std::uint32_t q = sb[g]; q < sb[g + 1]; ++q) {  // pairs where g is second first
+        const std::uint32_t k = sp[q];
+        sfx -= fx[k];
+        sfz -= fz[k];
+        st += tj[k];
+      }
+      if (g < nFree) {
+        for (std::uint32_t k = fb[g]; k < fb[g + 1]; ++k) {
+          sfx += fx[k];
+          sfz += fz[k];
+          st += ti[k];
+        }
+      }
+      gfx[g] = sfx;
+      gfz[g] = sfz;
+      gtq[g] = st;
+    };
+    for (std::size_t g = g0; g < g1; ++g) gather(g);
+    const std::size_t nWall = nAll - nFree;
+    for (std::size_t g = nFree + blockBegin(nWall, nt, t); g < nFree + blockBegin(nWall, nt, t + 1);
+         ++g)
+      gather(g);
   }
-  s.forcesScattered = false;
+  s.forcesScattered = true;
 }
 
 void gatherForces(World::State& s) {

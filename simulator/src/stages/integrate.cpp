@@ -6,6 +6,8 @@
 // codes do; without damping the scheme is symplectic (energy error bounded, O(dt^2)).
 // Units: m, s, kg/m, N/m. Discs: I = m r^2 / 2. Reference: Allen & Tildesley, Computer
 // Simulation of Liquids (2nd ed., 2017), section 3.2.
+#include <omp.h>
+
 #include <algorithm>
 
 #include "../world_state.hpp"
@@ -50,15 +52,19 @@ void integratePositions(World::State& s) {
   const double* tq = g.torque.data();
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
-  const int nt = threadsFor(s, s.nFree / 8);  // ~3 ns per grain: threads pay late
-#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
-  for (long k = 0; k < n; ++k) {
-    vx[k] += h * fx[k] * im[k];
-    vz[k] += h * fz[k] * im[k];
-    w[k] += h * tq[k] * ii[k];
-    x[k] += dt * vx[k];
-    z[k] += dt * vz[k];
-    a[k] += dt * w[k];
+  const int nt = stepThreads(s);  // each thread integrates the block it computes forces for
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    const int t = omp_get_thread_num();
+    const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
+    for (long k = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)); k < k1; ++k) {
+      vx[k] += h * fx[k] * im[k];
+      vz[k] += h * fz[k] * im[k];
+      w[k] += h * tq[k] * ii[k];
+      x[k] += dt * vx[k];
+      z[k] += dt * vz[k];
+      a[k] += dt * w[k];
+    }
   }
   // Top wall: half kick with last step's forces, then rigid drift of its grains.
   kickTopWall(s, h);
@@ -86,12 +92,16 @@ void integrateVelocities(World::State& s) {
   const double* tq = g.torque.data();
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
-  const int nt = threadsFor(s, s.nFree / 8);  // ~3 ns per grain: threads pay late
-#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
-  for (long k = 0; k < n; ++k) {
-    vx[k] += h * fx[k] * im[k];
-    vz[k] += h * fz[k] * im[k];
-    w[k] += h * tq[k] * ii[k];
+  const int nt = stepThreads(s);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    const int t = omp_get_thread_num();
+    const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
+    for (long k = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)); k < k1; ++k) {
+      vx[k] += h * fx[k] * im[k];
+      vz[k] += h * fz[k] * im[k];
+      w[k] += h * tq[k] * ii[k];
+    }
   }
   kickTopWall(s, h);
   const std::size_t topBegin = s.nFree + s.nBottom;
