@@ -66,7 +66,10 @@ struct World::State {
   double skin = 0.0;       // m
   double maxRadius = 0.0;  // m
   bool forcesValid = false;
-  bool forcesScattered = false;  // computeContacts already summed the grain forces
+  bool forcesScattered = false;
+  double freeMaxDisplacement2 = 0.0;  // max over free grains of |x - x0|^2, from the drift
+  std::vector<double>
+      blockMax;  // per-thread part of it  // computeContacts already summed the grain forces
   std::unique_ptr<FluidCoupling> fluid;
   StepProfile profile;
   // Scratch reused across rebuilds (no allocation per step).

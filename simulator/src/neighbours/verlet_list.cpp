@@ -48,18 +48,10 @@ double previousHistory(const World::State& s, std::uint32_t a, std::uint32_t b) 
 }  // namespace
 
 bool needsNeighbourRebuild(const World::State& s) {
-  const double* x = s.g.x.data();
-  const double* z = s.g.z.data();
-  const double* x0 = s.g.x0.data();
-  const double* z0 = s.g.z0.data();
-  double maxD2 = 0.0;
-  for (std::size_t k = 0; k < s.nFree; ++k) {
-    const double dx = x[k] - x0[k], dz = z[k] - z0[k];
-    maxD2 = std::max(maxD2, dx * dx + dz * dz);
-  }
+  double maxD2 = s.freeMaxDisplacement2;  // the free grains' part comes from the drift
   if (s.nTop > 0) {
     const std::size_t k = s.nFree + s.nBottom;
-    const double dx = x[k] - x0[k], dz = z[k] - z0[k];
+    const double dx = s.g.x[k] - s.g.x0[k], dz = s.g.z[k] - s.g.z0[k];
     maxD2 = std::max(maxD2, dx * dx + dz * dz);
   }
   return 4.0 * maxD2 > s.skin * s.skin;

@@ -52,11 +52,16 @@ void integratePositions(World::State& s) {
   const double* tq = g.torque.data();
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
+  const double* x0 = g.x0.data();
+  const double* z0 = g.z0.data();
   const int nt = stepThreads(s);  // each thread integrates the block it computes forces for
+  s.blockMax.resize(static_cast<std::size_t>(nt));
+  double* blockMax = s.blockMax.data();
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     const int t = omp_get_thread_num();
     const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
+    double maxD2 = 0.0;  // displacement since the last rebuild, for the Verlet criterion
     for (long k = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)); k < k1; ++k) {
       vx[k] += h * fx[k] * im[k];
       vz[k] += h * fz[k] * im[k];
@@ -64,8 +69,15 @@ void integratePositions(World::State& s) {
       x[k] += dt * vx[k];
       z[k] += dt * vz[k];
       a[k] += dt * w[k];
+      const double ex = x[k] - x0[k], ez = z[k] - z0[k];
+      const double d2 = ex * ex + ez * ez;
+      maxD2 = d2 > maxD2 ? d2 : maxD2;
     }
+    blockMax[t] = maxD2;
   }
+  s.freeMaxDisplacement2 = 0.0;
+  for (int t = 0; t < nt; ++t)
+    s.freeMaxDisplacement2 = std::max(s.freeMaxDisplacement2, blockMax[t]);
   // Top wall: half kick with last step's forces, then rigid drift of its grains.
   kickTopWall(s, h);
   s.top.vx = s.phase == Phase::kShear ? s.scene.shear.velocity : 0.0;
