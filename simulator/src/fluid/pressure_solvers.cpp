@@ -132,7 +132,7 @@ struct PressureLinearSolver::Impl {
 
 PressureSolverKind resolveSolver(PressureSolverKind requested, std::size_t cells) {
   if (requested != PressureSolverKind::Auto) return requested;
-  return cells < 4096 ? PressureSolverKind::DirectReuse : PressureSolverKind::FftPcg;
+  return cells < 1024 ? PressureSolverKind::DirectReuse : PressureSolverKind::FftPcg;
 }
 
 PressureLinearSolver::PressureLinearSolver(PressureSolverKind kind, double relTolerance,

@@ -123,6 +123,7 @@ class WorldFluidStage final : public FluidCoupling {
     choice_ = chooseModel(options_, view_, walls, s.lx, dt_);
     model_ = makePorePressureModel(options_, view_, walls, s.lx, dt_);
     substeps_ = chooseSubsteps(scene, options_, world);
+    grainForces_ = model_->kind() == FluidModel::Grid;
     // Positions at the last fluid update, by permanent grain id.
     std::uint32_t maxId = 0;
     for (std::size_t k = 0; k < g.count; ++k) maxId = std::max(maxId, g.id[k]);
@@ -137,11 +138,12 @@ class WorldFluidStage final : public FluidCoupling {
   void addForces(FluidStepContext& ctx) override {
     const GrainView& g = ctx.grains;
     if (++sinceUpdate_ == substeps_) update(ctx);
+    ctx.topWallForceZ += topForce_;
+    if (!grainForces_) return;  // lumped: grad P = 0, only the wall feels the fluid
     for (std::size_t k = 0; k < g.freeCount; ++k) {
       g.fx[k] += forceX_[g.id[k]];
       g.fz[k] += forceZ_[g.id[k]];
     }
-    ctx.topWallForceZ += topForce_;
   }
 
   const PorePressureModel& model() const { return *model_; }
@@ -157,6 +159,17 @@ class WorldFluidStage final : public FluidCoupling {
   void update(FluidStepContext& ctx) {
     const GrainView& g = ctx.grains;
     const double interval = substeps_ * ctx.dt;
+    if (!grainForces_) {  // lumped: only the solid area and the walls matter
+      const WallsState walls{ctx.bottomZ, ctx.topZ, (ctx.bottomZ - lastBottomZ_) / interval,
+                             (ctx.topZ - lastTopZ_) / interval};
+      view(g, walls, g.vx, g.vz);
+      model_->advance(view_, walls, interval);
+      topForce_ = model_->topWallForce();
+      lastBottomZ_ = walls.zBottom;
+      lastTopZ_ = walls.zTop;
+      sinceUpdate_ = 0;
+      return;
+    }
     velX_.resize(g.count);
     velZ_.resize(g.count);
     for (std::size_t k = 0; k < g.count; ++k) {
@@ -210,6 +223,7 @@ class WorldFluidStage final : public FluidCoupling {
   ModelChoice choice_;
   std::unique_ptr<PorePressureModel> model_;
   int substeps_ = 1, sinceUpdate_ = 0;
+  bool grainForces_ = true;
   std::vector<double> radius_, fx_, fz_, velX_, velZ_;
   std::vector<double> lastX_, lastZ_, forceX_, forceZ_;  // by grain id
   double lastBottomZ_ = 0.0, lastTopZ_ = 0.0, topForce_ = 0.0;

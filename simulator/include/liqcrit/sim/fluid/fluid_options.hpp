@@ -17,7 +17,7 @@ enum class PermeabilityModel { CarmanKozeny, Imposed };
 // every step); DirectReuse = same factorisation, symbolic analysis once, numeric refactorisation
 // skipped when the matrix did not change; ConjugateGradient = incomplete-Cholesky PCG warm-started
 // from the previous pressure; FftPcg = PCG preconditioned by the x-averaged operator solved
-// exactly with FFTs along the periodic x axis (FFTW). Auto = DirectReuse below 4096 cells, FftPcg
+// exactly with FFTs along the periodic x axis (FFTW). Auto = DirectReuse below 1024 cells, FftPcg
 // above.
 enum class PressureSolverKind { Auto, Direct, DirectReuse, ConjugateGradient, FftPcg };
 
