@@ -10,6 +10,7 @@ out=${1:-$root/build/bench-shear}
 steps=${2:-20000}
 bench=$root/build/release/simulator/bench/liqcrit_bench_shear
 mkdir -p "$out"
+"$root/scripts/install_packages.sh" lammps
 export LIQCRIT_SOURCE_DIR=$root OMP_PROC_BIND=${OMP_PROC_BIND:-true} OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-active}
 packing=()
 [[ -f $out/prepared.packing ]] && packing=(--packing "$out/prepared.packing")

@@ -8,6 +8,7 @@ bin=build/release/tests/bench/bench_surfaces
 out=out/bench
 mkdir -p "$out"
 what=${1:-all}
+[[ $what == skimage || $what == all ]] && scripts/install_packages.sh python3-skimage
 machine="$(uname -m), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores"
 
 run_2d() { "$bin" 2d 4096 | tee "$out/surface_2d.csv"; }
