@@ -439,20 +439,9 @@ class NetcdfSource final : public LayoutSource {
 
   bool attributeSigmaN(int varid, const std::string& where) {
     const std::string units = nc_.text(gid_, varid, "sigma_n_units").value_or("");
-    if (auto nums = nc_.numbers(gid_, varid, "sigma_n")) {
-      if (nums->size() != 1 && nums->size() != frameCount_)
-        throw InputError(where + " has " + std::to_string(nums->size()) +
-                         " values; expected 1 or one per frame (" + std::to_string(frameCount_) +
-                         ")");
-      const double f = pressureUnitFactor(units, where + " (sigma_n_units)");
-      for (double& x : *nums) x *= f;
-      sigmaN_ = std::move(*nums);
-      return true;
-    }
-    if (auto t = nc_.text(gid_, varid, "sigma_n")) {
-      std::string text = *t;
-      if (!units.empty()) text += " " + units;
-      sigmaN_ = {parsePressureText(text, where)};
+    if (auto v = sigmaNFromAttribute(nc_.numbers(gid_, varid, "sigma_n"),
+                                     nc_.text(gid_, varid, "sigma_n"), units, frameCount_, where)) {
+      sigmaN_ = std::move(*v);
       return true;
     }
     return false;

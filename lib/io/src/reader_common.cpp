@@ -369,4 +369,23 @@ std::size_t choosePressureCandidate(const std::vector<std::string>& names,
                    joinList(described) + "); choose one with --var");
 }
 
+std::optional<std::vector<double>> sigmaNFromAttribute(std::optional<std::vector<double>> numbers,
+                                                       const std::optional<std::string>& text,
+                                                       const std::string& units,
+                                                       std::size_t frameCount,
+                                                       const std::string& where) {
+  if (numbers) {
+    if (numbers->size() != 1 && numbers->size() != frameCount)
+      throw InputError(where + " has " + std::to_string(numbers->size()) +
+                       " values; expected 1 or one per frame (" + std::to_string(frameCount) + ")");
+    const double f = pressureUnitFactor(units, where + " (sigma_n_units)");
+    for (double& x : *numbers) x *= f;
+    return numbers;
+  }
+  if (text)
+    return std::vector<double>{
+        parsePressureText(units.empty() ? *text : *text + " " + units, where)};
+  return std::nullopt;
+}
+
 }  // namespace liqcrit::io::detail

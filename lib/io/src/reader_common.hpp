@@ -41,6 +41,14 @@ double timeUnitFactor(const std::string& units, const std::string& where);
 // A pressure given as text ("2.4e6", "2.4 MPa"); throws if it is not a number with a pressure
 // unit.
 double parsePressureText(const std::string& text, const std::string& where);
+// sigma_n from an attribute pair as either format reads it: numeric values (one, or one per
+// frame) or a text value, with an optional `sigma_n_units` text. Returns the values in Pa, or
+// nothing when neither form is present; throws naming `where` for a wrong count or bad unit.
+std::optional<std::vector<double>> sigmaNFromAttribute(std::optional<std::vector<double>> numbers,
+                                                       const std::optional<std::string>& text,
+                                                       const std::string& units,
+                                                       std::size_t frameCount,
+                                                       const std::string& where);
 
 // One dimension of the stored array as the format reader found it.
 struct DimSpec {
