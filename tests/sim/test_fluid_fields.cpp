@@ -220,6 +220,25 @@ TEST(FluidForce, SumOfGrainForcesIsMinusIntegralOfGradP) {
   }
 }
 
+TEST(FluidForce, ReusedStencilsGiveTheSameForces) {
+  const FluidGrid g = testGrid();
+  FluidOptions o;
+  ForceFixture f(o, test::jitteredPacking(25, g.lx, g.zBottom, g.zTop, 1.7e-3, 0.8e-3, 0.9));
+  Rng rng(26);
+  for (double& p : f.model.pressure()) p = 1e6 * rng.normal();
+  f.model.solve(WallsState{g.zBottom, g.zTop, 0.0, 0.0}, 1e-7);  // also computes grad P
+  GrainForcesOut a = f.grains.forces();
+  f.model.addGrainForces(f.grains.view(), a);
+  const std::vector<double> fx = f.grains.fx, fz = f.grains.fz;
+  GrainForcesOut b = f.grains.forces();
+  f.model.addGrainForcesAtDeposit(f.grains.view(), b);
+  for (std::size_t p = 0; p < fx.size(); ++p) {
+    EXPECT_EQ(f.grains.fx[p], fx[p]);
+    EXPECT_EQ(f.grains.fz[p], fz[p]);
+  }
+  EXPECT_GT(std::abs(fx[0]) + std::abs(fz[0]), 0.0);
+}
+
 TEST(FluidForce, WorkOfFluidForcesEqualsPressureTimesDivergence) {
   // sum_i F_i . v_i + (wall forces) . (wall velocities) = sum_c P_c (div u_s)_c A_c: the force
   // is the adjoint of the source term, so the coupling exchanges energy consistently.

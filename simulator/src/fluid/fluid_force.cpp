@@ -44,7 +44,8 @@ void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p
 
 void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
                     const std::vector<double>& gz, const std::vector<double>& solidFraction,
-                    const GrainsView& grains, GrainForcesOut out) {
+                    const GrainsView& grains, GrainForcesOut out,
+                    const std::vector<TentStencil>* stencils) {
   // Per cell grad P / rho once; a cell a grain deposits on has rho >= w V / A > 0 unless w = 0,
   // so an empty cell (rho = 0) never receives weight and its value is irrelevant.
   thread_local std::vector<double> ax, az;
@@ -58,7 +59,7 @@ void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
   const TentKernel kernel(grid);
   for (std::size_t p = 0; p < grains.count; ++p) {
     const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
-    const TentStencil s = kernel(grains.x[p], grains.z[p]);
+    const TentStencil s = stencils ? (*stencils)[p] : kernel(grains.x[p], grains.z[p]);
     double fx = 0.0, fz = 0.0;
     for (int j = 0; j < 4; ++j) {
       fx -= s.weight[j] * ax[s.cell[j]];

@@ -33,7 +33,7 @@ WallPressures GridPressureModel::wallPressures() const {
 void GridPressureModel::deposit(const GrainsView& grains, const WallsState& walls) {
   grid_.zBottom = walls.zBottom;
   grid_.zTop = walls.zTop;
-  depositSolid(grid_, grains, solid_);
+  depositSolid(grid_, grains, solid_, &stencils_);
   computeSolidDivergence(grid_, solid_, walls, divergence_);
 }
 
@@ -116,6 +116,12 @@ void GridPressureModel::advance(const GrainsView& grains, const WallsState& wall
 
 void GridPressureModel::addGrainForces(const GrainsView& grains, GrainForcesOut out) const {
   addFluidForces(grid_, gx_, gz_, solid_.solidFraction, grains, out);
+}
+
+void GridPressureModel::addGrainForcesAtDeposit(const GrainsView& grains,
+                                                GrainForcesOut out) const {
+  addFluidForces(grid_, gx_, gz_, solid_.solidFraction, grains, out,
+                 stencils_.size() == grains.count ? &stencils_ : nullptr);
 }
 
 double GridPressureModel::topWallForce() const {

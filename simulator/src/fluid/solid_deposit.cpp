@@ -4,7 +4,6 @@
 #include <numbers>
 
 #include "liqcrit/sim/fluid/solid_fields.hpp"
-#include "liqcrit/sim/fluid/tent_kernel.hpp"
 
 namespace liqcrit::sim::fluid {
 
@@ -14,16 +13,19 @@ double solidArea(const GrainsView& grains) {
   return std::numbers::pi * a;
 }
 
-void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& out) {
+void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& out,
+                  std::vector<TentStencil>* stencils) {
   const std::size_t n = grid.cells();
   out.solidFraction.assign(n, 0.0);
   out.ux.assign(n, 0.0);
   out.uz.assign(n, 0.0);
   // Accumulate sum w V (in solidFraction) and sum w V v (in ux, uz), then normalise.
   const TentKernel kernel(grid);
+  if (stencils) stencils->resize(grains.count);
   for (std::size_t p = 0; p < grains.count; ++p) {
     const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
     const TentStencil s = kernel(grains.x[p], grains.z[p]);
+    if (stencils) (*stencils)[p] = s;
     for (int j = 0; j < 4; ++j) {
       const double wv = s.weight[j] * v;
       out.solidFraction[s.cell[j]] += wv;

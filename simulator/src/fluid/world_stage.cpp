@@ -12,6 +12,7 @@
 
 #include "../world_state.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/sim/fluid/grid_pressure.hpp"
 #include "liqcrit/sim/fluid/pore_pressure_model.hpp"
 #include "liqcrit/sim/fluid/stability.hpp"
 
@@ -184,7 +185,9 @@ class WorldFluidStage final : public FluidCoupling {
     model_->advance(view_, walls, interval);
     fx_.assign(g.count, 0.0);
     fz_.assign(g.count, 0.0);
-    model_->addGrainForces(view_, GrainForcesOut{fx_.data(), fz_.data()});
+    // Grid model (lumped returned above): the stencils of this deposit are reused.
+    static_cast<const GridPressureModel&>(*model_).addGrainForcesAtDeposit(
+        view_, GrainForcesOut{fx_.data(), fz_.data()});
     // Wall grains are not integrated: the top wall's share goes to the wall's resultant.
     const double middle = 0.5 * (ctx.bottomZ + ctx.topZ);
     double onTopGrains = 0.0;

@@ -25,6 +25,7 @@
 
 #include "liqcrit/sim/fluid/fluid_grid.hpp"
 #include "liqcrit/sim/fluid/grains_view.hpp"
+#include "liqcrit/sim/fluid/tent_kernel.hpp"
 
 namespace liqcrit::sim::fluid {
 
@@ -42,9 +43,11 @@ double topWallFluidForce(const FluidGrid& grid, const std::vector<double>& p);
 // On the bottom wall plate (-z when P > 0; returned as the +z component).
 double bottomWallFluidForce(const FluidGrid& grid, const std::vector<double>& p);
 
-// Adds F_i to out for every grain.
+// Adds F_i to out for every grain. With `stencils` (from depositSolid of the same grains at the
+// same positions) the kernel is not evaluated again.
 void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
                     const std::vector<double>& gz, const std::vector<double>& solidFraction,
-                    const GrainsView& grains, GrainForcesOut out);
+                    const GrainsView& grains, GrainForcesOut out,
+                    const std::vector<TentStencil>* stencils = nullptr);
 
 }  // namespace liqcrit::sim::fluid

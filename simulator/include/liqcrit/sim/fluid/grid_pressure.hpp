@@ -21,6 +21,8 @@ class GridPressureModel final : public PorePressureModel {
   FluidModel kind() const override { return FluidModel::Grid; }
   void advance(const GrainsView& grains, const WallsState& walls, double dt) override;
   void addGrainForces(const GrainsView& grains, GrainForcesOut out) const override;
+  // The same for the grains of the last deposit, unmoved since: reuses their kernel stencils.
+  void addGrainForcesAtDeposit(const GrainsView& grains, GrainForcesOut out) const;
   double topWallForce() const override;
   double meanPressure() const override;
   double maxPressure() const override;
@@ -57,6 +59,7 @@ class GridPressureModel final : public PorePressureModel {
   FluidOptions options_;
   FluidGrid grid_;
   SolidFields solid_;
+  std::vector<TentStencil> stencils_;  // of the last deposit, per grain
   std::vector<double> k_, storage_, divergence_, pressure_, gx_, gz_;
   FaceTransmissibilities faces_;
   // Coefficients of the current matrix (coefficientTolerance) and the fresh values.

@@ -14,6 +14,7 @@
 
 #include "liqcrit/sim/fluid/fluid_grid.hpp"
 #include "liqcrit/sim/fluid/grains_view.hpp"
+#include "liqcrit/sim/fluid/tent_kernel.hpp"
 
 namespace liqcrit::sim::fluid {
 
@@ -22,7 +23,10 @@ struct SolidFields {
   std::vector<double> ux, uz;         // u_s,c, m/s
 };
 
-void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& out);
+// When `stencils` is given, each grain's kernel stencil is kept there (index = grain), so the
+// force interpolation of the same step can reuse it (fluid_force.hpp).
+void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& out,
+                  std::vector<TentStencil>* stencils = nullptr);
 
 // Total solid area of the grains, sum_p pi r_p^2 (m^2 per metre).
 double solidArea(const GrainsView& grains);
