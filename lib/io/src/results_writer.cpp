@@ -19,6 +19,11 @@ int defineVar(int ncid, const char* name, nc_type type, int ndims, const int* di
   int id = -1;
   if (nc_def_var(ncid, name, type, ndims, dims, &id) != NC_NOERR) return -1;
   if (units) putText(ncid, id, "units", units);
+  // Per-frame variables carry the frame time as an auxiliary coordinate (CF), so that xarray
+  // and ParaView index them by time.
+  if (ndims > 0 && std::strcmp(name, "time") != 0 && std::strcmp(name, "z") != 0 &&
+      std::strcmp(name, "y") != 0 && std::strcmp(name, "x") != 0)
+    putText(ncid, id, "coordinates", "time");
   if (longName) putText(ncid, id, "long_name", longName);
   if (type == NC_DOUBLE) {
     const double fill = kMissing;
