@@ -44,29 +44,45 @@ void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p
 
 void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
                     const std::vector<double>& gz, const std::vector<double>& solidFraction,
-                    const GrainsView& grains, GrainForcesOut out,
-                    const std::vector<TentStencil>* stencils) {
-  // Per cell grad P / rho once; a cell a grain deposits on has rho >= w V / A > 0 unless w = 0,
-  // so an empty cell (rho = 0) never receives weight and its value is irrelevant.
-  thread_local std::vector<double> ax, az;
-  ax.resize(grid.cells());
-  az.resize(grid.cells());
-  for (std::size_t c = 0; c < grid.cells(); ++c) {
+                    const GrainsView& grains, GrainForcesOut out, const StencilArrays* stencils) {
+  // Per cell grad P / rho once, x and z interleaved; a cell a grain deposits on has
+  // rho >= w V / A > 0 unless w = 0, so an empty cell (rho = 0) never receives weight and its
+  // value is irrelevant.
+  thread_local std::vector<double> acc;
+  thread_local StencilArrays scratch;
+  const std::size_t n = grid.cells();
+  acc.resize(2 * n);
+  double* a = acc.data();
+  for (std::size_t c = 0; c < n; ++c) {
     const double rho = solidFraction[c];
-    ax[c] = rho > 0.0 ? gx[c] / rho : 0.0;
-    az[c] = rho > 0.0 ? gz[c] / rho : 0.0;
+    const double inv = rho > 0.0 ? 1.0 / rho : 0.0;
+    a[2 * c] = gx[c] * inv;
+    a[2 * c + 1] = gz[c] * inv;
   }
-  const TentKernel kernel(grid);
+  if (!stencils) {
+    const TentKernel kernel(grid);
+    kernel(grains.count, grains.x, grains.z, scratch);
+    stencils = &scratch;
+  }
+  const StencilArrays& s = *stencils;
+  const std::uint32_t* c0 = s.col0.data();
+  const std::uint32_t* c1 = s.col1.data();
+  const std::uint32_t* r0 = s.row0.data();
+  const std::uint32_t* r1 = s.row1.data();
   for (std::size_t p = 0; p < grains.count; ++p) {
+    const double fx = s.fx[p], fz = s.fz[p];
+    const double* a00 = a + 2 * (r0[p] + c0[p]);
+    const double* a01 = a + 2 * (r0[p] + c1[p]);
+    const double* a10 = a + 2 * (r1[p] + c0[p]);
+    const double* a11 = a + 2 * (r1[p] + c1[p]);
+    // Bilinear in x within each row, then in z: the same weights as the deposit.
+    const double lowX = (1.0 - fx) * a00[0] + fx * a01[0];
+    const double lowZ = (1.0 - fx) * a00[1] + fx * a01[1];
+    const double highX = (1.0 - fx) * a10[0] + fx * a11[0];
+    const double highZ = (1.0 - fx) * a10[1] + fx * a11[1];
     const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
-    const TentStencil s = stencils ? (*stencils)[p] : kernel(grains.x[p], grains.z[p]);
-    double fx = 0.0, fz = 0.0;
-    for (int j = 0; j < 4; ++j) {
-      fx -= s.weight[j] * ax[s.cell[j]];
-      fz -= s.weight[j] * az[s.cell[j]];
-    }
-    out.fx[p] += v * fx;
-    out.fz[p] += v * fz;
+    out.fx[p] -= v * ((1.0 - fz) * lowX + fz * highX);
+    out.fz[p] -= v * ((1.0 - fz) * lowZ + fz * highZ);
   }
 }
 

@@ -19,6 +19,11 @@ GridPressureModel::GridPressureModel(const FluidOptions& options, const FluidGri
   gx_.assign(grid.cells(), 0.0);
   gz_.assign(grid.cells(), 0.0);
   solid_.solidFraction.assign(grid.cells(), 0.0);
+  // Where auto would pick the reused sparse factorisation, the banded one is the same solve
+  // without Eigen's sparse overhead (tests/sim/test_fluid_banded.cpp compares them).
+  banded_ =
+      options.solver == PressureSolverKind::Auto &&
+      resolveSolver(PressureSolverKind::Auto, grid.cells()) == PressureSolverKind::DirectReuse;
 }
 
 WallPressures GridPressureModel::wallPressures() const {
@@ -75,17 +80,36 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
   }
   // Between refreshes the matrix (and its factorisation) stays that of the last refresh; the
   // step length used is the refreshed one, within the tolerance of the true one.
-  system_.assemble(matrixGrid_, storage_, faces_, divergence_, wp, matrixDt_, pressure_);
-
-  x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
-  solver_.solve(system_, x_);
+  const double area = matrixGrid_.cellArea();
+  const std::vector<double>* diagonal = &diagonal_;
+  if (banded_) {
+    if (refresh) {
+      diagonal_.resize(n);
+      for (std::size_t c = 0; c < n; ++c) diagonal_[c] = storage_[c] * area / matrixDt_;
+      bandedSolver_.factorise(matrixGrid_, diagonal_, faces_);
+    }
+    // The right-hand side of PressureSystem::assemble: D P^n - s A + T_wall P_wall.
+    rhs_.resize(n);
+    for (std::size_t c = 0; c < n; ++c)
+      rhs_[c] = diagonal_[c] * pressure_[c] - divergence_[c] * area;
+    for (int i = 0; i < grid_.nx; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (wp.drainedBottom) rhs_[grid_.index(0, i)] += faces_.bottomWall[ui] * wp.bottom;
+      if (wp.drainedTop) rhs_[grid_.index(grid_.nz - 1, i)] += faces_.topWall[ui] * wp.top;
+    }
+    x_.resize(static_cast<Eigen::Index>(n));
+    bandedSolver_.solve(rhs_.data(), x_.data());
+  } else {
+    system_.assemble(matrixGrid_, storage_, faces_, divergence_, wp, matrixDt_, pressure_);
+    x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
+    solver_.solve(system_, x_);
+    diagonal = &system_.storageDiagonal();
+  }
 
   // Volume balance: storage change + source + wall outflow = 0 (the Laplacian sums to zero).
-  const double area = matrixGrid_.cellArea();
   double residual = 0.0, scale = 0.0;
   for (std::size_t c = 0; c < n; ++c) {
-    const double store =
-        system_.storageDiagonal()[c] * (x_[static_cast<Eigen::Index>(c)] - pressure_[c]);
+    const double store = (*diagonal)[c] * (x_[static_cast<Eigen::Index>(c)] - pressure_[c]);
     residual += store + divergence_[c] * area;
     scale += std::abs(store) + std::abs(divergence_[c] * area);
   }

@@ -14,32 +14,53 @@ double solidArea(const GrainsView& grains) {
 }
 
 void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& out,
-                  std::vector<TentStencil>* stencils) {
-  const std::size_t n = grid.cells();
-  out.solidFraction.assign(n, 0.0);
-  out.ux.assign(n, 0.0);
-  out.uz.assign(n, 0.0);
-  // Accumulate sum w V (in solidFraction) and sum w V v (in ux, uz), then normalise.
+                  StencilArrays* stencils) {
+  thread_local StencilArrays scratch;
+  StencilArrays& s = stencils ? *stencils : scratch;
   const TentKernel kernel(grid);
-  if (stencils) stencils->resize(grains.count);
+  kernel(grains.count, grains.x, grains.z, s);
+  depositSolid(grid, grains, s, out);
+}
+
+void depositSolid(const FluidGrid& grid, const GrainsView& grains, const StencilArrays& s,
+                  SolidFields& out) {
+  const std::size_t n = grid.cells();
+  // Accumulate sum w V, sum w V vx, sum w V vz interleaved per cell (one cache line touched per
+  // cell and grain), then normalise.
+  thread_local std::vector<double> acc;
+  acc.assign(4 * n, 0.0);
+  double* a = acc.data();
+  const std::uint32_t* c0 = s.col0.data();
+  const std::uint32_t* c1 = s.col1.data();
+  const std::uint32_t* r0 = s.row0.data();
+  const std::uint32_t* r1 = s.row1.data();
+  const double* fxs = s.fx.data();
+  const double* fzs = s.fz.data();
+  const auto add = [a](std::size_t cell, double wv, double vx, double vz) {
+    double* q = a + 4 * cell;
+    q[0] += wv;
+    q[1] += wv * vx;
+    q[2] += wv * vz;
+  };
   for (std::size_t p = 0; p < grains.count; ++p) {
     const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
-    const TentStencil s = kernel(grains.x[p], grains.z[p]);
-    if (stencils) (*stencils)[p] = s;
-    for (int j = 0; j < 4; ++j) {
-      const double wv = s.weight[j] * v;
-      out.solidFraction[s.cell[j]] += wv;
-      out.ux[s.cell[j]] += wv * grains.vx[p];
-      out.uz[s.cell[j]] += wv * grains.vz[p];
-    }
+    const double fx = fxs[p], fz = fzs[p];
+    const double vLow = v * (1.0 - fz), vHigh = v * fz;
+    const double vx = grains.vx[p], vz = grains.vz[p];
+    add(r0[p] + c0[p], vLow * (1.0 - fx), vx, vz);
+    add(r0[p] + c1[p], vLow * fx, vx, vz);
+    add(r1[p] + c0[p], vHigh * (1.0 - fx), vx, vz);
+    add(r1[p] + c1[p], vHigh * fx, vx, vz);
   }
+  out.solidFraction.resize(n);
+  out.ux.resize(n);
+  out.uz.resize(n);
   const double inverseArea = 1.0 / grid.cellArea();
   for (std::size_t c = 0; c < n; ++c) {
-    const double wv = out.solidFraction[c];
-    if (wv > 0.0) {
-      out.ux[c] /= wv;
-      out.uz[c] /= wv;
-    }
+    const double wv = a[4 * c];
+    const double inv = wv > 0.0 ? 1.0 / wv : 0.0;
+    out.ux[c] = a[4 * c + 1] * inv;
+    out.uz[c] = a[4 * c + 2] * inv;
     out.solidFraction[c] = wv * inverseArea;
   }
 }

@@ -48,6 +48,6 @@ double bottomWallFluidForce(const FluidGrid& grid, const std::vector<double>& p)
 void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
                     const std::vector<double>& gz, const std::vector<double>& solidFraction,
                     const GrainsView& grains, GrainForcesOut out,
-                    const std::vector<TentStencil>* stencils = nullptr);
+                    const StencilArrays* stencils = nullptr);
 
 }  // namespace liqcrit::sim::fluid

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "liqcrit/sim/fluid/banded_pressure.hpp"
 #include "liqcrit/sim/fluid/darcy_flux.hpp"
 #include "liqcrit/sim/fluid/fluid_force.hpp"
 #include "liqcrit/sim/fluid/pore_pressure_model.hpp"
@@ -44,8 +45,14 @@ class GridPressureModel final : public PorePressureModel {
   const std::vector<double>& divergence() const { return divergence_; }
   const std::vector<double>& gradX() const { return gx_; }
   const std::vector<double>& gradZ() const { return gz_; }
+  // The Eigen system and solver of the explicit fluid.solver kinds (not assembled on the banded
+  // path).
   const PressureSystem& system() const { return system_; }
   const PressureLinearSolver& solver() const { return solver_; }
+  // fluid.solver = auto on a grid below 1024 cells: the banded Cholesky of banded_pressure.hpp,
+  // assembled straight from the coefficients and refactorised only at a coefficient refresh.
+  bool bandedPath() const { return banded_; }
+  const BandedPressureSolver& bandedSolver() const { return bandedSolver_; }
   int coefficientRefreshes() const { return refreshes_; }
   WallPressures wallPressures() const;
   // Volume balance of the last step (m^2/s per metre): sum_c beta Phi_c A_c dP_c/dt + s_c A_c
@@ -59,7 +66,7 @@ class GridPressureModel final : public PorePressureModel {
   FluidOptions options_;
   FluidGrid grid_;
   SolidFields solid_;
-  std::vector<TentStencil> stencils_;  // of the last deposit, per grain
+  StencilArrays stencils_;  // of the last deposit, per grain
   std::vector<double> k_, storage_, divergence_, pressure_, gx_, gz_;
   FaceTransmissibilities faces_;
   // Coefficients of the current matrix (coefficientTolerance) and the fresh values.
@@ -70,6 +77,9 @@ class GridPressureModel final : public PorePressureModel {
   int refreshes_ = 0;
   PressureSystem system_;
   PressureLinearSolver solver_;
+  bool banded_ = false;
+  BandedPressureSolver bandedSolver_;
+  std::vector<double> diagonal_, rhs_;  // banded path: beta Phi A / dt per cell, right-hand side
   Eigen::VectorXd x_;
   double balanceResidual_ = 0.0, balanceScale_ = 0.0;
 };

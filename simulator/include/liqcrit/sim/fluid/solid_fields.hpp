@@ -23,10 +23,14 @@ struct SolidFields {
   std::vector<double> ux, uz;         // u_s,c, m/s
 };
 
-// When `stencils` is given, each grain's kernel stencil is kept there (index = grain), so the
-// force interpolation of the same step can reuse it (fluid_force.hpp).
+// When `stencils` is given, the grains' kernel stencils are kept there (index = grain), so the
+// force interpolation of the same step can reuse them (fluid_force.hpp).
 void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& out,
-                  std::vector<TentStencil>* stencils = nullptr);
+                  StencilArrays* stencils = nullptr);
+
+// The deposit from stencils already computed for these grains on this grid.
+void depositSolid(const FluidGrid& grid, const GrainsView& grains, const StencilArrays& stencils,
+                  SolidFields& out);
 
 // Total solid area of the grains, sum_p pi r_p^2 (m^2 per metre).
 double solidArea(const GrainsView& grains);

@@ -15,6 +15,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "liqcrit/sim/fluid/fluid_grid.hpp"
 
@@ -25,8 +27,27 @@ struct TentStencil {
   std::array<double, 4> weight{};
 };
 
+// The stencils of many grains, structure of arrays (index = grain): the column indices of the
+// two x neighbours, the row offsets (row * nx) of the two z neighbours after the wall fold, and
+// the fractional offsets fx, fz in [0, 1). The four cells are row0 + col0, row0 + col1,
+// row1 + col0, row1 + col1 with weights (1-fx)(1-fz), fx(1-fz), (1-fx)fz, fx fz. Computed once
+// per fluid step and shared by the deposit and the force interpolation.
+struct StencilArrays {
+  std::vector<std::uint32_t> col0, col1, row0, row1;
+  std::vector<double> fx, fz;
+  std::size_t size() const { return fx.size(); }
+  void resize(std::size_t n) {
+    col0.resize(n);
+    col1.resize(n);
+    row0.resize(n);
+    row1.resize(n);
+    fx.resize(n);
+    fz.resize(n);
+  }
+};
+
 // The kernel for one grid state: spacings inverted once, no division or modulo per grain (this
-// runs twice per grain per fluid step).
+// runs once per grain per fluid step).
 class TentKernel {
  public:
   explicit TentKernel(const FluidGrid& grid)
@@ -38,30 +59,64 @@ class TentKernel {
         zTop_(grid.zTop) {}
 
   TentStencil operator()(double x, double z) const {
+    Raw r;
+    compute(x, z, r);
+    TentStencil s;
+    const auto nx = static_cast<std::size_t>(nx_);
+    s.cell = {static_cast<std::size_t>(r.kz0) * nx + static_cast<std::size_t>(r.ix0),
+              static_cast<std::size_t>(r.kz0) * nx + static_cast<std::size_t>(r.ix1),
+              static_cast<std::size_t>(r.kz1) * nx + static_cast<std::size_t>(r.ix0),
+              static_cast<std::size_t>(r.kz1) * nx + static_cast<std::size_t>(r.ix1)};
+    s.weight = {(1.0 - r.fx) * (1.0 - r.fz), r.fx * (1.0 - r.fz), (1.0 - r.fx) * r.fz, r.fx * r.fz};
+    return s;
+  }
+
+  // Stencils of n grains at (x[p], z[p]) into out (resized to n).
+  void operator()(std::size_t n, const double* x, const double* z, StencilArrays& out) const {
+    out.resize(n);
+    std::uint32_t* c0 = out.col0.data();
+    std::uint32_t* c1 = out.col1.data();
+    std::uint32_t* r0 = out.row0.data();
+    std::uint32_t* r1 = out.row1.data();
+    double* fx = out.fx.data();
+    double* fz = out.fz.data();
+    for (std::size_t p = 0; p < n; ++p) {
+      Raw r;
+      compute(x[p], z[p], r);
+      c0[p] = static_cast<std::uint32_t>(r.ix0);
+      c1[p] = static_cast<std::uint32_t>(r.ix1);
+      r0[p] = static_cast<std::uint32_t>(r.kz0 * nx_);
+      r1[p] = static_cast<std::uint32_t>(r.kz1 * nx_);
+      fx[p] = r.fx;
+      fz[p] = r.fz;
+    }
+  }
+
+ private:
+  struct Raw {
+    long ix0, ix1, kz0, kz1;
+    double fx, fz;
+  };
+  void compute(double x, double z, Raw& r) const {
     const double sx = x * invDx_ - 0.5;
     const double fx0 = std::floor(sx);
-    const double fx = sx - fx0;
+    r.fx = sx - fx0;
     long ix0 = static_cast<long>(fx0);
     if (ix0 < 0 || ix0 >= nx_) {  // outside the box: wrap (rare: x is wrapped at rebuilds)
       ix0 %= nx_;
       if (ix0 < 0) ix0 += nx_;
     }
-    const long ix1 = ix0 + 1 == nx_ ? 0 : ix0 + 1;
+    r.ix0 = ix0;
+    r.ix1 = ix0 + 1 == nx_ ? 0 : ix0 + 1;
     const double zc = z < zBottom_ ? zBottom_ : (z > zTop_ ? zTop_ : z);
     const double sz = (zc - zBottom_) * invDz_ - 0.5;
     const double fz0 = std::floor(sz);
-    const double fz = sz - fz0;
+    r.fz = sz - fz0;
     const long k = static_cast<long>(fz0);
-    const long kz0 = k < 0 ? 0 : (k > nz_ - 1 ? nz_ - 1 : k);  // fold ghost rows onto walls
-    const long kz1 = k + 1 < 0 ? 0 : (k + 1 > nz_ - 1 ? nz_ - 1 : k + 1);
-    TentStencil s;
-    s.cell = {static_cast<std::size_t>(kz0 * nx_ + ix0), static_cast<std::size_t>(kz0 * nx_ + ix1),
-              static_cast<std::size_t>(kz1 * nx_ + ix0), static_cast<std::size_t>(kz1 * nx_ + ix1)};
-    s.weight = {(1.0 - fx) * (1.0 - fz), fx * (1.0 - fz), (1.0 - fx) * fz, fx * fz};
-    return s;
+    r.kz0 = k < 0 ? 0 : (k > nz_ - 1 ? nz_ - 1 : k);  // fold ghost rows onto walls
+    r.kz1 = k + 1 < 0 ? 0 : (k + 1 > nz_ - 1 ? nz_ - 1 : k + 1);
   }
 
- private:
   long nx_, nz_;
   double invDx_, invDz_, zBottom_, zTop_;
 };

@@ -1,0 +1,228 @@
+// The fast paths of the grid pore-fluid model against their references: the banded Cholesky
+// solve (banded_pressure.hpp) against Eigen's SimplicialLDLT, the auto (banded) model against
+// the direct-reuse model step by step, and the batched kernel stencils and deposit against the
+// per-grain kernel.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "liqcrit/rng.hpp"
+#include "liqcrit/sim/fluid/banded_pressure.hpp"
+#include "liqcrit/sim/fluid/grid_pressure.hpp"
+#include "liqcrit/sim/fluid/permeability.hpp"
+#include "liqcrit/sim/fluid/pressure_step.hpp"
+#include "liqcrit/sim/fluid/solid_fields.hpp"
+#include "liqcrit/sim/fluid/storage_porosity.hpp"
+#include "liqcrit/sim/fluid/tent_kernel.hpp"
+#include "test_fluid_support.hpp"
+#include "tolerances.hpp"
+
+namespace liqcrit::sim::fluid {
+namespace {
+
+using test::kExactRel;
+using test::relClose;
+
+// Two direct factorisations of the same SPD system in different orderings: round-off times the
+// condition number (up to ~1e4 here, k spanning two decades at the largest dt).
+constexpr double kDirectRel = 1e-10;
+
+FluidGrid layer(int nx, int nz) {
+  FluidGrid g;
+  g.nx = nx;
+  g.nz = nz;
+  g.lx = nx * 2e-3;
+  g.zBottom = 1e-3;
+  g.zTop = 1e-3 + nz * 2e-3;
+  return g;
+}
+
+// A seeded random pressure system: k over two decades around Carman-Kozeny, random source, P^n.
+PressureSystem randomSystem(const FluidGrid& grid, std::uint64_t seed, bool drainedBottom,
+                            bool drainedTop, double dt) {
+  Rng rng(seed, 5);
+  FluidOptions o;
+  const std::size_t n = grid.cells();
+  std::vector<double> k(n), storage(n), source(n), pOld(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double solid = 0.6 + 0.3 * rng.uniform();
+    k[c] = cellPermeability(o, 1.0 - solid) * std::pow(10.0, 2.0 * rng.uniform() - 1.0);
+    storage[c] = o.compressibility * storagePorosity(o, solid);
+    source[c] = 100.0 * rng.normal();
+    pOld[c] = 1e6 * rng.normal();
+  }
+  FaceTransmissibilities t;
+  computeTransmissibilities(grid, k, o.viscosity, drainedBottom, drainedTop, t);
+  PressureSystem s;
+  s.assemble(grid, storage, t, source, WallPressures{drainedBottom, drainedTop, 1e5, -2e5}, dt,
+             pOld);
+  return s;
+}
+
+TEST(FluidBanded, MatchesTheSparseDirectSolverOnRandomSystems) {
+  struct Shape {
+    int nx, nz;
+  };
+  int cases = 0;
+  for (const Shape shape :
+       {Shape{1, 6}, Shape{2, 5}, Shape{3, 7}, Shape{9, 20}, Shape{35, 12}, Shape{40, 3}}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      for (const double dt : {1e-9, 1e-7, 1e-5}) {
+        const FluidGrid g = layer(shape.nx, shape.nz);
+        const PressureSystem s = randomSystem(g, seed, seed % 2 == 0, seed >= 3, dt);
+        PressureLinearSolver reference(PressureSolverKind::Direct, 1e-12, 1000);
+        Eigen::VectorXd xr = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(g.cells()));
+        reference.solve(s, xr);
+        BandedPressureSolver banded;
+        banded.factorise(g, s.storageDiagonal(), s.faces());
+        Eigen::VectorXd x(xr.size());
+        banded.solve(s.rhs().data(), x.data());
+        EXPECT_LT((x - xr).norm(), kDirectRel * xr.norm())
+            << shape.nx << " x " << shape.nz << " seed " << seed << " dt " << dt;
+        // It really solves the system.
+        EXPECT_LT((s.matrix() * x - s.rhs()).norm(), kDirectRel * s.rhs().norm());
+        ++cases;
+      }
+    }
+  }
+  EXPECT_EQ(cases, 72);
+}
+
+TEST(FluidBanded, TakesTheNarrowerOrdering) {
+  BandedPressureSolver paper, tall;
+  const FluidGrid a = layer(35, 12), b = layer(9, 20);
+  paper.factorise(a, randomSystem(a, 7, true, true, 1e-7).storageDiagonal(),
+                  randomSystem(a, 7, true, true, 1e-7).faces());
+  tall.factorise(b, randomSystem(b, 7, true, true, 1e-7).storageDiagonal(),
+                 randomSystem(b, 7, true, true, 1e-7).faces());
+  EXPECT_TRUE(paper.columnOrdered());
+  EXPECT_EQ(paper.halfBandwidth(), 24);  // 2 nz, against nx = 35 row-major
+  EXPECT_FALSE(tall.columnOrdered());
+  EXPECT_EQ(tall.halfBandwidth(), 9);  // nx, against 2 nz = 40
+}
+
+// A sheared, compacting layer: grains with random velocities, the top wall moving down.
+struct MovingLayer {
+  FluidGrid grid = layer(12, 8);
+  test::TestGrains grains;
+  MovingLayer() {
+    grains = test::jitteredPacking(91, grid.lx, grid.zBottom, grid.zTop, 1.7e-3, 0.8e-3, 0.9);
+    Rng rng(92);
+    for (std::size_t p = 0; p < grains.x.size(); ++p) {
+      grains.vx[p] = 0.05 * rng.normal();
+      grains.vz[p] = 0.01 * rng.normal() - 0.02 * (grains.z[p] - grid.zBottom) / grid.height();
+    }
+  }
+  WallsState step(double dt) {
+    for (std::size_t p = 0; p < grains.x.size(); ++p) {
+      grains.x[p] += grains.vx[p] * dt;
+      grains.z[p] += grains.vz[p] * dt;
+    }
+    grid.zTop -= 0.02 * dt;
+    return WallsState{grid.zBottom, grid.zTop, 0.0, -0.02};
+  }
+};
+
+TEST(FluidBanded, AutoModelFollowsTheDirectReuseModelStepByStep) {
+  for (const bool drained : {true, false}) {
+    for (const bool carmanKozeny : {true, false}) {
+      FluidOptions o;
+      o.bottom = o.top = drained ? FluidBoundary::Drained : FluidBoundary::Undrained;
+      if (!carmanKozeny) {
+        o.permeability.model = PermeabilityModel::Imposed;
+        o.permeability.imposed = 1e-14;
+      }
+      FluidOptions reference = o;
+      reference.solver = PressureSolverKind::DirectReuse;
+      MovingLayer layerA, layerB;
+      GridPressureModel fast(o, layerA.grid), slow(reference, layerB.grid);
+      ASSERT_TRUE(fast.bandedPath());
+      ASSERT_FALSE(slow.bandedPath());
+      const double dt = 2e-6;
+      double scale = 0.0, worst = 0.0;
+      for (int s = 0; s < 300; ++s) {
+        fast.advance(layerA.grains.view(), layerA.step(dt), dt);
+        slow.advance(layerB.grains.view(), layerB.step(dt), dt);
+        for (std::size_t c = 0; c < fast.pressure().size(); ++c) {
+          scale = std::max(scale, std::abs(slow.pressure()[c]));
+          worst = std::max(worst, std::abs(fast.pressure()[c] - slow.pressure()[c]));
+        }
+      }
+      EXPECT_GT(scale, 0.0);
+      EXPECT_LE(worst, kDirectRel * scale) << "drained " << drained << " CK " << carmanKozeny;
+      // The same refresh policy: as many factorisations, and fewer than one per step.
+      EXPECT_EQ(fast.coefficientRefreshes(), slow.coefficientRefreshes());
+      EXPECT_EQ(fast.bandedSolver().factorisations(), fast.coefficientRefreshes());
+      EXPECT_LT(fast.coefficientRefreshes(), 300);
+      EXPECT_TRUE(relClose(fast.lastBalanceResidual() + fast.lastBalanceScale(),
+                           slow.lastBalanceResidual() + slow.lastBalanceScale(), 1e-6));
+      // The grain forces follow the pressure.
+      GrainForcesOut fa = layerA.grains.forces(), fb = layerB.grains.forces();
+      fast.addGrainForcesAtDeposit(layerA.grains.view(), fa);
+      slow.addGrainForcesAtDeposit(layerB.grains.view(), fb);
+      for (std::size_t p = 0; p < layerA.grains.fx.size(); ++p)
+        EXPECT_NEAR(
+            layerA.grains.fz[p], layerB.grains.fz[p],
+            1e-8 * (std::abs(layerB.grains.fz[p]) + std::abs(layerB.grains.fx[p])) + 1e-300);
+    }
+  }
+}
+
+TEST(FluidKernelBatch, StencilArraysEqualThePerGrainKernel) {
+  const FluidGrid g = layer(7, 5);
+  Rng rng(93);
+  std::vector<double> x(500), z(500);
+  for (std::size_t p = 0; p < x.size(); ++p) {  // also outside the box and beyond the walls
+    x[p] = (3.0 * rng.uniform() - 1.0) * g.lx;
+    z[p] = g.zBottom + (1.4 * rng.uniform() - 0.2) * g.height();
+  }
+  StencilArrays s;
+  const TentKernel kernel(g);
+  kernel(x.size(), x.data(), z.data(), s);
+  for (std::size_t p = 0; p < x.size(); ++p) {
+    const TentStencil t = tentStencil(g, x[p], z[p]);
+    const double fx = s.fx[p], fz = s.fz[p];
+    const std::array<std::size_t, 4> cells = {s.row0[p] + s.col0[p], s.row0[p] + s.col1[p],
+                                              s.row1[p] + s.col0[p], s.row1[p] + s.col1[p]};
+    const std::array<double, 4> w = {(1 - fx) * (1 - fz), fx * (1 - fz), (1 - fx) * fz, fx * fz};
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_EQ(cells[j], t.cell[j]);
+      EXPECT_EQ(w[j], t.weight[j]);
+    }
+  }
+}
+
+TEST(FluidKernelBatch, DepositEqualsThePerGrainSum) {
+  const FluidGrid g = layer(7, 5);
+  test::TestGrains grains = test::jitteredPacking(94, g.lx, g.zBottom, g.zTop, 1.7e-3, 0.8e-3, 0.9);
+  Rng rng(95);
+  for (std::size_t p = 0; p < grains.x.size(); ++p) {
+    grains.vx[p] = rng.normal();
+    grains.vz[p] = rng.normal();
+  }
+  SolidFields fast;
+  depositSolid(g, grains.view(), fast);
+  // The obvious sum, grain by grain with the scalar kernel.
+  std::vector<double> wv(g.cells(), 0.0), wvx(g.cells(), 0.0), wvz(g.cells(), 0.0);
+  for (std::size_t p = 0; p < grains.x.size(); ++p) {
+    const TentStencil t = tentStencil(g, grains.x[p], grains.z[p]);
+    const double v = std::numbers::pi * grains.r[p] * grains.r[p];
+    for (int j = 0; j < 4; ++j) {
+      wv[t.cell[j]] += t.weight[j] * v;
+      wvx[t.cell[j]] += t.weight[j] * v * grains.vx[p];
+      wvz[t.cell[j]] += t.weight[j] * v * grains.vz[p];
+    }
+  }
+  for (std::size_t c = 0; c < g.cells(); ++c) {
+    ASSERT_GT(wv[c], 0.0);
+    EXPECT_TRUE(relClose(fast.solidFraction[c], wv[c] / g.cellArea(), kExactRel));
+    EXPECT_NEAR(fast.ux[c], wvx[c] / wv[c], kExactRel * 10.0);  // |u| ~ 1, mean of O(10) terms
+    EXPECT_NEAR(fast.uz[c], wvz[c] / wv[c], kExactRel * 10.0);
+  }
+}
+
+}  // namespace
+}  // namespace liqcrit::sim::fluid
