@@ -30,3 +30,13 @@ if(LIQCRIT_FLUID_VALIDATION)
   liqcrit_add_test(liqcrit_fluid_validation SOURCES ${LIQCRIT_FLUID_VALIDATION}
                    LIBS liqcrit::sim LABELS validation)
 endif()
+
+# Opt-in: the shipped undrained scene liquefies (P_mean -> sigma_n, mu_a < 0.01; docs/fluid.md):
+#   ctest --test-dir build/release -L validation -R UndrainedLiquefaction --output-on-failure -V
+file(GLOB LIQCRIT_UNDRAINED_VALIDATION CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/validation/validation_undrained*.cpp)
+if(LIQCRIT_UNDRAINED_VALIDATION)
+  find_library(LIQCRIT_NETCDF_C netcdf REQUIRED)
+  liqcrit_add_test(liqcrit_undrained_validation SOURCES ${LIQCRIT_UNDRAINED_VALIDATION}
+                   LIBS liqcrit::sim ${LIQCRIT_NETCDF_C} LABELS validation)
+endif()
