@@ -12,6 +12,7 @@
 #include "liqcrit/rng.hpp"
 #include "liqcrit/sim/fluid/banded_pressure.hpp"
 #include "liqcrit/sim/fluid/grid_pressure.hpp"
+#include "liqcrit/sim/fluid/jacobi_pressure.hpp"
 #include "liqcrit/sim/fluid/permeability.hpp"
 #include "liqcrit/sim/fluid/pressure_step.hpp"
 #include "liqcrit/sim/fluid/solid_fields.hpp"
@@ -42,14 +43,14 @@ FluidGrid layer(int nx, int nz) {
 
 // A seeded random pressure system: k over two decades around Carman-Kozeny, random source, P^n.
 PressureSystem randomSystem(const FluidGrid& grid, std::uint64_t seed, bool drainedBottom,
-                            bool drainedTop, double dt) {
+                            bool drainedTop, double dt, double kScale = 1.0) {
   Rng rng(seed, 5);
   FluidOptions o;
   const std::size_t n = grid.cells();
   std::vector<double> k(n), storage(n), source(n), pOld(n);
   for (std::size_t c = 0; c < n; ++c) {
     const double solid = 0.6 + 0.3 * rng.uniform();
-    k[c] = cellPermeability(o, 1.0 - solid) * std::pow(10.0, 2.0 * rng.uniform() - 1.0);
+    k[c] = kScale * cellPermeability(o, 1.0 - solid) * std::pow(10.0, 2.0 * rng.uniform() - 1.0);
     storage[c] = o.compressibility * storagePorosity(o, solid);
     source[c] = 100.0 * rng.normal();
     pOld[c] = 1e6 * rng.normal();
@@ -104,6 +105,40 @@ TEST(FluidBanded, TakesTheNarrowerOrdering) {
   EXPECT_EQ(tall.halfBandwidth(), 9);  // nx, against 2 nz = 40
 }
 
+TEST(FluidJacobi, MatchesTheSparseDirectSolverWhereStorageDominates) {
+  int iterated = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    for (const double dt : {1e-8, 1e-7, 1e-6, 1e-5}) {
+      // k around 1e-14 m^2, the paper's drained layer.
+      const FluidGrid g = layer(9 + static_cast<int>(seed), 6);
+      const PressureSystem s = randomSystem(g, seed, seed % 2 == 0, seed >= 3, dt, 2e-5);
+      JacobiPressureSolver jacobi;
+      const double r = jacobi.setup(g, s.storageDiagonal(), s.faces());
+      // r is the largest off-diagonal row sum over the diagonal of the assembled matrix.
+      double expected = 0.0;
+      const SparseMatrix& a = s.matrix();
+      for (int c = 0; c < a.outerSize(); ++c) {
+        double off = 0.0, diagonal = 0.0;
+        for (SparseMatrix::InnerIterator it(a, c); it; ++it)
+          (it.row() == c ? diagonal : off) += std::abs(it.value());
+        expected = std::max(expected, off / diagonal);
+      }
+      EXPECT_TRUE(relClose(r, expected, kExactRel)) << "seed " << seed << " dt " << dt;
+      if (r > kJacobiMaxRatio) continue;
+      PressureLinearSolver reference(PressureSolverKind::Direct, 1e-12, 1000);
+      Eigen::VectorXd xr = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(g.cells()));
+      reference.solve(s, xr);
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(xr.size());  // a cold start
+      const int sweeps = jacobi.solve(s.rhs().data(), x.data(), 1e-13);
+      EXPECT_LT(sweeps, 60);
+      EXPECT_LE((x - xr).lpNorm<Eigen::Infinity>(), kDirectRel * xr.lpNorm<Eigen::Infinity>())
+          << "seed " << seed << " dt " << dt << " r " << r;
+      ++iterated;
+    }
+  }
+  EXPECT_GE(iterated, 8);  // the small steps are dominated by storage
+}
+
 // A sheared, compacting layer: grains with random velocities, the top wall moving down.
 struct MovingLayer {
   FluidGrid grid = layer(12, 8);
@@ -155,7 +190,11 @@ TEST(FluidBanded, AutoModelFollowsTheDirectReuseModelStepByStep) {
       EXPECT_LE(worst, kDirectRel * scale) << "drained " << drained << " CK " << carmanKozeny;
       // The same refresh policy: as many factorisations, and fewer than one per step.
       EXPECT_EQ(fast.coefficientRefreshes(), slow.coefficientRefreshes());
-      EXPECT_EQ(fast.bandedSolver().factorisations(), fast.coefficientRefreshes());
+      // Imposed k = 1e-14 at this step: storage dominates, so Jacobi; Carman-Kozeny: banded.
+      EXPECT_EQ(fast.iterating(), !carmanKozeny);
+      EXPECT_EQ(fast.jacobiSolver().setups(), fast.coefficientRefreshes());
+      EXPECT_EQ(fast.bandedSolver().factorisations(),
+                carmanKozeny ? fast.coefficientRefreshes() : 0);
       EXPECT_LT(fast.coefficientRefreshes(), 300);
       EXPECT_TRUE(relClose(fast.lastBalanceResidual() + fast.lastBalanceScale(),
                            slow.lastBalanceResidual() + slow.lastBalanceScale(), 1e-6));

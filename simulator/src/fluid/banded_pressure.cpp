@@ -26,6 +26,21 @@ int bandwidthOf(const FluidGrid& grid, const std::vector<int>& position) {
   return band;
 }
 
+// sum_m a[m] b[m] with four partial sums: the band rows are 2 nz ~ 24 long, and one running sum
+// would make every step wait for the previous addition.
+inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int m = 0;
+  for (; m + 4 <= n; m += 4) {
+    s0 += a[m] * b[m];
+    s1 += a[m + 1] * b[m + 1];
+    s2 += a[m + 2] * b[m + 2];
+    s3 += a[m + 3] * b[m + 3];
+  }
+  for (; m < n; ++m) s0 += a[m] * b[m];
+  return (s0 + s1) + (s2 + s3);
+}
+
 }  // namespace
 
 void BandedPressureSolver::chooseOrdering(const FluidGrid& grid) {
@@ -86,8 +101,7 @@ void BandedPressureSolver::factorise(const FluidGrid& grid,
       const int m0 = std::max(j0, j - b);
       const double* a = &at(r, m0);
       const double* bj = &at(j, m0);
-      double s = gr[j - j0];
-      for (int m = 0; m < j - m0; ++m) s -= a[m] * bj[m];
+      const double s = gr[j - j0] - dot(a, bj, j - m0);
       if (j < r) {
         gr[j - j0] = s * inverseDiagonal_[static_cast<std::size_t>(j)];
       } else {
@@ -109,9 +123,7 @@ void BandedPressureSolver::solve(const double* rhs, double* x) {
     const int j0 = std::max(0, r - b);
     const double* gr =
         g_.data() + static_cast<std::size_t>(r) * w + static_cast<std::size_t>(j0 - r + b);
-    double s = y[r];
-    for (int m = 0; m < r - j0; ++m) s -= gr[m] * y[j0 + m];
-    y[r] = s * inverseDiagonal_[static_cast<std::size_t>(r)];
+    y[r] = (y[r] - dot(gr, y + j0, r - j0)) * inverseDiagonal_[static_cast<std::size_t>(r)];
   }
   // G^T x = y', column by column from the end (each row of G is a column of G^T).
   for (int r = n_ - 1; r >= 0; --r) {

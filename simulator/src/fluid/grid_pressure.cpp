@@ -44,6 +44,10 @@ void GridPressureModel::deposit(const GrainsView& grains, const WallsState& wall
 
 namespace {
 
+// Jacobi stops when its error bound is below this fraction of max |P| (the sparse direct solvers
+// agree with each other to about 1e-12).
+constexpr double kJacobiRelTolerance = 1e-13;
+
 // max_c |a_c - b_c| / |b_c|
 double maxRelativeChange(const std::vector<double>& a, const std::vector<double>& b) {
   double m = 0.0;
@@ -86,7 +90,8 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
     if (refresh) {
       diagonal_.resize(n);
       for (std::size_t c = 0; c < n; ++c) diagonal_[c] = storage_[c] * area / matrixDt_;
-      bandedSolver_.factorise(matrixGrid_, diagonal_, faces_);
+      iterate_ = jacobiSolver_.setup(matrixGrid_, diagonal_, faces_) <= kJacobiMaxRatio;
+      if (!iterate_) bandedSolver_.factorise(matrixGrid_, diagonal_, faces_);
     }
     // The right-hand side of PressureSystem::assemble: D P^n - s A + T_wall P_wall.
     rhs_.resize(n);
@@ -97,8 +102,13 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
       if (wp.drainedBottom) rhs_[grid_.index(0, i)] += faces_.bottomWall[ui] * wp.bottom;
       if (wp.drainedTop) rhs_[grid_.index(grid_.nz - 1, i)] += faces_.topWall[ui] * wp.top;
     }
-    x_.resize(static_cast<Eigen::Index>(n));
-    bandedSolver_.solve(rhs_.data(), x_.data());
+    if (iterate_) {
+      x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
+      jacobiSolver_.solve(rhs_.data(), x_.data(), kJacobiRelTolerance);
+    } else {
+      x_.resize(static_cast<Eigen::Index>(n));
+      bandedSolver_.solve(rhs_.data(), x_.data());
+    }
   } else {
     system_.assemble(matrixGrid_, storage_, faces_, divergence_, wp, matrixDt_, pressure_);
     x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));

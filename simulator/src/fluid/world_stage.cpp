@@ -141,6 +141,13 @@ class WorldFluidStage final : public FluidCoupling {
     if (++sinceUpdate_ == substeps_) update(ctx);
     ctx.topWallForceZ += topForce_;
     if (!grainForces_) return;  // lumped: grad P = 0, only the wall feels the fluid
+    if (substeps_ == 1) {       // updated this step: the grains are in the order of fx_, fz_
+      for (std::size_t k = 0; k < g.freeCount; ++k) {
+        g.fx[k] += fx_[k];
+        g.fz[k] += fz_[k];
+      }
+      return;
+    }
     for (std::size_t k = 0; k < g.freeCount; ++k) {
       g.fx[k] += forceX_[g.id[k]];
       g.fz[k] += forceZ_[g.id[k]];
@@ -173,11 +180,13 @@ class WorldFluidStage final : public FluidCoupling {
     }
     velX_.resize(g.count);
     velZ_.resize(g.count);
+    const double perInterval = 1.0 / interval, halfLx = 0.5 * lx_;
     for (std::size_t k = 0; k < g.count; ++k) {
       double dx = g.x[k] - lastX_[g.id[k]];
-      dx -= lx_ * std::round(dx / lx_);  // x is re-wrapped at neighbour rebuilds
-      velX_[k] = dx / interval;
-      velZ_[k] = (g.z[k] - lastZ_[g.id[k]]) / interval;
+      // x is re-wrapped at neighbour rebuilds: a jump of about lx is a wrap, not a motion.
+      if (dx > halfLx || dx < -halfLx) dx -= lx_ * std::round(dx / lx_);
+      velX_[k] = dx * perInterval;
+      velZ_[k] = (g.z[k] - lastZ_[g.id[k]]) * perInterval;
     }
     const WallsState walls{ctx.bottomZ, ctx.topZ, (ctx.bottomZ - lastBottomZ_) / interval,
                            (ctx.topZ - lastTopZ_) / interval};
@@ -191,10 +200,13 @@ class WorldFluidStage final : public FluidCoupling {
     // Wall grains are not integrated: the top wall's share goes to the wall's resultant.
     const double middle = 0.5 * (ctx.bottomZ + ctx.topZ);
     double onTopGrains = 0.0;
-    for (std::size_t k = 0; k < g.count; ++k) {
-      forceX_[g.id[k]] = fx_[k];
-      forceZ_[g.id[k]] = fz_[k];
-      if (k >= g.freeCount && g.z[k] > middle) onTopGrains += fz_[k];
+    for (std::size_t k = g.freeCount; k < g.count; ++k)
+      if (g.z[k] > middle) onTopGrains += fz_[k];
+    if (substeps_ > 1) {  // held for the next steps, across reorderings of the grains
+      for (std::size_t k = 0; k < g.count; ++k) {
+        forceX_[g.id[k]] = fx_[k];
+        forceZ_[g.id[k]] = fz_[k];
+      }
     }
     topForce_ = model_->topWallForce() + onTopGrains;
     remember(g, walls);

@@ -8,6 +8,7 @@
 #include "liqcrit/sim/fluid/banded_pressure.hpp"
 #include "liqcrit/sim/fluid/darcy_flux.hpp"
 #include "liqcrit/sim/fluid/fluid_force.hpp"
+#include "liqcrit/sim/fluid/jacobi_pressure.hpp"
 #include "liqcrit/sim/fluid/pore_pressure_model.hpp"
 #include "liqcrit/sim/fluid/pressure_step.hpp"
 #include "liqcrit/sim/fluid/solid_fields.hpp"
@@ -49,10 +50,14 @@ class GridPressureModel final : public PorePressureModel {
   // path).
   const PressureSystem& system() const { return system_; }
   const PressureLinearSolver& solver() const { return solver_; }
-  // fluid.solver = auto on a grid below 1024 cells: the banded Cholesky of banded_pressure.hpp,
-  // assembled straight from the coefficients and refactorised only at a coefficient refresh.
+  // fluid.solver = auto on a grid below 1024 cells: the matrix is assembled straight from the
+  // coefficients at each refresh and solved by Jacobi sweeps where the storage term dominates
+  // (jacobi_pressure.hpp), else by the banded Cholesky of banded_pressure.hpp, refactorised only
+  // at a coefficient refresh.
   bool bandedPath() const { return banded_; }
+  bool iterating() const { return iterate_; }  // Jacobi for the current matrix
   const BandedPressureSolver& bandedSolver() const { return bandedSolver_; }
+  const JacobiPressureSolver& jacobiSolver() const { return jacobiSolver_; }
   int coefficientRefreshes() const { return refreshes_; }
   WallPressures wallPressures() const;
   // Volume balance of the last step (m^2/s per metre): sum_c beta Phi_c A_c dP_c/dt + s_c A_c
@@ -77,8 +82,9 @@ class GridPressureModel final : public PorePressureModel {
   int refreshes_ = 0;
   PressureSystem system_;
   PressureLinearSolver solver_;
-  bool banded_ = false;
+  bool banded_ = false, iterate_ = false;
   BandedPressureSolver bandedSolver_;
+  JacobiPressureSolver jacobiSolver_;
   std::vector<double> diagonal_, rhs_;  // banded path: beta Phi A / dt per cell, right-hand side
   Eigen::VectorXd x_;
   double balanceResidual_ = 0.0, balanceScale_ = 0.0;

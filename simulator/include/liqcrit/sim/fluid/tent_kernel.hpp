@@ -97,22 +97,31 @@ class TentKernel {
     long ix0, ix1, kz0, kz1;
     double fx, fz;
   };
+  // floor(s) by truncation of s + 1, corrected where s + 1 rounded up to the next integer: the
+  // same value as std::floor for s >= -1 (every clamped z, every x inside the box) without the
+  // call; x further outside takes std::floor.
+  static long floorAbove(double s) {
+    long i = static_cast<long>(s + 1.0) - 1;
+    if (s - static_cast<double>(i) < 0.0) --i;
+    return i;
+  }
+
   void compute(double x, double z, Raw& r) const {
     const double sx = x * invDx_ - 0.5;
-    const double fx0 = std::floor(sx);
-    r.fx = sx - fx0;
-    long ix0 = static_cast<long>(fx0);
-    if (ix0 < 0 || ix0 >= nx_) {  // outside the box: wrap (rare: x is wrapped at rebuilds)
+    long ix0 = sx >= -1.0 ? floorAbove(sx) : static_cast<long>(std::floor(sx));
+    r.fx = sx - static_cast<double>(ix0);
+    if (ix0 == -1) {
+      ix0 = nx_ - 1;
+    } else if (ix0 >= nx_ || ix0 < 0) {  // outside the box: wrap (x is wrapped at rebuilds)
       ix0 %= nx_;
       if (ix0 < 0) ix0 += nx_;
     }
     r.ix0 = ix0;
     r.ix1 = ix0 + 1 == nx_ ? 0 : ix0 + 1;
     const double zc = z < zBottom_ ? zBottom_ : (z > zTop_ ? zTop_ : z);
-    const double sz = (zc - zBottom_) * invDz_ - 0.5;
-    const double fz0 = std::floor(sz);
-    r.fz = sz - fz0;
-    const long k = static_cast<long>(fz0);
+    const double sz = (zc - zBottom_) * invDz_ - 0.5;  // >= -0.5
+    const long k = floorAbove(sz);
+    r.fz = sz - static_cast<double>(k);
     r.kz0 = k < 0 ? 0 : (k > nz_ - 1 ? nz_ - 1 : k);  // fold ghost rows onto walls
     r.kz1 = k + 1 < 0 ? 0 : (k + 1 > nz_ - 1 ? nz_ - 1 : k + 1);
   }
