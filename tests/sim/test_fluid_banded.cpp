@@ -255,6 +255,17 @@ TEST(FluidKernelBatch, DepositEqualsThePerGrainSum) {
       wvz[t.cell[j]] += t.weight[j] * v * grains.vz[p];
     }
   }
+  // The deposit from kept stencils is the same sum.
+  StencilArrays stencils;
+  SolidFields kept, again;
+  depositSolid(g, grains.view(), kept, &stencils);
+  depositSolid(g, grains.view(), stencils, again);
+  for (std::size_t c = 0; c < g.cells(); ++c) {
+    EXPECT_EQ(kept.solidFraction[c], fast.solidFraction[c]);
+    EXPECT_EQ(again.solidFraction[c], fast.solidFraction[c]);
+    EXPECT_EQ(again.ux[c], fast.ux[c]);
+    EXPECT_EQ(again.uz[c], fast.uz[c]);
+  }
   for (std::size_t c = 0; c < g.cells(); ++c) {
     ASSERT_GT(wv[c], 0.0);
     EXPECT_TRUE(relClose(fast.solidFraction[c], wv[c] / g.cellArea(), kExactRel));

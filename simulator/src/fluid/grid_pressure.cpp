@@ -103,7 +103,12 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
       if (wp.drainedTop) rhs_[grid_.index(grid_.nz - 1, i)] += faces_.topWall[ui] * wp.top;
     }
     if (iterate_) {
-      x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
+      // Warm start: linear extrapolation 2 P^n - P^{n-1}, error O(dt^2) rather than O(dt).
+      x_.resize(static_cast<Eigen::Index>(n));
+      const bool extrapolate = previous_.size() == n;
+      for (std::size_t c = 0; c < n; ++c)
+        x_[static_cast<Eigen::Index>(c)] =
+            extrapolate ? 2.0 * pressure_[c] - previous_[c] : pressure_[c];
       jacobiSolver_.solve(rhs_.data(), x_.data(), kJacobiRelTolerance);
     } else {
       x_.resize(static_cast<Eigen::Index>(n));
@@ -135,7 +140,8 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
   balanceResidual_ = residual;
   balanceScale_ = scale;
 
-  std::copy(x_.data(), x_.data() + n, pressure_.begin());
+  previous_.swap(pressure_);
+  pressure_.assign(x_.data(), x_.data() + n);
   updateGradient();
 }
 

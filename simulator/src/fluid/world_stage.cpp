@@ -78,6 +78,12 @@ double areaInside(double r, double h) {
   return r * r * std::acos(-h / r) + h * std::sqrt(r * r - h * h);
 }
 
+// The radius of the disc with the area of the part of grain (r, z) inside the layer.
+inline double insideRadius(double r, double z, const WallsState& walls) {
+  const double inside = std::min(z - walls.zBottom, walls.zTop - z);
+  return inside >= r ? r : std::sqrt(areaInside(r, inside) / std::numbers::pi);
+}
+
 // Coupling stability at the scene's step and lightest grain, with fluid step dtFluid.
 bool couplingStable(const SceneDef& scene, const FluidOptions& o, const ContactScales& scales,
                     double porosity, double dtFluid, std::string* message) {
@@ -180,17 +186,25 @@ class WorldFluidStage final : public FluidCoupling {
     }
     velX_.resize(g.count);
     velZ_.resize(g.count);
+    radius_.resize(g.count);
+    const WallsState walls{ctx.bottomZ, ctx.topZ, (ctx.bottomZ - lastBottomZ_) / interval,
+                           (ctx.topZ - lastTopZ_) / interval};
+    // One pass over the grains: mean velocity over the interval, the part of the disc inside the
+    // layer (view()), and the positions remembered for the next update.
     const double perInterval = 1.0 / interval, halfLx = 0.5 * lx_;
     for (std::size_t k = 0; k < g.count; ++k) {
-      double dx = g.x[k] - lastX_[g.id[k]];
+      const std::uint32_t id = g.id[k];
+      const double x = g.x[k], z = g.z[k];
+      double dx = x - lastX_[id];
       // x is re-wrapped at neighbour rebuilds: a jump of about lx is a wrap, not a motion.
       if (dx > halfLx || dx < -halfLx) dx -= lx_ * std::round(dx / lx_);
       velX_[k] = dx * perInterval;
-      velZ_[k] = (g.z[k] - lastZ_[g.id[k]]) * perInterval;
+      velZ_[k] = (z - lastZ_[id]) * perInterval;
+      lastX_[id] = x;
+      lastZ_[id] = z;
+      radius_[k] = insideRadius(g.radius[k], z, walls);
     }
-    const WallsState walls{ctx.bottomZ, ctx.topZ, (ctx.bottomZ - lastBottomZ_) / interval,
-                           (ctx.topZ - lastTopZ_) / interval};
-    view(g, walls, velX_.data(), velZ_.data());
+    view_ = GrainsView{g.count, g.x, g.z, radius_.data(), velX_.data(), velZ_.data()};
     model_->advance(view_, walls, interval);
     fx_.assign(g.count, 0.0);
     fz_.assign(g.count, 0.0);
@@ -209,7 +223,8 @@ class WorldFluidStage final : public FluidCoupling {
       }
     }
     topForce_ = model_->topWallForce() + onTopGrains;
-    remember(g, walls);
+    lastBottomZ_ = walls.zBottom;
+    lastTopZ_ = walls.zTop;
     sinceUpdate_ = 0;
   }
 
@@ -225,11 +240,7 @@ class WorldFluidStage final : public FluidCoupling {
   // The fluid's view of the grains: radii reduced to the area inside [zBottom, zTop].
   void view(const GrainView& g, const WallsState& walls, const double* vx, const double* vz) {
     radius_.resize(g.count);
-    for (std::size_t k = 0; k < g.count; ++k) {
-      const double r = g.radius[k];
-      const double inside = std::min(g.z[k] - walls.zBottom, walls.zTop - g.z[k]);
-      radius_[k] = inside >= r ? r : std::sqrt(areaInside(r, inside) / std::numbers::pi);
-    }
+    for (std::size_t k = 0; k < g.count; ++k) radius_[k] = insideRadius(g.radius[k], g.z[k], walls);
     view_ = GrainsView{g.count, g.x, g.z, radius_.data(), vx, vz};
   }
 

@@ -59,8 +59,8 @@ class TentKernel {
         zTop_(grid.zTop) {}
 
   TentStencil operator()(double x, double z) const {
-    Raw r;
-    compute(x, z, r);
+    Corners r;
+    corners(x, z, r);
     TentStencil s;
     const auto nx = static_cast<std::size_t>(nx_);
     s.cell = {static_cast<std::size_t>(r.kz0) * nx + static_cast<std::size_t>(r.ix0),
@@ -81,8 +81,8 @@ class TentKernel {
     double* fx = out.fx.data();
     double* fz = out.fz.data();
     for (std::size_t p = 0; p < n; ++p) {
-      Raw r;
-      compute(x[p], z[p], r);
+      Corners r;
+      corners(x[p], z[p], r);
       c0[p] = static_cast<std::uint32_t>(r.ix0);
       c1[p] = static_cast<std::uint32_t>(r.ix1);
       r0[p] = static_cast<std::uint32_t>(r.kz0 * nx_);
@@ -92,8 +92,9 @@ class TentKernel {
     }
   }
 
- private:
-  struct Raw {
+  // One grain's stencil in index form: columns ix0, ix1, rows kz0, kz1 (after the wall fold) and
+  // the fractional offsets.
+  struct Corners {
     long ix0, ix1, kz0, kz1;
     double fx, fz;
   };
@@ -106,7 +107,7 @@ class TentKernel {
     return i;
   }
 
-  void compute(double x, double z, Raw& r) const {
+  void corners(double x, double z, Corners& r) const {
     const double sx = x * invDx_ - 0.5;
     long ix0 = sx >= -1.0 ? floorAbove(sx) : static_cast<long>(std::floor(sx));
     r.fx = sx - static_cast<double>(ix0);
@@ -126,6 +127,9 @@ class TentKernel {
     r.kz1 = k + 1 < 0 ? 0 : (k + 1 > nz_ - 1 ? nz_ - 1 : k + 1);
   }
 
+  long nx() const { return nx_; }
+
+ private:
   long nx_, nz_;
   double invDx_, invDz_, zBottom_, zTop_;
 };
