@@ -24,20 +24,22 @@ double bottomWallFluidForce(const FluidGrid& grid, const std::vector<double>& p)
 void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p,
                              std::vector<double>& gx, std::vector<double>& gz) {
   gx.assign(grid.cells(), 0.0);
-  gz.assign(grid.cells(), 0.0);
+  gz.resize(grid.cells());
   const double dx = grid.dx(), dz = grid.dz();
+  const double halfPerDx = 0.5 / dx, halfPerDz = 0.5 / dz;
   for (int kz = 0; kz < grid.nz; ++kz) {
     for (int i = 0; i < grid.nx; ++i) {
       const std::size_t c = grid.index(kz, i);
       if (grid.nx > 1) {
-        const double pe = p[grid.index(kz, (i + 1) % grid.nx)];
-        const double pw = p[grid.index(kz, (i + grid.nx - 1) % grid.nx)];
-        gx[c] = (pe - pw) / (2.0 * dx);
+        // Periodic neighbours without a modulo per cell.
+        const double pe = p[i + 1 < grid.nx ? c + 1 : grid.index(kz, 0)];
+        const double pw = p[i > 0 ? c - 1 : grid.index(kz, grid.nx - 1)];
+        gx[c] = (pe - pw) * halfPerDx;
       }
       // Ghost = boundary cell (adjoint of the divergence with wall face velocities).
       const double pn = kz + 1 < grid.nz ? p[grid.index(kz + 1, i)] : p[c];
       const double ps = kz > 0 ? p[grid.index(kz - 1, i)] : p[c];
-      gz[c] = (pn - ps) / (2.0 * dz);
+      gz[c] = (pn - ps) * halfPerDz;
     }
   }
 }

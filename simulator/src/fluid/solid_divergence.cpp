@@ -11,8 +11,9 @@ void computeSolidDivergence(const FluidGrid& grid, const SolidFields& solid,
   for (int kz = 0; kz < grid.nz; ++kz) {
     for (int i = 0; i < grid.nx; ++i) {
       const std::size_t c = grid.index(kz, i);
-      const std::size_t e = grid.index(kz, (i + 1) % grid.nx);
-      const std::size_t w = grid.index(kz, (i + grid.nx - 1) % grid.nx);
+      // Periodic neighbours without a modulo per cell.
+      const std::size_t e = i + 1 < grid.nx ? c + 1 : grid.index(kz, 0);
+      const std::size_t w = i > 0 ? c - 1 : grid.index(kz, grid.nx - 1);
       const double uEast = 0.5 * (solid.ux[c] + solid.ux[e]);
       const double uWest = 0.5 * (solid.ux[c] + solid.ux[w]);
       const double wNorth =
