@@ -12,6 +12,35 @@
 
 namespace liqcrit::sim {
 
+namespace {
+
+// The force and torque on grain g from its pairs, in list order: first the pairs where g is the
+// second grain (reaction), then, for a free grain, those where it is the first. This fixed order
+// is what makes every thread count (and the single-thread scatter) give identical bits.
+struct GrainForceSum {
+  double fx = 0.0, fz = 0.0, torque = 0.0;
+};
+
+inline GrainForceSum sumPairForces(const PairList& p, std::size_t g, std::size_t nFree) {
+  GrainForceSum f;
+  for (std::uint32_t q = p.secondBegin[g]; q < p.secondBegin[g + 1]; ++q) {
+    const std::uint32_t k = p.secondPair[q];
+    f.fx -= p.fx[k];
+    f.fz -= p.fz[k];
+    f.torque += p.tj[k];
+  }
+  if (g < nFree) {
+    for (std::uint32_t k = p.firstBegin[g]; k < p.firstBegin[g + 1]; ++k) {
+      f.fx += p.fx[k];
+      f.fz += p.fz[k];
+      f.torque += p.ti[k];
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
 void computeContacts(World::State& s) {
   PairList& p = s.pairs;
   const long np = static_cast<long>(p.size());
@@ -67,8 +96,6 @@ void computeContacts(World::State& s) {
   // so a grain's data stays in one core's cache), computes the pairs whose first grain is in
   // it, then sums the forces of its grains (and a share of the wall grains) in list order.
   const std::uint32_t* fb = p.firstBegin.data();
-  const std::uint32_t* sb = p.secondBegin.data();
-  const std::uint32_t* sp = p.secondPair.data();
   double* gfx = s.g.fx.data();
   double* gfz = s.g.fz.data();
   double* gtq = s.g.torque.data();
@@ -89,23 +116,10 @@ void computeContacts(World::State& s) {
     }
 #pragma omp barrier
     auto gather = [&](std::size_t g) {
-      double sfx = 0.0, sfz = 0.0, st = 0.0;
-      for (std::uint32_t q = sb[g]; q < sb[g + 1]; ++q) {  // pairs where g is second first
-        const std::uint32_t k = sp[q];
-        sfx -= fx[k];
-        sfz -= fz[k];
-        st += tj[k];
-      }
-      if (g < nFree) {
-        for (std::uint32_t k = fb[g]; k < fb[g + 1]; ++k) {
-          sfx += fx[k];
-          sfz += fz[k];
-          st += ti[k];
-        }
-      }
-      gfx[g] = sfx;
-      gfz[g] = sfz;
-      gtq[g] = st;
+      const GrainForceSum f = sumPairForces(p, g, nFree);
+      gfx[g] = f.fx;
+      gfz[g] = f.fz;
+      gtq[g] = f.torque;
     };
     for (std::size_t g = g0; g < g1; ++g) gather(g);
     const std::size_t nWall = nAll - nFree;
@@ -119,38 +133,18 @@ void computeContacts(World::State& s) {
 void gatherForces(World::State& s) {
   const PairList& p = s.pairs;
   const long n = static_cast<long>(s.g.size());
-  const std::uint32_t* fb = p.firstBegin.data();
-  const std::uint32_t* sb = p.secondBegin.data();
-  const std::uint32_t* sp = p.secondPair.data();
-  const double* pfx = p.fx.data();
-  const double* pfz = p.fz.data();
-  const double* pti = p.ti.data();
-  const double* ptj = p.tj.data();
   double* fx = s.g.fx.data();
   double* fz = s.g.fz.data();
   double* tq = s.g.torque.data();
-  const long nFree = static_cast<long>(s.nFree);
+  const std::size_t nFree = s.nFree;
   const int nt = threadsFor(s, s.g.size());
   if (!s.forcesScattered) {
 #pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
     for (long g = 0; g < n; ++g) {
-      double sfx = 0.0, sfz = 0.0, st = 0.0;
-      for (std::uint32_t q = sb[g]; q < sb[g + 1]; ++q) {  // pairs where g is second first
-        const std::uint32_t k = sp[q];
-        sfx -= pfx[k];
-        sfz -= pfz[k];
-        st += ptj[k];
-      }
-      if (g < nFree) {
-        for (std::uint32_t k = fb[g]; k < fb[g + 1]; ++k) {
-          sfx += pfx[k];
-          sfz += pfz[k];
-          st += pti[k];
-        }
-      }
-      fx[g] = sfx;
-      fz[g] = sfz;
-      tq[g] = st;
+      const GrainForceSum f = sumPairForces(p, static_cast<std::size_t>(g), nFree);
+      fx[g] = f.fx;
+      fz[g] = f.fz;
+      tq[g] = f.torque;
     }
   }
   // Top wall resultant, in grain order (fixed).
