@@ -90,20 +90,27 @@ TEST(AnalyzeCli, ChunkedGzipHdf5FromH5py) {
       "import h5py, numpy as np\n"
       "rng = np.random.default_rng(5)\n"
       "p = rng.uniform(0, 3.0, size=(7, 9, 13)).astype(np.float32)\n"
-      "with h5py.File('" + h5 + "', 'w') as f:\n"
+      "with h5py.File('" +
+      h5 +
+      "', 'w') as f:\n"
       "    g = f.create_group('acq')\n"
       "    ds = g.create_dataset('p', data=p, chunks=(1, 9, 13), compression='gzip')\n"
       "    ds.dims[0].label = 'time'; ds.dims[1].label = 'z'; ds.dims[2].label = 'x'\n"
       "    ds.attrs['units'] = 'MPa'\n"
-      "np.save('" + (d / "p.npy").string() + "', p)\n";
+      "np.save('" +
+      (d / "p.npy").string() + "', p)\n";
   std::ofstream(d / "make.py") << make;
   ASSERT_EQ(runShell("/usr/bin/python3 " + (d / "make.py").string(), d).exitCode, 0);
   auto r = analyze(h5 + " --sigma-n 2e6 --json " + js, d);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string check =
       "import json, numpy as np\n"
-      "p = np.load('" + (d / "p.npy").string() + "').astype(float) * 1e6\n"
-      "d = json.load(open('" + js + "'))\n"
+      "p = np.load('" +
+      (d / "p.npy").string() +
+      "').astype(float) * 1e6\n"
+      "d = json.load(open('" +
+      js +
+      "'))\n"
       "assert len(d['frames']) == 7\n"
       "for k, f in enumerate(d['frames']):\n"
       "    prof = p[k].mean(axis=1)\n"

@@ -18,9 +18,9 @@
 namespace liqcrit::io {
 
 struct ReadOptions {
-  std::string variable;            // variable (netCDF) or dataset path (HDF5); empty: discover
-  std::vector<std::string> dims;   // explicit dimension roles, e.g. {"time","z","x"} (HDF5)
-  std::optional<bool> periodic;    // override: periodic in x (and y); default yes
+  std::string variable;           // variable (netCDF) or dataset path (HDF5); empty: discover
+  std::vector<std::string> dims;  // explicit dimension roles, e.g. {"time","z","x"} (HDF5)
+  std::optional<bool> periodic;   // override: periodic in x (and y); default yes
 };
 
 class FrameSource {
