@@ -69,33 +69,33 @@ struct Criteria {
   bool planar = true, surface = false, arc = false, percolation = false;
 };
 
+// The planar profile is always computed (every output and every bound uses it); the list picks
+// the others. "all" means every criterion defined for the map's rank (arc length: 2D only).
 Criteria parseCriteria(const std::string& list, int rank) {
   Criteria c;
   if (list.empty()) {
-    c.surface = true;
-    c.percolation = true;
-    (void)rank;
+    c.surface = c.percolation = true;
     return c;
   }
-  c.planar = false;
   for (const std::string& item : splitList(list)) {
-    if (item == "planar")
-      c.planar = true;
-    else if (item == "surface")
+    if (item == "planar") {
+      continue;
+    } else if (item == "surface") {
       c.surface = true;
-    else if (item == "arc")
+    } else if (item == "arc") {
+      if (rank == 3)
+        throw InputError("--criteria arc: the arc-length average is defined for 2D maps only");
       c.arc = true;
-    else if (item == "percolation")
+    } else if (item == "percolation") {
       c.percolation = true;
-    else if (item == "all")
-      c.planar = c.surface = c.arc = c.percolation = true;
-    else
+    } else if (item == "all") {
+      c.surface = c.percolation = true;
+      c.arc = rank == 2;
+    } else {
       throw InputError("--criteria: unknown criterion '" + item +
                        "' (expected planar, surface, arc, percolation or all)");
+    }
   }
-  if (c.arc && rank == 3)
-    throw InputError("--criteria arc: the arc-length average is defined for 2D maps only");
-  c.planar = true;  // the planar profile is always computed: every output and bound uses it
   return c;
 }
 

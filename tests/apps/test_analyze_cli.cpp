@@ -133,6 +133,22 @@ TEST(AnalyzeCli, FrameSelectionAndJsonToStdout) {
   EXPECT_EQ(r.out.find("plane_best"), std::string::npos) << "no table with --json -";
 }
 
+// The 3D reference map: every criterion defined in 3D runs (arc length is 2D only), and the
+// sinuous sheet is liquefied on a surface while no plane reaches sigma_n.
+TEST(AnalyzeCli, ThreeDimensionalMapAllCriteria) {
+  auto d = scratchDir("threed");
+  auto r = analyze(maps() + "band_3d.nc --criteria all --json -", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"percolation\""), std::string::npos);
+  EXPECT_EQ(r.out.find("\"arc\""), std::string::npos);
+  const auto planar = r.out.find("\"planar\"");
+  const auto surface = r.out.find("\"surface\"");
+  ASSERT_NE(surface, std::string::npos);
+  EXPECT_NE(r.out.find("\"liquefied\": false", planar), std::string::npos);
+  EXPECT_NE(r.out.find("\"liquefied\": true", surface), std::string::npos);
+  expectOneLineError(analyze(maps() + "band_3d.nc --criteria arc", d), "2D");
+}
+
 TEST(AnalyzeCli, CsvNeedsSigmaN) {
   auto d = scratchDir("csv");
   expectOneLineError(analyze(maps() + "small_grid.csv", d), "sigma_n");
