@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "figure_svg.hpp"
 #include "frame_report.hpp"
@@ -321,19 +322,7 @@ int runAnalyze(int argc, char** argv) {
     ("figure-frame", po::value(&figureFrame), "frame drawn by --figure (default: the frame with the highest planar margin)")
     ("quiet,q", po::bool_switch(&opt.quiet), "no table on stdout");
   // clang-format on
-  po::options_description hidden;
-  hidden.add_options()("input", po::value(&opt.input));
-  po::options_description all;
-  all.add(visible).add(hidden);
-  po::positional_options_description pos;
-  pos.add("input", 1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw InputError(std::string("analyze: ") + e.what() + " (see liqcrit analyze --help)");
-  }
+  const po::variables_map vm = parseCommandLine(argc, argv, visible, "input", opt.input, "analyze");
   if (vm.count("help")) {
     std::cout << visible << "\n";
     return 0;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/fluid/world_stage.hpp"
@@ -144,19 +145,7 @@ int runSimulate(int argc, char** argv) {
       "threads (results do not depend on the count)")(
       "profile", "print the time spent in each stage of the step")("quiet,q",
                                                                    "no progress display");
-  po::options_description hidden;
-  hidden.add_options()("scene", po::value(&scenePath));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("scene", 1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw InputError(std::string("simulate: ") + e.what());
-  }
+  const po::variables_map vm = parseCommandLine(argc, argv, opts, "scene", scenePath, "simulate");
   if (vm.count("help")) {
     std::cout << opts << "\nScene keys and defaults (INI sections; --set section.key=value):\n"
               << sim::formatScene(sim::SceneDef{});
