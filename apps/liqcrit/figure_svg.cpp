@@ -161,9 +161,7 @@ void writeFigureSvg(const std::string& path, const FigureInput& in) {
       << " m: " << (r.planar.liquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
       << num(100 * r.planar.margin, 3) << "%)";
   std::ostringstream sub2;
-  const SurfaceResult* best =
-      r.surface ? &*r.surface
-                : (r.decision && r.decision->surface ? &*r.decision->surface : nullptr);
+  const SurfaceResult* best = r.bestSurface();
   if (best && best->admissible)
     sub2 << "best surface (K = " << best->slope << ", " << num(best->slopeAngleDeg, 3)
          << " deg) <P> = " << num(best->average * pu.scale) << " " << pu.name << ": "
@@ -237,19 +235,16 @@ void writeFigureSvg(const std::string& path, const FigureInput& in) {
   }
   // Best surface: a polyline through the chosen cell centres (the section row j in 3D); across a
   // periodic boundary it meets the map edge halfway between the first and last column's heights.
-  const SurfaceResult* surf =
-      r.surface ? &*r.surface
-                : (r.decision && r.decision->surface ? &*r.decision->surface : nullptr);
-  if (surf && surf->admissible && surf->z.size() == g.rowCells()) {
+  if (best && best->admissible && best->z.size() == g.rowCells()) {
     const std::size_t off = jSection * nx;
-    const double zFirst = surf->z[off], zLast = surf->z[off + nx - 1];
-    const double zEdge0 = surf->periodic ? 0.5 * (zFirst + zLast) : zFirst;
-    const double zEdge1 = surf->periodic ? 0.5 * (zFirst + zLast) : zLast;
+    const double zFirst = best->z[off], zLast = best->z[off + nx - 1];
+    const double zEdge0 = best->periodic ? 0.5 * (zFirst + zLast) : zFirst;
+    const double zEdge1 = best->periodic ? 0.5 * (zFirst + zLast) : zLast;
     o << "<path fill=\"none\" stroke=\"#ff7f00\" stroke-width=\"2.4\" stroke-linejoin=\"round\" "
          "d=\"M"
       << sx(x0) << " " << sz(zEdge0);
     for (std::size_t i = 0; i < nx; ++i)
-      o << "L" << sx(g.x.centres[i]) << " " << sz(surf->z[off + i]);
+      o << "L" << sx(g.x.centres[i]) << " " << sz(best->z[off + i]);
     o << "L" << sx(x1) << " " << sz(zEdge1) << "\"/>\n";
   }
   o << "<rect x=\"" << mapX << "\" y=\"" << mapY << "\" width=\"" << mapW << "\" height=\"" << mapH

@@ -23,6 +23,13 @@ struct FrameReport {
   std::optional<SurfaceResult> arc;      // arc-length-weighted diagnostic
   std::optional<PercolationResult> percolation;
 
+  // The exact best surface, whether from the search or from the decision's exact fallback.
+  const SurfaceResult* bestSurface() const {
+    if (surface) return &*surface;
+    if (decision && decision->surface) return &*decision->surface;
+    return nullptr;
+  }
+
   bool surfaceLiquefied() const {
     if (decision) return decision->liquefied;
     return surface && surface->admissible && surface->average >= sigmaN;
