@@ -352,7 +352,9 @@ int runAnalyze(int argc, char** argv) {
   if (grid.rank() == 2 && crit.surface && !opt.decide) search2D.emplace(so);
   if (crit.arc) arc2D.emplace(arcOptions);
   // Validate sigma_n for every selected frame before any work.
-  for (std::size_t k = range.begin; k < range.end; ++k) frameSigmaN(opt, *src, k);
+  std::vector<double> sigmaNs;
+  for (std::size_t k = range.begin; k < range.end; ++k)
+    sigmaNs.push_back(frameSigmaN(opt, *src, k));
 
   std::ofstream jsonFile;
   std::ostream* jsonStream = nullptr;
@@ -399,7 +401,7 @@ int runAnalyze(int argc, char** argv) {
     FrameReport r;
     r.index = k;
     r.time = frame.time;
-    r.sigmaN = frameSigmaN(opt, *src, k);
+    r.sigmaN = sigmaNs[k - range.begin];
     const FieldView view = frame.view(grid);
     r.basic = computeBasicMetrics(view);
     if (r.basic.validCells == 0)
