@@ -17,12 +17,6 @@ double Axis::cellWidth(std::size_t i) const {
   return 0.5 * (centres[i + 1] - centres[i - 1]);
 }
 
-double Axis::extent() const {
-  double s = 0.0;
-  for (std::size_t i = 0; i < centres.size(); ++i) s += cellWidth(i);
-  return s;
-}
-
 Axis Axis::uniform(std::string name, std::size_t n, double d, double origin, bool periodic) {
   Axis a;
   a.name = std::move(name);

@@ -31,8 +31,6 @@ struct Axis {
   double spacing() const;
   // Width of cell i, from midpoints between centres (edge cells mirror their inner half).
   double cellWidth(std::size_t i) const;
-  // Total extent covered by the cells (sum of cell widths).
-  double extent() const;
   // Builds a uniform axis of n cells of width d starting at origin (first centre origin + d/2).
   static Axis uniform(std::string name, std::size_t n, double d, double origin = 0.0,
                       bool periodic = false);
