@@ -3,3 +3,12 @@
 add_executable(bench_surfaces bench_surfaces.cpp)
 target_link_libraries(bench_surfaces PRIVATE liqcrit::surface3d liqcrit::core)
 liqcrit_setup_target(bench_surfaces)
+
+# Fluid kernels beside their references (Google Benchmark, Debian libbenchmark-dev): built when
+# the library is installed and the simulator is built.
+find_package(benchmark QUIET)
+if(benchmark_FOUND AND TARGET liqcrit_sim)
+  add_executable(bench_fluid_kernels bench_fluid_kernels.cpp)
+  target_link_libraries(bench_fluid_kernels PRIVATE liqcrit::sim benchmark::benchmark)
+  liqcrit_setup_target(bench_fluid_kernels)
+endif()

@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "liqcrit/rng.hpp"
 #include "liqcrit/sim/fluid/banded_pressure.hpp"
+#include "liqcrit/sim/fluid/fluid_force.hpp"
 #include "liqcrit/sim/fluid/grid_pressure.hpp"
 #include "liqcrit/sim/fluid/jacobi_pressure.hpp"
 #include "liqcrit/sim/fluid/permeability.hpp"
@@ -30,6 +32,9 @@ using test::relClose;
 // Two direct factorisations of the same SPD system in different orderings: round-off times the
 // condition number (up to ~1e4 here, k spanning two decades at the largest dt).
 constexpr double kDirectRel = 1e-10;
+// Kernel weights from the scalar and the padded batch stencil (weights <= 1; positions up to
+// three periods out, so a few ulps of 3 nx).
+constexpr double kKernelAbs = 1e-13;
 
 FluidGrid layer(int nx, int nz) {
   FluidGrid g;
@@ -221,16 +226,33 @@ TEST(FluidKernelBatch, StencilArraysEqualThePerGrainKernel) {
   StencilArrays s;
   const TentKernel kernel(g);
   kernel(x.size(), x.data(), z.data(), s);
+  // The padded stencil, mapped back to real cells (ghost columns -> periodic images, ghost rows
+  // -> boundary rows), gives each real cell the weight of the scalar kernel.
+  const PaddedGrid pad(g);
+  const auto realCell = [&](std::size_t q) {
+    const std::size_t row = q / pad.width(), col = q % pad.width();
+    const std::size_t k = row == 0 ? 0 : (row > pad.nz ? pad.nz - 1 : row - 1);
+    const std::size_t i = col == 0 ? pad.nx - 1 : (col > pad.nx ? 0 : col - 1);
+    return g.index(static_cast<int>(k), static_cast<int>(i));
+  };
   for (std::size_t p = 0; p < x.size(); ++p) {
     const TentStencil t = tentStencil(g, x[p], z[p]);
+    std::vector<double> scalar(g.cells(), 0.0), batch(g.cells(), 0.0);
+    for (int j = 0; j < 4; ++j) scalar[t.cell[j]] += t.weight[j];
     const double fx = s.fx[p], fz = s.fz[p];
-    const std::array<std::size_t, 4> cells = {s.row0[p] + s.col0[p], s.row0[p] + s.col1[p],
-                                              s.row1[p] + s.col0[p], s.row1[p] + s.col1[p]};
-    const std::array<double, 4> w = {(1 - fx) * (1 - fz), fx * (1 - fz), (1 - fx) * fz, fx * fz};
-    for (int j = 0; j < 4; ++j) {
-      EXPECT_EQ(cells[j], t.cell[j]);
-      EXPECT_EQ(w[j], t.weight[j]);
-    }
+    ASSERT_GE(fx, 0.0);
+    ASSERT_LE(fx, 1.0);
+    ASSERT_GE(fz, 0.0);
+    ASSERT_LE(fz, 1.0);
+    const std::size_t b = s.base[p];
+    ASSERT_LT(b + pad.width() + 1, pad.cells());
+    batch[realCell(b)] += (1 - fx) * (1 - fz);
+    batch[realCell(b + 1)] += fx * (1 - fz);
+    batch[realCell(b + pad.width())] += (1 - fx) * fz;
+    batch[realCell(b + pad.width() + 1)] += fx * fz;
+    // Both weights come from the same position by a different rounding: equal to a few ulps of
+    // the scaled coordinate (|x| / dx up to 3 nx here).
+    for (std::size_t c = 0; c < g.cells(); ++c) EXPECT_NEAR(batch[c], scalar[c], kKernelAbs);
   }
 }
 
@@ -271,6 +293,92 @@ TEST(FluidKernelBatch, DepositEqualsThePerGrainSum) {
     EXPECT_TRUE(relClose(fast.solidFraction[c], wv[c] / g.cellArea(), kExactRel));
     EXPECT_NEAR(fast.ux[c], wvx[c] / wv[c], kExactRel * 10.0);  // |u| ~ 1, mean of O(10) terms
     EXPECT_NEAR(fast.uz[c], wvz[c] / wv[c], kExactRel * 10.0);
+  }
+}
+
+TEST(FluidKernelBatch, DiscAreaInsideAWallLine) {
+  const double r = 0.5e-3, full = std::numbers::pi * r * r;
+  EXPECT_EQ(discAreaInside(r, r), full);
+  EXPECT_EQ(discAreaInside(r, -r), 0.0);
+  EXPECT_TRUE(relClose(discAreaInside(r, 0.0), 0.5 * full, kExactRel));
+  // Against the midpoint sum of the chord lengths 2 sqrt(r^2 - y^2) over y in [-h, r].
+  for (double h : {-0.7 * r, -0.2 * r, 0.3 * r, 0.9 * r}) {
+    const int n = 200000;
+    double a = 0.0;
+    const double dy = (r + h) / n;
+    for (int i = 0; i < n; ++i) {
+      const double y = -h + (i + 0.5) * dy;
+      a += 2.0 * std::sqrt(r * r - y * y) * dy;
+    }
+    EXPECT_TRUE(relClose(discAreaInside(r, h), a, 1e-6)) << h;  // midpoint rule, 2e5 slices
+  }
+}
+
+// The World hands its grains over with clipToWalls: the deposit counts the part of each disc
+// inside the walls. Reference: the same grains with the radius of a disc of that area.
+TEST(FluidKernelBatch, ClippedDepositEqualsReducedRadii) {
+  const FluidGrid g = layer(9, 4);
+  test::TestGrains grains = test::jitteredPacking(96, g.lx, g.zBottom, g.zTop, 1.0e-3, 0.5e-3, 0.9);
+  // Wall grains centred on both wall lines, and a few pushed through them.
+  Rng rng(97);
+  for (int i = 0; i < 18; ++i) {
+    grains.add((i + 0.5) * g.lx / 18, g.zBottom + (i % 3 == 0 ? -0.3e-3 : 0.0), 0.5e-3);
+    grains.add((i + 0.25) * g.lx / 18, g.zTop + (i % 4 == 0 ? 0.2e-3 : 0.0), 0.45e-3);
+  }
+  for (std::size_t p = 0; p < grains.x.size(); ++p) {
+    grains.vx[p] = rng.normal();
+    grains.vz[p] = rng.normal();
+  }
+  test::TestGrains reduced = grains;
+  for (std::size_t p = 0; p < grains.x.size(); ++p) {
+    const double inside = std::min(grains.z[p] - g.zBottom, g.zTop - grains.z[p]);
+    reduced.r[p] = std::sqrt(discAreaInside(grains.r[p], inside) / std::numbers::pi);
+  }
+  GrainsView clipped = grains.view();
+  clipped.clipToWalls = true;
+  SolidFields a, b;
+  StencilArrays sa, sb;
+  depositSolid(g, clipped, a, &sa);
+  depositSolid(g, reduced.view(), b, &sb);
+  for (std::size_t c = 0; c < g.cells(); ++c) {
+    EXPECT_TRUE(relClose(a.solidFraction[c], b.solidFraction[c], kExactRel)) << c;
+    EXPECT_NEAR(a.ux[c], b.ux[c], 10.0 * kExactRel);
+    EXPECT_NEAR(a.uz[c], b.uz[c], 10.0 * kExactRel);
+  }
+  double total = 0.0;
+  for (std::size_t p = 0; p < grains.x.size(); ++p) {
+    EXPECT_TRUE(relClose(sa.area[p], sb.area[p], kExactRel)) << p;
+    total += sa.area[p];
+  }
+  // Partition of unity: the deposited area is the clipped solid area.
+  double deposited = 0.0;
+  for (std::size_t c = 0; c < g.cells(); ++c) deposited += a.solidFraction[c] * g.cellArea();
+  EXPECT_TRUE(relClose(deposited, total, kExactRel));
+}
+
+// Forces over grain ranges (the World's free grains, then its wall grains) are those of the
+// whole set, bit for bit.
+TEST(FluidKernelBatch, ForceRangesEqualTheWholeSet) {
+  const FluidGrid g = layer(7, 5);
+  test::TestGrains grains = test::jitteredPacking(98, g.lx, g.zBottom, g.zTop, 1.1e-3, 0.5e-3, 0.9);
+  SolidFields solid;
+  StencilArrays stencils;
+  depositSolid(g, grains.view(), solid, &stencils);
+  Rng rng(99);
+  std::vector<double> p(g.cells()), gx, gz, scaled;
+  for (double& v : p) v = 1e5 * rng.normal();
+  computePressureGradient(g, p, gx, gz);
+  scaledPressureGradient(g, gx, gz, solid.solidFraction, scaled);
+  const GrainForcesOut whole = grains.forces();
+  addFluidForces(g, gx, gz, solid.solidFraction, grains.view(), whole, &stencils);
+  const std::vector<double> fx = grains.fx, fz = grains.fz;
+  const std::size_t n = grains.x.size(), split = n / 3;
+  std::vector<double> ax(split, 0.0), az(split, 0.0), bx(n - split, 0.0), bz(n - split, 0.0);
+  addFluidForcesRange(g, scaled, stencils, grains.view(), 0, split, {ax.data(), az.data()});
+  addFluidForcesRange(g, scaled, stencils, grains.view(), split, n, {bx.data(), bz.data()});
+  for (std::size_t q = 0; q < n; ++q) {
+    EXPECT_EQ(q < split ? ax[q] : bx[q - split], fx[q]);
+    EXPECT_EQ(q < split ? az[q] : bz[q - split], fz[q]);
   }
 }
 

@@ -3,8 +3,10 @@
 // Reference: McNamara et al. (2000); Goren et al. (2011).
 #include "liqcrit/sim/fluid/fluid_force.hpp"
 
+#include <cstring>
 #include <numbers>
 
+#include "liqcrit/sim/fluid/solid_fields.hpp"
 #include "liqcrit/sim/fluid/tent_kernel.hpp"
 
 namespace liqcrit::sim::fluid {
@@ -44,48 +46,90 @@ void computePressureGradient(const FluidGrid& grid, const std::vector<double>& p
   }
 }
 
+void scaledPressureGradient(const FluidGrid& grid, const std::vector<double>& gx,
+                            const std::vector<double>& gz, const std::vector<double>& solidFraction,
+                            std::vector<double>& out) {
+  const PaddedGrid pad(grid);
+  const std::size_t nx = pad.nx, nz = pad.nz, w = pad.width();
+  out.resize(2 * pad.cells());
+  double* a = out.data();
+  for (std::size_t k = 0; k < nz; ++k) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      const std::size_t c = k * nx + i, q = pad.index(k, i);
+      const double rho = solidFraction[c];
+      const double inv = rho > 0.0 ? 1.0 / rho : 0.0;
+      a[2 * q] = gx[c] * inv;
+      a[2 * q + 1] = gz[c] * inv;
+    }
+  }
+  // Ghosts: the periodic images in x, then the boundary rows beyond the walls (the fold).
+  for (std::size_t row = 1; row <= nz; ++row) {
+    const std::size_t r = row * w;
+    for (std::size_t m = 0; m < 2; ++m) {
+      a[2 * r + m] = a[2 * (r + nx) + m];
+      a[2 * (r + nx + 1) + m] = a[2 * (r + 1) + m];
+    }
+  }
+  for (std::size_t col = 0; col < w; ++col) {
+    for (std::size_t m = 0; m < 2; ++m) {
+      a[2 * col + m] = a[2 * (w + col) + m];
+      a[2 * ((nz + 1) * w + col) + m] = a[2 * (nz * w + col) + m];
+    }
+  }
+}
+
+namespace {
+
+// (grad_x P / rho, grad_z P / rho) of one padded cell as a two-double vector (lane-wise IEEE
+// arithmetic, as in the deposit).
+typedef double Double2 __attribute__((vector_size(16)));
+
+inline Double2 load2(const double* p) {
+  Double2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+void addFluidForcesRange(const FluidGrid& grid, const std::vector<double>& scaledGradient,
+                         const StencilArrays& s, const GrainsView& grains, std::size_t first,
+                         std::size_t last, GrainForcesOut out) {
+  (void)grains;
+  const double* a = scaledGradient.data();
+  const std::size_t row = 2 * PaddedGrid(grid).width();
+  const std::uint32_t* base = s.base.data();
+  const double* sfx = s.fx.data();
+  const double* sfz = s.fz.data();
+  const double* area = s.area.data();
+  double* ox = out.fx;
+  double* oz = out.fz;
+  for (std::size_t p = first; p < last; ++p) {
+    const double fx = sfx[p], fz = sfz[p];
+    const double* lo = a + 2 * static_cast<std::size_t>(base[p]);
+    const double* hi = lo + row;
+    // Bilinear in x within each row, then in z: the same weights as the deposit.
+    const Double2 low = load2(lo) * (1.0 - fx) + load2(lo + 2) * fx;
+    const Double2 high = load2(hi) * (1.0 - fx) + load2(hi + 2) * fx;
+    const Double2 f = (low * (1.0 - fz) + high * fz) * area[p];
+    ox[p - first] -= f[0];
+    oz[p - first] -= f[1];
+  }
+}
+
 void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
                     const std::vector<double>& gz, const std::vector<double>& solidFraction,
                     const GrainsView& grains, GrainForcesOut out, const StencilArrays* stencils) {
-  // Per cell grad P / rho once, x and z interleaved; a cell a grain deposits on has
-  // rho >= w V / A > 0 unless w = 0, so an empty cell (rho = 0) never receives weight and its
-  // value is irrelevant.
-  thread_local std::vector<double> acc;
+  thread_local std::vector<double> scaled;
   thread_local StencilArrays scratch;
-  const std::size_t n = grid.cells();
-  acc.resize(2 * n);
-  double* a = acc.data();
-  for (std::size_t c = 0; c < n; ++c) {
-    const double rho = solidFraction[c];
-    const double inv = rho > 0.0 ? 1.0 / rho : 0.0;
-    a[2 * c] = gx[c] * inv;
-    a[2 * c + 1] = gz[c] * inv;
-  }
+  scaledPressureGradient(grid, gx, gz, solidFraction, scaled);
   if (!stencils) {
     const TentKernel kernel(grid);
     kernel(grains.count, grains.x, grains.z, scratch);
+    grainAreas(grid, grains, scratch.area.data());
     stencils = &scratch;
   }
-  const StencilArrays& s = *stencils;
-  const std::uint32_t* c0 = s.col0.data();
-  const std::uint32_t* c1 = s.col1.data();
-  const std::uint32_t* r0 = s.row0.data();
-  const std::uint32_t* r1 = s.row1.data();
-  for (std::size_t p = 0; p < grains.count; ++p) {
-    const double fx = s.fx[p], fz = s.fz[p];
-    const double* a00 = a + 2 * (r0[p] + c0[p]);
-    const double* a01 = a + 2 * (r0[p] + c1[p]);
-    const double* a10 = a + 2 * (r1[p] + c0[p]);
-    const double* a11 = a + 2 * (r1[p] + c1[p]);
-    // Bilinear in x within each row, then in z: the same weights as the deposit.
-    const double lowX = (1.0 - fx) * a00[0] + fx * a01[0];
-    const double lowZ = (1.0 - fx) * a00[1] + fx * a01[1];
-    const double highX = (1.0 - fx) * a10[0] + fx * a11[0];
-    const double highZ = (1.0 - fx) * a10[1] + fx * a11[1];
-    const double v = std::numbers::pi * grains.radius[p] * grains.radius[p];
-    out.fx[p] -= v * ((1.0 - fz) * lowX + fz * highX);
-    out.fz[p] -= v * ((1.0 - fz) * lowZ + fz * highZ);
-  }
+  addFluidForcesRange(grid, scaled, *stencils, grains, 0, grains.count, out);
 }
 
 }  // namespace liqcrit::sim::fluid

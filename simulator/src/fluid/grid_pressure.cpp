@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "liqcrit/sim/fluid/permeability.hpp"
 #include "liqcrit/sim/fluid/solid_divergence.hpp"
@@ -147,6 +148,7 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
 
 void GridPressureModel::updateGradient() {
   computePressureGradient(grid_, pressure_, gx_, gz_);
+  scaledPressureGradient(grid_, gx_, gz_, solid_.solidFraction, scaledGradient_);
 }
 
 void GridPressureModel::advance(const GrainsView& grains, const WallsState& walls, double dt) {
@@ -162,6 +164,14 @@ void GridPressureModel::addGrainForcesAtDeposit(const GrainsView& grains,
                                                 GrainForcesOut out) const {
   addFluidForces(grid_, gx_, gz_, solid_.solidFraction, grains, out,
                  stencils_.size() == grains.count ? &stencils_ : nullptr);
+}
+
+void GridPressureModel::addGrainForcesAtDeposit(const GrainsView& grains, std::size_t first,
+                                                std::size_t last, GrainForcesOut out) const {
+  if (stencils_.size() != grains.count || scaledGradient_.size() != 2 * PaddedGrid(grid_).cells()) {
+    throw std::logic_error("GridPressureModel: forces asked for grains other than the deposit's");
+  }
+  addFluidForcesRange(grid_, scaledGradient_, stencils_, grains, first, last, out);
 }
 
 double GridPressureModel::topWallForce() const {

@@ -43,33 +43,65 @@ double JacobiPressureSolver::setup(const FluidGrid& grid,
   return ratio;
 }
 
+namespace {
+
+// One Jacobi sweep from `x` into `out`; returns max |out - x| and max |out| through the
+// references. The periodic end columns are done apart, so the interior of each row is a plain
+// contiguous loop.
+struct SweepRow {
+  const double *b, *x, *up, *down, *east, *west, *north, *south, *inverse;
+};
+
+inline double cellValue(const SweepRow& r, std::size_t c, std::size_t e, std::size_t w) {
+  return (r.b[c] + r.east[c] * r.x[e] + r.west[c] * r.x[w] + r.north[c] * r.up[c] +
+          r.south[c] * r.down[c]) *
+         r.inverse[c];
+}
+
+}  // namespace
+
 int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance, int maxSweeps) {
   const auto nx = static_cast<std::size_t>(nx_);
+  const std::size_t n = nx * static_cast<std::size_t>(nz_);
   const double bound = ratio_ / (1.0 - ratio_);
-  double* next = next_.data();
+  double* from = x;
+  double* to = next_.data();
   int sweep = 0;
   while (sweep < maxSweeps) {
     ++sweep;
     double change = 0.0, size = 0.0;
     for (int k = 0; k < nz_; ++k) {
       const std::size_t row = static_cast<std::size_t>(k) * nx;
-      const double* up = k + 1 < nz_ ? x + row + nx : x + row;  // weight 0 at the top row
-      const double* down = k > 0 ? x + row - nx : x + row;      // weight 0 at the bottom row
-      for (std::size_t i = 0; i < nx; ++i) {
-        const std::size_t c = row + i;
-        const std::size_t e = i + 1 < nx ? c + 1 : row;
-        const std::size_t w = i > 0 ? c - 1 : row + nx - 1;
-        const double value =
-            (b[c] + east_[c] * x[e] + west_[c] * x[w] + north_[c] * up[i] + south_[c] * down[i]) *
-            inverseDiagonal_[c];
-        change = std::max(change, std::abs(value - x[c]));
+      // Rows are offset so that up[c] and down[c] are the neighbours of cell c (weight 0 at the
+      // walls, where they point at the row itself).
+      const double* up = k + 1 < nz_ ? from + nx : from;
+      const double* down = k > 0 ? from - nx : from;
+      const SweepRow r{b,
+                       from,
+                       up,
+                       down,
+                       east_.data(),
+                       west_.data(),
+                       north_.data(),
+                       south_.data(),
+                       inverseDiagonal_.data()};
+      const auto put = [&](std::size_t c, double value) {
+        change = std::max(change, std::abs(value - from[c]));
         size = std::max(size, std::abs(value));
-        next[c] = value;
+        to[c] = value;
+      };
+      if (nx == 1) {
+        put(row, cellValue(r, row, row, row));
+        continue;
       }
+      put(row, cellValue(r, row, row + 1, row + nx - 1));
+      for (std::size_t c = row + 1; c + 1 < row + nx; ++c) put(c, cellValue(r, c, c + 1, c - 1));
+      put(row + nx - 1, cellValue(r, row + nx - 1, row, row + nx - 2));
     }
-    std::copy(next, next + nx * static_cast<std::size_t>(nz_), x);
+    std::swap(from, to);
     if (bound * change <= relTolerance * size) break;
   }
+  if (from != x) std::copy(from, from + n, x);
   lastSweeps_ = sweep;
   return sweep;
 }

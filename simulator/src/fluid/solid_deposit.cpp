@@ -1,11 +1,19 @@
 // Solid fraction and solid velocity deposited with the tent kernel:
 //   rho_c = sum_p w_c V_p / A_c,  u_s,c = sum_p w_c V_p v_p / sum_p w_c V_p   (solid_fields.hpp)
 // Units: rho dimensionless (2D), u in m/s. Reference: McNamara et al. (2000).
+#include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "liqcrit/sim/fluid/solid_fields.hpp"
 
 namespace liqcrit::sim::fluid {
+
+double discAreaInside(double r, double h) {
+  if (h >= r) return std::numbers::pi * r * r;
+  if (h <= -r) return 0.0;
+  return r * r * std::acos(-h / r) + h * std::sqrt(r * r - h * h);
+}
 
 double solidArea(const GrainsView& grains) {
   double a = 0.0;
@@ -13,38 +21,79 @@ double solidArea(const GrainsView& grains) {
   return std::numbers::pi * a;
 }
 
+void grainAreas(const FluidGrid& grid, const GrainsView& grains, double* area) {
+  for (std::size_t p = 0; p < grains.count; ++p) area[p] = grainArea(grid, grains, p);
+}
+
 namespace {
 
-// sum w V, sum w V vx, sum w V vz interleaved per cell (one cache line touched per cell and
-// grain) -> rho, ux, uz.
-void normalise(const FluidGrid& grid, const std::vector<double>& acc, SolidFields& out) {
+// The deposit accumulates (sum w V, sum w V vx | sum w V vz, 0) per padded cell, four doubles,
+// the first two as one two-double vector (GCC/Clang vector extension: lane-wise IEEE arithmetic,
+// the same bits as scalar code; two doubles are what every x86-64 has), four cells per grain,
+// no wrap or fold per grain.
+typedef double Double2 __attribute__((vector_size(16)));
+constexpr std::size_t kPerCell = 4;
+
+// p[0, 1] += v, p[2] += w.
+inline void addTo(double* p, Double2 v, double w) {
+  Double2 q;
+  std::memcpy(&q, p, sizeof q);
+  q += v;
+  std::memcpy(p, &q, sizeof q);
+  p[2] += w;
+}
+
+inline void accumulate(double* a, std::size_t width, std::uint32_t base, double fx, double fz,
+                       double v, double vx, double vz) {
+  const Double2 u = {v, v * vx};
+  const double uz = v * vz;
+  const Double2 lo = u * (1.0 - fz), hi = u * fz;  // the two rows, then the two columns
+  const double loZ = uz * (1.0 - fz), hiZ = uz * fz;
+  double* q = a + kPerCell * base;
+  double* r = q + kPerCell * width;
+  const double gx = 1.0 - fx;
+  addTo(q, lo * gx, loZ * gx);
+  addTo(q + kPerCell, lo * fx, loZ * fx);
+  addTo(r, hi * gx, hiZ * gx);
+  addTo(r + kPerCell, hi * fx, hiZ * fx);
+}
+
+using Acc = std::vector<double>;
+
+// Folds the padded sums onto the real cells (ghost columns onto their periodic images, then
+// ghost rows onto the boundary rows) and normalises: rho, ux, uz.
+void foldAndNormalise(const FluidGrid& grid, Acc& acc, SolidFields& out) {
+  const PaddedGrid pad(grid);
+  const std::size_t w = pad.width(), nx = pad.nx, nz = pad.nz;
+  auto cell = [&](std::size_t row, std::size_t col) {
+    return acc.data() + kPerCell * (row * w + col);
+  };
+  auto addInto = [](double* to, const double* from) {
+    for (std::size_t m = 0; m < 3; ++m) to[m] += from[m];
+  };
+  for (std::size_t row = 0; row < nz + 2; ++row) {
+    addInto(cell(row, 1), cell(row, nx + 1));  // right ghost = column 0
+    addInto(cell(row, nx), cell(row, 0));      // left ghost = column nx - 1
+  }
+  for (std::size_t col = 1; col <= nx; ++col) {
+    addInto(cell(1, col), cell(0, col));        // below the bottom wall -> row 0
+    addInto(cell(nz, col), cell(nz + 1, col));  // above the top wall -> row nz - 1
+  }
   const std::size_t n = grid.cells();
   out.solidFraction.resize(n);
   out.ux.resize(n);
   out.uz.resize(n);
   const double inverseArea = 1.0 / grid.cellArea();
-  for (std::size_t c = 0; c < n; ++c) {
-    const double wv = acc[4 * c];
-    const double inv = wv > 0.0 ? 1.0 / wv : 0.0;
-    out.ux[c] = acc[4 * c + 1] * inv;
-    out.uz[c] = acc[4 * c + 2] * inv;
-    out.solidFraction[c] = wv * inverseArea;
+  for (std::size_t k = 0; k < nz; ++k) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      const double* q = cell(k + 1, i + 1);
+      const std::size_t c = k * nx + i;
+      const double inv = q[0] > 0.0 ? 1.0 / q[0] : 0.0;
+      out.ux[c] = q[1] * inv;
+      out.uz[c] = q[2] * inv;
+      out.solidFraction[c] = q[0] * inverseArea;
+    }
   }
-}
-
-inline void accumulate(double* a, std::size_t row0, std::size_t row1, std::size_t col0,
-                       std::size_t col1, double fx, double fz, double v, double vx, double vz) {
-  const auto add = [a, vx, vz](std::size_t cell, double wv) {
-    double* q = a + 4 * cell;
-    q[0] += wv;
-    q[1] += wv * vx;
-    q[2] += wv * vz;
-  };
-  const double vLow = v * (1.0 - fz), vHigh = v * fz;
-  add(row0 + col0, vLow * (1.0 - fx));
-  add(row0 + col1, vLow * fx);
-  add(row1 + col0, vHigh * (1.0 - fx));
-  add(row1 + col1, vHigh * fx);
 }
 
 }  // namespace
@@ -52,39 +101,43 @@ inline void accumulate(double* a, std::size_t row0, std::size_t row1, std::size_
 void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& out,
                   StencilArrays* stencils) {
   thread_local StencilArrays scratch;
-  thread_local std::vector<double> acc;
+  thread_local Acc acc;
   StencilArrays& s = stencils ? *stencils : scratch;
   s.resize(grains.count);
-  acc.assign(4 * grid.cells(), 0.0);
+  const PaddedGrid pad(grid);
+  acc.assign(kPerCell * pad.cells(), 0.0);
   const TentKernel kernel(grid);
-  const long nx = kernel.nx();
-  // One pass: each grain's stencil is computed, kept for the forces and deposited.
+  std::uint32_t* base = s.base.data();
+  double* fx = s.fx.data();
+  double* fz = s.fz.data();
+  double* area = s.area.data();
+  double* a = acc.data();
+  const std::size_t width = pad.width();
+  const double *x = grains.x, *z = grains.z, *vx = grains.vx, *vz = grains.vz;
+  // One pass: each grain's stencil and area are computed, kept for the forces and deposited.
   for (std::size_t p = 0; p < grains.count; ++p) {
-    TentKernel::Corners r;
-    kernel.corners(grains.x[p], grains.z[p], r);
-    const auto c0 = static_cast<std::uint32_t>(r.ix0), c1 = static_cast<std::uint32_t>(r.ix1);
-    const auto r0 = static_cast<std::uint32_t>(r.kz0 * nx),
-               r1 = static_cast<std::uint32_t>(r.kz1 * nx);
-    s.col0[p] = c0;
-    s.col1[p] = c1;
-    s.row0[p] = r0;
-    s.row1[p] = r1;
-    s.fx[p] = r.fx;
-    s.fz[p] = r.fz;
-    accumulate(acc.data(), r0, r1, c0, c1, r.fx, r.fz,
-               std::numbers::pi * grains.radius[p] * grains.radius[p], grains.vx[p], grains.vz[p]);
+    std::uint32_t b;
+    double wx, wz;
+    kernel.padded(x[p], z[p], b, wx, wz);
+    const double v = grainArea(grid, grains, p);
+    base[p] = b;
+    fx[p] = wx;
+    fz[p] = wz;
+    area[p] = v;
+    accumulate(a, width, b, wx, wz, v, vx[p], vz[p]);
   }
-  normalise(grid, acc, out);
+  foldAndNormalise(grid, acc, out);
 }
 
 void depositSolid(const FluidGrid& grid, const GrainsView& grains, const StencilArrays& s,
                   SolidFields& out) {
-  thread_local std::vector<double> acc;
-  acc.assign(4 * grid.cells(), 0.0);
+  thread_local Acc acc;
+  const PaddedGrid pad(grid);
+  acc.assign(kPerCell * pad.cells(), 0.0);
   for (std::size_t p = 0; p < grains.count; ++p)
-    accumulate(acc.data(), s.row0[p], s.row1[p], s.col0[p], s.col1[p], s.fx[p], s.fz[p],
-               std::numbers::pi * grains.radius[p] * grains.radius[p], grains.vx[p], grains.vz[p]);
-  normalise(grid, acc, out);
+    accumulate(acc.data(), pad.width(), s.base[p], s.fx[p], s.fz[p], s.area[p], grains.vx[p],
+               grains.vz[p]);
+  foldAndNormalise(grid, acc, out);
 }
 
 }  // namespace liqcrit::sim::fluid

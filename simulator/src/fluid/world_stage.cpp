@@ -1,7 +1,6 @@
 // The pore fluid as the World's fluid stage, and its run-file outputs (world_stage.hpp).
-// The part of a disc of radius r inside a wall line at signed distance h (inside > 0) has area
-//   A(h) = r^2 acos(-h / r) + h sqrt(r^2 - h^2)       for |h| < r (pi r^2 for h >= r, 0 below)
-// so a wall grain centred on the line counts half. Units: m, m^2.
+// Grains count with the part of their disc inside the layer (discAreaInside, grains_view.hpp),
+// so a wall grain centred on its wall line counts half.
 #include "liqcrit/sim/fluid/world_stage.hpp"
 
 #include <algorithm>
@@ -72,16 +71,10 @@ FluidOptions fluidOptionsFromScene(const SceneDef& scene) {
 
 namespace {
 
-double areaInside(double r, double h) {
-  if (h >= r) return std::numbers::pi * r * r;
-  if (h <= -r) return 0.0;
-  return r * r * std::acos(-h / r) + h * std::sqrt(r * r - h * h);
-}
-
 // The radius of the disc with the area of the part of grain (r, z) inside the layer.
 inline double insideRadius(double r, double z, const WallsState& walls) {
   const double inside = std::min(z - walls.zBottom, walls.zTop - z);
-  return inside >= r ? r : std::sqrt(areaInside(r, inside) / std::numbers::pi);
+  return inside >= r ? r : std::sqrt(discAreaInside(r, inside) / std::numbers::pi);
 }
 
 // Coupling stability at the scene's step and lightest grain, with fluid step dtFluid.
@@ -146,14 +139,9 @@ class WorldFluidStage final : public FluidCoupling {
     const GrainView& g = ctx.grains;
     if (++sinceUpdate_ == substeps_) update(ctx);
     ctx.topWallForceZ += topForce_;
-    if (!grainForces_) return;  // lumped: grad P = 0, only the wall feels the fluid
-    if (substeps_ == 1) {       // updated this step: the grains are in the order of fx_, fz_
-      for (std::size_t k = 0; k < g.freeCount; ++k) {
-        g.fx[k] += fx_[k];
-        g.fz[k] += fz_[k];
-      }
-      return;
-    }
+    // Lumped: grad P = 0, only the wall feels the fluid. Every step (substeps = 1): update()
+    // added the forces to the free grains already.
+    if (!grainForces_ || substeps_ == 1) return;
     for (std::size_t k = 0; k < g.freeCount; ++k) {
       g.fx[k] += forceX_[g.id[k]];
       g.fz[k] += forceZ_[g.id[k]];
@@ -184,40 +172,54 @@ class WorldFluidStage final : public FluidCoupling {
       sinceUpdate_ = 0;
       return;
     }
-    velX_.resize(g.count);
-    velZ_.resize(g.count);
-    radius_.resize(g.count);
     const WallsState walls{ctx.bottomZ, ctx.topZ, (ctx.bottomZ - lastBottomZ_) / interval,
                            (ctx.topZ - lastTopZ_) / interval};
-    // One pass over the grains: mean velocity over the interval, the part of the disc inside the
-    // layer (view()), and the positions remembered for the next update.
-    const double perInterval = 1.0 / interval, halfLx = 0.5 * lx_;
-    for (std::size_t k = 0; k < g.count; ++k) {
-      const std::uint32_t id = g.id[k];
-      const double x = g.x[k], z = g.z[k];
-      double dx = x - lastX_[id];
-      // x is re-wrapped at neighbour rebuilds: a jump of about lx is a wrap, not a motion.
-      if (dx > halfLx || dx < -halfLx) dx -= lx_ * std::round(dx / lx_);
-      velX_[k] = dx * perInterval;
-      velZ_[k] = (z - lastZ_[id]) * perInterval;
-      lastX_[id] = x;
-      lastZ_[id] = z;
-      radius_[k] = insideRadius(g.radius[k], z, walls);
+    const double* vx = g.vx;
+    const double* vz = g.vz;
+    if (substeps_ > 1) {
+      // One pass over the grains: mean velocity over the interval and the positions remembered
+      // for the next update. (Every step, the displacement over the step is dt times the
+      // half-step velocity the grains have now, wall grains carrying their wall's velocity.)
+      velX_.resize(g.count);
+      velZ_.resize(g.count);
+      const double perInterval = 1.0 / interval, halfLx = 0.5 * lx_;
+      for (std::size_t k = 0; k < g.count; ++k) {
+        const std::uint32_t id = g.id[k];
+        const double x = g.x[k], z = g.z[k];
+        double dx = x - lastX_[id];
+        // x is re-wrapped at neighbour rebuilds: a jump of about lx is a wrap, not a motion.
+        if (dx > halfLx || dx < -halfLx) dx -= lx_ * std::round(dx / lx_);
+        velX_[k] = dx * perInterval;
+        velZ_[k] = (z - lastZ_[id]) * perInterval;
+        lastX_[id] = x;
+        lastZ_[id] = z;
+      }
+      vx = velX_.data();
+      vz = velZ_.data();
     }
-    view_ = GrainsView{g.count, g.x, g.z, radius_.data(), velX_.data(), velZ_.data()};
+    // The deposit clips the discs to the layer itself (no pass over the grains here).
+    view_ = GrainsView{g.count, g.x, g.z, g.radius, vx, vz, true};
     model_->advance(view_, walls, interval);
-    fx_.assign(g.count, 0.0);
-    fz_.assign(g.count, 0.0);
-    // Grid model (lumped returned above): the stencils of this deposit are reused.
-    static_cast<const GridPressureModel&>(*model_).addGrainForcesAtDeposit(
-        view_, GrainForcesOut{fx_.data(), fz_.data()});
-    // Wall grains are not integrated: the top wall's share goes to the wall's resultant.
+    // Grid model (lumped returned above): the stencils of this deposit are reused. Every step,
+    // the free grains' forces go straight to the grains. Wall grains are not integrated: the
+    // top wall's share goes to the wall's resultant.
+    const auto& grid = static_cast<const GridPressureModel&>(*model_);
+    const std::size_t nWall = g.count - g.freeCount;
+    wallFx_.assign(nWall, 0.0);
+    wallFz_.assign(nWall, 0.0);
+    grid.addGrainForcesAtDeposit(view_, g.freeCount, g.count,
+                                 GrainForcesOut{wallFx_.data(), wallFz_.data()});
     const double middle = 0.5 * (ctx.bottomZ + ctx.topZ);
     double onTopGrains = 0.0;
     for (std::size_t k = g.freeCount; k < g.count; ++k)
-      if (g.z[k] > middle) onTopGrains += fz_[k];
-    if (substeps_ > 1) {  // held for the next steps, across reorderings of the grains
-      for (std::size_t k = 0; k < g.count; ++k) {
+      if (g.z[k] > middle) onTopGrains += wallFz_[k - g.freeCount];
+    if (substeps_ == 1) {
+      grid.addGrainForcesAtDeposit(view_, 0, g.freeCount, GrainForcesOut{g.fx, g.fz});
+    } else {  // held for the next steps, across reorderings of the grains
+      fx_.assign(g.freeCount, 0.0);
+      fz_.assign(g.freeCount, 0.0);
+      grid.addGrainForcesAtDeposit(view_, 0, g.freeCount, GrainForcesOut{fx_.data(), fz_.data()});
+      for (std::size_t k = 0; k < g.freeCount; ++k) {
         forceX_[g.id[k]] = fx_[k];
         forceZ_[g.id[k]] = fz_[k];
       }
@@ -250,7 +252,7 @@ class WorldFluidStage final : public FluidCoupling {
   std::unique_ptr<PorePressureModel> model_;
   int substeps_ = 1, sinceUpdate_ = 0;
   bool grainForces_ = true;
-  std::vector<double> radius_, fx_, fz_, velX_, velZ_;
+  std::vector<double> radius_, fx_, fz_, velX_, velZ_, wallFx_, wallFz_;
   std::vector<double> lastX_, lastZ_, forceX_, forceZ_;  // by grain id
   double lastBottomZ_ = 0.0, lastTopZ_ = 0.0, topForce_ = 0.0;
   GrainsView view_;

@@ -50,4 +50,18 @@ void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
                     const GrainsView& grains, GrainForcesOut out,
                     const StencilArrays* stencils = nullptr);
 
+// grad P / rho per cell of the padded grid (tent_kernel.hpp), x and z interleaved (2 per cell),
+// as the interpolation reads it; the ghosts hold the periodic images and, beyond the walls, the
+// boundary rows. A cell a grain deposits on has rho >= w V / A > 0 unless w = 0, so an empty cell
+// (rho = 0) never receives weight and its value (0) is irrelevant.
+void scaledPressureGradient(const FluidGrid& grid, const std::vector<double>& gx,
+                            const std::vector<double>& gz, const std::vector<double>& solidFraction,
+                            std::vector<double>& out);
+
+// Adds F_p to out[p - first] for the grains p in [first, last), from the stencils of their
+// deposit and the grad P / rho of scaledPressureGradient.
+void addFluidForcesRange(const FluidGrid& grid, const std::vector<double>& scaledGradient,
+                         const StencilArrays& stencils, const GrainsView& grains, std::size_t first,
+                         std::size_t last, GrainForcesOut out);
+
 }  // namespace liqcrit::sim::fluid

@@ -16,7 +16,16 @@ struct GrainsView {
   const double* radius = nullptr;  // m
   const double* vx = nullptr;      // m/s
   const double* vz = nullptr;      // m/s
+  // false: every grain counts with V = pi r^2. true: the deposit counts only the part of each
+  // disc inside the grid's walls, V = discAreaInside(r, distance to the nearer wall), which is
+  // how the World hands over its wall grains (centred on the wall lines: half inside).
+  bool clipToWalls = false;
 };
+
+// The part of a disc of radius r inside a wall line at signed distance h (inside > 0):
+//   A(h) = r^2 acos(-h / r) + h sqrt(r^2 - h^2)   for |h| < r, pi r^2 for h >= r, 0 for h <= -r
+// Units: m, m^2.
+double discAreaInside(double r, double h);
 
 // Where fluid forces are added (+=), N per metre of thickness.
 struct GrainForcesOut {

@@ -25,6 +25,10 @@ class GridPressureModel final : public PorePressureModel {
   void addGrainForces(const GrainsView& grains, GrainForcesOut out) const override;
   // The same for the grains of the last deposit, unmoved since: reuses their kernel stencils.
   void addGrainForcesAtDeposit(const GrainsView& grains, GrainForcesOut out) const;
+  // The same for the grains [first, last) of the last deposit, written to out[p - first] (the
+  // World stage sends the free grains straight to their force arrays).
+  void addGrainForcesAtDeposit(const GrainsView& grains, std::size_t first, std::size_t last,
+                               GrainForcesOut out) const;
   double topWallForce() const override;
   double meanPressure() const override;
   double maxPressure() const override;
@@ -73,6 +77,7 @@ class GridPressureModel final : public PorePressureModel {
   SolidFields solid_;
   StencilArrays stencils_;  // of the last deposit, per grain
   std::vector<double> k_, storage_, divergence_, pressure_, gx_, gz_;
+  std::vector<double> scaledGradient_;  // grad P / rho on the padded grid (fluid_force.hpp)
   FaceTransmissibilities faces_;
   // Coefficients of the current matrix (coefficientTolerance) and the fresh values.
   std::vector<double> kFresh_, storageFresh_;

@@ -27,22 +27,36 @@ struct TentStencil {
   std::array<double, 4> weight{};
 };
 
-// The stencils of many grains, structure of arrays (index = grain): the column indices of the
-// two x neighbours, the row offsets (row * nx) of the two z neighbours after the wall fold, and
-// the fractional offsets fx, fz in [0, 1). The four cells are row0 + col0, row0 + col1,
-// row1 + col0, row1 + col1 with weights (1-fx)(1-fz), fx(1-fz), (1-fx)fz, fx fz. Computed once
-// per fluid step and shared by the deposit and the force interpolation.
+// The padded grid of the batched kernel: one ghost column on each side (the periodic images of
+// the last and first columns) and one ghost row beyond each wall, (nx + 2) x (nz + 2) cells,
+// row-major. Padded cell (k + 1, i + 1) is real cell (k, i). On it every stencil is the four
+// cells base, base + 1, base + width, base + width + 1: no wrap and no wall fold per grain. A
+// deposit onto the padded grid is folded back onto the real cells afterwards (ghost columns onto
+// their periodic images, ghost rows onto the boundary rows: the fold of the scalar kernel), and
+// values interpolated from it see the periodic image or the boundary row in the ghosts.
+struct PaddedGrid {
+  explicit PaddedGrid(const FluidGrid& g) : nx(g.nx), nz(g.nz) {}
+  std::size_t nx, nz;
+  std::size_t width() const { return nx + 2; }
+  std::size_t cells() const { return (nx + 2) * (nz + 2); }
+  std::size_t index(std::size_t k, std::size_t i) const { return (k + 1) * width() + i + 1; }
+};
+
+// The stencils of many grains on the padded grid, structure of arrays (index = grain): the
+// padded index of the lower-left cell and the fractional offsets fx, fz in [0, 1]. The weights of
+// base, base + 1, base + width, base + width + 1 are (1-fx)(1-fz), fx(1-fz), (1-fx)fz, fx fz.
+// Computed once per fluid step and shared by the deposit and the force interpolation.
+// `area` is the grain's V as deposited (pi r^2, or the part inside the walls when clipped), for
+// the forces.
 struct StencilArrays {
-  std::vector<std::uint32_t> col0, col1, row0, row1;
-  std::vector<double> fx, fz;
+  std::vector<std::uint32_t> base;
+  std::vector<double> fx, fz, area;
   std::size_t size() const { return fx.size(); }
   void resize(std::size_t n) {
-    col0.resize(n);
-    col1.resize(n);
-    row0.resize(n);
-    row1.resize(n);
+    base.resize(n);
     fx.resize(n);
     fz.resize(n);
+    area.resize(n);
   }
 };
 
@@ -71,25 +85,31 @@ class TentKernel {
     return s;
   }
 
-  // Stencils of n grains at (x[p], z[p]) into out (resized to n).
+  // Stencils of n grains at (x[p], z[p]) on the padded grid into out (resized to n).
   void operator()(std::size_t n, const double* x, const double* z, StencilArrays& out) const {
     out.resize(n);
-    std::uint32_t* c0 = out.col0.data();
-    std::uint32_t* c1 = out.col1.data();
-    std::uint32_t* r0 = out.row0.data();
-    std::uint32_t* r1 = out.row1.data();
-    double* fx = out.fx.data();
-    double* fz = out.fz.data();
-    for (std::size_t p = 0; p < n; ++p) {
-      Corners r;
-      corners(x[p], z[p], r);
-      c0[p] = static_cast<std::uint32_t>(r.ix0);
-      c1[p] = static_cast<std::uint32_t>(r.ix1);
-      r0[p] = static_cast<std::uint32_t>(r.kz0 * nx_);
-      r1[p] = static_cast<std::uint32_t>(r.kz1 * nx_);
-      fx[p] = r.fx;
-      fz[p] = r.fz;
+    for (std::size_t p = 0; p < n; ++p) padded(x[p], z[p], out.base[p], out.fx[p], out.fz[p]);
+  }
+
+  // One grain's stencil on the padded grid. In padded coordinates s = x / dx + 1/2 the centre of
+  // padded column j is at s = j + 1/2, so the lower-left column is floor(s) (truncation: s >= 0
+  // for x >= -dx / 2). x further than dx / 2 outside [0, lx) is wrapped first (between neighbour
+  // rebuilds x leaves the box by less than the skin). z is clamped to the walls: s_z in
+  // [1/2, nz + 1/2], so the stencil never leaves the ghost rows.
+  void padded(double x, double z, std::uint32_t& base, double& fx, double& fz) const {
+    double sx = x * invDx_ + 0.5;
+    if (!(sx >= 0.0 && sx < static_cast<double>(nx_) + 1.0)) {
+      sx -= static_cast<double>(nx_) * std::floor(sx / static_cast<double>(nx_));
+      if (!(sx < static_cast<double>(nx_))) sx = 0.0;  // sx rounded up to nx (or NaN)
     }
+    const double zc = z < zBottom_ ? zBottom_ : (z > zTop_ ? zTop_ : z);
+    const double sz = (zc - zBottom_) * invDz_ + 0.5;
+    const auto j = static_cast<std::uint32_t>(sx);
+    auto k = static_cast<std::uint32_t>(sz);
+    k = k > static_cast<std::uint32_t>(nz_) ? static_cast<std::uint32_t>(nz_) : k;
+    fx = sx - static_cast<double>(j);
+    fz = sz - static_cast<double>(k);
+    base = k * static_cast<std::uint32_t>(nx_ + 2) + j;
   }
 
   // One grain's stencil in index form: columns ix0, ix1, rows kz0, kz1 (after the wall fold) and
