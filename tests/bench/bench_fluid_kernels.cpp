@@ -67,6 +67,33 @@ void BM_DepositPadded(benchmark::State& state) {
 }
 BENCHMARK(BM_DepositPadded);
 
+// Its two halves: the stencils and areas, and the accumulation from kept stencils.
+void BM_DepositStencilsOnly(benchmark::State& state) {
+  const Layer l = paperLayer();
+  StencilArrays stencils;
+  const TentKernel kernel(l.grid);
+  for (auto _ : state) {
+    kernel(l.x.size(), l.x.data(), l.z.data(), stencils);
+    grainAreas(l.grid, l.view(), stencils.area.data());
+    benchmark::DoNotOptimize(stencils.base.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(l.x.size()));
+}
+BENCHMARK(BM_DepositStencilsOnly);
+
+void BM_DepositFromStencils(benchmark::State& state) {
+  const Layer l = paperLayer();
+  SolidFields out;
+  StencilArrays stencils;
+  depositSolid(l.grid, l.view(), out, &stencils);
+  for (auto _ : state) {
+    depositSolid(l.grid, l.view(), stencils, out);
+    benchmark::DoNotOptimize(out.solidFraction.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(l.x.size()));
+}
+BENCHMARK(BM_DepositFromStencils);
+
 // The obvious sum with the scalar kernel (the tests' reference).
 void BM_DepositScalarReference(benchmark::State& state) {
   const Layer l = paperLayer();

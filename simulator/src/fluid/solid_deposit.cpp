@@ -58,6 +58,22 @@ inline void accumulate(double* a, std::size_t width, std::uint32_t base, double 
   addTo(r + kPerCell, hi * fx, hiZ * fx);
 }
 
+// All grains, in two interleaved streams (grains p and p + n/2: far apart in the spatially sorted
+// order, so their cells differ and one grain's additions need not wait for the other's). The
+// order of the additions into each cell is fixed, so the result is deterministic.
+void accumulateAll(double* a, std::size_t width, const StencilArrays& s, const GrainsView& g) {
+  const std::uint32_t* base = s.base.data();
+  const double *fx = s.fx.data(), *fz = s.fz.data(), *area = s.area.data();
+  const std::size_t n = g.count, half = n / 2;
+  for (std::size_t p = 0; p < half; ++p) {
+    accumulate(a, width, base[p], fx[p], fz[p], area[p], g.vx[p], g.vz[p]);
+    const std::size_t q = p + half;
+    accumulate(a, width, base[q], fx[q], fz[q], area[q], g.vx[q], g.vz[q]);
+  }
+  for (std::size_t p = 2 * half; p < n; ++p)
+    accumulate(a, width, base[p], fx[p], fz[p], area[p], g.vx[p], g.vz[p]);
+}
+
 using Acc = std::vector<double>;
 
 // Folds the padded sums onto the real cells (ghost columns onto their periodic images, then
@@ -106,26 +122,11 @@ void depositSolid(const FluidGrid& grid, const GrainsView& grains, SolidFields& 
   s.resize(grains.count);
   const PaddedGrid pad(grid);
   acc.assign(kPerCell * pad.cells(), 0.0);
+  // Two passes: the stencils and areas (independent per grain), then the accumulation.
   const TentKernel kernel(grid);
-  std::uint32_t* base = s.base.data();
-  double* fx = s.fx.data();
-  double* fz = s.fz.data();
-  double* area = s.area.data();
-  double* a = acc.data();
-  const std::size_t width = pad.width();
-  const double *x = grains.x, *z = grains.z, *vx = grains.vx, *vz = grains.vz;
-  // One pass: each grain's stencil and area are computed, kept for the forces and deposited.
-  for (std::size_t p = 0; p < grains.count; ++p) {
-    std::uint32_t b;
-    double wx, wz;
-    kernel.padded(x[p], z[p], b, wx, wz);
-    const double v = grainArea(grid, grains, p);
-    base[p] = b;
-    fx[p] = wx;
-    fz[p] = wz;
-    area[p] = v;
-    accumulate(a, width, b, wx, wz, v, vx[p], vz[p]);
-  }
+  kernel(grains.count, grains.x, grains.z, s);
+  grainAreas(grid, grains, s.area.data());
+  accumulateAll(acc.data(), pad.width(), s, grains);
   foldAndNormalise(grid, acc, out);
 }
 
@@ -134,9 +135,7 @@ void depositSolid(const FluidGrid& grid, const GrainsView& grains, const Stencil
   thread_local Acc acc;
   const PaddedGrid pad(grid);
   acc.assign(kPerCell * pad.cells(), 0.0);
-  for (std::size_t p = 0; p < grains.count; ++p)
-    accumulate(acc.data(), pad.width(), s.base[p], s.fx[p], s.fz[p], s.area[p], grains.vx[p],
-               grains.vz[p]);
+  accumulateAll(acc.data(), pad.width(), s, grains);
   foldAndNormalise(grid, acc, out);
 }
 
