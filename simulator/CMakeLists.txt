@@ -10,6 +10,10 @@ if(LIQCRIT_SIM_SOURCES)
                         PRIVATE OpenMP::OpenMP_CXX Boost::program_options)
   # Bit-identical results across builds: no fused multiply-add contraction.
   target_compile_options(liqcrit_sim PRIVATE -ffp-contract=off)
+  # The batched kernel stencils select values without branches; without trapping math the
+  # compiler may evaluate both sides and vectorise (values are unchanged: no flags are read).
+  set_source_files_properties(src/fluid/tent_kernel.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-trapping-math)
   liqcrit_setup_target(liqcrit_sim)
   # Pore fluid (src/fluid): FFTW for the FFT-preconditioned pressure solve along periodic x.
   find_library(FFTW3_LIBRARY fftw3 REQUIRED)

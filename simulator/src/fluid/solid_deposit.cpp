@@ -1,6 +1,7 @@
 // Solid fraction and solid velocity deposited with the tent kernel:
 //   rho_c = sum_p w_c V_p / A_c,  u_s,c = sum_p w_c V_p v_p / sum_p w_c V_p   (solid_fields.hpp)
 // Units: rho dimensionless (2D), u in m/s. Reference: McNamara et al. (2000).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -22,7 +23,14 @@ double solidArea(const GrainsView& grains) {
 }
 
 void grainAreas(const FluidGrid& grid, const GrainsView& grains, double* area) {
-  for (std::size_t p = 0; p < grains.count; ++p) area[p] = grainArea(grid, grains, p);
+  const double* r = grains.radius;
+  for (std::size_t p = 0; p < grains.count; ++p) area[p] = std::numbers::pi * r[p] * r[p];
+  if (!grains.clipToWalls) return;
+  for (std::size_t p = 0; p < grains.count; ++p) {
+    const double z = grains.z[p];
+    const double inside = std::min(z - grid.zBottom, grid.zTop - z);
+    if (inside < r[p]) area[p] = discAreaInside(r[p], inside);
+  }
 }
 
 namespace {

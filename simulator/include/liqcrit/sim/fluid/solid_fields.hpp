@@ -10,7 +10,6 @@
 // Reference: McNamara et al. (2000); notes/physics.md section 1.4.
 #pragma once
 
-#include <numbers>
 #include <vector>
 
 #include "liqcrit/sim/fluid/fluid_grid.hpp"
@@ -36,18 +35,9 @@ void depositSolid(const FluidGrid& grid, const GrainsView& grains, const Stencil
 // Total solid area of the grains, sum_p pi r_p^2 (m^2 per metre).
 double solidArea(const GrainsView& grains);
 
-// V_p as deposited: pi r^2, or with grains.clipToWalls the part of the disc between the grid's
-// walls (discAreaInside of the distance to the nearer wall).
-inline double grainArea(const FluidGrid& grid, const GrainsView& grains, std::size_t p) {
-  const double r = grains.radius[p];
-  if (grains.clipToWalls) {
-    const double z = grains.z[p];
-    const double inside = z - grid.zBottom < grid.zTop - z ? z - grid.zBottom : grid.zTop - z;
-    if (inside < r) return discAreaInside(r, inside);
-  }
-  return std::numbers::pi * r * r;
-}
-// grainArea of every grain into area[0, grains.count).
+// V_p as deposited, for every grain into area[0, grains.count): pi r^2, or with
+// grains.clipToWalls the part of the disc between the grid's walls (discAreaInside of the
+// distance to the nearer wall).
 void grainAreas(const FluidGrid& grid, const GrainsView& grains, double* area);
 
 }  // namespace liqcrit::sim::fluid

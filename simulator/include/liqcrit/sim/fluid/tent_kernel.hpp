@@ -85,11 +85,10 @@ class TentKernel {
     return s;
   }
 
-  // Stencils of n grains at (x[p], z[p]) on the padded grid into out (resized to n).
-  void operator()(std::size_t n, const double* x, const double* z, StencilArrays& out) const {
-    out.resize(n);
-    for (std::size_t p = 0; p < n; ++p) padded(x[p], z[p], out.base[p], out.fx[p], out.fz[p]);
-  }
+  // Stencils of n grains at (x[p], z[p]) on the padded grid into out (resized to n): the
+  // stencils of padded(), computed without branches (vectorised) while every x lies within one
+  // period of the box, and by padded() otherwise (tent_kernel.cpp).
+  void operator()(std::size_t n, const double* x, const double* z, StencilArrays& out) const;
 
   // One grain's stencil on the padded grid. In padded coordinates s = x / dx + 1/2 the centre of
   // padded column j is at s = j + 1/2, so the lower-left column is floor(s) (truncation: s >= 0
@@ -148,6 +147,11 @@ class TentKernel {
   }
 
   long nx() const { return nx_; }
+  long nz() const { return nz_; }
+  double invDx() const { return invDx_; }
+  double invDz() const { return invDz_; }
+  double zBottom() const { return zBottom_; }
+  double zTop() const { return zTop_; }
 
  private:
   long nx_, nz_;
