@@ -49,12 +49,12 @@ namespace {
 // agree with each other to about 1e-12).
 constexpr double kJacobiRelTolerance = 1e-13;
 
-// max_c |a_c - b_c| / |b_c|
-double maxRelativeChange(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0.0;
+// Whether max_c |a_c - b_c| / |b_c| > tol (without a division per cell).
+bool changedMoreThan(const std::vector<double>& a, const std::vector<double>& b, double tol) {
+  bool changed = false;
   for (std::size_t c = 0; c < a.size(); ++c)
-    m = std::max(m, std::abs(a[c] - b[c]) / std::max(std::abs(b[c]), 1e-300));
-  return m;
+    changed |= std::abs(a[c] - b[c]) > tol * std::max(std::abs(b[c]), 1e-300);
+  return changed;
 }
 
 }  // namespace
@@ -62,7 +62,10 @@ double maxRelativeChange(const std::vector<double>& a, const std::vector<double>
 void GridPressureModel::solve(const WallsState& walls, double dt) {
   (void)walls;
   const std::size_t n = grid_.cells();
-  computePermeability(options_, solid_.solidFraction, kFresh_);
+  // An imposed k does not depend on the porosity: computed once.
+  const bool imposedK = options_.permeability.model == PermeabilityModel::Imposed;
+  if (!imposedK || kFresh_.size() != n)
+    computePermeability(options_, solid_.solidFraction, kFresh_);
   storageFresh_.resize(n);
   for (std::size_t c = 0; c < n; ++c)
     storageFresh_[c] =
@@ -70,8 +73,8 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
   const double tol = options_.coefficientTolerance;
   const bool refresh = !matrixValid_ || tol <= 0.0 || std::abs(dt - matrixDt_) > tol * matrixDt_ ||
                        std::abs(grid_.dz() - matrixGrid_.dz()) > tol * matrixGrid_.dz() ||
-                       maxRelativeChange(kFresh_, k_) > tol ||
-                       maxRelativeChange(storageFresh_, storage_) > tol;
+                       (!imposedK && changedMoreThan(kFresh_, k_, tol)) ||
+                       changedMoreThan(storageFresh_, storage_, tol);
   const WallPressures wp = wallPressures();
   if (refresh) {
     k_.swap(kFresh_);
