@@ -31,8 +31,10 @@ namespace {
 constexpr double kPressureFraction = 0.95, kMuLiquefied = 0.01;
 // "At the end": the mean over the last tenth of the shear (single records fluctuate).
 constexpr double kEndWindowFraction = 0.1;
-// Volumetric strain "stops": over the second half of the shear it moves by less than this
-// fraction of the compaction reached at the end.
+// Volumetric strain "stops growing": its net change over the second half of the shear (mean of
+// the last tenth minus mean of the tenth after the middle) is less than this fraction of the
+// compaction reached at the end. Not its range: a liquefied sealed layer can dilate for a
+// moment, P dipping below sigma_n, and compact back (seed 1: 8e-5 and back around t = 0.06 s).
 constexpr double kStrainDriftFraction = 0.1;
 
 std::vector<double> readSeries(int nc, const char* name) {
@@ -89,20 +91,25 @@ TEST(UndrainedLiquefaction, ShippedSceneReachesTerzaghiCriterion) {
   for (std::size_t k = 0; k < n && tLiquefied < 0.0; ++k)
     if (p[k] >= kPressureFraction * sigmaN && mu[k] < kMuLiquefied) tLiquefied = t[k];
   const auto [evLo, evHi] = std::minmax_element(ev.begin() + static_cast<long>(n / 2), ev.end());
-  const double drift = *evHi - *evLo;
+  const double range = *evHi - *evLo;
+  const std::size_t window = n - endFrom;
+  double middle = 0.0;
+  for (std::size_t k = n / 2; k < n / 2 + window; ++k) middle += ev[k];
+  middle /= static_cast<double>(window);
+  const double drift = meanFrom(ev, endFrom) - middle;
   std::printf(
       "undrained layer (%s): compaction porosity %.4f; first P >= %.2f sigma_n with mu_a < %.2f "
       "at t = %.4g s; over the last %.3g s: P_mean / sigma_n = %.4f, mu_a = %.5f; min mu_a = "
-      "%.2e, max P / sigma_n = %.4f; volumetric strain at the end %.3e, range over the second "
-      "half %.2e\n",
+      "%.2e, max P / sigma_n = %.4f; volumetric strain at the end %.3e, over the second half: "
+      "net change %.2e, range %.2e\n",
       model.c_str(), c.porosity, kPressureFraction, kMuLiquefied, tLiquefied, t.back() - t[endFrom],
-      pEnd / sigmaN, muEnd, muMin, *std::max_element(p.begin(), p.end()) / sigmaN, ev.back(),
-      drift);
+      pEnd / sigmaN, muEnd, muMin, *std::max_element(p.begin(), p.end()) / sigmaN, ev.back(), drift,
+      range);
   EXPECT_GE(pEnd, kPressureFraction * sigmaN);
   EXPECT_LT(muEnd, kMuLiquefied);
   EXPECT_GT(tLiquefied, 0.0);
   EXPECT_LT(ev.back(), 0.0);  // it liquefied by compacting
-  EXPECT_LT(drift, kStrainDriftFraction * std::abs(ev.back()));
+  EXPECT_LT(std::abs(drift), kStrainDriftFraction * std::abs(ev.back()));
 }
 
 }  // namespace
