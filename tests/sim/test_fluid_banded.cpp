@@ -33,7 +33,7 @@ using test::relClose;
 // condition number (up to ~1e4 here, k spanning two decades at the largest dt).
 constexpr double kDirectRel = 1e-10;
 // Kernel weights from the scalar and the padded batch stencil (weights <= 1; positions up to
-// three periods out, so a few ulps of 3 nx).
+// five periods out, so a few ulps of 11 nx).
 constexpr double kKernelAbs = 1e-13;
 
 FluidGrid layer(int nx, int nz) {
@@ -218,41 +218,46 @@ TEST(FluidBanded, AutoModelFollowsTheDirectReuseModelStepByStep) {
 TEST(FluidKernelBatch, StencilArraysEqualThePerGrainKernel) {
   const FluidGrid g = layer(7, 5);
   Rng rng(93);
-  std::vector<double> x(500), z(500);
-  for (std::size_t p = 0; p < x.size(); ++p) {  // also outside the box and beyond the walls
-    x[p] = (3.0 * rng.uniform() - 1.0) * g.lx;
-    z[p] = g.zBottom + (1.4 * rng.uniform() - 0.2) * g.height();
-  }
-  StencilArrays s;
-  const TentKernel kernel(g);
-  kernel(x.size(), x.data(), z.data(), s);
-  // The padded stencil, mapped back to real cells (ghost columns -> periodic images, ghost rows
-  // -> boundary rows), gives each real cell the weight of the scalar kernel.
-  const PaddedGrid pad(g);
-  const auto realCell = [&](std::size_t q) {
-    const std::size_t row = q / pad.width(), col = q % pad.width();
-    const std::size_t k = row == 0 ? 0 : (row > pad.nz ? pad.nz - 1 : row - 1);
-    const std::size_t i = col == 0 ? pad.nx - 1 : (col > pad.nx ? 0 : col - 1);
-    return g.index(static_cast<int>(k), static_cast<int>(i));
-  };
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    const TentStencil t = tentStencil(g, x[p], z[p]);
-    std::vector<double> scalar(g.cells(), 0.0), batch(g.cells(), 0.0);
-    for (int j = 0; j < 4; ++j) scalar[t.cell[j]] += t.weight[j];
-    const double fx = s.fx[p], fz = s.fz[p];
-    ASSERT_GE(fx, 0.0);
-    ASSERT_LE(fx, 1.0);
-    ASSERT_GE(fz, 0.0);
-    ASSERT_LE(fz, 1.0);
-    const std::size_t b = s.base[p];
-    ASSERT_LT(b + pad.width() + 1, pad.cells());
-    batch[realCell(b)] += (1 - fx) * (1 - fz);
-    batch[realCell(b + 1)] += fx * (1 - fz);
-    batch[realCell(b + pad.width())] += (1 - fx) * fz;
-    batch[realCell(b + pad.width() + 1)] += fx * fz;
-    // Both weights come from the same position by a different rounding: equal to a few ulps of
-    // the scaled coordinate (|x| / dx up to 3 nx here).
-    for (std::size_t c = 0; c < g.cells(); ++c) EXPECT_NEAR(batch[c], scalar[c], kKernelAbs);
+  // Positions also beyond the walls and outside the box: up to 0.9 periods out (the branch-free
+  // batch path) and up to five (one grain that far sends the batch to the scalar path).
+  for (double periods : {0.9, 5.0}) {
+    std::vector<double> x(500), z(500);
+    for (std::size_t p = 0; p < x.size(); ++p) {
+      x[p] = ((2.0 * periods + 1.0) * rng.uniform() - periods) * g.lx;
+      z[p] = g.zBottom + (1.4 * rng.uniform() - 0.2) * g.height();
+    }
+    StencilArrays s;
+    const TentKernel kernel(g);
+    kernel(x.size(), x.data(), z.data(), s);
+    // The padded stencil, mapped back to real cells (ghost columns -> periodic images, ghost rows
+    // -> boundary rows), gives each real cell the weight of the scalar kernel.
+    const PaddedGrid pad(g);
+    const auto realCell = [&](std::size_t q) {
+      const std::size_t row = q / pad.width(), col = q % pad.width();
+      const std::size_t k = row == 0 ? 0 : (row > pad.nz ? pad.nz - 1 : row - 1);
+      const std::size_t i = col == 0 ? pad.nx - 1 : (col > pad.nx ? 0 : col - 1);
+      return g.index(static_cast<int>(k), static_cast<int>(i));
+    };
+    for (std::size_t p = 0; p < x.size(); ++p) {
+      const TentStencil t = tentStencil(g, x[p], z[p]);
+      std::vector<double> scalar(g.cells(), 0.0), batch(g.cells(), 0.0);
+      for (int j = 0; j < 4; ++j) scalar[t.cell[j]] += t.weight[j];
+      const double fx = s.fx[p], fz = s.fz[p];
+      ASSERT_GE(fx, 0.0);
+      ASSERT_LE(fx, 1.0);
+      ASSERT_GE(fz, 0.0);
+      ASSERT_LE(fz, 1.0);
+      const std::size_t b = s.base[p];
+      ASSERT_LT(b + pad.width() + 1, pad.cells());
+      batch[realCell(b)] += (1 - fx) * (1 - fz);
+      batch[realCell(b + 1)] += fx * (1 - fz);
+      batch[realCell(b + pad.width())] += (1 - fx) * fz;
+      batch[realCell(b + pad.width() + 1)] += fx * fz;
+      // Both weights come from the same position by a different rounding: equal to a few ulps of
+      // the scaled coordinate (|x| / dx up to 6 nx here).
+      for (std::size_t c = 0; c < g.cells(); ++c)
+        EXPECT_NEAR(batch[c], scalar[c], kKernelAbs) << periods;
+    }
   }
 }
 
