@@ -120,11 +120,11 @@ void writeFigureSvg(const std::string& path, const FigureInput& in) {
   }
   mapW = std::max(mapW, minSide);
   mapH = std::max(mapH, minSide);
-  const double left = 80, top = 76, gap = 110, profW = 260, barW = 16;
+  const double left = 80, top = 88, gap = 110, profW = 260, barW = 16;
   const double mapX = left, mapY = top;
   const double barX = mapX + mapW + 18;
   const double profX = barX + barW + gap, profY = top;
-  const double width = profX + profW + 40, height = top + mapH + 80;
+  const double width = profX + profW + 60, height = top + mapH + 80;
 
   // Value range for colours: include sigma_n so the contour level sits on the bar.
   double vmin = r.basic.max, vmax = r.basic.max;
