@@ -202,6 +202,9 @@ const std::vector<Key>& keys() {
       real("output.series_interval",
            [](SceneDef& s) -> double& { return s.output.series_interval; }),
       real("output.frame_interval", [](SceneDef& s) -> double& { return s.output.frame_interval; }),
+      choice<bool>("output.grain_snapshots",
+                   [](SceneDef& s) -> bool& { return s.output.grain_snapshots; },
+                   {{"true", true}, {"false", false}}),
       text("output.packing", [](SceneDef& s) -> std::string& { return s.output.packing; }),
   };
   return table;

@@ -188,8 +188,10 @@ TEST(RunWriter, InterruptedWriterLeavesEveryRecordSoFar) {
 
 // The small named scene: compaction (one thread) then 2 ms of shear from that packing with
 // `threads` threads; returns the state hash; optionally writes the run file.
-std::uint64_t runSmallScene(int threads, const std::string& out = "", double duration = 2e-3) {
+std::uint64_t runSmallScene(int threads, const std::string& out = "", double duration = 2e-3,
+                            bool grainSnapshots = true) {
   SceneDef scene = test::smallLayerScene();
+  scene.output.grain_snapshots = grainSnapshots;
   static const Packing prepared = [&] {
     World w(scene, generateLoosePacking(scene));
     compact(w);
@@ -245,6 +247,29 @@ TEST(RunFile, HoldsTheContractVariablesAndAttributes) {
   nc_get_att_double(nc, NC_GLOBAL, "sigma_n", &sigma);
   EXPECT_EQ(sigma, 2.4e6);
   nc_close(nc);
+}
+
+// output.grain_snapshots = false: the frames keep their times (and, with a fluid, the maps) but
+// no grain variables; the dynamics are the same.
+TEST(RunFile, FramesWithoutGrainSnapshots) {
+  const std::string with = testing::TempDir() + "liqcrit_small_run_grains.nc";
+  const std::string without = testing::TempDir() + "liqcrit_small_run_nograins.nc";
+  EXPECT_EQ(runSmallScene(1, with, 2e-3, true), runSmallScene(1, without, 2e-3, false));
+  int a, b, id;
+  ASSERT_EQ(nc_open(with.c_str(), NC_NOWRITE, &a), NC_NOERR);
+  ASSERT_EQ(nc_open(without.c_str(), NC_NOWRITE, &b), NC_NOERR);
+  EXPECT_EQ(readVar(a, "frame_time"), readVar(b, "frame_time"));
+  EXPECT_EQ(readVar(a, "mu_a"), readVar(b, "mu_a"));
+  EXPECT_EQ(nc_inq_varid(a, "grain_x", &id), NC_NOERR);
+  EXPECT_NE(nc_inq_varid(b, "grain_x", &id), NC_NOERR);
+  nc_close(a);
+  nc_close(b);
+  EXPECT_FALSE(loadScene("", {"output.grain_snapshots=false"}, "x").output.grain_snapshots);
+  EXPECT_TRUE(loadScene("", {}, "x").output.grain_snapshots);
+  std::vector<std::string> problems;
+  parseScene("[output]\ngrain_snapshots = maybe\n", {}, problems);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("output.grain_snapshots"), std::string::npos) << problems[0];
 }
 
 }  // namespace

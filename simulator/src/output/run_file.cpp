@@ -78,7 +78,9 @@ RunFile::RunFile(const std::string& path, const World& world, const std::string&
       spec("frame_time", {"frame"}, "s", "time of the snapshot since the start of shear");
   frameTime.fill = false;
   w.addVariable(frameTime);
+  grainSnapshots_ = world.scene().output.grain_snapshots;
   for (const FrameVar& v : kFrame) {
+    if (!grainSnapshots_) break;
     io::VariableSpec s =
         spec(v.name, {"frame", "grain"}, v.units, v.longName, "", {{"coordinates", "frame_time"}});
     s.type = io::VarType::kFloat;
@@ -119,9 +121,11 @@ void RunFile::series(const World& world, const SeriesRecord& r) {
 void RunFile::frame(World& world, double time) {
   io::RunWriter& w = *writer_;
   const std::size_t k = frameCount_;
-  const GrainSnapshot snap = world.snapshot();
   w.writeRecord("frame_time", k, {{time}});
-  for (const FrameVar& v : kFrame) w.writeRecord(v.name, k, snap.*(v.field));
+  if (grainSnapshots_) {
+    const GrainSnapshot snap = world.snapshot();
+    for (const FrameVar& v : kFrame) w.writeRecord(v.name, k, snap.*(v.field));
+  }
   for (const Hook& h : frameHooks_) h(w, k, world);
   w.sync();
   ++frameCount_;

@@ -40,6 +40,7 @@ class RunFile : public ShearObserver {
   std::unique_ptr<io::RunWriter> writer_;
   std::vector<Hook> seriesHooks_, frameHooks_;
   std::size_t seriesCount_ = 0, frameCount_ = 0;
+  bool grainSnapshots_ = true;  // output.grain_snapshots
 };
 
 }  // namespace liqcrit::sim

@@ -132,8 +132,12 @@ struct FluidDef {
 struct OutputDef {
   /// output.series_interval (s): time between time-series records.
   double series_interval = 1e-4;
-  /// output.frame_interval (s): time between grain snapshots (0: none).
+  /// output.frame_interval (s): time between frames: grain snapshots and, with a fluid, the
+  /// pressure and porosity maps (0: none).
   double frame_interval = 5e-3;
+  /// output.grain_snapshots: write the grains at every frame (false: frames hold only the fluid
+  /// maps, about 1 KB a frame instead of about 60 KB, for runs with frames every 1e-4 s).
+  bool grain_snapshots = true;
   /// output.packing: save the prepared (compacted) packing to this file (empty: do not).
   std::string packing;
 };
