@@ -129,7 +129,7 @@ void BM_ForcesPadded(benchmark::State& state) {
   computePressureGradient(l.grid, p, gx, gz);
   scaledPressureGradient(l.grid, gx, gz, solid.solidFraction, scaled);
   for (auto _ : state) {
-    addFluidForcesRange(l.grid, scaled, stencils, l.view(), 0, l.x.size(),
+    addFluidForcesRange(l.grid, scaled, stencils, 0, l.x.size(),
                         GrainForcesOut{l.fx.data(), l.fz.data()});
     benchmark::DoNotOptimize(l.fx.data());
   }

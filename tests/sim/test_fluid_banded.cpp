@@ -379,8 +379,8 @@ TEST(FluidKernelBatch, ForceRangesEqualTheWholeSet) {
   const std::vector<double> fx = grains.fx, fz = grains.fz;
   const std::size_t n = grains.x.size(), split = n / 3;
   std::vector<double> ax(split, 0.0), az(split, 0.0), bx(n - split, 0.0), bz(n - split, 0.0);
-  addFluidForcesRange(g, scaled, stencils, grains.view(), 0, split, {ax.data(), az.data()});
-  addFluidForcesRange(g, scaled, stencils, grains.view(), split, n, {bx.data(), bz.data()});
+  addFluidForcesRange(g, scaled, stencils, 0, split, {ax.data(), az.data()});
+  addFluidForcesRange(g, scaled, stencils, split, n, {bx.data(), bz.data()});
   for (std::size_t q = 0; q < n; ++q) {
     EXPECT_EQ(q < split ? ax[q] : bx[q - split], fx[q]);
     EXPECT_EQ(q < split ? az[q] : bz[q - split], fz[q]);

@@ -93,9 +93,8 @@ inline Double2 load2(const double* p) {
 }  // namespace
 
 void addFluidForcesRange(const FluidGrid& grid, const std::vector<double>& scaledGradient,
-                         const StencilArrays& s, const GrainsView& grains, std::size_t first,
-                         std::size_t last, GrainForcesOut out) {
-  (void)grains;
+                         const StencilArrays& s, std::size_t first, std::size_t last,
+                         GrainForcesOut out) {
   const double* a = scaledGradient.data();
   const std::size_t row = 2 * PaddedGrid(grid).width();
   const std::uint32_t* base = s.base.data();
@@ -129,7 +128,7 @@ void addFluidForces(const FluidGrid& grid, const std::vector<double>& gx,
     grainAreas(grid, grains, scratch.area.data());
     stencils = &scratch;
   }
-  addFluidForcesRange(grid, scaled, *stencils, grains, 0, grains.count, out);
+  addFluidForcesRange(grid, scaled, *stencils, 0, grains.count, out);
 }
 
 }  // namespace liqcrit::sim::fluid

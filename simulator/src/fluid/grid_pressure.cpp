@@ -174,7 +174,7 @@ void GridPressureModel::addGrainForcesAtDeposit(const GrainsView& grains, std::s
   if (stencils_.size() != grains.count || scaledGradient_.size() != 2 * PaddedGrid(grid_).cells()) {
     throw std::logic_error("GridPressureModel: forces asked for grains other than the deposit's");
   }
-  addFluidForcesRange(grid_, scaledGradient_, stencils_, grains, first, last, out);
+  addFluidForcesRange(grid_, scaledGradient_, stencils_, first, last, out);
 }
 
 double GridPressureModel::topWallForce() const {

@@ -58,10 +58,10 @@ void scaledPressureGradient(const FluidGrid& grid, const std::vector<double>& gx
                             const std::vector<double>& gz, const std::vector<double>& solidFraction,
                             std::vector<double>& out);
 
-// Adds F_p to out[p - first] for the grains p in [first, last), from the stencils of their
-// deposit and the grad P / rho of scaledPressureGradient.
+// Adds F_p to out[p - first] for the grains p in [first, last), from the stencils (and areas)
+// of their deposit and the grad P / rho of scaledPressureGradient.
 void addFluidForcesRange(const FluidGrid& grid, const std::vector<double>& scaledGradient,
-                         const StencilArrays& stencils, const GrainsView& grains, std::size_t first,
-                         std::size_t last, GrainForcesOut out);
+                         const StencilArrays& stencils, std::size_t first, std::size_t last,
+                         GrainForcesOut out);
 
 }  // namespace liqcrit::sim::fluid
