@@ -40,6 +40,7 @@ void GridPressureModel::deposit(const GrainsView& grains, const WallsState& wall
   grid_.zBottom = walls.zBottom;
   grid_.zTop = walls.zTop;
   depositSolid(grid_, grains, solid_, &stencils_);
+  scaledGradient_.clear();  // grad P / rho of the old solid fraction: recomputed by solve()
   computeSolidDivergence(grid_, solid_, walls, divergence_);
 }
 
@@ -165,13 +166,16 @@ void GridPressureModel::addGrainForces(const GrainsView& grains, GrainForcesOut 
 
 void GridPressureModel::addGrainForcesAtDeposit(const GrainsView& grains,
                                                 GrainForcesOut out) const {
-  addFluidForces(grid_, gx_, gz_, solid_.solidFraction, grains, out,
-                 stencils_.size() == grains.count ? &stencils_ : nullptr);
+  if (stencils_.size() != grains.count || scaledGradient_.empty()) {
+    addGrainForces(grains, out);
+    return;
+  }
+  addFluidForcesRange(grid_, scaledGradient_, stencils_, 0, grains.count, out);
 }
 
 void GridPressureModel::addGrainForcesAtDeposit(const GrainsView& grains, std::size_t first,
                                                 std::size_t last, GrainForcesOut out) const {
-  if (stencils_.size() != grains.count || scaledGradient_.size() != 2 * PaddedGrid(grid_).cells()) {
+  if (stencils_.size() != grains.count || scaledGradient_.empty()) {
     throw std::logic_error("GridPressureModel: forces asked for grains other than the deposit's");
   }
   addFluidForcesRange(grid_, scaledGradient_, stencils_, first, last, out);

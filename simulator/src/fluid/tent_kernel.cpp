@@ -1,6 +1,9 @@
-// The batched padded tent stencils (tent_kernel.hpp): the same stencils as TentKernel::padded,
-// written without branches so that the compiler vectorises the loop.
+// The batched padded tent stencils (tent_kernel.hpp), written without branches so that the
+// compiler vectorises the loop.
 #include "liqcrit/sim/fluid/tent_kernel.hpp"
+
+#include <cmath>
+#include <vector>
 
 namespace liqcrit::sim::fluid {
 
@@ -55,7 +58,11 @@ void TentKernel::operator()(std::size_t n, const double* x, const double* z,
                     static_cast<int>(nz_),
                     static_cast<int>(nx_ + 2)};
   if (paddedLoop(a, n, x, z, out.base.data(), out.fx.data(), out.fz.data())) return;
-  for (std::size_t p = 0; p < n; ++p) padded(x[p], z[p], out.base[p], out.fx[p], out.fz[p]);
+  // Some x lies more than a period outside the box: the loop again on positions wrapped into it.
+  thread_local std::vector<double> wrapped;
+  wrapped.assign(x, x + n);
+  for (double& v : wrapped) v -= lx_ * std::floor(v / lx_);
+  paddedLoop(a, n, wrapped.data(), z, out.base.data(), out.fx.data(), out.fz.data());
 }
 
 }  // namespace liqcrit::sim::fluid

@@ -67,6 +67,7 @@ class TentKernel {
   explicit TentKernel(const FluidGrid& grid)
       : nx_(grid.nx),
         nz_(grid.nz),
+        lx_(grid.lx),
         invDx_(1.0 / grid.dx()),
         invDz_(1.0 / grid.dz()),
         zBottom_(grid.zBottom),
@@ -85,31 +86,13 @@ class TentKernel {
     return s;
   }
 
-  // Stencils of n grains at (x[p], z[p]) on the padded grid into out (resized to n): the
-  // stencils of padded(), computed without branches (vectorised) while every x lies within one
-  // period of the box, and by padded() otherwise (tent_kernel.cpp).
+  // Stencils of n grains at (x[p], z[p]) on the padded grid into out (resized to n), in a loop
+  // without branches (vectorised; tent_kernel.cpp). In padded coordinates s = x / dx + 1/2 the
+  // centre of padded column j is at s = j + 1/2, so the lower-left column is floor(s), with s
+  // brought into [0, nx] by one period; z is clamped to the walls, s_z in [1/2, nz + 1/2], so the
+  // stencil never leaves the ghost rows. Positions more than a period outside the box (the
+  // World's leave it by less than the skin) are wrapped into it first.
   void operator()(std::size_t n, const double* x, const double* z, StencilArrays& out) const;
-
-  // One grain's stencil on the padded grid. In padded coordinates s = x / dx + 1/2 the centre of
-  // padded column j is at s = j + 1/2, so the lower-left column is floor(s) (truncation: s >= 0
-  // for x >= -dx / 2). x further than dx / 2 outside [0, lx) is wrapped first (between neighbour
-  // rebuilds x leaves the box by less than the skin). z is clamped to the walls: s_z in
-  // [1/2, nz + 1/2], so the stencil never leaves the ghost rows.
-  void padded(double x, double z, std::uint32_t& base, double& fx, double& fz) const {
-    double sx = x * invDx_ + 0.5;
-    if (!(sx >= 0.0 && sx < static_cast<double>(nx_) + 1.0)) {
-      sx -= static_cast<double>(nx_) * std::floor(sx / static_cast<double>(nx_));
-      if (!(sx < static_cast<double>(nx_))) sx = 0.0;  // sx rounded up to nx (or NaN)
-    }
-    const double zc = z < zBottom_ ? zBottom_ : (z > zTop_ ? zTop_ : z);
-    const double sz = (zc - zBottom_) * invDz_ + 0.5;
-    const auto j = static_cast<std::uint32_t>(sx);
-    auto k = static_cast<std::uint32_t>(sz);
-    k = k > static_cast<std::uint32_t>(nz_) ? static_cast<std::uint32_t>(nz_) : k;
-    fx = sx - static_cast<double>(j);
-    fz = sz - static_cast<double>(k);
-    base = k * static_cast<std::uint32_t>(nx_ + 2) + j;
-  }
 
   // One grain's stencil in index form: columns ix0, ix1, rows kz0, kz1 (after the wall fold) and
   // the fractional offsets.
@@ -155,7 +138,7 @@ class TentKernel {
 
  private:
   long nx_, nz_;
-  double invDx_, invDz_, zBottom_, zTop_;
+  double lx_, invDx_, invDz_, zBottom_, zTop_;
 };
 
 // Convenience for one position (tests, diagnostics).
