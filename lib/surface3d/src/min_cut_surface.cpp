@@ -238,8 +238,7 @@ std::vector<std::uint8_t> solveLemon(const ClosureGraph& g) {
   dg.reserveArc(static_cast<int>(g.from.size() * 2));
   for (std::size_t v = 0; v < g.n + 2; ++v) dg.addNode();
   lemon::SmartDigraph::ArcMap<double> cap(dg);
-  // Arc e of g is LEMON arc 2e; its pre-flow reverse residual (if any) an extra arc 2e+1.
-  std::vector<int> revId(g.from.size(), -1);
+  // Each arc of g, followed by its reverse arc where the closure graph gives it a capacity.
   for (std::size_t e = 0; e < g.from.size(); ++e) {
     const auto arc = dg.addArc(dg.nodeFromId(static_cast<int>(g.from[e])),
                                dg.nodeFromId(static_cast<int>(g.to[e])));
@@ -248,7 +247,6 @@ std::vector<std::uint8_t> solveLemon(const ClosureGraph& g) {
       const auto r = dg.addArc(dg.nodeFromId(static_cast<int>(g.to[e])),
                                dg.nodeFromId(static_cast<int>(g.from[e])));
       cap[r] = g.revCap[e];
-      revId[e] = dg.id(r);
     }
   }
   using Flow = lemon::Preflow<lemon::SmartDigraph, lemon::SmartDigraph::ArcMap<double>>;
@@ -278,7 +276,6 @@ std::vector<std::uint8_t> solveLemon(const ClosureGraph& g) {
       }
     }
   }
-  (void)revId;
   return seen;
 }
 

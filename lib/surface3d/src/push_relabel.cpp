@@ -22,6 +22,7 @@ struct Solver {
   std::vector<std::uint32_t> bFirst, bNext, bPrev;  // every live node, per label (gap test)
   std::uint32_t maxLabel = 0;
   std::size_t work = 0;
+  std::vector<std::uint32_t> bfs;  // globalRelabel's queue, kept between relabels
 
   Solver(PreflowGraph& graph, double tolerance)
       : g(graph), eps(tolerance), n(static_cast<std::uint32_t>(graph.n)) {}
@@ -54,8 +55,7 @@ struct Solver {
     std::fill(d.begin(), d.end(), n);
     std::fill(bFirst.begin(), bFirst.end(), kNone);
     maxLabel = 0;
-    std::vector<std::uint32_t> bfs;
-    bfs.reserve(n);
+    bfs.clear();
     for (std::uint32_t v = 0; v < n; ++v) {
       if (g.sinkCap[v] > eps) {
         d[v] = 1;

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -101,7 +102,7 @@ class GraphSurfaceSearch2D {
  private:
   SurfaceOptions options_;
   SurfaceResult result_;
-  Workspace* ws_ = nullptr;
+  std::unique_ptr<Workspace> ws_;
 };
 
 SurfaceResult searchSurface2D(const FieldView& f, const SurfaceOptions& options);

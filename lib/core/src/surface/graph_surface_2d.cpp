@@ -234,6 +234,23 @@ double arcParametric(const SurfaceProblem& p, double lambda, std::vector<int>& r
   return best;
 }
 
+// Dinkelbach iterations for the arc-length optimum from the admissible surface r.rows: the
+// parametric optimum at lambda = its average, until the average stops rising (at most 200);
+// r.rows ends as the best surface, r.iterations counts the parametric DPs.
+void dinkelbach(const SurfaceProblem& p, SurfaceResult& r, std::vector<double>& va,
+                std::vector<double>& vb, std::vector<int>& back) {
+  double lambda = arcAverage(p, r.rows);
+  std::vector<int> rows;
+  for (int it = 0; it < 200; ++it) {
+    arcParametric(p, lambda, rows, va, vb, back);
+    ++r.iterations;
+    const double ratio = arcAverage(p, rows);
+    if (!(ratio > lambda)) break;
+    lambda = ratio;
+    r.rows = rows;
+  }
+}
+
 }  // namespace
 
 struct GraphSurfaceSearch2D::Workspace {
@@ -267,8 +284,6 @@ struct GraphSurfaceSearch2D::Workspace {
     const SurfaceProblem& p = prob;
     const std::size_t nz = p.nz, nx = p.nx;
     const int k = p.kxEff;
-    fa.resize(nz);
-    fb.resize(nz);
     ub.assign(nz, kImpassable);
     double maxAbs = 0.0;
     for (double v : p.value)
@@ -345,26 +360,12 @@ struct GraphSurfaceSearch2D::Workspace {
 };
 
 GraphSurfaceSearch2D::GraphSurfaceSearch2D(SurfaceOptions options)
-    : options_(std::move(options)), ws_(new Workspace) {
+    : options_(std::move(options)), ws_(std::make_unique<Workspace>()) {
   options_.validate();
 }
-GraphSurfaceSearch2D::~GraphSurfaceSearch2D() {
-  delete ws_;
-}
-GraphSurfaceSearch2D::GraphSurfaceSearch2D(GraphSurfaceSearch2D&& o) noexcept
-    : options_(std::move(o.options_)), result_(std::move(o.result_)), ws_(o.ws_) {
-  o.ws_ = nullptr;
-}
-GraphSurfaceSearch2D& GraphSurfaceSearch2D::operator=(GraphSurfaceSearch2D&& o) noexcept {
-  if (this != &o) {
-    delete ws_;
-    options_ = std::move(o.options_);
-    result_ = std::move(o.result_);
-    ws_ = o.ws_;
-    o.ws_ = nullptr;
-  }
-  return *this;
-}
+GraphSurfaceSearch2D::~GraphSurfaceSearch2D() = default;
+GraphSurfaceSearch2D::GraphSurfaceSearch2D(GraphSurfaceSearch2D&&) noexcept = default;
+GraphSurfaceSearch2D& GraphSurfaceSearch2D::operator=(GraphSurfaceSearch2D&&) noexcept = default;
 
 namespace {
 
@@ -412,17 +413,8 @@ void arcLength(GraphSurfaceSearch2D::Workspace& w, SurfaceResult& r) {
   r.algorithm = "dinkelbach+per-start-dp";
   // One column: the arc-length average is the cell value itself, so the projected optimum is it.
   if (p.nx == 1) return;
-  double lambda = arcAverage(p, r.rows);
-  std::vector<int> rows;
   r.iterations = 0;
-  for (int it = 0; it < 200; ++it) {
-    arcParametric(p, lambda, rows, w.va, w.vb, w.back);
-    ++r.iterations;
-    const double ratio = arcAverage(p, rows);
-    if (!(ratio > lambda)) break;
-    lambda = ratio;
-    r.rows = rows;
-  }
+  dinkelbach(p, r, w.va, w.vb, w.back);
 }
 
 }  // namespace
@@ -477,18 +469,7 @@ SurfaceResult searchSurface2DReference(const FieldView& f, const SurfaceOptions&
     }
     r.admissible = any != kImpassable;
     r.rows = rows;
-    if (r.admissible && p.nx > 1) {
-      double lambda = arcAverage(p, rows);
-      r.rows = rows;
-      for (int it = 0; it < 200; ++it) {
-        arcParametric(p, lambda, rows, va, vb, back);
-        ++r.iterations;
-        const double ratio = arcAverage(p, rows);
-        if (!(ratio > lambda)) break;
-        lambda = ratio;
-        r.rows = rows;
-      }
-    }
+    if (r.admissible && p.nx > 1) dinkelbach(p, r, va, vb, back);
     r.objective = "arc-length";
     r.algorithm = "reference:dinkelbach+per-start-dp";
   } else {

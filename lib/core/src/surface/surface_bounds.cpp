@@ -21,19 +21,22 @@ namespace {
 using detail::kImpassable;
 using detail::SurfaceProblem;
 
-// Best 2D surface average over a derived (z, along) field given as [k][a] values with NaN for
-// impassable cells; `search` carries the slope bound and periodicity of that direction.
-double best2D(const Axis& z, const Axis& along, std::vector<double>& values,
-              GraphSurfaceSearch2D& search) {
-  Grid g;
-  g.z = z;
-  g.x = along;
+// Best 2D surface average over a derived (z, along) field on grid g given as [k][a] values with
+// NaN for impassable cells; `search` carries the slope bound and periodicity of that direction.
+double best2D(const Grid& g, std::vector<double>& values, GraphSurfaceSearch2D& search) {
   const SurfaceResult& r = search.run(FieldView{&g, values.data()});
   return r.admissible ? r.average : kImpassable;
 }
 
-void flatAndColumnBounds(const FieldView& f, const SurfaceProblem& p, SurfaceBounds& b) {
-  b.layerMean = computeBasicMetrics(f).mean;
+// A 2D grid of the z axis and one axis along the layer.
+Grid zAlong(const Axis& z, const Axis& along) {
+  Grid g;
+  g.z = z;
+  g.x = along;
+  return g;
+}
+
+void flatAndColumnBounds(const SurfaceProblem& p, SurfaceBounds& b) {
   const std::size_t nc = p.columns();
   b.admissible = true;
   double colSum = 0.0, maxP = kImpassable;
@@ -68,6 +71,7 @@ void threeDBounds(const SurfaceProblem& p, SurfaceBounds& b) {
   oy.slope = p.ky;
   oy.periodic = p.periodicY;
   GraphSurfaceSearch2D sx(ox), sy(oy);
+  const Grid gx = zAlong(g.z, g.x), gy = zAlong(g.z, g.y);
   std::vector<double> vx(nz * nx), vy(nz * ny);
   // Invariant surfaces: average over y (resp. x); an impassable cell blocks its whole line.
   for (std::size_t k = 0; k < nz; ++k) {
@@ -82,8 +86,8 @@ void threeDBounds(const SurfaceProblem& p, SurfaceBounds& b) {
       vy[k * ny + j] = valueOrNaN(s / static_cast<double>(nx));
     }
   }
-  const double lx = best2D(g.z, g.x, vx, sx);
-  const double ly = best2D(g.z, g.y, vy, sy);
+  const double lx = best2D(gx, vx, sx);
+  const double ly = best2D(gy, vy, sy);
   b.invariantLower = std::max(lx, ly) == kImpassable ? kMissing : std::max(lx, ly);
   // Decoupled rows: every x-row (fixed j) alone, and every y-row (fixed i) alone.
   double ux = 0.0, uy = 0.0;
@@ -91,13 +95,13 @@ void threeDBounds(const SurfaceProblem& p, SurfaceBounds& b) {
     for (std::size_t k = 0; k < nz; ++k)
       for (std::size_t i = 0; i < nx; ++i)
         vx[k * nx + i] = valueOrNaN(p.value[(j * nx + i) * nz + k]);
-    ux += best2D(g.z, g.x, vx, sx);
+    ux += best2D(gx, vx, sx);
   }
   for (std::size_t i = 0; i < nx; ++i) {
     for (std::size_t k = 0; k < nz; ++k)
       for (std::size_t j = 0; j < ny; ++j)
         vy[k * ny + j] = valueOrNaN(p.value[(j * nx + i) * nz + k]);
-    uy += best2D(g.z, g.y, vy, sy);
+    uy += best2D(gy, vy, sy);
   }
   const double u = std::min(ux / static_cast<double>(ny), uy / static_cast<double>(nx));
   b.decoupledUpper = u == kImpassable ? kMissing : u;
@@ -109,7 +113,8 @@ SurfaceBounds surfaceBounds(const FieldView& f, const SurfaceOptions& options) {
   SurfaceProblem p;
   detail::resolveProblem(f, options, p);
   SurfaceBounds b;
-  flatAndColumnBounds(f, p, b);
+  b.layerMean = computeBasicMetrics(f).mean;
+  flatAndColumnBounds(p, b);
   if (p.grid->rank() == 3 && b.admissible) threeDBounds(p, b);
   return b;
 }
@@ -121,7 +126,7 @@ Decision decide(const FieldView& f, double sigmaN, const SurfaceOptions& options
   SurfaceProblem p;
   detail::resolveProblem(f, options, p);
   SurfaceBounds b;
-  flatAndColumnBounds(f, p, b);
+  flatAndColumnBounds(p, b);
   d.decided = true;
   if (!b.admissible) {
     d.certificate = "no-admissible-surface";
