@@ -93,7 +93,6 @@ int main(int argc, char** argv) {
   double warmup = 0.01;
   long steps = 20000;
   int repeats = 3;
-  bool pairLoopAB = false;
   std::vector<int> threads = {1, 2};
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -122,8 +121,6 @@ int main(int argc, char** argv) {
       lammpsParams = next();
     else if (a == "--csv")
       csvPath = next();
-    else if (a == "--pair-loop-ab")
-      pairLoopAB = true;
     else if (a == "--threads") {
       threads.clear();
       std::stringstream ss(next());
@@ -164,39 +161,6 @@ int main(int argc, char** argv) {
       if (!lammpsData.empty()) writeLammps(w, lammpsData, lammpsParams);
     }
     if (!savePacking.empty()) std::ofstream(savePacking) << formatPacking(steady);
-    if (pairLoopAB) {  // the branch-free pair loop against the reference evaluator, same state
-      World w(scene, steady);
-      auto& st = w.state();
-      const int reps = 2000;
-      auto t0 = std::chrono::steady_clock::now();
-      for (int k = 0; k < reps; ++k) computeContacts(st);
-      auto t1 = std::chrono::steady_clock::now();
-      const LinearSpringDashpot law = st.scales.law;
-      for (int k = 0; k < reps; ++k)
-        for (std::size_t q = 0; q < st.pairs.size(); ++q) {
-          const std::uint32_t a = st.pairs.i[q], b = st.pairs.j[q];
-          ContactForce f;
-          evaluateContact(law, st.pairs.gammaN[q], st.scales.timeStep,
-                          st.g.x[b] + st.pairs.shiftX[q] - st.g.x[a], st.g.z[b] - st.g.z[a],
-                          st.g.radius[a], st.g.radius[b], st.g.vx[a] - st.g.vx[b],
-                          st.g.vz[a] - st.g.vz[b], st.g.spin[a], st.g.spin[b], st.pairs.xi[q], f);
-          st.pairs.fx[q] = f.fx;
-          st.pairs.fz[q] = f.fz;
-          st.pairs.ti[q] = f.ti;
-          st.pairs.tj[q] = f.tj;
-        }
-      auto t2 = std::chrono::steady_clock::now();
-      auto t3 = std::chrono::steady_clock::now();
-      for (int k = 0; k < 200; ++k) rebuildNeighbours(st);
-      auto t4 = std::chrono::steady_clock::now();
-      std::printf("rebuild: %.3f us\n", 1e6 * std::chrono::duration<double>(t4 - t3).count() / 200);
-      for (int k = 0; k < 2000; ++k) (void)needsNeighbourRebuild(st);
-      auto t5 = std::chrono::steady_clock::now();
-      std::printf("check: %.3f us\n", 1e6 * std::chrono::duration<double>(t5 - t4).count() / 2000);
-      std::printf("pair loop: %zu pairs; branch-free %.3f us, reference %.3f us per pass\n",
-                  st.pairs.size(), 1e6 * std::chrono::duration<double>(t1 - t0).count() / reps,
-                  1e6 * std::chrono::duration<double>(t2 - t1).count() / reps);
-    }
     std::FILE* csv = csvPath.empty() ? nullptr : std::fopen(csvPath.c_str(), "w");
     if (csv) std::fprintf(csv, "code,threads,grains,steps,seconds,particle_steps_per_s\n");
     for (int t : threads) {

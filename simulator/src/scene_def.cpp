@@ -357,13 +357,22 @@ std::vector<std::string> validate(const SceneDef& s) {
   return bad;
 }
 
-void requireValid(const SceneDef& scene, const std::string& source) {
-  const std::vector<std::string> bad = validate(scene);
-  if (bad.empty()) return;
+namespace {
+
+// One InputError naming the source and every problem.
+[[noreturn]] void throwSceneProblems(const std::string& source,
+                                     const std::vector<std::string>& bad) {
   std::string msg = "scene " + source + ": " + std::to_string(bad.size()) +
                     (bad.size() == 1 ? " problem: " : " problems: ");
   for (std::size_t k = 0; k < bad.size(); ++k) msg += (k ? "; " : "") + bad[k];
   throw InputError(msg);
+}
+
+}  // namespace
+
+void requireValid(const SceneDef& scene, const std::string& source) {
+  const std::vector<std::string> bad = validate(scene);
+  if (!bad.empty()) throwSceneProblems(source, bad);
 }
 
 SceneDef loadScene(const std::string& text, const std::vector<std::string>& overrides,
@@ -372,11 +381,8 @@ SceneDef loadScene(const std::string& text, const std::vector<std::string>& over
   SceneDef s = parseScene(text, overrides, bad);
   const std::vector<std::string> more = validate(s);
   bad.insert(bad.end(), more.begin(), more.end());
-  if (bad.empty()) return s;
-  std::string msg = "scene " + source + ": " + std::to_string(bad.size()) +
-                    (bad.size() == 1 ? " problem: " : " problems: ");
-  for (std::size_t k = 0; k < bad.size(); ++k) msg += (k ? "; " : "") + bad[k];
-  throw InputError(msg);
+  if (!bad.empty()) throwSceneProblems(source, bad);
+  return s;
 }
 
 }  // namespace liqcrit::sim

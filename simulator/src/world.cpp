@@ -135,7 +135,6 @@ World::World(const SceneDef& scene, const Packing& packing, WorldOptions options
   evaluateForces(s);
   s.top.sumShear = s.top.sumNormal = 0.0;
   s.top.sumSteps = 0;
-  s.forcesValid = true;
 }
 
 World::~World() = default;
@@ -285,11 +284,6 @@ GrainKind kindOf(const World::State& s, std::size_t k) {
   return k < s.nFree + s.nBottom ? GrainKind::kBottom : GrainKind::kTop;
 }
 
-double wrapped(double x, double lx) {
-  x -= lx * std::floor(x / lx);
-  return x >= lx ? x - lx : x;
-}
-
 }  // namespace
 
 GrainSnapshot World::snapshot() const {
@@ -307,7 +301,7 @@ GrainSnapshot World::snapshot() const {
   }
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t id = s.g.id[k];
-    o.x[id] = wrapped(s.g.x[k], s.lx);
+    o.x[id] = wrapX(s.g.x[k], s.lx);
     o.z[id] = s.g.z[k];
     o.vx[id] = s.g.vx[k];
     o.vz[id] = s.g.vz[k];

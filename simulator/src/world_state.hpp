@@ -1,6 +1,7 @@
 // Internal state of a World and the stage functions that World::step calls in order.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -63,13 +64,10 @@ struct World::State {
   GrainArrays g;
   PairList pairs;
   TopWall top;
-  double skin = 0.0;       // m
-  double maxRadius = 0.0;  // m
-  bool forcesValid = false;
-  bool forcesScattered = false;
+  double skin = 0.0;                  // m
+  double maxRadius = 0.0;             // m
   double freeMaxDisplacement2 = 0.0;  // max over free grains of |x - x0|^2, from the drift
-  std::vector<double>
-      blockMax;  // per-thread part of it  // computeContacts already summed the grain forces
+  std::vector<double> blockMax;       // per-thread part of it
   std::unique_ptr<FluidCoupling> fluid;
   StepProfile profile;
   // Scratch reused across rebuilds (no allocation per step).
@@ -80,6 +78,12 @@ struct World::State {
 };
 
 // Threads for a loop over `items` (1 below WorldOptions::parallelMinItems).
+// x wrapped into [0, lx) (floor rounding can leave x == lx).
+inline double wrapX(double x, double lx) {
+  x -= lx * std::floor(x / lx);
+  return x >= lx ? x - lx : x;
+}
+
 inline int threadsFor(const World::State& s, std::size_t items) {
   return items >= s.options.parallelMinItems ? s.options.threads : 1;
 }

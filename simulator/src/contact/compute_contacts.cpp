@@ -44,7 +44,12 @@ inline GrainForceSum sumPairForces(const PairList& p, std::size_t g, std::size_t
 void computeContacts(World::State& s) {
   PairList& p = s.pairs;
   const long np = static_cast<long>(p.size());
-  if (np == 0) return;
+  if (np == 0) {  // no pair: no contact force on any grain
+    std::fill(s.g.fx.begin(), s.g.fx.end(), 0.0);
+    std::fill(s.g.fz.begin(), s.g.fz.end(), 0.0);
+    std::fill(s.g.torque.begin(), s.g.torque.end(), 0.0);
+    return;
+  }
   const LinearSpringDashpot law = s.scales.law;
   const double dt = s.scales.timeStep;
   const std::uint32_t* pi = p.i.data();
@@ -62,6 +67,18 @@ void computeContacts(World::State& s) {
   const double* vz = s.g.vz.data();
   const double* w = s.g.spin.data();
   const double* r = s.g.radius.data();
+  // Pair k: the contact law, its force and torques kept in the pair's slots (and returned).
+  auto evaluatePair = [&](std::size_t k) {
+    const std::uint32_t a = pi[k], b = pj[k];
+    ContactForce f;
+    evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
+                    vz[a] - vz[b], w[a], w[b], xi[k], f);
+    fx[k] = f.fx;
+    fz[k] = f.fz;
+    ti[k] = f.ti;
+    tj[k] = f.tj;
+    return f;
+  };
   const int nt = threadsFor(s, p.size());
   if (nt == 1) {
     // One thread: scatter each pair force straight onto its two grains. For every grain this
@@ -75,13 +92,7 @@ void computeContacts(World::State& s) {
     std::fill(s.g.torque.begin(), s.g.torque.end(), 0.0);
     for (long k = 0; k < np; ++k) {
       const std::uint32_t a = pi[k], b = pj[k];
-      ContactForce f;
-      evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
-                      vz[a] - vz[b], w[a], w[b], xi[k], f);
-      fx[k] = f.fx;
-      fz[k] = f.fz;
-      ti[k] = f.ti;
-      tj[k] = f.tj;
+      const ContactForce f = evaluatePair(static_cast<std::size_t>(k));
       gfx[a] += f.fx;
       gfz[a] += f.fz;
       gtq[a] += f.ti;
@@ -89,7 +100,6 @@ void computeContacts(World::State& s) {
       gfz[b] -= f.fz;
       gtq[b] += f.tj;
     }
-    s.forcesScattered = true;
     return;
   }
   // Threads: thread t owns the block of free grains ownedBlock(t) (the same block it integrates,
@@ -104,16 +114,7 @@ void computeContacts(World::State& s) {
   {
     const int t = omp_get_thread_num();
     const std::size_t g0 = blockBegin(nFree, nt, t), g1 = blockBegin(nFree, nt, t + 1);
-    for (std::uint32_t k = fb[g0]; k < fb[g1]; ++k) {
-      const std::uint32_t a = pi[k], b = pj[k];
-      ContactForce f;
-      evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
-                      vz[a] - vz[b], w[a], w[b], xi[k], f);
-      fx[k] = f.fx;
-      fz[k] = f.fz;
-      ti[k] = f.ti;
-      tj[k] = f.tj;
-    }
+    for (std::uint32_t k = fb[g0]; k < fb[g1]; ++k) evaluatePair(k);
 #pragma omp barrier
     auto gather = [&](std::size_t g) {
       const GrainForceSum f = sumPairForces(p, g, nFree);
@@ -127,26 +128,13 @@ void computeContacts(World::State& s) {
          ++g)
       gather(g);
   }
-  s.forcesScattered = true;
 }
 
+// The per-grain sums were made by computeContacts (scattered on one thread, gathered in list
+// order on several); what is left is the top wall's resultant.
 void gatherForces(World::State& s) {
-  const PairList& p = s.pairs;
-  const long n = static_cast<long>(s.g.size());
-  double* fx = s.g.fx.data();
-  double* fz = s.g.fz.data();
-  double* tq = s.g.torque.data();
-  const std::size_t nFree = s.nFree;
-  const int nt = threadsFor(s, s.g.size());
-  if (!s.forcesScattered) {
-#pragma omp parallel for num_threads(nt) schedule(static) if (nt > 1)
-    for (long g = 0; g < n; ++g) {
-      const GrainForceSum f = sumPairForces(p, static_cast<std::size_t>(g), nFree);
-      fx[g] = f.fx;
-      fz[g] = f.fz;
-      tq[g] = f.torque;
-    }
-  }
+  const double* fx = s.g.fx.data();
+  const double* fz = s.g.fz.data();
   // Top wall resultant, in grain order (fixed).
   double wx = 0.0, wz = 0.0;
   for (std::size_t k = s.nFree + s.nBottom; k < s.g.size(); ++k) {

@@ -15,11 +15,6 @@ namespace liqcrit::sim {
 
 namespace {
 
-double wrap(double x, double lx) {
-  x -= lx * std::floor(x / lx);
-  return x >= lx ? x - lx : x;  // floor rounding can leave x == lx
-}
-
 bool bothWalls(const World::State& s, std::size_t a, std::size_t b) {
   return a >= s.nFree && b >= s.nFree;
 }
@@ -76,7 +71,7 @@ void rebuildNeighbours(World::State& s) {
   // 2. Wrap x into [0, lx) and lay the cell grid over the current extent.
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
   for (std::size_t k = 0; k < n; ++k) {
-    g.x[k] = wrap(g.x[k], lx);
+    g.x[k] = wrapX(g.x[k], lx);
     zmin = std::min(zmin, g.z[k]);
     zmax = std::max(zmax, g.z[k]);
   }
@@ -184,7 +179,7 @@ std::vector<PairKey> bruteForcePairs(const World::State& s) {
   for (std::size_t a = 0; a < g.size(); ++a)
     for (std::size_t b = a + 1; b < g.size(); ++b) {
       if (bothWalls(s, a, b)) continue;
-      double dx = wrap(g.x[b], s.lx) - wrap(g.x[a], s.lx);
+      double dx = wrapX(g.x[b], s.lx) - wrapX(g.x[a], s.lx);
       const double shift = imageShift(dx, s.lx);
       dx += shift;
       const double dz = g.z[b] - g.z[a];

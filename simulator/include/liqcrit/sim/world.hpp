@@ -5,8 +5,9 @@
 //
 //   integratePositions   half kick + drift of free grains, rigid motion of the top wall
 //   updateNeighbours     Verlet list rebuild (cell list, spatial sort) when the skin is used up
-//   computeContacts      one pass over the pair list: contact law per pair (contact_law.hpp)
-//   gatherForces         per-grain sums of pair forces in a fixed order; wall resultants
+//   computeContacts      one pass over the pair list: contact law per pair (contact_law.hpp),
+//                        and the per-grain sums of pair forces in a fixed order
+//   gatherForces         the top wall's resultant
 //   fluidForces          <- THE FLUID STAGE GOES HERE: FluidCoupling::addForces (see below)
 //   bodyForces           gravity (only when the scene has it)
 //   integrateVelocities  second half kick of free grains; top-wall servo holding sigma_n
