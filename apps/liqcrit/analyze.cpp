@@ -190,8 +190,8 @@ void writeJsonSurface(JsonWriter& js, const SurfaceResult& s, double sigmaN) {
   js.key("admissible").value(s.admissible);
   js.key("best_average").value(s.average);
   js.key("projected_average").value(s.projectedAverage);
-  js.key("liquefied").value(s.admissible && s.average >= sigmaN);
-  js.key("margin").value((s.average - sigmaN) / sigmaN);
+  js.key("liquefied").value(surfaceLiquefied(s, sigmaN));
+  js.key("margin").value(surfaceMargin(s, sigmaN));
   js.key("objective").value(s.objective);
   js.key("slope").value(s.slope);
   js.key("slope_angle_deg").value(s.slopeAngleDeg);
@@ -278,7 +278,7 @@ io::FrameResults toResults(const FrameReport& r) {
   o.profile = &r.planar.profile;
   if (r.surface) {
     o.surfaceBest = r.surface->average;
-    o.surfaceMargin = (r.surface->average - r.sigmaN) / r.sigmaN;
+    o.surfaceMargin = surfaceMargin(*r.surface, r.sigmaN);
     o.surfaceLiquefied = r.surfaceLiquefied();
     o.surfaceSlope = r.surface->slope;
     o.surfaceRows = &r.surface->rows;
@@ -438,7 +438,7 @@ int runAnalyze(int argc, char** argv) {
                             : (!figureReport || r.planar.margin > figureReport->planar.margin);
     if (!opt.figure.empty() && wanted) {
       figureReport = r;
-      figureValues = frame.values;
+      figureValues = std::move(frame.values);  // the frame is not read after this
     }
     if (progress && (k - range.begin) % 100 == 0)
       std::fprintf(stderr, "\ranalyze: frame %zu of %zu", k - range.begin + 1,

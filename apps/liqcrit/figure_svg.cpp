@@ -165,8 +165,8 @@ void writeFigureSvg(const std::string& path, const FigureInput& in) {
   if (best && best->admissible)
     sub2 << "best surface (K = " << best->slope << ", " << num(best->slopeAngleDeg, 3)
          << " deg) <P> = " << num(best->average * pu.scale) << " " << pu.name << ": "
-         << (best->average >= r.sigmaN ? "LIQUEFIED" : "not liquefied") << " (margin "
-         << num(100 * (best->average - r.sigmaN) / r.sigmaN, 3) << "%)";
+         << (surfaceLiquefied(*best, r.sigmaN) ? "LIQUEFIED" : "not liquefied") << " (margin "
+         << num(100 * surfaceMargin(*best, r.sigmaN), 3) << "%)";
   else if (r.decision)
     sub2 << "surface criterion by " << r.decision->certificate << ": "
          << (r.decision->liquefied ? "LIQUEFIED" : "not liquefied");

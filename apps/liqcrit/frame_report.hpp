@@ -12,6 +12,15 @@
 
 namespace liqcrit::app {
 
+// The surface criterion for one surface: an admissible surface whose average reaches sigma_n,
+// and its margin (average - sigma_n) / sigma_n.
+inline bool surfaceLiquefied(const SurfaceResult& s, double sigmaN) {
+  return s.admissible && s.average >= sigmaN;
+}
+inline double surfaceMargin(const SurfaceResult& s, double sigmaN) {
+  return (s.average - sigmaN) / sigmaN;
+}
+
 struct FrameReport {
   std::size_t index = 0;
   std::optional<double> time;
@@ -32,7 +41,7 @@ struct FrameReport {
 
   bool surfaceLiquefied() const {
     if (decision) return decision->liquefied;
-    return surface && surface->admissible && surface->average >= sigmaN;
+    return surface && app::surfaceLiquefied(*surface, sigmaN);
   }
 };
 

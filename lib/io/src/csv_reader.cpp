@@ -156,13 +156,8 @@ class CsvSource final : public FrameSource {
     if (key == "dz") length(dz);
     if (key == "sigma_n") sigmaN_ = {parsePressureText(value, where)};
     if (key == "periodic") {
-      const std::string l = lower(value);
-      if (l == "yes" || l == "true" || l == "1")
-        periodic = true;
-      else if (l == "no" || l == "false" || l == "0")
-        periodic = false;
-      else
-        throw InputError(where + ": '" + value + "' is not yes or no");
+      periodic = parseYesNo(value);
+      if (!periodic) throw InputError(where + ": '" + value + "' is not yes or no");
     }
   }
 

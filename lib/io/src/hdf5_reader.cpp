@@ -338,10 +338,7 @@ class Hdf5Source final : public LayoutSource {
     if (rank < 2 || rank > 4)
       throw InputError(where + " has rank " + std::to_string(rank) +
                        "; a pressure map needs 2 to 4 dimensions ((time,) z, (y,) x)");
-    if (!options.dims.empty() && options.dims.size() != rank)
-      throw InputError(where + " has " + std::to_string(rank) + " dimensions but " +
-                       std::to_string(options.dims.size()) + " dimension roles were given (" +
-                       joinList(options.dims) + ")");
+    checkRoleOptionCount(rank, options, where);
     const std::optional<std::vector<std::string>> dimsAttr = [&] {
       for (const char* a : {"dims", "dimensions", "DIMENSIONS"}) {
         if (auto v = attrStrings(ds_.get(), a)) {
@@ -446,23 +443,12 @@ class Hdf5Source final : public LayoutSource {
     std::vector<double> c(spec.length);
     if (H5Dread(coord, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.data()) < 0)
       throw InputError(where + ": cannot read it (truncated or corrupt?)");
-    const ValueDecoder dec = decoderOf(coord, false, where);
-    const std::string units = attrText(coord, "units").value_or("");
-    double factor =
-        role == Role::Time ? timeUnitFactor(units, where) : lengthUnitFactor(units, where);
-    if (role == Role::Z && lower(attrText(coord, "positive").value_or("")) == "down")
-      factor = -factor;
-    for (double& v : c) v = dec.decode(v) * factor;
-    spec.coords = std::move(c);
-    if (role == Role::X || role == Role::Y) {
-      if (auto p = attrText(coord, "periodic")) {
-        const std::string l = lower(trim(*p));
-        if (l == "true" || l == "yes" || l == "1") spec.periodic = true;
-        if (l == "false" || l == "no" || l == "0") spec.periodic = false;
-      } else if (auto n = attrNumber(coord, "periodic")) {
-        spec.periodic = *n != 0.0;
-      }
-    }
+    CoordinateAttributes a;
+    a.units = attrText(coord, "units").value_or("");
+    a.positive = attrText(coord, "positive").value_or("");
+    a.periodicText = attrText(coord, "periodic");
+    if (!a.periodicText) a.periodicNumber = attrNumber(coord, "periodic");
+    finishCoordinate(role, decoderOf(coord, false, where), a, where, std::move(c), spec);
   }
 
   static ValueDecoder decoderOf(hid_t obj, bool withUnits, const std::string& where) {

@@ -352,10 +352,7 @@ class NetcdfSource final : public LayoutSource {
   void describeDimensions(const ReadOptions& options) {
     const std::string where = path_ + ": variable '" + variable_ + "'";
     const std::vector<int> dimids = nc_.varDims(gid_, varid_);
-    if (!options.dims.empty() && options.dims.size() != dimids.size())
-      throw InputError(where + " has " + std::to_string(dimids.size()) + " dimensions but " +
-                       std::to_string(options.dims.size()) + " dimension roles were given (" +
-                       joinList(options.dims) + ")");
+    checkRoleOptionCount(dimids.size(), options, where);
     std::vector<DimSpec> dims;
     for (std::size_t d = 0; d < dimids.size(); ++d) {
       DimSpec s;
@@ -386,25 +383,13 @@ class NetcdfSource final : public LayoutSource {
     std::vector<double> c(spec.length);
     nc_.check(nc_get_var_double(cv.gid, cv.varid, c.data()),
               "cannot read coordinate variable '" + cname + "'");
-    const ValueDecoder dec = decoderFor(nc_, cv.gid, cv.varid, false, where);
-    const std::string units = nc_.text(cv.gid, cv.varid, "units").value_or("");
-    double factor =
-        role == Role::Time ? timeUnitFactor(units, where) : lengthUnitFactor(units, where);
-    // CF positive="down" (depth): z grows downwards; negate so that z grows upwards and the
-    // layout flips the axis to put the bottom first.
-    if (role == Role::Z && lower(nc_.text(cv.gid, cv.varid, "positive").value_or("")) == "down")
-      factor = -factor;
-    for (double& v : c) v = dec.decode(v) * factor;
-    spec.coords = std::move(c);
-    if (role == Role::X || role == Role::Y) {
-      if (auto p = nc_.text(cv.gid, cv.varid, "periodic")) {
-        const std::string l = lower(trim(*p));
-        if (l == "true" || l == "yes" || l == "1") spec.periodic = true;
-        if (l == "false" || l == "no" || l == "0") spec.periodic = false;
-      } else if (auto n = nc_.number(cv.gid, cv.varid, "periodic")) {
-        spec.periodic = *n != 0.0;
-      }
-    }
+    CoordinateAttributes a;
+    a.units = nc_.text(cv.gid, cv.varid, "units").value_or("");
+    a.positive = nc_.text(cv.gid, cv.varid, "positive").value_or("");
+    a.periodicText = nc_.text(cv.gid, cv.varid, "periodic");
+    if (!a.periodicText) a.periodicNumber = nc_.number(cv.gid, cv.varid, "periodic");
+    finishCoordinate(role, decoderFor(nc_, cv.gid, cv.varid, false, where), a, where, std::move(c),
+                     spec);
   }
 
   // sigma_n: a variable `sigma_n` (scalar or one value per frame), else an attribute `sigma_n`

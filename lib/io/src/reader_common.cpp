@@ -38,6 +38,13 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
+std::optional<bool> parseYesNo(std::string_view s) {
+  const std::string l = lower(trim(s));
+  if (l == "yes" || l == "true" || l == "1") return true;
+  if (l == "no" || l == "false" || l == "0") return false;
+  return std::nullopt;
+}
+
 bool containsPressure(std::string_view s) {
   const std::string l = lower(s);
   return l.find("pressure") != std::string::npos || l.find("pore_p") != std::string::npos;
@@ -156,27 +163,43 @@ double ValueDecoder::decode(double raw) const {
   return std::isfinite(v) ? v : kMissing;
 }
 
+void checkRoleOptionCount(std::size_t rank, const ReadOptions& options, const std::string& where) {
+  if (!options.dims.empty() && options.dims.size() != rank)
+    throw InputError(where + " has " + std::to_string(rank) + " dimensions but " +
+                     std::to_string(options.dims.size()) + " dimension roles were given (" +
+                     joinList(options.dims) + ")");
+}
+
+void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAttributes& a,
+                      const std::string& where, std::vector<double> c, DimSpec& spec) {
+  double factor =
+      role == Role::Time ? timeUnitFactor(a.units, where) : lengthUnitFactor(a.units, where);
+  if (role == Role::Z && lower(a.positive) == "down") factor = -factor;
+  for (double& v : c) v = decoder.decode(v) * factor;
+  spec.coords = std::move(c);
+  if (role == Role::X || role == Role::Y) {
+    if (a.periodicText) {
+      if (const std::optional<bool> p = parseYesNo(*a.periodicText)) spec.periodic = *p;
+    } else if (a.periodicNumber) {
+      spec.periodic = *a.periodicNumber != 0.0;
+    }
+  }
+}
+
 FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& options,
                          const std::string& where) {
   const std::size_t rank = dims.size();
   if (rank < 2 || rank > 4)
     throw InputError(where + " has rank " + std::to_string(rank) +
                      "; a pressure map needs 2 to 4 dimensions ((time,) z, (y,) x)");
+  // The readers have set the roles, from --dims or from the file.
   std::vector<Role> roles(rank);
-  if (!options.dims.empty()) {
-    if (options.dims.size() != rank)
-      throw InputError(where + " has " + std::to_string(rank) + " dimensions but " +
-                       std::to_string(options.dims.size()) + " dimension roles were given (" +
-                       joinList(options.dims) + ")");
-    for (std::size_t d = 0; d < rank; ++d) roles[d] = roleFromOption(options.dims[d], where);
-  } else {
-    for (std::size_t d = 0; d < rank; ++d) {
-      if (!dims[d].role)
-        throw InputError(where + ": dimension '" + dims[d].name +
-                         "' is not recognised as time, z, y or x (rename it, give its coordinate "
-                         "variable an axis attribute, or pass the dimension roles with --dims)");
-      roles[d] = *dims[d].role;
-    }
+  for (std::size_t d = 0; d < rank; ++d) {
+    if (!dims[d].role)
+      throw InputError(where + ": dimension '" + dims[d].name +
+                       "' is not recognised as time, z, y or x (rename it, give its coordinate "
+                       "variable an axis attribute, or pass the dimension roles with --dims)");
+    roles[d] = *dims[d].role;
   }
   int pos[4] = {-1, -1, -1, -1};
   for (std::size_t d = 0; d < rank; ++d) {

@@ -22,6 +22,8 @@ enum class Role { Time, Z, Y, X };
 const char* roleName(Role r);
 std::string lower(std::string_view s);
 std::string trim(std::string_view s);
+// "yes"/"true"/"1" and "no"/"false"/"0" (any case, surrounding space ignored); nothing else.
+std::optional<bool> parseYesNo(std::string_view s);
 bool containsPressure(std::string_view s);
 
 // Role from a dimension (or coordinate variable) name: x/y/z/time and the aliases in docs/io.md.
@@ -32,6 +34,8 @@ std::optional<Role> roleFromAxis(std::string_view axis);
 std::optional<Role> roleFromStandardName(std::string_view standardName);
 // Roles given by the user (ReadOptions::dims): "time"/"t", "z", "y", "x". Throws for others.
 Role roleFromOption(const std::string& s, const std::string& where);
+// --dims, when given, names one role per stored dimension: refuses another count.
+void checkRoleOptionCount(std::size_t rank, const ReadOptions& options, const std::string& where);
 
 // Metres per unit of a length `units` string (m, mm, cm, km, um; empty = m). Throws otherwise.
 double lengthUnitFactor(const std::string& units, const std::string& where);
@@ -71,10 +75,24 @@ struct ValueDecoder {
   double decode(double raw) const;
 };
 
+// The attributes of a coordinate variable that finishCoordinate reads.
+struct CoordinateAttributes {
+  std::string units, positive;
+  std::optional<std::string> periodicText;  // `periodic` as text ("yes", "true", "1", ...)
+  std::optional<double> periodicNumber;     // or as a number (non-zero: periodic)
+};
+
+// Stores the raw values `c` of the coordinate of a dimension with `role` into spec: decoded,
+// in m (or s for time), negated for CF positive="down" on z (the layout then flips the axis so
+// that the bottom comes first); on x and y also the `periodic` attribute.
+void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAttributes& a,
+                      const std::string& where, std::vector<double> c, DimSpec& spec);
+
 // Where each stored dimension goes in the frame, and the grid it describes.
 class FrameLayout {
  public:
-  // Checks roles (unique; z and x present; time optional and only with rank > 2), lengths
+  // Checks roles (every dimension has one, set by the reader from --dims or the file; unique;
+  // z and x present; time optional and only with rank > 2), lengths
   // (non-zero) and coordinates (finite, strictly monotone). Decreasing spatial coordinates are
   // flipped so that index 0 is the smallest coordinate (z: the bottom). `where` starts every
   // message ("file: variable 'p'").

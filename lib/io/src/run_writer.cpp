@@ -114,19 +114,22 @@ void RunWriter::setVariableAttribute(const std::string& var, const std::string& 
   check(nc_put_att_double(ncid_, varId(var), name.c_str(), NC_DOUBLE, 1, &value), var + ":" + name);
 }
 
-void RunWriter::write(const std::string& var, std::span<const double> values) {
-  defineMode(false);
-  const int id = varId(var);
+std::vector<std::size_t> RunWriter::dimensionLengths(int id, const std::string& var) const {
   int ndims = 0;
   check(nc_inq_varndims(ncid_, id, &ndims), var);
   std::vector<int> dims(static_cast<std::size_t>(ndims));
   check(nc_inq_vardimid(ncid_, id, dims.data()), var);
+  std::vector<std::size_t> lengths(dims.size());
+  for (std::size_t k = 0; k < dims.size(); ++k)
+    check(nc_inq_dimlen(ncid_, dims[k], &lengths[k]), var);
+  return lengths;
+}
+
+void RunWriter::write(const std::string& var, std::span<const double> values) {
+  defineMode(false);
+  const int id = varId(var);
   std::size_t total = 1;
-  for (int d : dims) {
-    std::size_t len;
-    check(nc_inq_dimlen(ncid_, d, &len), var);
-    total *= len;
-  }
+  for (std::size_t len : dimensionLengths(id, var)) total *= len;
   if (values.size() != total)
     throw InputError("netCDF " + path_ + ": variable " + var + ": " +
                      std::to_string(values.size()) + " values for " + std::to_string(total));
@@ -137,30 +140,18 @@ void RunWriter::writeRecord(const std::string& var, std::size_t record,
                             std::span<const double> values) {
   defineMode(false);
   const int id = varId(var);
-  int ndims = 0;
-  check(nc_inq_varndims(ncid_, id, &ndims), var);
-  if (ndims < 1) throw InputError("netCDF " + path_ + ": variable " + var + " has no record dim");
-  std::vector<int> dims(static_cast<std::size_t>(ndims));
-  check(nc_inq_vardimid(ncid_, id, dims.data()), var);
-  std::vector<std::size_t> start(dims.size(), 0), count(dims.size(), 1);
+  std::vector<std::size_t> count = dimensionLengths(id, var);
+  if (count.empty())
+    throw InputError("netCDF " + path_ + ": variable " + var + " has no record dim");
+  std::vector<std::size_t> start(count.size(), 0);
   start[0] = record;
+  count[0] = 1;
   std::size_t total = 1;
-  for (std::size_t k = 1; k < dims.size(); ++k) {
-    check(nc_inq_dimlen(ncid_, dims[k], &count[k]), var);
-    total *= count[k];
-  }
+  for (std::size_t k = 1; k < count.size(); ++k) total *= count[k];
   if (values.size() != total)
     throw InputError("netCDF " + path_ + ": variable " + var + ": record of " +
                      std::to_string(values.size()) + " values for " + std::to_string(total));
   check(nc_put_vara_double(ncid_, id, start.data(), count.data(), values.data()), "writing " + var);
-}
-
-std::size_t RunWriter::recordCount(const std::string& dim) const {
-  int id;
-  check(nc_inq_dimid(ncid_, dim.c_str(), &id), "dimension " + dim);
-  std::size_t len = 0;
-  check(nc_inq_dimlen(ncid_, id, &len), "dimension " + dim);
-  return len;
 }
 
 void RunWriter::sync() {

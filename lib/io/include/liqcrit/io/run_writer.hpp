@@ -59,8 +59,6 @@ class RunWriter {
   // Record `record` of a variable whose first dimension is a record dimension; `values`
   // covers the remaining dimensions (row-major).
   void writeRecord(const std::string& var, std::size_t record, std::span<const double> values);
-  // Number of records written along a record dimension so far.
-  std::size_t recordCount(const std::string& dim) const;
 
   void sync();   // flush to disk (nc_sync)
   void close();  // idempotent
@@ -68,6 +66,8 @@ class RunWriter {
 
  private:
   int varId(const std::string& var) const;
+  // The lengths of variable `id`'s dimensions (the record dimension: its records so far).
+  std::vector<std::size_t> dimensionLengths(int id, const std::string& var) const;
   void defineMode(bool on);
   void check(int status, const std::string& what) const;
 
