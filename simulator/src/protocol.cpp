@@ -23,7 +23,6 @@ CompactionResult compact(World& world, const std::function<void(const World&, do
     if (onWindow) onWindow(world, now);
     if (w >= 2 && std::abs(now - previous) < sh.compaction_tolerance) {
       r.settled = true;
-      previous = now;
       break;
     }
     previous = now;

@@ -51,9 +51,9 @@ const char* stageName(Stage stage) {
 }
 
 void GrainArrays::resize(std::size_t n) {
-  for (auto* v : {&x, &z, &vx, &vz, &spin, &fx, &fz, &torque, &angle, &radius, &mass, &invMass,
-                  &invInertia, &x0, &z0})
-    v->assign(n, 0.0);
+  for (auto* v : movingFields()) v->assign(n, 0.0);
+  x0.assign(n, 0.0);
+  z0.assign(n, 0.0);
   id.assign(n, 0);
 }
 
@@ -61,8 +61,7 @@ void GrainArrays::permuteFront(const std::vector<std::uint32_t>& order,
                                std::vector<double>& scratch, std::vector<std::uint32_t>& sid) {
   const std::size_t n = order.size();
   scratch.resize(n);
-  for (auto* v : {&x, &z, &vx, &vz, &spin, &fx, &fz, &torque, &angle, &radius, &mass, &invMass,
-                  &invInertia, &x0, &z0}) {
+  for (auto* v : movingFields()) {
     for (std::size_t k = 0; k < n; ++k) scratch[k] = (*v)[order[k]];
     std::copy(scratch.begin(), scratch.end(), v->begin());
   }

@@ -1,6 +1,7 @@
 // Internal state of a World and the stage functions that World::step calls in order.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -24,9 +25,17 @@ struct GrainArrays {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
-  // Reorders the first `count` grains: new grain k is old grain order[k].
+  // Reorders the first `count` grains: new grain k is old grain order[k]. x0, z0 are not
+  // reordered: the neighbour rebuild that reorders sets them afterwards.
   void permuteFront(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                     std::vector<std::uint32_t>& scratchId);
+
+ private:
+  // The per-grain state and properties that move with a grain (everything but id, x0, z0).
+  std::array<std::vector<double>*, 13> movingFields() {
+    return {&x,      &z,     &vx,     &vz,   &spin,    &fx,        &fz,
+            &torque, &angle, &radius, &mass, &invMass, &invInertia};
+  }
 };
 
 // Verlet pair list (i < j; i is always a free grain) and the per-pair contact state.
