@@ -129,13 +129,6 @@ class TentKernel {
     r.kz1 = k + 1 < 0 ? 0 : (k + 1 > nz_ - 1 ? nz_ - 1 : k + 1);
   }
 
-  long nx() const { return nx_; }
-  long nz() const { return nz_; }
-  double invDx() const { return invDx_; }
-  double invDz() const { return invDz_; }
-  double zBottom() const { return zBottom_; }
-  double zTop() const { return zTop_; }
-
  private:
   long nx_, nz_;
   double lx_, invDx_, invDz_, zBottom_, zTop_;
