@@ -454,17 +454,8 @@ class Hdf5Source final : public LayoutSource {
   static ValueDecoder decoderOf(hid_t obj, bool withUnits, const std::string& where) {
     ValueDecoder dec;
     if (auto f = attrNumbers(obj, "_FillValue")) dec.missing.push_back((*f)[0]);
-    if (auto m = attrNumbers(obj, "missing_value"))
-      dec.missing.insert(dec.missing.end(), m->begin(), m->end());
-    if (auto r = attrNumbers(obj, "valid_range"); r && r->size() >= 2) {
-      dec.validMin = (*r)[0];
-      dec.validMax = (*r)[1];
-    }
-    if (auto v = attrNumber(obj, "valid_min")) dec.validMin = *v;
-    if (auto v = attrNumber(obj, "valid_max")) dec.validMax = *v;
-    if (auto v = attrNumber(obj, "scale_factor")) dec.scale = *v;
-    if (auto v = attrNumber(obj, "add_offset")) dec.offset = *v;
-    if (withUnits) dec.unitFactor = pressureUnitFactor(attrText(obj, "units").value_or(""), where);
+    readCfDecoding([obj](const char* name) { return attrNumbers(obj, name); },
+                   [obj](const char* name) { return attrText(obj, name); }, withUnits, where, dec);
     return dec;
   }
 

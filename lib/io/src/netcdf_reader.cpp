@@ -145,23 +145,14 @@ ValueDecoder decoderFor(const Nc& nc, int gid, int varid, bool withUnits,
   } else if (t == NC_DOUBLE) {
     dec.missing.push_back(NC_FILL_DOUBLE);
   }
-  if (auto m = nc.numbers(gid, varid, "missing_value"))
-    dec.missing.insert(dec.missing.end(), m->begin(), m->end());
-  if (auto r = nc.numbers(gid, varid, "valid_range"); r && r->size() >= 2) {
-    dec.validMin = (*r)[0];
-    dec.validMax = (*r)[1];
-  }
-  if (auto v = nc.number(gid, varid, "valid_min")) dec.validMin = *v;
-  if (auto v = nc.number(gid, varid, "valid_max")) dec.validMax = *v;
-  if (auto v = nc.number(gid, varid, "scale_factor")) dec.scale = *v;
-  if (auto v = nc.number(gid, varid, "add_offset")) dec.offset = *v;
+  readCfDecoding([&](const char* name) { return nc.numbers(gid, varid, name); },
+                 [&](const char* name) { return nc.text(gid, varid, name); }, withUnits, where,
+                 dec);
   if (auto u = nc.text(gid, varid, "_Unsigned"); u && lower(*u) == "true") {
     if (t == NC_BYTE) dec.unsignedBits = 8;
     if (t == NC_SHORT) dec.unsignedBits = 16;
     if (t == NC_INT) dec.unsignedBits = 32;
   }
-  if (withUnits)
-    dec.unitFactor = pressureUnitFactor(nc.text(gid, varid, "units").value_or(""), where);
   return dec;
 }
 

@@ -170,6 +170,26 @@ void checkRoleOptionCount(std::size_t rank, const ReadOptions& options, const st
                      joinList(options.dims) + ")");
 }
 
+void readCfDecoding(const AttributeNumbers& numbers, const AttributeText& text, bool withUnits,
+                    const std::string& where, ValueDecoder& dec) {
+  const auto number = [&](const char* name) -> std::optional<double> {
+    auto v = numbers(name);
+    if (!v) return std::nullopt;
+    return (*v)[0];
+  };
+  if (auto m = numbers("missing_value"))
+    dec.missing.insert(dec.missing.end(), m->begin(), m->end());
+  if (auto r = numbers("valid_range"); r && r->size() >= 2) {
+    dec.validMin = (*r)[0];
+    dec.validMax = (*r)[1];
+  }
+  if (auto v = number("valid_min")) dec.validMin = *v;
+  if (auto v = number("valid_max")) dec.validMax = *v;
+  if (auto v = number("scale_factor")) dec.scale = *v;
+  if (auto v = number("add_offset")) dec.offset = *v;
+  if (withUnits) dec.unitFactor = pressureUnitFactor(text("units").value_or(""), where);
+}
+
 void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAttributes& a,
                       const std::string& where, std::vector<double> c, DimSpec& spec) {
   double factor =

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -74,6 +75,16 @@ struct ValueDecoder {
 
   double decode(double raw) const;
 };
+
+// Reads one attribute of the variable being decoded: its numbers, or its text.
+using AttributeNumbers = std::function<std::optional<std::vector<double>>(const char* name)>;
+using AttributeText = std::function<std::optional<std::string>(const char* name)>;
+
+// The CF decoding attributes every reader honours, into dec: missing_value, valid_range /
+// valid_min / valid_max, scale_factor, add_offset and, withUnits, the pressure units. (_FillValue
+// and format-specific ones such as netCDF's _Unsigned are the reader's.)
+void readCfDecoding(const AttributeNumbers& numbers, const AttributeText& text, bool withUnits,
+                    const std::string& where, ValueDecoder& dec);
 
 // The attributes of a coordinate variable that finishCoordinate reads.
 struct CoordinateAttributes {
