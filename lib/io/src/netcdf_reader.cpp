@@ -301,6 +301,15 @@ class NetcdfSource final : public LayoutSource {
         gid_ = g;
       }
     }
+    // A named variable that exists needs no scan; the scan lists the candidates otherwise.
+    int varid = -1;
+    if (!name.empty() && nc_inq_varid(gid_, name.c_str(), &varid) == NC_NOERR) {
+      varid_ = varid;
+      variable_ = options.variable;
+      if (!isNumericType(nc_.varType(gid_, varid_)))
+        throw InputError(path_ + ": variable '" + variable_ + "' is not numeric");
+      return;
+    }
     int nvars = 0;
     nc_.check(nc_inq_nvars(gid_, &nvars), "cannot list variables");
     std::vector<std::string> names, described, all;
@@ -317,18 +326,10 @@ class NetcdfSource final : public LayoutSource {
       pressureLike.push_back(containsPressure(names.back()) || containsPressure(sn) ||
                              containsPressure(ln));
     }
-    if (!name.empty()) {
-      int varid = -1;
-      if (nc_inq_varid(gid_, name.c_str(), &varid) != NC_NOERR)
-        throw InputError(
-            path_ + ": no variable '" + options.variable + "'; candidates: " +
-            (described.empty() ? "none (variables: " + joinList(all) + ")" : joinList(described)));
-      varid_ = varid;
-      variable_ = options.variable;
-      if (!isNumericType(nc_.varType(gid_, varid_)))
-        throw InputError(path_ + ": variable '" + variable_ + "' is not numeric");
-      return;
-    }
+    if (!name.empty())
+      throw InputError(
+          path_ + ": no variable '" + options.variable + "'; candidates: " +
+          (described.empty() ? "none (variables: " + joinList(all) + ")" : joinList(described)));
     if (ids.empty())
       throw InputError(path_ +
                        ": no variable looks like a pressure map (numeric, 2 to 4 "
