@@ -3,7 +3,8 @@ add_library(liqcrit_core
   core/src/field.cpp
   core/src/planar.cpp
 )
-file(GLOB LIQCRIT_CORE_EXTRA CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/surface/*.cpp)
+file(GLOB LIQCRIT_CORE_EXTRA CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/surface/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/core/src/criteria/*.cpp)
 target_sources(liqcrit_core PRIVATE ${LIQCRIT_CORE_EXTRA})
 add_library(liqcrit::core ALIAS liqcrit_core)
 target_include_directories(liqcrit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
@@ -14,3 +15,5 @@ liqcrit_setup_target(liqcrit_core)
 add_subdirectory(io)
 # liqcrit::surface3d: exact 3D surfaces by minimum cut (core + max-flow libraries).
 add_subdirectory(surface3d)
+# liqcrit::criteria: the list of criteria every output is written from (core + surface3d).
+add_subdirectory(criteria)

@@ -1,5 +1,5 @@
-// `liqcrit analyze INPUT`: reads pressure maps frame by frame and reports the criterion's
-// metrics (design sections 3 and 5) as a table, JSON, netCDF and a figure.
+// `liqcrit analyze INPUT`: reads pressure maps frame by frame and writes, for every criterion of
+// the list (liqcrit/criteria.hpp), its record: a table, JSON, netCDF and a figure.
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -19,22 +19,18 @@
 #include "frame_report.hpp"
 #include "frame_selection.hpp"
 #include "json_writer.hpp"
+#include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
 #include "liqcrit/io/results_writer.hpp"
-#include "liqcrit/planar.hpp"
-#include "liqcrit/surface.hpp"
-#ifdef LIQCRIT_HAVE_SURFACE3D
-#include "liqcrit/surface3d.hpp"
-#endif
+#include "liqcrit/io/schema.hpp"
+#include "output_paths.hpp"
 
 namespace po = boost::program_options;
 
 namespace liqcrit::app {
 
 namespace {
-
-std::string fmt(double v, int precision = 6);
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -58,47 +54,15 @@ struct AnalyzeOptions {
   std::string figure;
   std::optional<long long> figureFrame;
   bool quiet = false;
-  std::string criteria;  // empty: defaults by rank
+  std::string criteria;  // empty: the default set
   int slope = 1;
   std::optional<int> slopeY;
   std::optional<double> maxAngle;
   std::string mask = "impassable";
   bool decide = false;
+  double tolerance = kDefaultTolerance;
+  std::optional<std::string> units;
 };
-
-struct Criteria {
-  bool planar = true, surface = false, arc = false, percolation = false;
-};
-
-// The planar profile is always computed (every output and every bound uses it); the list picks
-// the others. "all" means every criterion defined for the map's rank (arc length: 2D only).
-Criteria parseCriteria(const std::string& list, int rank) {
-  Criteria c;
-  if (list.empty()) {
-    c.surface = c.percolation = true;
-    return c;
-  }
-  for (const std::string& item : splitList(list)) {
-    if (item == "planar") {
-      continue;
-    } else if (item == "surface") {
-      c.surface = true;
-    } else if (item == "arc") {
-      if (rank == 3)
-        throw InputError("--criteria arc: the arc-length average is defined for 2D maps only");
-      c.arc = true;
-    } else if (item == "percolation") {
-      c.percolation = true;
-    } else if (item == "all") {
-      c.surface = c.percolation = true;
-      c.arc = rank == 2;
-    } else {
-      throw InputError("--criteria: unknown criterion '" + item +
-                       "' (expected planar, surface, arc, percolation or all)");
-    }
-  }
-  return c;
-}
 
 SurfaceOptions surfaceOptions(const AnalyzeOptions& opt) {
   SurfaceOptions so;
@@ -126,8 +90,8 @@ SurfaceOptions surfaceOptions(const AnalyzeOptions& opt) {
   return so;
 }
 
-std::string fmt(double v, int precision) {
-  if (!std::isfinite(v)) return "-";
+std::string fmt(double v, int precision = 6) {
+  if (std::isnan(v)) return "nan";
   std::ostringstream os;
   os << std::setprecision(precision) << v;
   return os.str();
@@ -155,57 +119,109 @@ double frameSigmaN(const AnalyzeOptions& opt, const io::FrameSource& src, std::s
   return s;
 }
 
-void writeTableHeader(std::ostream& os, const Criteria& c) {
-  os << std::left << std::setw(7) << "frame" << std::setw(12) << "time_s" << std::setw(12)
-     << "sigma_n" << std::setw(13) << "mean" << std::setw(13) << "max" << std::setw(13)
-     << "plane_best" << std::setw(11) << "plane_z" << std::setw(10) << "margin" << std::setw(10)
-     << "plane_liq";
-  if (c.surface)
-    os << std::setw(13) << "surf_best" << std::setw(4) << "K" << std::setw(10) << "surf_liq";
-  if (c.arc) os << std::setw(13) << "arc_best";
-  if (c.percolation) os << "percolates";
-  os << "\n";
+// --- table ------------------------------------------------------------------------------------
+
+struct TableUnit {
+  double scale;
+  const char* name;
+};
+TableUnit tableUnit(double sigmaN) {
+  if (sigmaN >= 1e6) return {1e-6, "MPa"};
+  if (sigmaN >= 1e3) return {1e-3, "kPa"};
+  return {1.0, "Pa"};
 }
 
-void writeTableRow(std::ostream& os, const FrameReport& r) {
-  os << std::left << std::setw(7) << r.index << std::setw(12) << (r.time ? fmt(*r.time) : "-")
-     << std::setw(12) << fmt(r.sigmaN) << std::setw(13) << fmt(r.basic.mean) << std::setw(13)
-     << fmt(r.basic.max) << std::setw(13) << fmt(r.planar.bestAverage) << std::setw(11)
-     << fmt(r.planar.bestZ, 4) << std::setw(10) << fmt(r.planar.margin, 3) << std::setw(10)
-     << (r.planar.liquefied ? "yes" : "no");
-  if (r.decision) {
-    const double v = r.decision->surface ? r.decision->surface->average : kMissing;
-    os << std::setw(13) << fmt(v) << std::setw(4) << "-" << std::setw(10)
-       << (r.decision->liquefied ? "yes" : "no");
-  } else if (r.surface) {
-    os << std::setw(13) << fmt(r.surface->average) << std::setw(4) << r.surface->slope
-       << std::setw(10) << (r.surfaceLiquefied() ? "yes" : "no");
+class Table {
+ public:
+  Table(std::ostream& os, const std::vector<const Criterion*>& criteria, double firstSigmaN,
+        double tolerance)
+      : os_(os), criteria_(criteria), unit_(tableUnit(firstSigmaN)) {
+    os_ << "# pressures in " << unit_.name
+        << "; margin = (best - sigma_n) / sigma_n; liquefied: sigma_n - best <= " << tolerance
+        << " sigma_n\n";
+    os_ << std::left << std::setw(7) << "frame" << std::setw(11) << "time_s" << std::setw(10)
+        << "sigma_n";
+    for (const Criterion* c : criteria_) {
+      os_ << std::setw(kValue) << c->name() << std::setw(kMargin) << "margin";
+      if (c->name() == "planar") os_ << std::setw(kValue) << "plane_z_m";
+    }
+    os_ << "liquefied\n";
   }
-  if (r.arc) os << std::setw(13) << fmt(r.arc->average);
-  if (r.percolation) os << (r.percolation->percolates ? "yes" : "no");
-  os << "\n";
-}
 
-void writeJsonSurface(JsonWriter& js, const SurfaceResult& s, double sigmaN) {
-  js.key("admissible").value(s.admissible);
-  js.key("best_average").value(s.average);
-  js.key("projected_average").value(s.projectedAverage);
-  js.key("liquefied").value(surfaceLiquefied(s, sigmaN));
-  js.key("margin").value(surfaceMargin(s, sigmaN));
-  js.key("objective").value(s.objective);
-  js.key("slope").value(s.slope);
-  js.key("slope_angle_deg").value(s.slopeAngleDeg);
-  if (s.slopeY > 0 || s.slopeAngleYDeg > 0) {
-    js.key("slope_y").value(s.slopeY);
-    js.key("slope_angle_y_deg").value(s.slopeAngleYDeg);
+  void row(const FrameReport& r) {
+    os_ << std::left << std::setw(7) << r.index << std::setw(11) << (r.time ? fmt(*r.time, 5) : "-")
+        << std::setw(10) << fmt(r.sigmaN * unit_.scale, 5);
+    std::string liquefied;
+    for (std::size_t c = 0; c < criteria_.size(); ++c) {
+      const CriterionRecord& rec = r.records[c];
+      os_ << std::setw(kValue) << fmt(rec.best * unit_.scale, 6) << std::setw(kMargin)
+          << fmt(rec.margin, 3);
+      if (rec.name == "planar") os_ << std::setw(kValue) << fmt(r.scalar("planar", "best_z"), 4);
+      if (rec.liquefied) liquefied += (liquefied.empty() ? "" : ",") + rec.name;
+    }
+    os_ << (liquefied.empty() ? "-" : liquefied) << "\n";
   }
-  js.key("periodic").value(s.periodic);
-  js.key("algorithm").value(s.algorithm);
-  js.key("filled_cells").value(s.filledCells);
-  js.key("rows").array(s.rows);
-  js.key("z").array(s.z);
+
+ private:
+  static constexpr int kValue = 12, kMargin = 10;
+  std::ostream& os_;
+  std::vector<const Criterion*> criteria_;
+  TableUnit unit_;
+};
+
+// --- JSON -------------------------------------------------------------------------------------
+
+void writeJsonValue(JsonWriter& js, const FieldSpec& f, double v) {
+  if (std::isnan(v)) {
+    js.null();
+  } else if (f.kind == FieldKind::kInteger) {
+    js.value(static_cast<long long>(v));
+  } else if (f.kind == FieldKind::kFlag) {
+    js.value(v != 0.0);
+  } else if (f.kind == FieldKind::kCategory) {
+    const auto q = static_cast<std::size_t>(v);
+    if (q < f.categories.size())
+      js.value(f.categories[q]);
+    else
+      js.null();
+  } else {
+    js.value(v);
+  }
 }
 
+void writeJsonRecord(JsonWriter& js, const Grid& g, const Criterion& c, const CriterionRecord& r) {
+  js.key(c.name()).beginObject();
+  js.key("best_average").value(r.best);
+  js.key("margin").value(r.margin);
+  js.key("effective_stress").value(r.effectiveStress);
+  js.key("liquefied").value(r.liquefied);
+  const auto& specs = c.fields();
+  for (std::size_t s = 0; s < specs.size() && s < r.fields.size(); ++s) {
+    const FieldSpec& f = specs[s];
+    if (f.rank != 0 && f.rank != g.rank()) continue;
+    const std::vector<double>& v = r.fields[s];
+    js.key(f.name);
+    if (f.shape == FieldShape::kScalar) {
+      writeJsonValue(js, f, v.empty() ? kMissing : v[0]);
+    } else if (f.shape == FieldShape::kIntervals) {
+      js.beginArray();
+      for (std::size_t q = 0; q + 1 < v.size(); q += 2)
+        js.array(std::vector<double>{v[q], v[q + 1]});
+      js.endArray();
+    } else if (f.kind == FieldKind::kReal) {
+      js.array(v);
+    } else {
+      std::vector<int> ints(v.size());
+      for (std::size_t q = 0; q < v.size(); ++q)
+        ints[q] = std::isnan(v[q]) ? -1 : static_cast<int>(v[q]);
+      js.array(ints);
+    }
+  }
+  js.endObject();
+}
+
+// The frame object: the contract keys (index, time, sigma_n, mean, max, max_at) then one object
+// per criterion, named as in the list.
 void writeJsonFrame(JsonWriter& js, const Grid& g, const FrameReport& r) {
   js.beginObject();
   js.key("index").value(r.index);
@@ -216,109 +232,68 @@ void writeJsonFrame(JsonWriter& js, const Grid& g, const FrameReport& r) {
     js.null();
   }
   js.key("sigma_n").value(r.sigmaN);
-  js.key("valid_cells").value(r.basic.validCells);
-  js.key("mean").value(r.basic.mean);
-  js.key("max").value(r.basic.max);
-  js.key("max_at").beginObject();
-  js.key("z").value(g.z.centres[r.basic.maxK]);
-  if (g.rank() == 3) js.key("y").value(g.y.centres[r.basic.maxJ]);
-  js.key("x").value(g.x.centres[r.basic.maxI]);
+  if (const CriterionRecord* m = r.find("p_mean")) js.key("mean").value(m->best);
+  if (const CriterionRecord* m = r.find("p_max")) {
+    js.key("max").value(m->best);
+    js.key("max_at").beginObject();
+    js.key("z").value(r.scalar("p_max", "z"));
+    if (g.rank() == 3) js.key("y").value(r.scalar("p_max", "y"));
+    js.key("x").value(r.scalar("p_max", "x"));
+    js.endObject();
+  }
+  for (std::size_t c = 0; c < r.records.size(); ++c)
+    writeJsonRecord(js, g, *r.criteria[c], r.records[c]);
   js.endObject();
-  js.key("planar").beginObject();
-  js.key("best_average").value(r.planar.bestAverage);
-  js.key("best_row").value(r.planar.bestRow);
-  js.key("best_z").value(r.planar.bestZ);
-  js.key("liquefied").value(r.planar.liquefied);
-  js.key("margin").value(r.planar.margin);
-  js.key("intervals").beginArray();
-  for (const auto& iv : r.planar.intervals) js.array(std::vector<double>{iv.begin, iv.end});
-  js.endArray();
-  js.key("profile").array(r.planar.profile);
-  js.endObject();
-  if (r.surface) {
-    js.key("surface").beginObject();
-    writeJsonSurface(js, *r.surface, r.sigmaN);
-    js.endObject();
-  } else if (r.decision) {
-    const Decision& d = *r.decision;
-    js.key("surface").beginObject();
-    js.key("decided").value(d.decided);
-    js.key("liquefied").value(d.liquefied);
-    js.key("certificate").value(d.certificate);
-    js.key("lower_bound").value(d.lowerBound);
-    js.key("upper_bound").value(d.upperBound);
-    if (d.surface) writeJsonSurface(js, *d.surface, r.sigmaN);
-    js.endObject();
-  }
-  if (r.arc) {
-    js.key("arc").beginObject();
-    writeJsonSurface(js, *r.arc, r.sigmaN);
-    js.endObject();
-  }
-  if (r.percolation) {
-    js.key("percolation").beginObject();
-    js.key("percolates").value(r.percolation->percolates);
-    js.key("cells_at_or_above_sigma_n").value(r.percolation->cellsInSet);
-    js.endObject();
-  }
-  js.endObject();
-}
-
-io::FrameResults toResults(const FrameReport& r) {
-  io::FrameResults o;
-  o.index = r.index;
-  o.time = r.time;
-  o.sigmaN = r.sigmaN;
-  o.layerMean = r.basic.mean;
-  o.pMax = r.basic.max;
-  o.planarBest = r.planar.bestAverage;
-  o.planarBestZ = r.planar.bestZ;
-  o.planarMargin = r.planar.margin;
-  o.planarLiquefied = r.planar.liquefied;
-  o.profile = &r.planar.profile;
-  if (r.surface) {
-    o.surfaceBest = r.surface->average;
-    o.surfaceMargin = surfaceMargin(*r.surface, r.sigmaN);
-    o.surfaceLiquefied = r.surfaceLiquefied();
-    o.surfaceSlope = r.surface->slope;
-    o.surfaceRows = &r.surface->rows;
-  }
-  return o;
 }
 
 }  // namespace
 
 int runAnalyze(int argc, char** argv) {
   AnalyzeOptions opt;
+  std::string criteriaHelp = "comma list of criteria, or all; always computed: ";
+  std::string defaults, optional;
+  for (const CriterionEntry& e : criterionList()) {
+    if (e.always)
+      criteriaHelp += e.name + " ";
+    else
+      (e.byDefault ? defaults : optional) +=
+          (e.byDefault ? "" : "") + e.name + " (" + e.summary + ") ";
+  }
+  criteriaHelp += "; by default also: " + defaults + "; on request: " + optional;
   po::options_description visible(
       "usage: liqcrit analyze INPUT [options]\n\n"
-      "Reads pressure maps (netCDF, HDF5 or CSV; excess pore pressure in Pa, arrays [time][z][x]\n"
-      "or [time][z][y][x]) and reports, frame by frame, how close the layer is to liquefaction:\n"
-      "layer mean, maximum, the planar profile <P>_h(z) with its best plane and the z-intervals\n"
-      "where it reaches sigma_n, and the exact best separating surface within a slope bound\n"
-      "(the maximum of the projected average over surfaces with at most K rows of climb per\n"
-      "column, closing across the periodic boundary; 3D by minimum cut).\n\noptions");
-  double sigmaN = 0.0;
+      "Reads pressure maps (netCDF, HDF5 or CSV; excess pore pressure, arrays [time][z][x] or\n"
+      "[time][z][y][x]) and reports, frame by frame, how close the layer is to liquefaction.\n"
+      "Each criterion gives its best average over its family of separating sets (the layer, the\n"
+      "maximum cell, horizontal planes, graph surfaces with at most K rows of climb per column,\n"
+      "...), the margin (best - sigma_n) / sigma_n and the verdict: liquefied when\n"
+      "sigma_n - best <= tolerance * sigma_n.\n\n"
+      "Dimensions are found by name (time/t/frame, z/height/depth, y, x), CF `axis` or\n"
+      "`standard_name`; name them with --dims when they are not (netCDF and HDF5).\n\noptions");
+  std::string sigmaNText;
   long long figureFrame = 0;
   int slopeY = 0;
   double maxAngle = 0.0;
+  std::string units;
   // clang-format off
   visible.add_options()
     ("help,h", "show this help")
     ("var", po::value(&opt.variable), "pressure variable (netCDF) or dataset path (HDF5); may be omitted when the file has one pressure-like variable")
-    ("dims", po::value(&opt.dims), "dimension roles of an unlabelled HDF5 dataset, e.g. time,z,x")
-    ("sigma-n", po::value(&sigmaN), "applied normal stress in Pa (default: the file's sigma_n attribute or variable)")
+    ("dims", po::value(&opt.dims), "dimension roles in stored order, e.g. time,z,x (netCDF and HDF5), when the names do not tell")
+    ("sigma-n", po::value(&sigmaNText), "applied normal stress: a number in Pa or with a unit ('2.4 MPa', '2400 kPa'); default: the file's sigma_n attribute or variable")
+    ("units", po::value(&units), "units of the pressure values (Pa, kPa, MPa, bar, ...), overriding the file's; a variable without units is read as Pa with a warning")
+    ("tolerance", po::value(&opt.tolerance)->default_value(kDefaultTolerance), "liquefied when sigma_n - best <= tolerance * sigma_n (relative; 0 is the strict best >= sigma_n); the default is measured, see docs/physics.md")
     ("frames", po::value(&opt.frames), "frames to analyse: N, A:B (half-open), A: or :B; negative counts from the end")
-    ("criteria", po::value(&opt.criteria), "comma list of planar, surface, arc, percolation, all (default: planar,surface,percolation)")
+    ("criteria", po::value(&opt.criteria), criteriaHelp.c_str())
     ("slope", po::value(&opt.slope)->default_value(1), "surface slope bound K: rows the surface may climb per column along x")
     ("slope-y", po::value(&slopeY), "3D: slope bound along y (default: --slope)")
     ("max-angle", po::value(&maxAngle), "surface slope as a maximum angle in degrees, converted to K with the grid spacing (overrides --slope)")
     ("mask", po::value(&opt.mask)->default_value("impassable"), "masked cells for surfaces: impassable, row-mean (take the row's mean) or fill:VALUE (Pa)")
-    ("decide", po::bool_switch(&opt.decide), "surface criterion as a decision only: cheap bounds prove liquefied / not liquefied, the exact search runs only when they cannot")
+    ("decide", po::bool_switch(&opt.decide), "surface criterion as a decision: cheap bounds prove liquefied / not liquefied, the exact search runs only when they cannot (its record then has certificate and bounds, and best_average only when searched)")
     ("periodic", po::value(&opt.periodic), "yes|no: the layer wraps around along x (and y); no: side walls, surfaces run wall to wall (default: the file's `periodic` attribute, else yes)")
     ("json", po::value(&opt.json), "write the results as JSON to FILE (- for stdout; then no table)")
-    ("out", po::value(&opt.out), "write per-frame profiles and metrics as CF netCDF to FILE.nc")
-    ("figure", po::value(&opt.figure), "draw one frame (map, sigma_n contour, best plane, profile) to FILE.svg")
+    ("out", po::value(&opt.out), "write every criterion's record per frame as CF netCDF-4 to FILE.nc")
+    ("figure", po::value(&opt.figure), "draw one frame (map, sigma_n contour, best plane and surface, profile) to FILE.svg")
     ("figure-frame", po::value(&figureFrame), "frame drawn by --figure (default: the frame with the highest planar margin)")
     ("quiet,q", po::bool_switch(&opt.quiet), "no table on stdout");
   // clang-format on
@@ -329,28 +304,52 @@ int runAnalyze(int argc, char** argv) {
   }
   if (opt.input.empty())
     throw InputError("analyze: no INPUT file given (see liqcrit analyze --help)");
-  if (vm.count("sigma-n")) opt.sigmaN = sigmaN;
+  if (vm.count("sigma-n")) opt.sigmaN = io::parsePressure(sigmaNText, "--sigma-n");
   if (vm.count("figure-frame")) opt.figureFrame = figureFrame;
   if (vm.count("slope-y")) opt.slopeY = slopeY;
   if (vm.count("max-angle")) opt.maxAngle = maxAngle;
+  if (vm.count("units")) {
+    io::pressureUnitFactor(units, "--units");  // refuses a unit it cannot convert
+    opt.units = units;
+  }
+  if (!(opt.tolerance >= 0.0 && opt.tolerance < 1.0))
+    throw InputError("--tolerance " + fmt(opt.tolerance) +
+                     ": must be in [0, 1) (a fraction of sigma_n)");
   if (!opt.periodic.empty() && opt.periodic != "yes" && opt.periodic != "no")
     throw InputError("--periodic '" + opt.periodic + "': expected yes or no");
+  if (!opt.figure.empty() &&
+      (opt.figure.size() < 4 || opt.figure.substr(opt.figure.size() - 4) != ".svg"))
+    throw InputError("--figure " + opt.figure +
+                     ": only .svg figures are written (name it FILE.svg)");
+  for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"--json", opt.json},
+                                     {"--out", opt.out},
+                                     {"--figure", opt.figure}})
+    if (!path.empty()) checkOutputPath(option, path);
 
   io::ReadOptions ro;
   ro.variable = opt.variable;
   ro.dims = splitList(opt.dims);
+  ro.units = opt.units;
   if (!opt.periodic.empty()) ro.periodic = opt.periodic == "yes";
   std::unique_ptr<io::FrameSource> src = io::openFrames(opt.input, ro);
+  for (const std::string& w : src->warnings())
+    std::fprintf(stderr, "liqcrit analyze: warning: %s\n", w.c_str());
   const Grid& grid = src->grid();
   const FrameRange range = opt.frames.empty() ? FrameRange{0, src->frameCount()}
                                               : parseFrameRange(opt.frames, src->frameCount());
-  const Criteria crit = parseCriteria(opt.criteria, grid.rank());
-  SurfaceOptions so = surfaceOptions(opt);
-  SurfaceOptions arcOptions = so;
-  arcOptions.objective = SurfaceObjective::ArcLength;
-  std::optional<GraphSurfaceSearch2D> search2D, arc2D;
-  if (grid.rank() == 2 && crit.surface && !opt.decide) search2D.emplace(so);
-  if (crit.arc) arc2D.emplace(arcOptions);
+  if (opt.figureFrame && !opt.figure.empty() &&
+      (*opt.figureFrame < static_cast<long long>(range.begin) ||
+       *opt.figureFrame >= static_cast<long long>(range.end)))
+    throw InputError("--figure-frame " + std::to_string(*opt.figureFrame) +
+                     ": not among the analysed frames (" + std::to_string(range.begin) + " to " +
+                     std::to_string(range.end - 1) + ")");
+  CriteriaOptions co;
+  co.surface = surfaceOptions(opt);
+  co.decide = opt.decide;
+  std::vector<std::unique_ptr<Criterion>> owned =
+      makeCriteria(selectCriteria(opt.criteria, grid.rank()), grid, co);
+  std::vector<const Criterion*> criteria;
+  for (const auto& c : owned) criteria.push_back(c.get());
   // Validate sigma_n for every selected frame before any work.
   std::vector<double> sigmaNs;
   for (std::size_t k = range.begin; k < range.end; ++k)
@@ -370,6 +369,8 @@ int runAnalyze(int argc, char** argv) {
   if (jsonStream) {
     js = std::make_unique<JsonWriter>(*jsonStream);
     js->beginObject();
+    js->key("liqcrit_schema").value("results");
+    js->key("liqcrit_schema_version").value(io::kResultsSchemaVersion);
     js->key("input").value(src->path());
     js->key("variable").value(src->variable());
     js->key("format").value(src->format());
@@ -378,6 +379,10 @@ int runAnalyze(int argc, char** argv) {
                                ? std::vector<int>{int(grid.nz()), int(grid.nx())}
                                : std::vector<int>{int(grid.nz()), int(grid.ny()), int(grid.nx())});
     js->key("periodic").value(grid.x.periodic);
+    js->key("tolerance").value(opt.tolerance);
+    js->key("criteria").beginArray();
+    for (const Criterion* c : criteria) js->value(c->name());
+    js->endArray();
     js->key("frames").beginArray();
   }
 
@@ -386,56 +391,45 @@ int runAnalyze(int argc, char** argv) {
     io::ResultsWriterOptions wo;
     wo.source = src->path();
     wo.variable = src->variable();
-    wo.withSurface = crit.surface && !opt.decide;
+    wo.tolerance = opt.tolerance;
     wo.history = "liqcrit";
     for (int a = 0; a < argc; ++a) wo.history += std::string(" ") + argv[a];
-    nc = std::make_unique<io::ResultsWriter>(opt.out, grid, wo);
+    nc = std::make_unique<io::ResultsWriter>(opt.out, grid, criteria, wo);
   }
 
-  if (!opt.quiet) writeTableHeader(std::cout, crit);
+  std::optional<Table> table;
+  if (!opt.quiet && !sigmaNs.empty())
+    table.emplace(std::cout, criteria, sigmaNs.front(), opt.tolerance);
   const bool progress = isatty(STDERR_FILENO) && range.end - range.begin > 50;
   std::optional<FrameReport> figureReport;
   std::vector<double> figureValues;
+  const CriterionContext base{0.0, opt.tolerance};
   for (std::size_t k = range.begin; k < range.end; ++k) {
     Frame frame = src->read(k);
     FrameReport r;
     r.index = k;
     r.time = frame.time;
     r.sigmaN = sigmaNs[k - range.begin];
+    r.tolerance = opt.tolerance;
+    r.criteria = criteria;
     const FieldView view = frame.view(grid);
-    r.basic = computeBasicMetrics(view);
-    if (r.basic.validCells == 0)
+    if (countValid(view) == 0)
       throw InputError(src->path() + ": variable " + src->variable() + ", frame " +
                        std::to_string(k) + ": every cell is missing");
-    r.planar = computePlanar(view, r.sigmaN);
-    if (crit.surface) {
-      if (grid.rank() == 2) {
-        if (opt.decide)
-          r.decision = decide(view, r.sigmaN, so);
-        else
-          r.surface = search2D->run(view);
-      } else {
-#ifdef LIQCRIT_HAVE_SURFACE3D
-        if (opt.decide)
-          r.decision = decide3D(view, r.sigmaN, so);
-        else
-          r.surface = searchSurface3D(view, so);
-#else
-        throw InputError("--criteria surface: 3D surfaces need the liqcrit_surface3d target");
-#endif
-      }
-    }
-    if (arc2D) r.arc = arc2D->run(view);
-    if (crit.percolation) r.percolation = percolates(view, r.sigmaN);
-    if (!opt.quiet) writeTableRow(std::cout, r);
+    CriterionContext ctx = base;
+    ctx.sigmaN = r.sigmaN;
+    r.records = evaluateCriteria(owned, view, ctx);
+    if (table) table->row(r);
     if (js) {
       writeJsonFrame(*js, grid, r);
       js->flush();
     }
-    if (nc) nc->append(toResults(r));
-    const bool wanted = opt.figureFrame
-                            ? static_cast<long long>(k) == *opt.figureFrame
-                            : (!figureReport || r.planar.margin > figureReport->planar.margin);
+    if (nc) nc->append({r.index, r.time, r.sigmaN}, r.records);
+    const CriterionRecord* plane = r.find("planar");
+    const bool wanted =
+        opt.figureFrame
+            ? static_cast<long long>(k) == *opt.figureFrame
+            : (!figureReport || (plane && plane->margin > figureReport->find("planar")->margin));
     if (!opt.figure.empty() && wanted) {
       figureReport = r;
       figureValues = std::move(frame.values);  // the frame is not read after this
@@ -451,10 +445,7 @@ int runAnalyze(int argc, char** argv) {
     js->flush();
   }
   if (nc) nc->close();
-  if (!opt.figure.empty()) {
-    if (!figureReport)
-      throw InputError("--figure-frame " + std::to_string(*opt.figureFrame) +
-                       ": not among the analysed frames");
+  if (!opt.figure.empty() && figureReport) {
     FigureInput fi{&grid, FieldView{&grid, figureValues.data()}, &*figureReport, src->path(),
                    src->variable()};
     writeFigureSvg(opt.figure, fi);

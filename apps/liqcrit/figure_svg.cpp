@@ -91,266 +91,464 @@ std::string escape(const std::string& s) {
   return o;
 }
 
+// What the figure draws, taken from the frame's criterion records.
+struct Scene {
+  const Grid* g = nullptr;
+  FieldView view;
+  const FrameReport* r = nullptr;
+  std::size_t jSection = 0;               // 3D: the x-z section through the maximum's y
+  double x0 = 0, x1 = 0, z0 = 0, z1 = 0;  // physical extents (cell edges), m
+  double vmin = 0, vmax = 1;              // colour range, Pa
+  PressureUnit pu{1.0, "Pa"};
+  bool masked = false;  // some cell of the section is masked
+  // Best plane, best surface (heights per column of the section), planar profile.
+  double planeZ = kMissing, planeBest = kMissing, planeMargin = kMissing;
+  bool planeLiquefied = false;
+  std::vector<double> surfaceZ;
+  double surfaceBest = kMissing, surfaceMargin = kMissing;
+  bool surfaceLiquefied = false, surfaceSearched = false;
+  std::string surfaceLabel;
+  const std::vector<double>* profile = nullptr;
+  const std::vector<double>* intervals = nullptr;
+
+  double cell(std::size_t k, std::size_t i) const { return view(k, jSection, i); }
+};
+
+struct Layout {
+  double mapX = 80, mapY = 0, mapW = 0, mapH = 0;
+  double barX = 0, barW = 16;
+  double profX = 0, profW = 240;
+  double legendY = 0, width = 0, height = 0;
+  double titleY = 22, lineH = 16;
+  int subtitleLines = 2;
+};
+
+Scene makeScene(const FigureInput& in) {
+  Scene s;
+  s.g = in.grid;
+  s.view = in.view;
+  s.r = in.report;
+  const Grid& g = *s.g;
+  const FrameReport& r = *s.r;
+  const std::size_t nz = g.nz(), nx = g.nx();
+  if (g.rank() == 3) {
+    const double yMax = r.scalar("p_max", "y");
+    std::size_t best = 0;
+    for (std::size_t j = 0; j < g.ny(); ++j)
+      if (std::abs(g.y.centres[j] - yMax) < std::abs(g.y.centres[best] - yMax)) best = j;
+    s.jSection = best;
+  }
+  s.x0 = g.x.centres.front() - 0.5 * g.x.cellWidth(0);
+  s.x1 = g.x.centres.back() + 0.5 * g.x.cellWidth(nx - 1);
+  s.z0 = g.z.centres.front() - 0.5 * g.z.cellWidth(0);
+  s.z1 = g.z.centres.back() + 0.5 * g.z.cellWidth(nz - 1);
+  double vmin = r.sigmaN, vmax = r.sigmaN;
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const double v = s.cell(k, i);
+      if (std::isfinite(v))
+        vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+      else
+        s.masked = true;
+    }
+  if (!(vmax > vmin)) vmax = vmin + 1.0;
+  s.vmin = vmin;
+  s.vmax = vmax;
+  s.pu = pressureUnit(std::max(std::abs(vmin), std::abs(vmax)));
+  if (const CriterionRecord* p = r.find("planar")) {
+    s.planeZ = r.scalar("planar", "best_z");
+    s.planeBest = p->best;
+    s.planeMargin = p->margin;
+    s.planeLiquefied = p->liquefied;
+    s.profile = r.field("planar", "profile");
+    s.intervals = r.field("planar", "intervals");
+  }
+  if (const CriterionRecord* sr = r.find("surface")) {
+    s.surfaceBest = sr->best;
+    s.surfaceMargin = sr->margin;
+    s.surfaceLiquefied = sr->liquefied;
+    const std::vector<double>* z = r.field("surface", "z");
+    s.surfaceSearched = !std::isnan(sr->best) && z && z->size() == g.rowCells();
+    if (s.surfaceSearched)
+      s.surfaceZ.assign(z->begin() + static_cast<std::ptrdiff_t>(s.jSection * nx),
+                        z->begin() + static_cast<std::ptrdiff_t>((s.jSection + 1) * nx));
+    std::ostringstream label;
+    const double k = r.scalar("surface", "slope"), angle = r.scalar("surface", "slope_angle_deg");
+    if (s.surfaceSearched) {
+      label << "best surface (K = " << num(k) << ", " << num(angle, 3)
+            << " deg) <P> = " << num(s.surfaceBest * s.pu.scale) << " " << s.pu.name << ": "
+            << (s.surfaceLiquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
+            << num(100 * s.surfaceMargin, 3) << "%)";
+    } else {
+      const std::vector<double>* cert = r.field("surface", "certificate");
+      std::string certificate = "bounds";
+      for (std::size_t c = 0; c < r.criteria.size(); ++c)
+        if (r.criteria[c]->name() == "surface")
+          for (const FieldSpec& f : r.criteria[c]->fields())
+            if (f.name == "certificate" && cert && !cert->empty() && !std::isnan((*cert)[0]))
+              certificate = f.categories[static_cast<std::size_t>((*cert)[0])];
+      label << "surface criterion proven by " << certificate << ": "
+            << (s.surfaceLiquefied ? "LIQUEFIED" : "not liquefied");
+    }
+    s.surfaceLabel = label.str();
+  }
+  return s;
+}
+
+// Map sized to the physical aspect within limits; colour bar; profile panel; legend below.
+Layout makeLayout(const Scene& s) {
+  Layout L;
+  const double aspect = (s.x1 - s.x0) / (s.z1 - s.z0);
+  const double maxW = aspect > 2.0 ? 720 : 520, maxH = 560, minSide = 160;
+  L.mapW = maxW;
+  L.mapH = maxW / aspect;
+  if (L.mapH > maxH) {
+    L.mapH = maxH;
+    L.mapW = maxH * aspect;
+  }
+  L.mapW = std::max(L.mapW, minSide);
+  L.mapH = std::max(L.mapH, minSide);
+  L.subtitleLines = s.surfaceLabel.empty() ? 1 : 2;
+  L.mapY = L.titleY + L.lineH * (L.subtitleLines + 1) + 24;
+  L.barX = L.mapX + L.mapW + 18;
+  L.profX = L.barX + L.barW + 110;
+  L.width = std::max(L.profX + L.profW + 40, 760.0);
+  L.legendY = L.mapY + L.mapH + 52;
+  L.height = L.legendY + 3 * L.lineH + 12;
+  return L;
+}
+
+struct Mapper {
+  const Scene& s;
+  const Layout& L;
+  double x(double v) const { return L.mapX + (v - s.x0) / (s.x1 - s.x0) * L.mapW; }
+  double z(double v) const { return L.mapY + L.mapH - (v - s.z0) / (s.z1 - s.z0) * L.mapH; }
+};
+
+void drawTitle(std::ostringstream& o, const Scene& s, const Layout& L, const FigureInput& in) {
+  const FrameReport& r = *s.r;
+  std::ostringstream title;
+  title << in.source << " (" << in.variable << "), frame " << r.index;
+  if (r.time) title << ", t = " << num(*r.time) << " s";
+  if (s.g->rank() == 3) title << ", section y = " << num(s.g->y.centres[s.jSection]) << " m";
+  std::string t = title.str();
+  const auto maxChars = static_cast<std::size_t>((L.width - L.mapX) / 8.5);
+  if (t.size() > maxChars) t = "..." + t.substr(t.size() - maxChars + 3);
+  std::ostringstream sub;
+  sub << "sigma_n = " << num(r.sigmaN * s.pu.scale) << " " << s.pu.name << ", tolerance "
+      << num(r.tolerance) << "   best plane <P>_h = " << num(s.planeBest * s.pu.scale) << " "
+      << s.pu.name << " at z = " << num(s.planeZ)
+      << " m: " << (s.planeLiquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
+      << num(100 * s.planeMargin, 3) << "%)";
+  o << "<text x=\"" << L.mapX << "\" y=\"" << L.titleY
+    << "\" font-size=\"15\" font-weight=\"bold\">" << escape(t) << "</text>\n"
+    << "<text x=\"" << L.mapX << "\" y=\"" << L.titleY + L.lineH + 4 << "\">" << escape(sub.str())
+    << "</text>\n";
+  if (!s.surfaceLabel.empty())
+    o << "<text x=\"" << L.mapX << "\" y=\"" << L.titleY + 2 * L.lineH + 4 << "\">"
+      << escape(s.surfaceLabel) << "</text>\n";
+}
+
+void drawMap(std::ostringstream& o, const Scene& s, const Mapper& m) {
+  const Grid& g = *s.g;
+  const std::size_t nz = g.nz(), nx = g.nx();
+  // Block-averaged to at most 256 x 256 rectangles (masked cells stay out of means).
+  const std::size_t bz = (nz + 255) / 256, bx = (nx + 255) / 256;
+  o << "<g id=\"map\" shape-rendering=\"crispEdges\">\n";
+  for (std::size_t k = 0; k < nz; k += bz) {
+    for (std::size_t i = 0; i < nx; i += bx) {
+      double sum = 0;
+      int c = 0;
+      for (std::size_t kk = k; kk < std::min(nz, k + bz); ++kk)
+        for (std::size_t ii = i; ii < std::min(nx, i + bx); ++ii) {
+          const double v = s.cell(kk, ii);
+          if (std::isfinite(v)) sum += v, ++c;
+        }
+      const double v = c ? sum / c : kMissing;
+      const std::size_t ke = std::min(nz, k + bz) - 1, ie = std::min(nx, i + bx) - 1;
+      const double xa = m.x(g.x.centres[i] - 0.5 * g.x.cellWidth(i));
+      const double xb = m.x(g.x.centres[ie] + 0.5 * g.x.cellWidth(ie));
+      const double za = m.z(g.z.centres[ke] + 0.5 * g.z.cellWidth(ke));
+      const double zb = m.z(g.z.centres[k] - 0.5 * g.z.cellWidth(k));
+      o << "<rect x=\"" << xa << "\" y=\"" << za << "\" width=\"" << (xb - xa + 0.3)
+        << "\" height=\"" << (zb - za + 0.3) << "\" fill=\""
+        << colour((v - s.vmin) / (s.vmax - s.vmin)) << "\"/>\n";
+    }
+  }
+  o << "</g>\n";
+}
+
+// The sigma_n contour by marching squares on the cell-centre lattice; on a periodic layer the
+// square between the last and the first column is drawn at both edges (clipped to the map).
+// White over a dark casing, so it reads on every colour of the scale.
+void drawContour(std::ostringstream& o, const Scene& s, const Mapper& m) {
+  const Grid& g = *s.g;
+  const std::size_t nz = g.nz(), nx = g.nx();
+  const double level = s.r->sigmaN;
+  const double period = s.x1 - s.x0;
+  std::ostringstream d;
+  d << std::fixed << std::setprecision(2);
+  const auto square = [&](std::size_t k, std::size_t i, std::size_t i2, double xa, double xb) {
+    const double a = s.cell(k, i), b = s.cell(k, i2), c = s.cell(k + 1, i2), e = s.cell(k + 1, i);
+    if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(e)) return;
+    const double xs[4] = {xa, xb, xb, xa};
+    const double zs[4] = {g.z.centres[k], g.z.centres[k], g.z.centres[k + 1], g.z.centres[k + 1]};
+    const double vs[4] = {a, b, c, e};
+    std::vector<std::pair<double, double>> pts;
+    for (int q = 0; q < 4; ++q) {
+      const int f = (q + 1) % 4;
+      if ((vs[q] >= level) != (vs[f] >= level)) {
+        const double t = (level - vs[q]) / (vs[f] - vs[q]);
+        pts.emplace_back(xs[q] + t * (xs[f] - xs[q]), zs[q] + t * (zs[f] - zs[q]));
+      }
+    }
+    for (std::size_t p = 0; p + 1 < pts.size(); p += 2)
+      d << "M" << m.x(pts[p].first) << " " << m.z(pts[p].second) << "L" << m.x(pts[p + 1].first)
+        << " " << m.z(pts[p + 1].second);
+  };
+  for (std::size_t k = 0; k + 1 < nz; ++k) {
+    for (std::size_t i = 0; i + 1 < nx; ++i)
+      square(k, i, i + 1, g.x.centres[i], g.x.centres[i + 1]);
+    if (g.x.periodic && nx > 1) {
+      const double xa = g.x.centres[nx - 1], xb = g.x.centres[0] + period;
+      square(k, nx - 1, 0, xa, xb);
+      square(k, nx - 1, 0, xa - period, xb - period);
+    }
+  }
+  const std::string path = d.str();
+  o << "<g id=\"sigma-n-contour\" clip-path=\"url(#map-clip)\" fill=\"none\">\n"
+    << "<path stroke=\"#222\" stroke-width=\"3.2\" d=\"" << path << "\"/>\n"
+    << "<path stroke=\"white\" stroke-width=\"1.6\" d=\"" << path << "\"/>\n</g>\n";
+}
+
+// Best surface first (wide, orange), best plane on top (dashed red): both stay visible where
+// they coincide.
+void drawPlaneAndSurface(std::ostringstream& o, const Scene& s, const Layout& L, const Mapper& m) {
+  const Grid& g = *s.g;
+  const std::size_t nx = g.nx();
+  if (s.surfaceSearched && s.surfaceZ.size() == nx) {
+    const double zFirst = s.surfaceZ.front(), zLast = s.surfaceZ.back();
+    const bool periodic = g.x.periodic;
+    const double zEdge0 = periodic ? 0.5 * (zFirst + zLast) : zFirst;
+    const double zEdge1 = periodic ? 0.5 * (zFirst + zLast) : zLast;
+    o << "<path id=\"best-surface\" fill=\"none\" stroke=\"#ff7f00\" stroke-width=\"4\" "
+         "stroke-linejoin=\"round\" stroke-opacity=\"0.9\" d=\"M"
+      << m.x(s.x0) << " " << m.z(zEdge0);
+    for (std::size_t i = 0; i < nx; ++i)
+      o << "L" << m.x(g.x.centres[i]) << " " << m.z(s.surfaceZ[i]);
+    o << "L" << m.x(s.x1) << " " << m.z(zEdge1) << "\"/>\n";
+  }
+  if (std::isfinite(s.planeZ)) {
+    const double y = m.z(s.planeZ);
+    o << "<line id=\"best-plane\" x1=\"" << L.mapX << "\" y1=\"" << y << "\" x2=\""
+      << L.mapX + L.mapW << "\" y2=\"" << y
+      << "\" stroke=\"#e41a1c\" stroke-width=\"2\" stroke-dasharray=\"7 4\"/>\n";
+  }
+}
+
+void drawAxes(std::ostringstream& o, const Scene& s, const Layout& L, const Mapper& m) {
+  o << "<rect x=\"" << L.mapX << "\" y=\"" << L.mapY << "\" width=\"" << L.mapW << "\" height=\""
+    << L.mapH << "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (double t : niceTicks(s.x0, s.x1)) {
+    const double x = m.x(t);
+    o << "<line x1=\"" << x << "\" y1=\"" << L.mapY + L.mapH << "\" x2=\"" << x << "\" y2=\""
+      << L.mapY + L.mapH + 5 << "\" stroke=\"black\"/><text x=\"" << x << "\" y=\""
+      << L.mapY + L.mapH + 18 << "\" text-anchor=\"middle\">" << num(t) << "</text>\n";
+  }
+  for (double t : niceTicks(s.z0, s.z1)) {
+    const double y = m.z(t);
+    o << "<line x1=\"" << L.mapX - 5 << "\" y1=\"" << y << "\" x2=\"" << L.mapX << "\" y2=\"" << y
+      << "\" stroke=\"black\"/><text x=\"" << L.mapX - 8 << "\" y=\"" << y + 4
+      << "\" text-anchor=\"end\">" << num(t) << "</text>\n";
+  }
+  o << "<text x=\"" << L.mapX + L.mapW / 2 << "\" y=\"" << L.mapY + L.mapH + 36
+    << "\" text-anchor=\"middle\">x (m)</text>\n"
+    << "<text transform=\"translate(" << L.mapX - 58 << "," << L.mapY + L.mapH / 2
+    << ") rotate(-90)\" text-anchor=\"middle\">z (m)</text>\n";
+}
+
+void drawColourBar(std::ostringstream& o, const Scene& s, const Layout& L) {
+  const int steps = 64;
+  o << "<g id=\"colour-bar\">\n";
+  for (int q = 0; q < steps; ++q) {
+    const double y = L.mapY + L.mapH - (q + 1) * L.mapH / steps;
+    o << "<rect x=\"" << L.barX << "\" y=\"" << y << "\" width=\"" << L.barW << "\" height=\""
+      << L.mapH / steps + 0.5 << "\" fill=\"" << colour((q + 0.5) / steps) << "\"/>\n";
+  }
+  o << "<rect x=\"" << L.barX << "\" y=\"" << L.mapY << "\" width=\"" << L.barW << "\" height=\""
+    << L.mapH << "\" fill=\"none\" stroke=\"black\"/>\n";
+  const auto sb = [&](double v) {
+    return L.mapY + L.mapH - (v - s.vmin) / (s.vmax - s.vmin) * L.mapH;
+  };
+  double widest = 0;
+  const double ySigma = sb(s.r->sigmaN);
+  for (double t : niceTicks(s.vmin * s.pu.scale, s.vmax * s.pu.scale)) {
+    const double y = sb(t / s.pu.scale);
+    const std::string label = num(t);
+    widest = std::max(widest, 7.0 * static_cast<double>(label.size()));
+    o << "<line x1=\"" << L.barX + L.barW << "\" y1=\"" << y << "\" x2=\"" << L.barX + L.barW + 4
+      << "\" y2=\"" << y << "\" stroke=\"black\"/>";
+    if (std::abs(y - ySigma) > 11)  // the sigma_n label takes precedence
+      o << "<text x=\"" << L.barX + L.barW + 7 << "\" y=\"" << y + 4 << "\">" << label << "</text>";
+    o << "\n";
+  }
+  o << "<line x1=\"" << L.barX - 4 << "\" y1=\"" << ySigma << "\" x2=\"" << L.barX + L.barW + 4
+    << "\" y2=\"" << ySigma << "\" stroke=\"#222\" stroke-width=\"3.2\"/>"
+    << "<line x1=\"" << L.barX - 4 << "\" y1=\"" << ySigma << "\" x2=\"" << L.barX + L.barW + 4
+    << "\" y2=\"" << ySigma << "\" stroke=\"white\" stroke-width=\"1.6\"/>"
+    << "<text x=\"" << L.barX + L.barW + 7 << "\" y=\"" << ySigma + 4
+    << "\" font-weight=\"bold\">sigma_n</text>\n"
+    << "<text id=\"colour-bar-label\" transform=\"translate("
+    << L.barX + L.barW + 22 + std::max(widest, 52.0) << "," << L.mapY + L.mapH / 2
+    << ") rotate(-90)\" text-anchor=\"middle\">pore pressure P (" << s.pu.name
+    << ")</text>\n</g>\n";
+}
+
+// <P>_h(z) against z on the map's z scale, with the intervals where it reaches the level.
+void drawProfile(std::ostringstream& o, const Scene& s, const Layout& L, const Mapper& m) {
+  if (!s.profile) return;
+  const Grid& g = *s.g;
+  const double level = liquefactionLevel(s.r->sigmaN, s.r->tolerance);
+  double pmin = s.r->sigmaN, pmax = s.r->sigmaN;
+  for (double v : *s.profile)
+    if (std::isfinite(v)) pmin = std::min(pmin, v), pmax = std::max(pmax, v);
+  if (std::isfinite(s.surfaceBest))
+    pmin = std::min(pmin, s.surfaceBest), pmax = std::max(pmax, s.surfaceBest);
+  const double pad = 0.05 * (pmax - pmin) + 1e-12 * std::abs(pmax) + 1e-300;
+  pmin -= pad;
+  pmax += pad;
+  const double profY = L.mapY;
+  const auto sp = [&](double p) { return L.profX + (p - pmin) / (pmax - pmin) * L.profW; };
+  o << "<g id=\"profile\">\n";
+  if (s.intervals)
+    for (std::size_t q = 0; q + 1 < s.intervals->size(); q += 2) {
+      const double ya = m.z((*s.intervals)[q + 1]), yb = m.z((*s.intervals)[q]);
+      o << "<rect x=\"" << L.profX << "\" y=\"" << ya << "\" width=\"" << L.profW << "\" height=\""
+        << std::max(yb - ya, 1.0) << "\" fill=\"#fcbba1\"/>\n";
+    }
+  o << "<line x1=\"" << sp(s.r->sigmaN) << "\" y1=\"" << profY << "\" x2=\"" << sp(s.r->sigmaN)
+    << "\" y2=\"" << profY + L.mapH << "\" stroke=\"#555\" stroke-dasharray=\"4 3\"/>\n";
+  if (level < s.r->sigmaN && sp(level) > L.profX)
+    o << "<line x1=\"" << sp(level) << "\" y1=\"" << profY << "\" x2=\"" << sp(level) << "\" y2=\""
+      << profY + L.mapH << "\" stroke=\"#aaa\" stroke-dasharray=\"1 2\"/>\n";
+  if (std::isfinite(s.surfaceBest))
+    o << "<line x1=\"" << sp(s.surfaceBest) << "\" y1=\"" << profY << "\" x2=\""
+      << sp(s.surfaceBest) << "\" y2=\"" << profY + L.mapH
+      << "\" stroke=\"#ff7f00\" stroke-width=\"2\" stroke-dasharray=\"2 3\"/>\n";
+  o << "<path fill=\"none\" stroke=\"#3b528b\" stroke-width=\"2\" d=\"";
+  bool pen = false;
+  for (std::size_t k = 0; k < g.nz() && k < s.profile->size(); ++k) {
+    const double v = (*s.profile)[k];
+    if (!std::isfinite(v)) {
+      pen = false;
+      continue;
+    }
+    o << (pen ? "L" : "M") << sp(v) << " " << m.z(g.z.centres[k]);
+    pen = true;
+  }
+  o << "\"/>\n";
+  if (std::isfinite(s.planeBest))
+    o << "<circle cx=\"" << sp(s.planeBest) << "\" cy=\"" << m.z(s.planeZ)
+      << "\" r=\"4\" fill=\"#e41a1c\"/>\n";
+  o << "<rect x=\"" << L.profX << "\" y=\"" << profY << "\" width=\"" << L.profW << "\" height=\""
+    << L.mapH << "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (double t : niceTicks(pmin * s.pu.scale, pmax * s.pu.scale, 4)) {
+    const double x = sp(t / s.pu.scale);
+    o << "<line x1=\"" << x << "\" y1=\"" << profY + L.mapH << "\" x2=\"" << x << "\" y2=\""
+      << profY + L.mapH + 5 << "\" stroke=\"black\"/><text x=\"" << x << "\" y=\""
+      << profY + L.mapH + 18 << "\" text-anchor=\"middle\">" << num(t) << "</text>\n";
+  }
+  for (double t : niceTicks(s.z0, s.z1)) {
+    const double y = m.z(t);
+    o << "<line x1=\"" << L.profX - 5 << "\" y1=\"" << y << "\" x2=\"" << L.profX << "\" y2=\"" << y
+      << "\" stroke=\"black\"/><text x=\"" << L.profX - 8 << "\" y=\"" << y + 4
+      << "\" text-anchor=\"end\">" << num(t) << "</text>\n";
+  }
+  o << "<text x=\"" << L.profX + L.profW / 2 << "\" y=\"" << profY + L.mapH + 36
+    << "\" text-anchor=\"middle\">plane average &lt;P&gt;_h (" << s.pu.name << ")</text>\n"
+    << "<text transform=\"translate(" << L.profX - 58 << "," << profY + L.mapH / 2
+    << ") rotate(-90)\" text-anchor=\"middle\">z (m)</text>\n"
+    << "<text x=\"" << L.profX << "\" y=\"" << profY - 8
+    << "\" fill=\"#555\">dashed: sigma_n; shaded: &lt;P&gt;_h &gt;= sigma_n (1 - tol)</text>\n"
+    << "</g>\n";
+}
+
+// One legend row per drawn element, below the panels.
+void drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
+  struct Item {
+    std::string swatch, text;
+  };
+  std::vector<Item> items;
+  const auto lineSwatch = [](const char* stroke, const char* extra) {
+    return std::string("<line x1=\"0\" y1=\"-4\" x2=\"26\" y2=\"-4\" stroke=\"") + stroke + "\" " +
+           extra + "/>";
+  };
+  items.push_back(
+      {lineSwatch("#222", "stroke-width=\"3.2\"") + lineSwatch("white", "stroke-width=\"1.6\""),
+       "P = sigma_n contour"});
+  if (std::isfinite(s.planeZ))
+    items.push_back(
+        {lineSwatch("#e41a1c", "stroke-width=\"2\" stroke-dasharray=\"7 4\""), "best plane"});
+  if (s.surfaceSearched)
+    items.push_back({lineSwatch("#ff7f00", "stroke-width=\"4\""),
+                     "best surface (dotted on the profile: its average)"});
+  if (s.masked)
+    items.push_back(
+        {"<rect x=\"6\" y=\"-11\" width=\"14\" height=\"12\" fill=\"#d9d9d9\" "
+         "stroke=\"#999\"/>",
+         "masked cell (no value)"});
+  items.push_back({"", s.g->x.periodic ? "periodic in x: surfaces close across the side edges"
+                                       : "not periodic (--periodic no): side walls, surfaces run "
+                                         "wall to wall"});
+  o << "<g id=\"legend\">\n";
+  double x = L.mapX, y = L.legendY;
+  for (const Item& it : items) {
+    const double w = 34 + 6.6 * static_cast<double>(it.text.size()) + 24;
+    if (x + w > L.width - 10 && x > L.mapX) {
+      x = L.mapX;
+      y += L.lineH + 4;
+    }
+    o << "<g transform=\"translate(" << x << "," << y << ")\">" << it.swatch << "<text x=\""
+      << (it.swatch.empty() ? 0 : 34) << "\" y=\"0\">" << escape(it.text) << "</text></g>\n";
+    x += w;
+  }
+  o << "</g>\n";
+}
+
 }  // namespace
 
 void writeFigureSvg(const std::string& path, const FigureInput& in) {
   if (path.size() < 4 || path.substr(path.size() - 4) != ".svg")
     throw InputError("--figure " + path + ": only .svg figures are written (name it FILE.svg)");
-  const Grid& g = *in.grid;
-  const FrameReport& r = *in.report;
-  const std::size_t nz = g.nz(), nx = g.nx();
-  // A 3D frame is drawn as its x-z section through the maximum's y.
-  const std::size_t jSection = g.rank() == 3 ? r.basic.maxJ : 0;
-  const auto cell = [&](std::size_t k, std::size_t i) { return in.view(k, jSection, i); };
-
-  // Physical extents (cell edges) of the map.
-  const double x0 = g.x.centres.front() - 0.5 * g.x.cellWidth(0);
-  const double x1 = g.x.centres.back() + 0.5 * g.x.cellWidth(nx - 1);
-  const double z0 = g.z.centres.front() - 0.5 * g.z.cellWidth(0);
-  const double z1 = g.z.centres.back() + 0.5 * g.z.cellWidth(nz - 1);
-
-  // Layout: map panel sized to the physical aspect within limits, then the profile panel.
-  // Long thin layers get a wider panel so that they stay readable at their true aspect.
-  const double aspect = (x1 - x0) / (z1 - z0);
-  const double maxW = aspect > 2.0 ? 720 : 520, maxH = 560, minSide = 140;
-  double mapW = maxW, mapH = maxW / aspect;
-  if (mapH > maxH) {
-    mapH = maxH;
-    mapW = maxH * aspect;
-  }
-  mapW = std::max(mapW, minSide);
-  mapH = std::max(mapH, minSide);
-  const double left = 80, top = 88, gap = 110, profW = 260, barW = 16;
-  const double mapX = left, mapY = top;
-  const double barX = mapX + mapW + 18;
-  const double profX = barX + barW + gap, profY = top;
-  const double width = profX + profW + 60, height = top + mapH + 80;
-
-  // Value range for colours: include sigma_n so the contour level sits on the bar.
-  double vmin = r.basic.max, vmax = r.basic.max;
-  for (std::size_t k = 0; k < nz; ++k)
-    for (std::size_t i = 0; i < nx; ++i) {
-      const double v = cell(k, i);
-      if (std::isfinite(v)) vmin = std::min(vmin, v), vmax = std::max(vmax, v);
-    }
-  vmin = std::min(vmin, r.sigmaN);
-  vmax = std::max(vmax, r.sigmaN);
-  if (!(vmax > vmin)) vmax = vmin + 1.0;
-  const PressureUnit pu = pressureUnit(std::max(std::abs(vmin), std::abs(vmax)));
-
-  const auto sx = [&](double x) { return mapX + (x - x0) / (x1 - x0) * mapW; };
-  const auto sz = [&](double z) { return mapY + mapH - (z - z0) / (z1 - z0) * mapH; };
+  const Scene s = makeScene(in);
+  Layout L = makeLayout(s);
+  const Mapper m{s, L};
+  std::ostringstream body;
+  body << std::fixed << std::setprecision(2);
+  drawTitle(body, s, L, in);
+  drawMap(body, s, m);
+  drawContour(body, s, m);
+  drawPlaneAndSurface(body, s, L, m);
+  drawAxes(body, s, L, m);
+  drawColourBar(body, s, L);
+  drawProfile(body, s, L, m);
+  drawLegend(body, s, L);
 
   std::ostringstream o;
   o << std::fixed << std::setprecision(2);
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-    << "\" viewBox=\"0 0 " << width << " " << height
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << L.width << "\" height=\"" << L.height
+    << "\" viewBox=\"0 0 " << L.width << " " << L.height
     << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-
-  // Title.
-  std::ostringstream title;
-  title << in.source << " (" << in.variable << "), frame " << r.index;
-  if (r.time) title << ", t = " << num(*r.time) << " s";
-  if (g.rank() == 3) title << ", section y = " << num(g.y.centres[jSection]) << " m";
-  std::ostringstream sub;
-  sub << "sigma_n = " << num(r.sigmaN * pu.scale) << " " << pu.name
-      << "   best plane <P>_h = " << num(r.planar.bestAverage * pu.scale) << " " << pu.name
-      << " at z = " << num(r.planar.bestZ)
-      << " m: " << (r.planar.liquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
-      << num(100 * r.planar.margin, 3) << "%)";
-  std::ostringstream sub2;
-  const SurfaceResult* best = r.bestSurface();
-  if (best && best->admissible)
-    sub2 << "best surface (K = " << best->slope << ", " << num(best->slopeAngleDeg, 3)
-         << " deg) <P> = " << num(best->average * pu.scale) << " " << pu.name << ": "
-         << (surfaceLiquefied(*best, r.sigmaN) ? "LIQUEFIED" : "not liquefied") << " (margin "
-         << num(100 * surfaceMargin(*best, r.sigmaN), 3) << "%)";
-  else if (r.decision)
-    sub2 << "surface criterion by " << r.decision->certificate << ": "
-         << (r.decision->liquefied ? "LIQUEFIED" : "not liquefied");
-  o << "<text x=\"" << left << "\" y=\"22\" font-size=\"15\" font-weight=\"bold\">"
-    << escape(title.str()) << "</text>\n"
-    << "<text x=\"" << left << "\" y=\"40\">" << escape(sub.str()) << "</text>\n"
-    << "<text x=\"" << left << "\" y=\"56\">" << escape(sub2.str()) << "</text>\n";
-
-  // Map cells, block-averaged to at most 256 x 256 rectangles (masked cells stay out of means).
-  const std::size_t bz = (nz + 255) / 256, bx = (nx + 255) / 256;
-  o << "<g shape-rendering=\"crispEdges\">\n";
-  for (std::size_t k = 0; k < nz; k += bz) {
-    for (std::size_t i = 0; i < nx; i += bx) {
-      double s = 0;
-      int c = 0;
-      for (std::size_t kk = k; kk < std::min(nz, k + bz); ++kk)
-        for (std::size_t ii = i; ii < std::min(nx, i + bx); ++ii) {
-          const double v = cell(kk, ii);
-          if (std::isfinite(v)) s += v, ++c;
-        }
-      const double v = c ? s / c : kMissing;
-      const std::size_t ke = std::min(nz, k + bz) - 1, ie = std::min(nx, i + bx) - 1;
-      const double xa = sx(g.x.centres[i] - 0.5 * g.x.cellWidth(i));
-      const double xb = sx(g.x.centres[ie] + 0.5 * g.x.cellWidth(ie));
-      const double za = sz(g.z.centres[ke] + 0.5 * g.z.cellWidth(ke));
-      const double zb = sz(g.z.centres[k] - 0.5 * g.z.cellWidth(k));
-      o << "<rect x=\"" << xa << "\" y=\"" << za << "\" width=\"" << (xb - xa + 0.3)
-        << "\" height=\"" << (zb - za + 0.3) << "\" fill=\"" << colour((v - vmin) / (vmax - vmin))
-        << "\"/>\n";
-    }
-  }
-  o << "</g>\n";
-
-  // sigma_n contour by marching squares on the cell-centre lattice.
-  o << "<path fill=\"none\" stroke=\"white\" stroke-width=\"1.6\" d=\"";
-  const double s = r.sigmaN;
-  for (std::size_t k = 0; k + 1 < nz; ++k) {
-    for (std::size_t i = 0; i + 1 < nx; ++i) {
-      const double a = cell(k, i), b = cell(k, i + 1), c = cell(k + 1, i + 1), d = cell(k + 1, i);
-      if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d))
-        continue;
-      // Corners counter-clockwise: (k,i) (k,i+1) (k+1,i+1) (k+1,i); edges between them.
-      const double xs[4] = {g.x.centres[i], g.x.centres[i + 1], g.x.centres[i + 1], g.x.centres[i]};
-      const double zs[4] = {g.z.centres[k], g.z.centres[k], g.z.centres[k + 1], g.z.centres[k + 1]};
-      const double vs[4] = {a, b, c, d};
-      std::vector<std::pair<double, double>> pts;
-      for (int e = 0; e < 4; ++e) {
-        const int f = (e + 1) % 4;
-        if ((vs[e] >= s) != (vs[f] >= s)) {
-          const double t = (s - vs[e]) / (vs[f] - vs[e]);
-          pts.emplace_back(xs[e] + t * (xs[f] - xs[e]), zs[e] + t * (zs[f] - zs[e]));
-        }
-      }
-      for (std::size_t p = 0; p + 1 < pts.size(); p += 2)
-        o << "M" << sx(pts[p].first) << " " << sz(pts[p].second) << "L" << sx(pts[p + 1].first)
-          << " " << sz(pts[p + 1].second);
-    }
-  }
-  o << "\"/>\n";
-
-  // Best plane.
-  if (std::isfinite(r.planar.bestZ)) {
-    const double y = sz(r.planar.bestZ);
-    o << "<line x1=\"" << mapX << "\" y1=\"" << y << "\" x2=\"" << mapX + mapW << "\" y2=\"" << y
-      << "\" stroke=\"#e41a1c\" stroke-width=\"2\" stroke-dasharray=\"7 4\"/>\n";
-  }
-  // Best surface: a polyline through the chosen cell centres (the section row j in 3D); across a
-  // periodic boundary it meets the map edge halfway between the first and last column's heights.
-  if (best && best->admissible && best->z.size() == g.rowCells()) {
-    const std::size_t off = jSection * nx;
-    const double zFirst = best->z[off], zLast = best->z[off + nx - 1];
-    const double zEdge0 = best->periodic ? 0.5 * (zFirst + zLast) : zFirst;
-    const double zEdge1 = best->periodic ? 0.5 * (zFirst + zLast) : zLast;
-    o << "<path fill=\"none\" stroke=\"#ff7f00\" stroke-width=\"2.4\" stroke-linejoin=\"round\" "
-         "d=\"M"
-      << sx(x0) << " " << sz(zEdge0);
-    for (std::size_t i = 0; i < nx; ++i)
-      o << "L" << sx(g.x.centres[i]) << " " << sz(best->z[off + i]);
-    o << "L" << sx(x1) << " " << sz(zEdge1) << "\"/>\n";
-  }
-  o << "<rect x=\"" << mapX << "\" y=\"" << mapY << "\" width=\"" << mapW << "\" height=\"" << mapH
-    << "\" fill=\"none\" stroke=\"black\"/>\n";
-
-  // Map axes (metres).
-  for (double t : niceTicks(x0, x1)) {
-    const double x = sx(t);
-    o << "<line x1=\"" << x << "\" y1=\"" << mapY + mapH << "\" x2=\"" << x << "\" y2=\""
-      << mapY + mapH + 5 << "\" stroke=\"black\"/><text x=\"" << x << "\" y=\"" << mapY + mapH + 18
-      << "\" text-anchor=\"middle\">" << num(t) << "</text>\n";
-  }
-  for (double t : niceTicks(z0, z1)) {
-    const double y = sz(t);
-    o << "<line x1=\"" << mapX - 5 << "\" y1=\"" << y << "\" x2=\"" << mapX << "\" y2=\"" << y
-      << "\" stroke=\"black\"/><text x=\"" << mapX - 8 << "\" y=\"" << y + 4
-      << "\" text-anchor=\"end\">" << num(t) << "</text>\n";
-  }
-  o << "<text x=\"" << mapX + mapW / 2 << "\" y=\"" << mapY + mapH + 38
-    << "\" text-anchor=\"middle\">x (m)</text>\n"
-    << "<text transform=\"translate(" << left - 55 << "," << mapY + mapH / 2
-    << ") rotate(-90)\" text-anchor=\"middle\">z (m)</text>\n";
-
-  // Colour bar with the sigma_n mark.
-  const int steps = 64;
-  for (int q = 0; q < steps; ++q) {
-    const double y = mapY + mapH - (q + 1) * mapH / steps;
-    o << "<rect x=\"" << barX << "\" y=\"" << y << "\" width=\"" << barW << "\" height=\""
-      << mapH / steps + 0.5 << "\" fill=\"" << colour((q + 0.5) / steps) << "\"/>\n";
-  }
-  o << "<rect x=\"" << barX << "\" y=\"" << mapY << "\" width=\"" << barW << "\" height=\"" << mapH
-    << "\" fill=\"none\" stroke=\"black\"/>\n";
-  const auto sb = [&](double v) { return mapY + mapH - (v - vmin) / (vmax - vmin) * mapH; };
-  for (double t : niceTicks(vmin * pu.scale, vmax * pu.scale)) {
-    const double y = sb(t / pu.scale);
-    o << "<line x1=\"" << barX + barW << "\" y1=\"" << y << "\" x2=\"" << barX + barW + 4
-      << "\" y2=\"" << y << "\" stroke=\"black\"/><text x=\"" << barX + barW + 7 << "\" y=\""
-      << y + 4 << "\">" << num(t) << "</text>\n";
-  }
-  o << "<line x1=\"" << barX - 4 << "\" y1=\"" << sb(s) << "\" x2=\"" << barX + barW + 4
-    << "\" y2=\"" << sb(s) << "\" stroke=\"white\" stroke-width=\"2\"/>\n"
-    << "<text transform=\"translate(" << barX + barW + 62 << "," << mapY + mapH / 2
-    << ") rotate(-90)\" text-anchor=\"middle\">P (" << pu.name << "), white: sigma_n</text>\n";
-
-  // Profile panel: <P>_h(z) against z on the map's z scale.
-  double pmin = r.sigmaN, pmax = r.sigmaN;
-  for (double v : r.planar.profile)
-    if (std::isfinite(v)) pmin = std::min(pmin, v), pmax = std::max(pmax, v);
-  if (best && best->admissible && std::isfinite(best->average))
-    pmin = std::min(pmin, best->average), pmax = std::max(pmax, best->average);
-  const double pad = 0.05 * (pmax - pmin + 1e-300);
-  pmin -= pad;
-  pmax += pad;
-  const auto sp = [&](double p) { return profX + (p - pmin) / (pmax - pmin) * profW; };
-  for (const auto& iv : r.planar.intervals) {
-    const double ya = sz(iv.end), yb = sz(iv.begin);
-    o << "<rect x=\"" << profX << "\" y=\"" << ya << "\" width=\"" << profW << "\" height=\""
-      << std::max(yb - ya, 1.0) << "\" fill=\"#fcbba1\"/>\n";
-  }
-  o << "<line x1=\"" << sp(s) << "\" y1=\"" << profY << "\" x2=\"" << sp(s) << "\" y2=\""
-    << profY + mapH << "\" stroke=\"#555\" stroke-dasharray=\"4 3\"/>\n";
-  if (best && best->admissible && best->average > pmin && best->average < pmax)
-    o << "<line x1=\"" << sp(best->average) << "\" y1=\"" << profY << "\" x2=\""
-      << sp(best->average) << "\" y2=\"" << profY + mapH
-      << "\" stroke=\"#ff7f00\" stroke-width=\"2\" stroke-dasharray=\"2 3\"/>\n";
-  o << "<path fill=\"none\" stroke=\"#3b528b\" stroke-width=\"2\" d=\"";
-  bool pen = false;
-  for (std::size_t k = 0; k < nz; ++k) {
-    const double v = r.planar.profile[k];
-    if (!std::isfinite(v)) {
-      pen = false;
-      continue;
-    }
-    o << (pen ? "L" : "M") << sp(v) << " " << sz(g.z.centres[k]);
-    pen = true;
-  }
-  o << "\"/>\n";
-  if (std::isfinite(r.planar.bestAverage))
-    o << "<circle cx=\"" << sp(r.planar.bestAverage) << "\" cy=\"" << sz(r.planar.bestZ)
-      << "\" r=\"4\" fill=\"#e41a1c\"/>\n";
-  o << "<rect x=\"" << profX << "\" y=\"" << profY << "\" width=\"" << profW << "\" height=\""
-    << mapH << "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (double t : niceTicks(pmin * pu.scale, pmax * pu.scale, 4)) {
-    const double x = sp(t / pu.scale);
-    o << "<line x1=\"" << x << "\" y1=\"" << profY + mapH << "\" x2=\"" << x << "\" y2=\""
-      << profY + mapH + 5 << "\" stroke=\"black\"/><text x=\"" << x << "\" y=\""
-      << profY + mapH + 18 << "\" text-anchor=\"middle\">" << num(t) << "</text>\n";
-  }
-  for (double t : niceTicks(z0, z1)) {
-    const double y = sz(t);
-    o << "<line x1=\"" << profX - 5 << "\" y1=\"" << y << "\" x2=\"" << profX << "\" y2=\"" << y
-      << "\" stroke=\"black\"/>\n";
-  }
-  o << "<text x=\"" << profX + profW / 2 << "\" y=\"" << profY + mapH + 38
-    << "\" text-anchor=\"middle\">plane average &lt;P&gt;_h (" << pu.name << ")</text>\n"
-    << "<text x=\"" << profX << "\" y=\"" << profY - 8
-    << "\" fill=\"#555\">dashed: sigma_n; shaded: &lt;P&gt;_h &gt;= sigma_n</text>\n"
-    << "<text x=\"" << mapX << "\" y=\"" << height - 12
-    << "\" fill=\"#e41a1c\">red dashed: best plane</text>\n"
-    << "<text x=\"" << mapX + 150 << "\" y=\"" << height - 12
-    << "\" fill=\"#ff7f00\">orange: best surface (on the profile: its average)</text>\n";
-  o << "</svg>\n";
+    << "<defs><clipPath id=\"map-clip\"><rect x=\"" << L.mapX << "\" y=\"" << L.mapY
+    << "\" width=\"" << L.mapW << "\" height=\"" << L.mapH << "\"/></clipPath></defs>\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << body.str() << "</svg>\n";
 
   std::ofstream f(path);
   if (!f) throw InputError("--figure " + path + ": cannot open for writing");
   f << o.str();
+  f.close();
   if (!f) throw InputError("--figure " + path + ": write failed");
 }
 

@@ -1,47 +1,39 @@
-// Everything `analyze` computes for one frame; shared by the table, JSON, netCDF and figure
-// outputs so that each metric is computed once.
+// Everything `analyze` computes for one frame: the records of the criteria list, in its order.
+// The table, JSON, netCDF and the figure all read these records.
 #pragma once
 
 #include <cstddef>
 #include <optional>
+#include <string>
+#include <vector>
 
+#include "liqcrit/criterion.hpp"
 #include "liqcrit/field.hpp"
-#include "liqcrit/percolation.hpp"
-#include "liqcrit/planar.hpp"
-#include "liqcrit/surface.hpp"
 
 namespace liqcrit::app {
-
-// The surface criterion for one surface: an admissible surface whose average reaches sigma_n,
-// and its margin (average - sigma_n) / sigma_n.
-inline bool surfaceLiquefied(const SurfaceResult& s, double sigmaN) {
-  return s.admissible && s.average >= sigmaN;
-}
-inline double surfaceMargin(const SurfaceResult& s, double sigmaN) {
-  return (s.average - sigmaN) / sigmaN;
-}
 
 struct FrameReport {
   std::size_t index = 0;
   std::optional<double> time;
   double sigmaN = 0.0;
-  BasicMetrics basic;
-  PlanarResult planar;
-  std::optional<SurfaceResult> surface;  // exact best surface (projected average)
-  std::optional<Decision> decision;      // --decide: the surface criterion by certificates
-  std::optional<SurfaceResult> arc;      // arc-length-weighted diagnostic
-  std::optional<PercolationResult> percolation;
+  double tolerance = kDefaultTolerance;
+  std::vector<const Criterion*> criteria;  // same order as records
+  std::vector<CriterionRecord> records;
 
-  // The exact best surface, whether from the search or from the decision's exact fallback.
-  const SurfaceResult* bestSurface() const {
-    if (surface) return &*surface;
-    if (decision && decision->surface) return &*decision->surface;
+  const CriterionRecord* find(const std::string& name) const {
+    for (const CriterionRecord& r : records)
+      if (r.name == name) return &r;
     return nullptr;
   }
-
-  bool surfaceLiquefied() const {
-    if (decision) return decision->liquefied;
-    return surface && app::surfaceLiquefied(*surface, sigmaN);
+  // Field `field` of criterion `name` (nullptr when either is absent).
+  const std::vector<double>* field(const std::string& name, const std::string& field) const {
+    for (std::size_t c = 0; c < records.size(); ++c)
+      if (records[c].name == name) return records[c].field(criteria[c]->fields(), field);
+    return nullptr;
+  }
+  double scalar(const std::string& name, const std::string& fieldName) const {
+    const std::vector<double>* v = field(name, fieldName);
+    return v && !v->empty() ? (*v)[0] : kMissing;
   }
 };
 

@@ -1,4 +1,5 @@
-// liqcrit: one executable, subcommands `analyze` and `simulate` (design section 5).
+// liqcrit: one executable, subcommands `analyze` and `simulate` (README.md; docs/analyze.md,
+// docs/simulator.md).
 #include <cstring>
 #include <exception>
 #include <iostream>

@@ -39,12 +39,12 @@ TEST(AnalyzeCli, HelpListsTheOptions) {
 
 TEST(AnalyzeCli, ReferenceSeriesShowsThePlanarEvent) {
   auto d = scratchDir("series");
-  auto r = analyze(maps() + "band_series.nc --json " + (d / "r.json").string() + " --out " +
-                       (d / "r.nc").string() + " --figure " + (d / "f.svg").string(),
+  auto r = analyze(maps() + "band_series.nc --tolerance 0 --json " + (d / "r.json").string() +
+                       " --out " + (d / "r.nc").string() + " --figure " + (d / "f.svg").string(),
                    d);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  // Table: a header and one line per frame.
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 61);
+  // Table: a units line, a header and one line per frame.
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 62);
   const std::string svg = slurp(d / "f.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
@@ -63,6 +63,8 @@ TEST(AnalyzeCli, ReferenceSeriesShowsThePlanarEvent) {
       (d / "r.nc").string() +
       "')\n"
       "assert len(d['frames']) == p.shape[0]\n"
+      "assert d['tolerance'] == 0 and d['liqcrit_schema'] == 'results'\n"
+      "assert out.liqcrit_schema == 'results' and out.tolerance == 0\n"
       "for k, f in enumerate(d['frames']):\n"
       "    prof = p[k].mean(axis=1)\n"
       "    assert f['index'] == k\n"

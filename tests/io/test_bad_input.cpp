@@ -1,4 +1,4 @@
-// Every bad input of issue 2 item 7 that the reader owns: one-line InputError messages that
+// Every kind of bad input that the reader owns (docs/io.md): one-line InputError messages that
 // start with the file path and name the variable, dimension or attribute. Never a crash.
 // (Missing or non-positive sigma_n and all-missing frames are the application's to report: the
 // reader passes sigma_n through and returns an all-missing frame as it is.)

@@ -209,8 +209,8 @@ data: p = 1, 2, 3, 4, 5, 6 ;
   EXPECT_EQ(f.values, (std::vector<double>{1, 3, 5, 2, 4, 6}));
 }
 
-// The simulator's run-file layout (design section 5): a scalar series over `time` beside maps
-// over `frame` whose times are in `frame_time`; sigma_n as a global attribute.
+// The simulator's run-file layout (docs/simulator.md "Run file"): a scalar series over `time`
+// beside maps over `frame` whose times are in `frame_time`; sigma_n as a global attribute.
 TEST_F(Ncgen, RunFileLayoutFramesWithFrameTime) {
   const std::string path = ncgen(dir, "run", R"(netcdf run {
 dimensions: time = UNLIMITED ; frame = UNLIMITED ; z = 2 ; x = 3 ;

@@ -16,7 +16,7 @@ namespace {
 
 using liqcrit::test::relClose;
 
-// physics.md section 4.2 gives these to 3 significant digits.
+// docs/physics.md section 4.2 gives these to 3 significant digits.
 constexpr double kTableRounding = 2e-3;
 // With 2000 steps per contact the time discretisation error of e and t_c is below 1e-3.
 constexpr double kFineStepRel = 1e-3;

@@ -109,14 +109,14 @@ TEST(FluidDeposit, CellCentredGrainsGiveTheExactSolidFraction) {
 }
 
 TEST(FluidPermeability, MappingSendsHexagonalToFccAndMatchesTable) {
-  // 2D hexagonal pi/(2 sqrt 3) -> 3D FCC pi/(3 sqrt 2) (notes/physics.md 1.3).
+  // 2D hexagonal pi/(2 sqrt 3) -> 3D FCC pi/(3 sqrt 2) (docs/physics.md section 1.3).
   const double hex = std::numbers::pi / (2.0 * std::sqrt(3.0));
   const double fcc = std::numbers::pi / (3.0 * std::sqrt(2.0));
   EXPECT_NEAR(1.0 - porosity3DFromSolid2D(hex), fcc, 1e-6);
   EXPECT_NEAR(porosity3DFromSolid2D(0.80), 0.387, 1e-3);
   EXPECT_NEAR(porosity3DFromSolid2D(0.86), 0.316, 1e-3);
-  // Carman-Kozeny: d = 1 mm, Phi_3D = 0.36 gives 6.3e-10 m^2 (notes/physics.md 1.3). Find the
-  // 2D porosity that maps to Phi_3D = 0.36 and check k there.
+  // Carman-Kozeny: d = 1 mm, Phi_3D = 0.36 gives 6.3e-10 m^2 (docs/physics.md section 1.3).
+  // Find the 2D porosity that maps to Phi_3D = 0.36 and check k there.
   FluidOptions o;
   o.permeability.grainDiameter = 1e-3;
   const double rho2 = std::pow((1.0 - 0.36) / kSolid2DTo3DPrefactor, 2.0 / 3.0);

@@ -235,7 +235,7 @@ TEST(FluidUndrained, LumpedIsExactFor2DStorageAndMatchesQuadratureFor3D) {
       }
       EXPECT_TRUE(relClose(m.pressure(), exact, 1e-5)) << m.pressure() << " vs " << exact;
     }
-    EXPECT_GT(exact, 1e6);  // a 1% compaction raises P by tens of MPa (notes/physics.md 4.3)
+    EXPECT_GT(exact, 1e6);  // a 1% compaction raises P by tens of MPa (docs/physics.md 4.3)
   }
 }
 

@@ -3,7 +3,7 @@
 // Single drainage: impervious bottom, drained top (P = 0), thickness H, uniform initial P0.
 // With z' the distance from the drained face, T = D t / H^2, D = k / (eta beta Phi) and
 // M_m = (2m + 1) pi / 2:   P(z', t) / P0 = sum_m (2 / M_m) sin(M_m z' / H) exp(-M_m^2 T).
-// Reference: Terzaghi (1925); notes/physics.md section 4.1.
+// Reference: Terzaghi (1925); docs/physics.md section 4.1.
 #pragma once
 
 #include <chrono>

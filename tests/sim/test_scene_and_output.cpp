@@ -158,7 +158,7 @@ TEST(RunWriter, InterruptedWriterLeavesEveryRecordSoFar) {
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    io::RunWriter w(path);
+    io::RunWriter w(path, "run");
     w.addDimension("time", 0);
     io::VariableSpec v;
     v.name = "mu_a";

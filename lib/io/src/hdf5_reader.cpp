@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/schema.hpp"
 #include "reader_common.hpp"
 #include "readers.hpp"
 
@@ -235,6 +236,8 @@ class Hdf5Source final : public LayoutSource {
     file_ = Hid(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file_.valid())
       throw InputError(path + ": cannot open as HDF5 (truncated or corrupt file?)");
+    checkReadableSchema(path, attrText(file_.get(), "liqcrit_schema"),
+                        attrNumber(file_.get(), "liqcrit_schema_version"));
     locateDataset(options);
     const std::string where = path_ + ": dataset '" + variable_ + "'";
     checkFilters(where);

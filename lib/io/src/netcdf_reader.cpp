@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/schema.hpp"
 #include "reader_common.hpp"
 #include "readers.hpp"
 
@@ -182,6 +183,8 @@ class NetcdfSource final : public LayoutSource {
       throw InputError(path + ": cannot open as netCDF (" + nc_strerror(status) +
                        "; truncated or corrupt file?)");
     ncid_ = ncid;
+    checkReadableSchema(path, nc_.text(ncid, NC_GLOBAL, "liqcrit_schema"),
+                        nc_.number(ncid, NC_GLOBAL, "liqcrit_schema_version"));
     locateVariable(options);
     describeDimensions(options);
     const std::string where = path + ": variable '" + variable_ + "'";

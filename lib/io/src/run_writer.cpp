@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/schema.hpp"
 
 namespace liqcrit::io {
 
@@ -28,9 +29,11 @@ nc_type ncType(VarType t) {
 
 }  // namespace
 
-RunWriter::RunWriter(const std::string& path) : path_(path) {
+RunWriter::RunWriter(const std::string& path, const std::string& schema) : path_(path) {
   check(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &ncid_), "cannot create");
   check(nc_put_att_text(ncid_, NC_GLOBAL, "Conventions", 6, "CF-1.8"), "Conventions");
+  setAttribute("liqcrit_schema", schema);
+  setAttribute("liqcrit_schema_version", static_cast<long long>(schemaVersion(schema)));
 }
 
 RunWriter::~RunWriter() {
@@ -87,6 +90,15 @@ void RunWriter::addVariable(const VariableSpec& spec) {
   } else if (spec.fill && spec.type == VarType::kFloat) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     check(nc_def_var_fill(ncid_, id, 0, &nan), spec.name + ":_FillValue");
+  } else if (spec.fill && spec.integerFill &&
+             (spec.type == VarType::kInt || spec.type == VarType::kByte)) {
+    if (spec.type == VarType::kInt) {
+      const int v = static_cast<int>(*spec.integerFill);
+      check(nc_def_var_fill(ncid_, id, 0, &v), spec.name + ":_FillValue");
+    } else {
+      const signed char v = static_cast<signed char>(*spec.integerFill);
+      check(nc_def_var_fill(ncid_, id, 0, &v), spec.name + ":_FillValue");
+    }
   }
 }
 
@@ -112,6 +124,16 @@ void RunWriter::setVariableAttribute(const std::string& var, const std::string& 
                                      double value) {
   defineMode(true);
   check(nc_put_att_double(ncid_, varId(var), name.c_str(), NC_DOUBLE, 1, &value), var + ":" + name);
+}
+
+void RunWriter::setVariableAttribute(const std::string& var, const std::string& name,
+                                     std::span<const int> values) {
+  defineMode(true);
+  const int id = varId(var);
+  nc_type type = NC_INT;
+  check(nc_inq_vartype(ncid_, id, &type), var);
+  check(nc_put_att_int(ncid_, id, name.c_str(), type, values.size(), values.data()),
+        var + ":" + name);
 }
 
 std::vector<std::size_t> RunWriter::dimensionLengths(int id, const std::string& var) const {

@@ -4,6 +4,7 @@
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
+#include "reader_common.hpp"
 
 namespace liqcrit::io {
 
@@ -26,6 +27,10 @@ double pressureUnitFactor(const std::string& units, const std::string& where) {
   if (u == "psi") return 6894.757293168361;  // lbf/in^2 (NIST SP 811)
   throw InputError(where + ": units '" + units + "' are not a pressure unit liqcrit converts " +
                    "(Pa, hPa, kPa, MPa, GPa, mbar, bar, dbar, atm, psi)");
+}
+
+double parsePressure(const std::string& text, const std::string& where) {
+  return detail::parsePressureText(text, where);
 }
 
 }  // namespace liqcrit::io

@@ -1,6 +1,6 @@
 // Lumped undrained pressure: dP/dt = -(1/(beta Phi)) (1/A) dA/dt, exact per step for
 // Phi = Phi_2D: P^{n+1} = P^n - (1/beta) ln(A_pore^{n+1} / A_pore^n) (lumped_pressure.hpp).
-// Units: Pa. Reference: notes/physics.md section 4.3.
+// Units: Pa. Reference: docs/physics.md section 4.3.
 #include "liqcrit/sim/fluid/lumped_pressure.hpp"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // a sealed cell: moving a grain of area V by dz changes the cell's pore area by about V dz / dz_c
 // and its pressure by that over beta Phi A; the force change on the grain is that pressure
 // difference times V / ((1 - Phi) dz_c), so k_f ~ V^2 / (beta Phi (1 - Phi) A dz_c^2), N/m per
-// metre. Reference: notes/physics.md section 5.1.
+// metre. Reference: docs/physics.md section 5.1.
 #include "liqcrit/sim/fluid/stability.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Storage porosity Phi in beta*Phi (storage_porosity.hpp): Phi_2D = 1 - rho_2D, or the
 // 3D-equivalent Phi_3D = 1 - 0.8574 rho_2D^(3/2), after clamping Phi_2D to
-// [porosityMin, porosityMax]. Dimensionless. Reference: notes/physics.md section 1.3.
+// [porosityMin, porosityMax]. Dimensionless. Reference: docs/physics.md section 1.3.
 #include "liqcrit/sim/fluid/storage_porosity.hpp"
 
 #include <algorithm>

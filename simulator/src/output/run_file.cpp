@@ -63,7 +63,7 @@ io::VariableSpec spec(const std::string& name, std::vector<std::string> dims,
 }  // namespace
 
 RunFile::RunFile(const std::string& path, const World& world, const std::string& sceneText)
-    : writer_(std::make_unique<io::RunWriter>(path)) {
+    : writer_(std::make_unique<io::RunWriter>(path, "run")) {
   io::RunWriter& w = *writer_;
   const std::size_t n = world.grainCount();
   w.addDimension("time", 0);

@@ -1,7 +1,7 @@
 // Validation (opt-in, label `validation`, ~2-4 minutes): the paper's dry layer
 // (datasets/scenes/dry.ini) in steady quasi-static shear against mu(I) for 2D frictional discs.
 // da Cruz et al. 2005 (Phys Rev E 72, 021309) find mu -> mu_min ~ 0.26-0.30 at small inertial
-// number I = gamma_dot d sqrt(rho / P) for mu_p = 0.4-0.5 (notes/physics.md section 4.5).
+// number I = gamma_dot d sqrt(rho / P) for mu_p = 0.4-0.5 (docs/physics.md section 4.5).
 // Prints the figure obtained; docs/simulator.md quotes it.
 //   ctest --test-dir build/release -L validation -R DryFriction --output-on-failure -V
 #include <gtest/gtest.h>

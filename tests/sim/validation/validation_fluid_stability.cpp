@@ -1,12 +1,13 @@
 // Stability stress test of the coupled grain-fluid step (docs/fluid.md): permeability 1e-18 to
 // 1e-6 m^2, compressibility 1e-12 to 1e-7 1/Pa, time step up to the DEM limit, drained and
 // undrained. A minimal explicit "DEM" stands in for the world: every grain is tied to its
-// lattice site by a spring of the contact stiffness (k_n = kappa sigma_n, kappa = 1e3, the stiff
-// end of notes/physics.md 1.5) and integrated by velocity Verlet with the fluid force of the
-// grid model, in the world's order (positions, fluid step, forces, velocities). Started from
-// random velocities with the walls at rest, the total energy (kinetic + springs + fluid storage
-// sum 1/2 beta Phi A P^2) can only fall (Darcy dissipation and L-stable damping) up to the
-// Verlet energy error; a run fails on NaN or when the energy grows beyond 2x its start.
+// lattice site by a spring of the contact stiffness (k_n = kappa sigma_n, kappa = 1e3: the
+// stiffest shipped scene, undrained.ini; docs/physics.md section 1.5) and integrated by velocity
+// Verlet with the fluid force of the grid model, in the world's order (positions, fluid step,
+// forces, velocities). Started from random velocities with the walls at rest, the total energy
+// (kinetic + springs + fluid storage sum 1/2 beta Phi A P^2) can only fall (Darcy dissipation and
+// L-stable damping) up to the Verlet energy error; a run fails on NaN or when the energy grows
+// beyond 2x its start.
 // checkStability() is asked first: refused cases are reported, and run anyway to show the
 // refusal is needed (the table's last column).
 #include <gtest/gtest.h>

@@ -27,7 +27,7 @@
 namespace liqcrit::sim {
 namespace {
 
-// The liquefaction criterion of the issue: P_mean >= 0.95 sigma_n and mu_a < 0.01 at the end.
+// Liquefied (docs/physics.md section 3.6): P_mean >= 0.95 sigma_n and mu_a < 0.01 at the end.
 constexpr double kPressureFraction = 0.95, kMuLiquefied = 0.01;
 // "At the end": the mean over the last tenth of the shear (single records fluctuate).
 constexpr double kEndWindowFraction = 0.1;

@@ -1,7 +1,7 @@
 // Field model: a rectilinear grid of cell centres and pressure frames on it.
 //
-// Axes (design section 2): x (and y in 3D) along the layer, z across it from the bottom (z = 0
-// side) to the top. Values are stored row-major as [z][x] (2D) or [z][y][x] (3D), at cell
+// Axes (docs/physics.md section 2): x (and y in 3D) along the layer, z across it from the bottom (z
+// = 0 side) to the top. Values are stored row-major as [z][x] (2D) or [z][y][x] (3D), at cell
 // centres, in Pa. A missing (masked) cell is stored as quiet NaN; every algorithm treats NaN as
 // "no value", never as a number. The core never reads files: io/ builds these objects.
 #pragma once

@@ -1,4 +1,4 @@
-// Basic metrics and the planar criterion (design section 3).
+// Basic metrics and the planar criterion (docs/physics.md section 3).
 //
 //   layer mean  <P>    = mean of all valid cells                                   [Pa]
 //   maximum     max P  and the cell where it sits                                   [Pa]
@@ -6,7 +6,7 @@
 //   liquefied   max_k <P>_h(z_k) >= sigma_n;  margin = (best - sigma_n) / sigma_n  [-]
 //
 // Reference: Goren et al., "A general criterion for liquefaction in granular layers with
-// heterogeneous pore pressure" (the seed paper), eq. Criterion2: <P>_h(z) = sigma_n.
+// heterogeneous pore pressure" (the paper of docs/physics.md), eq. Criterion2: <P>_h(z) = sigma_n.
 //
 // Masked cells (NaN) are left out of every mean. A row without valid cells has a NaN profile
 // value and breaks the piecewise-linear profile: no interval is interpolated across it.

@@ -1,4 +1,4 @@
-// Exact graph-surface search (design section 3; algorithms in docs/surfaces.md).
+// Exact graph-surface search (docs/physics.md section 3; algorithms in docs/surfaces.md).
 //
 //   2D: a row f(i) per column i, |f(i+1) - f(i)| <= K (rows per column), and across the periodic
 //       boundary |f(0) - f(Nx-1)| <= K; maximise the projected average
@@ -22,7 +22,8 @@
 // is exact whenever sums are exact in double (e.g. integer-valued fields), and holds up to
 // rounding of the compared sums otherwise.
 //
-// Reference: Goren et al., the seed paper (criterion <P> >= sigma_n on a separating surface);
+// Reference: Goren et al., "A general criterion for liquefaction in granular layers with
+// heterogeneous pore pressure" (criterion <P> >= sigma_n on a separating surface);
 // Wu & Chen, ICALP 2002 (optimal net surfaces); Dinkelbach, Management Science 13(7), 1967.
 #pragma once
 

@@ -1,5 +1,5 @@
-// The run protocol (design section 4): compact a loose packing under sigma_n until the
-// porosity settles, then shear at constant velocity, recording a time series and snapshots.
+// The run protocol (docs/simulator.md "Protocol"): compact a loose packing under sigma_n until
+// the porosity settles, then shear at constant velocity, recording a time series and snapshots.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +23,7 @@ struct CompactionResult {
 CompactionResult compact(World& world,
                          const std::function<void(const World&, double porosity)>& onWindow = {});
 
-// One time-series record (design section 5 names).
+// One time-series record (the names of docs/simulator.md "Run file").
 struct SeriesRecord {
   double time = 0.0;           // s since shear start
   double mu_a = 0.0;           // shear_stress / sigma_n (applied)

@@ -1,10 +1,10 @@
 // RunFile: writes a shear run to a CF netCDF-4 file through io::RunWriter, one record at a
 // time with a sync after each, so an interrupted run leaves a valid file.
 //
-// Layout (design section 5): dimension `time` (records) with the series variables time, mu_a,
-// shear_stress, normal_stress, wall_height, porosity, volumetric_strain, kinetic_energy,
-// coordination_number; dimension `frame` (records) with coordinate frame_time and grain
-// snapshots grain_x, grain_z, grain_vx, grain_vz, grain_spin, grain_angle,
+// Layout (docs/simulator.md "Run file"): dimension `time` (records) with the series variables
+// time, mu_a, shear_stress, normal_stress, wall_height, porosity, volumetric_strain,
+// kinetic_energy, coordination_number; dimension `frame` (records) with coordinate frame_time and
+// grain snapshots grain_x, grain_z, grain_vx, grain_vz, grain_spin, grain_angle,
 // grain_contact_force over (frame, grain); grain_radius and grain_kind over (grain). Global
 // attributes: time_step, grain_count, seed, sigma_n, lx, scene (the resolved scene text).
 // Other stages add their own outputs through writer() and the onSeries / onFrame hooks

@@ -1,11 +1,12 @@
-// SceneDef: the plain description of a simulator run (design section 5), with documented
+// SceneDef: the plain description of a simulator run (docs/simulator.md "Scenes"), with documented
 // defaults. A SceneDef is filled from an INI scene (parseScene), checked once by validate(), and
 // only then turned into a World. Every field maps to one INI key `section.key` (the key is given
 // in the comment); `seed` has no section.
 //
 // Units: SI. The model is two-dimensional: grains are discs of unit depth, so masses are per
 // metre of depth (kg/m), forces per metre (N/m), stiffnesses per metre (N/m^2). See
-// docs/simulator.md "Units and masses" for why (the 2D pore-fluid coupling needs 2D volumes).
+// docs/simulator.md "Grains, units and masses" for why (the 2D pore-fluid coupling needs 2D
+// volumes).
 #pragma once
 
 #include <cstdint>
@@ -26,8 +27,8 @@ struct GrainsDef {
   /// grains.rows: free grains = columns * rows; the paper's layer is 24 grains thick.
   int rows = 24;
   /// grains.diameter_mean, grains.diameter_sd (m): the Gaussian the diameters are drawn from.
-  /// The paper gives these as diameters (mean 1 mm, sd 1 mm); the issue text says radii, but
-  /// 1 mm radii would not fit the paper's 24 x 70 grains into its ~24 mm x 70 mm layer.
+  /// The paper gives these as diameters (mean 1 mm, sd 1 mm); read as radii, they would not fit
+  /// the paper's 24 x 70 grains into its ~24 mm x 70 mm layer.
   double diameter_mean = 1e-3;
   double diameter_sd = 1e-3;
   /// grains.diameter_min, grains.diameter_max (m): clip bounds.

@@ -18,9 +18,10 @@
 namespace liqcrit::io {
 
 struct ReadOptions {
-  std::string variable;           // variable (netCDF) or dataset path (HDF5); empty: discover
-  std::vector<std::string> dims;  // explicit dimension roles, e.g. {"time","z","x"} (HDF5)
-  std::optional<bool> periodic;   // override: periodic in x (and y); default yes
+  std::string variable;              // variable (netCDF) or dataset path (HDF5); empty: discover
+  std::vector<std::string> dims;     // explicit dimension roles, e.g. {"time","z","x"} (HDF5)
+  std::optional<bool> periodic;      // override: periodic in x (and y); default yes
+  std::optional<std::string> units;  // override of the pressure units (Pa, kPa, MPa, bar, ...)
 };
 
 class FrameSource {
@@ -37,6 +38,10 @@ class FrameSource {
   // sigma_n from the file (Pa): one value, one per frame, or none.
   const std::vector<double>& sigmaN() const { return sigmaN_; }
 
+  // Things the reader assumed that the user should know (one line each, naming the file and
+  // the variable): e.g. a pressure variable without units read as Pa.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
   // Reads frame `index` (0-based, < frameCount()).
   virtual Frame read(std::size_t index) = 0;
 
@@ -46,6 +51,7 @@ class FrameSource {
   std::size_t frameCount_ = 0;
   std::vector<double> times_;
   std::vector<double> sigmaN_;
+  std::vector<std::string> warnings_;
 };
 
 // Opens a file by content (netCDF/HDF5 signature; otherwise CSV if it parses as a numeric grid).
@@ -54,5 +60,9 @@ std::unique_ptr<FrameSource> openFrames(const std::string& path, const ReadOptio
 // Converts a pressure value in `units` to Pa; throws InputError for units it cannot convert.
 // Empty units are taken as Pa.
 double pressureUnitFactor(const std::string& units, const std::string& where);
+
+// A pressure as text: a number in Pa, or a number and a unit ("2.4e6", "2.4 MPa", "2400 kPa").
+// Throws InputError naming `where` otherwise.
+double parsePressure(const std::string& text, const std::string& where);
 
 }  // namespace liqcrit::io

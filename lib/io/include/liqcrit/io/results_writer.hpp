@@ -1,64 +1,65 @@
-// `analyze --out FILE.nc`: per-frame results as CF netCDF-4, one record per analysed frame,
-// appended and synced as frames are analysed (a killed run keeps every frame written so far).
+// `analyze --out FILE.nc`: the criterion records of every analysed frame as CF netCDF-4
+// (liqcrit_schema "results"), written through RunWriter one frame at a time and synced, so a
+// killed run keeps every frame written so far.
 //
-// Dimensions: frame (unlimited), z, x (and y in 3D). Variables over `frame`: frame_index, time,
-// sigma_n, layer_mean, p_max, planar_best_average, planar_best_z, planar_margin,
-// planar_liquefied, planar_profile(frame, z); with surfaces: surface_best_average,
-// surface_margin, surface_liquefied, surface_slope, surface_z(frame, [y,] x) and
-// surface_row(frame, [y,] x). Missing values are NaN (floats) or -1 (rows) with _FillValue set.
+// The schema is a table built from the criteria (liqcrit/criterion.hpp), nothing is hand-wired:
+//   dimensions  frame (unlimited), z, [y,] x, interval ((Nz + 1) / 2), bound (2)
+//   per frame   frame_index, time, sigma_n
+//   per criterion NAME: NAME_best_average (Pa), NAME_margin (1), NAME_effective_stress (Pa),
+//               NAME_liquefied (flag), and one variable NAME_FIELD per field of its geometry:
+//               scalars over (frame), rows over (frame, z), columns over (frame, [y,] x),
+//               intervals over (frame, interval, bound); integers use _FillValue -1, categories
+//               are bytes with CF flag_values / flag_meanings.
+//   global      liqcrit_schema, liqcrit_schema_version, tolerance, source_file,
+//               source_variable, history
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "liqcrit/criterion.hpp"
 #include "liqcrit/field.hpp"
 
 namespace liqcrit::io {
 
+class RunWriter;
+
 struct ResultsWriterOptions {
-  bool withSurface = false;
   std::string source;    // input file, stored as an attribute
   std::string variable;  // input variable
-  std::string surfaceObjective = "projected";
-  std::string history;  // command line, stored as the CF `history` attribute
+  std::string history;   // command line, stored as the CF `history` attribute
+  double tolerance = kDefaultTolerance;
 };
 
-struct FrameResults {
+struct FrameHeader {
   std::size_t index = 0;
-  std::optional<double> time;
-  double sigmaN = kMissing;
-  double layerMean = kMissing, pMax = kMissing;
-  double planarBest = kMissing, planarBestZ = kMissing, planarMargin = kMissing;
-  bool planarLiquefied = false;
-  const std::vector<double>* profile = nullptr;  // nz values
-  // Surface (when withSurface): rows and z per column (2D: nx, 3D: ny*nx); empty = none found.
-  double surfaceBest = kMissing, surfaceMargin = kMissing;
-  bool surfaceLiquefied = false;
-  int surfaceSlope = 0;
-  const std::vector<int>* surfaceRows = nullptr;
+  std::optional<double> time;  // s
+  double sigmaN = kMissing;    // Pa
 };
+
+// The CF flag_meanings word for a category name (CF allows letters, digits, '_', '.', '-').
+std::string flagMeaning(const std::string& category);
 
 class ResultsWriter {
  public:
-  ResultsWriter(const std::string& path, const Grid& grid, const ResultsWriterOptions& options);
+  // `criteria` must outlive the writer; the records appended must come from them, in order.
+  ResultsWriter(const std::string& path, const Grid& grid,
+                const std::vector<const Criterion*>& criteria, const ResultsWriterOptions& options);
   ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
-  void append(const FrameResults& r);
+  void append(const FrameHeader& frame, const std::vector<CriterionRecord>& records);
   void close();
 
  private:
-  void check(int status, const std::string& what) const;
-  std::string path_;
+  std::unique_ptr<RunWriter> w_;
   const Grid& grid_;
-  ResultsWriterOptions options_;
-  int ncid_ = -1;
+  std::vector<const Criterion*> criteria_;
   std::size_t records_ = 0;
-  int vIndex_, vTime_, vSigma_, vMean_, vMax_, vBest_, vBestZ_, vMargin_, vLiq_, vProfile_;
-  int vSBest_ = -1, vSMargin_ = -1, vSLiq_ = -1, vSSlope_ = -1, vSZ_ = -1, vSRow_ = -1;
 };
 
 }  // namespace liqcrit::io

@@ -6,7 +6,7 @@
 // holds every record written so far. Definitions may be added after data was written (the
 // file re-enters define mode as netCDF-4 allows), so later stages can add their variables.
 //
-//   io::RunWriter w("run.nc");
+//   io::RunWriter w("run.nc", "run");
 //   w.addDimension("time", 0);
 //   io::VariableSpec v;  v.name = "mu_a";  v.dims = {"time"};  v.units = "1";
 //   w.addVariable(v);
@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -36,12 +37,15 @@ struct VariableSpec {
   std::string standardName;                                     // CF `standard_name` (empty: none)
   std::vector<std::pair<std::string, std::string>> attributes;  // further text attributes
   bool fill = true;  // set _FillValue (NaN for float types, the netCDF default otherwise)
+  std::optional<long long> integerFill;  // _FillValue of an integer variable (e.g. -1)
 };
 
 class RunWriter {
  public:
-  explicit RunWriter(const std::string& path);  // creates (overwrites) a netCDF-4 file
-  ~RunWriter();                                 // closes; never throws
+  // Creates (overwrites) a netCDF-4 file carrying liqcrit_schema = `schema` and its
+  // liqcrit_schema_version (liqcrit/io/schema.hpp).
+  RunWriter(const std::string& path, const std::string& schema);
+  ~RunWriter();  // closes; never throws
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
 
@@ -53,6 +57,9 @@ class RunWriter {
   void setVariableAttribute(const std::string& var, const std::string& name,
                             const std::string& value);
   void setVariableAttribute(const std::string& var, const std::string& name, double value);
+  // A numeric attribute array in the variable's own type (e.g. CF flag_values).
+  void setVariableAttribute(const std::string& var, const std::string& name,
+                            std::span<const int> values);
 
   // Whole contents of a variable without a record dimension.
   void write(const std::string& var, std::span<const double> values);

@@ -6,7 +6,7 @@
 //
 // Units of T_f: m^2/(Pa s) per metre of thickness. A drained wall is a ghost value at half a
 // cell beyond the boundary cell: T_wall = (k_c / eta) dx / (dz / 2), flux T_wall (P_c - P_wall).
-// An undrained wall has no flux. x is periodic. Reference: notes/physics.md sections 1.7, 5.3.
+// An undrained wall has no flux. x is periodic. Reference: docs/physics.md sections 1.7, 5.3.
 #pragma once
 
 #include <vector>

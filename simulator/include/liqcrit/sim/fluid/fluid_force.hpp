@@ -8,7 +8,7 @@
 // grad P over the domain, exactly (force balance; the z component telescopes to
 // -lx (P_top row - P_bottom row)). This includes buoyancy and Darcy drag (fluid inertia and
 // viscous stress neglected). Reference: McNamara et al. (2000); Goren et al. (2011);
-// notes/physics.md section 1.2.
+// docs/physics.md section 1.2.
 //
 // The discrete gradient is the negative adjoint of the discrete divergence of
 // solid_divergence.hpp (sum_c P_c (div u)_c A_c = -sum_c u_c . g_c A_c - wall terms): central

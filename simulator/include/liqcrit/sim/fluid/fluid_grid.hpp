@@ -1,7 +1,7 @@
 // The pressure grid: nx x nz cells of uniform size, periodic in x over [0, lx), spanning the
 // current layer in z from the bottom wall to the (moving) top wall. The cell count stays fixed
 // for a run; when the top wall moves the cells stretch (dz = height / nz). Values are stored
-// row-major [z][x], cell-centred, as everywhere in liqcrit (design section 2).
+// row-major [z][x], cell-centred, as everywhere in liqcrit (docs/physics.md section 2).
 #pragma once
 
 #include <cstddef>

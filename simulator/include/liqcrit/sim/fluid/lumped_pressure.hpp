@@ -13,7 +13,7 @@
 // (the default, storage_porosity.hpp) the step uses the cell mean of Phi_3D at the end of the
 // step (first order in dt, as the grid model): P^{n+1} = P^n - ln(A^{n+1} / A^n) / (beta Phi_3D).
 // Units: Pa. The fluid force on grains is zero (grad P = 0); the top wall feels +lx P. Reference:
-// notes/physics.md sections 1.1, 4.3.
+// docs/physics.md sections 1.1, 4.3.
 #pragma once
 
 #include "liqcrit/sim/fluid/pore_pressure_model.hpp"

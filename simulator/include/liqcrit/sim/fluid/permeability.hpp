@@ -8,7 +8,7 @@
 // FCC (pi / (3 sqrt 2) = 0.7405) and 2D random close packing (0.82-0.84) onto 3D random close
 // packing (0.64-0.66); the exponent 3/2 follows from rho ~ (r/a)^dim. Sources: McNamara,
 // Flekkoy & Maloy (2000); Vinningland et al. (2007); Goren et al. (2011, eq. 24);
-// notes/physics.md section 1.3. The 2D porosity is clamped to [porosityMin, porosityMax] first,
+// docs/physics.md section 1.3. The 2D porosity is clamped to [porosityMin, porosityMax] first,
 // then k to [minimum, maximum] (fluid_options.hpp).
 #pragma once
 

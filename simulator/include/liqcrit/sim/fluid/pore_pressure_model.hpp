@@ -1,7 +1,7 @@
 // The pore-pressure models a scene can run, behind one interface the DEM world calls once per
 // step, and the automatic choice between them.
 //
-// Order of operations in a coupled step (notes/physics.md section 5.3, item 4):
+// Order of operations in a coupled step (docs/physics.md section 5.3, item 4):
 //   1. DEM forces, including the fluid force F_i = -V_i grad P^n / (1 - Phi) (addGrainForces);
 //      the top-wall servo adds topWallForce() to the contact force it feels;
 //   2. integrate the grains and walls to t^{n+1};

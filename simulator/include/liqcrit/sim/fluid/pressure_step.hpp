@@ -1,7 +1,7 @@
 // One implicit (backward Euler) step of the pore-pressure equation as an SPD linear system.
 //
 //   beta Phi dP/dt = div((k/eta) grad P) - div(u_s)            (Goren et al. 2010, eq. 1 of
-//                                                                notes/physics.md section 1.1)
+//                                                                docs/physics.md section 1.1)
 //
 // Multiplying by beta Phi (not dividing by it) and by the cell area A_c gives, per cell c,
 //
@@ -13,7 +13,7 @@
 // positive definite, for every k, beta and dt. Backward Euler damps every mode
 // (amplification 1/(1 + dt lambda) -> 0 as dt lambda -> inf: L-stable), which the stiff
 // undrained case needs: Crank-Nicolson would leave an undamped grid-scale sawtooth
-// (notes/physics.md section 5.3). Units: rows in m^2/s (volume rate per metre of thickness).
+// (docs/physics.md section 5.3). Units: rows in m^2/s (volume rate per metre of thickness).
 //
 // The advective term beta Phi u_s . grad P of the solid-following derivative is not included:
 // the grid moves with the walls (affine in z), and the term is small against div(u_s) in the

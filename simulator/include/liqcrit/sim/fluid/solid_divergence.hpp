@@ -6,7 +6,7 @@
 // the normal face velocity is the wall velocity, so sum_c s_c A_c = lx (vzTop - vzBottom) exactly
 // (the rate of change of the domain area, which for incompressible grains is the rate of change
 // of the pore area). A uniform translation of the grains gives s = 0 to round-off (Galilean
-// invariance). Reference: Goren et al. (2010); notes/physics.md section 1.1 eq. (1).
+// invariance). Reference: Goren et al. (2010); docs/physics.md section 1.1 eq. (1).
 #pragma once
 
 #include <vector>

@@ -7,7 +7,7 @@
 // with V_p = pi r_p^2 (m^2 per metre) and A_c = dx dz. Because the weights sum to 1,
 // sum_c rho_c A_c = sum_p V_p exactly. rho is not clamped here (the fluid force needs the raw
 // value); the clamps live where porosity enters k and beta*Phi.
-// Reference: McNamara et al. (2000); notes/physics.md section 1.4.
+// Reference: McNamara et al. (2000); docs/physics.md section 1.4.
 #pragma once
 
 #include <vector>

@@ -5,7 +5,7 @@
 //  - conditioning: the SPD matrix D + L has eigenvalues between min(beta Phi A / dt) and about
 //    8 max(T); with ratio above 1e14 the direct solve loses all digits of the mean pressure;
 //  - the explicit coupling to the grains: an undrained cell acts on a grain as a spring of
-//    stiffness k_f ~ V^2 / (beta Phi (1 - Phi) A dz^2) (N/m per metre; notes/physics.md 5.1),
+//    stiffness k_f ~ V^2 / (beta Phi (1 - Phi) A dz^2) (N/m per metre; docs/physics.md 5.1),
 //    relieved within the step by diffusion out of the cell: backward Euler responds to a
 //    displacement with the factor 1 / (1 + 4 dt / tau_cell), tau_cell = beta Phi eta dz^2 / k,
 //    so k_eff = k_f / (1 + 4 dt / tau_cell). Explicit DEM integration needs

@@ -10,7 +10,7 @@
 // fluid volume is the pore volume of the 3D material the run represents, and one porosity then
 // describes both storage and permeability. Porosity2D is kept for comparison and for the exact
 // undrained formula P - P0 = -(1/beta) ln[Phi (1-Phi0) / (Phi0 (1-Phi))] with Phi = Phi_2D.
-// Reference: notes/physics.md sections 1.3 (open choice) and 4.3.
+// Reference: docs/physics.md sections 1.3 (storage porosity) and 4.3.
 #pragma once
 
 #include "liqcrit/sim/fluid/fluid_options.hpp"

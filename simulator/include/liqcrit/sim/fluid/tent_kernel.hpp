@@ -9,7 +9,7 @@
 // position (no jump when a grain crosses a cell boundary, hence a solid fraction continuous in
 // time). Centres outside [zBottom, zTop] are clamped to the wall for the kernel.
 // Reference: McNamara, Flekkoy & Maloy (2000); Damsgaard's sphere (findDarcyPorositiesLinear);
-// notes/physics.md section 1.4.
+// docs/physics.md section 1.4.
 #pragma once
 
 #include <array>

@@ -1,0 +1,13 @@
+// Output paths are checked before any work, so that a long run never fails at its end because
+// its file cannot be written: the directory exists, the path is not a directory, and both allow
+// writing. One-line InputErrors name the option and the path.
+#pragma once
+
+#include <string>
+
+namespace liqcrit::app {
+
+// `option` names the flag in messages ("--out"). "-" (stdout) always passes.
+void checkOutputPath(const std::string& option, const std::string& path);
+
+}  // namespace liqcrit::app

@@ -1,0 +1,29 @@
+// The verdict and the record accessors (liqcrit/criterion.hpp).
+#include "liqcrit/criterion.hpp"
+
+namespace liqcrit {
+
+double liquefactionLevel(double sigmaN, double tolerance) {
+  return sigmaN * (1.0 - tolerance);
+}
+
+// One comparison decides: best >= sigma_n (1 - tolerance), which is sigma_n - best <=
+// tolerance * sigma_n. The bound-based decisions compare against the same level, so a verdict
+// proven by a bound and one computed from the exact value cannot disagree by rounding.
+Verdict verdict(double best, double sigmaN, double tolerance) {
+  Verdict v;
+  if (isMissing(best)) return v;
+  v.margin = (best - sigmaN) / sigmaN;
+  v.effectiveStress = sigmaN - best;
+  v.liquefied = best >= liquefactionLevel(sigmaN, tolerance);
+  return v;
+}
+
+const std::vector<double>* CriterionRecord::field(const std::vector<FieldSpec>& specs,
+                                                  const std::string& fieldName) const {
+  for (std::size_t s = 0; s < specs.size() && s < fields.size(); ++s)
+    if (specs[s].name == fieldName) return &fields[s];
+  return nullptr;
+}
+
+}  // namespace liqcrit
