@@ -158,15 +158,40 @@ class Table {
           << fmt(rec.margin, 3);
       if (rec.name == "planar") os_ << std::setw(kValue) << fmt(r.scalar("planar", "best_z"), 4);
       if (rec.liquefied) liquefied += (liquefied.empty() ? "" : ",") + rec.name;
+      Tally& t = tally_[c];
+      t.liquefied += rec.liquefied ? 1 : 0;
+      if (!std::isnan(rec.margin) && (std::isnan(t.bestMargin) || rec.margin > t.bestMargin)) {
+        t.bestMargin = rec.margin;
+        t.bestFrame = r.index;
+      }
     }
     os_ << (liquefied.empty() ? "-" : liquefied) << "\n";
+    ++frames_;
+  }
+
+  // One closing line per criterion: how many frames it calls liquefied, and its closest frame.
+  void summary() {
+    os_ << "# " << frames_ << " frames analysed\n";
+    for (std::size_t c = 0; c < criteria_.size(); ++c) {
+      const Tally& t = tally_[c];
+      os_ << "# " << std::left << std::setw(12) << criteria_[c]->name() << " liquefied in "
+          << t.liquefied << " of " << frames_ << " frames; highest margin " << fmt(t.bestMargin, 3);
+      if (!std::isnan(t.bestMargin)) os_ << " (frame " << t.bestFrame << ")";
+      os_ << "\n";
+    }
   }
 
  private:
+  struct Tally {
+    std::size_t liquefied = 0, bestFrame = 0;
+    double bestMargin = kMissing;
+  };
   static constexpr int kValue = 12, kMargin = 10;
   std::ostream& os_;
   std::vector<const Criterion*> criteria_;
   TableUnit unit_;
+  std::vector<Tally> tally_ = std::vector<Tally>(criteria_.size());
+  std::size_t frames_ = 0;
 };
 
 // --- JSON -------------------------------------------------------------------------------------
@@ -439,6 +464,7 @@ int runAnalyze(int argc, char** argv) {
                    range.end - range.begin);
   }
   if (progress) std::fprintf(stderr, "\n");
+  if (table) table->summary();
   if (js) {
     js->endArray();
     js->endObject();

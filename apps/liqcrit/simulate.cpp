@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "output_paths.hpp"
 
 namespace liqcrit::app {
 
@@ -29,6 +31,9 @@ namespace po = boost::program_options;
 using Clock = std::chrono::steady_clock;
 
 std::string readText(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(std::string(what) + " " + path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(std::string(what) + " " + path + ": cannot open");
   std::ostringstream os;
@@ -155,6 +160,9 @@ int runSimulate(int argc, char** argv) {
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
   const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
+  // Output paths before any work: a run must not fail at its end because it cannot write.
+  if (!out.empty()) checkOutputPath("--out", out);
+  if (!scene.output.packing.empty()) checkOutputPath("output.packing", scene.output.packing);
   const std::string sceneText = sim::formatScene(scene);
   sim::fluid::checkSceneFluid(scene);  // refuse an unstable fluid before compaction starts
   const bool quiet = vm.count("quiet") > 0;

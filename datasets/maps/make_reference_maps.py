@@ -103,7 +103,9 @@ def small_grid():
     p = 1.0e6 + 0.2e6 * rng.standard_normal((nz, nx))
     p[5, :] = 2.6e6 + 0.05e6 * rng.standard_normal(nx)
     with open(os.path.join(HERE, "small_grid.csv"), "w") as f:
-        f.write("# liqcrit small CSV grid: Pa; row 0 = bottom (z index 0), columns = x; sigma_n 2.4e6 Pa\n")
+        f.write("# liqcrit small CSV grid: row 0 = bottom (z index 0), columns = x\n")
+        f.write("# units: Pa\n")
+        f.write("# sigma_n: 2.4e6 Pa\n")
         for row in p:
             f.write(",".join(f"{v:.1f}" for v in row) + "\n")
 

@@ -26,9 +26,12 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// Runs `command` from inside `dir` (the test's scratch directory), so that whatever it writes
+// with a relative name stays there.
 inline CommandResult runShell(const std::string& command, const std::filesystem::path& dir) {
   const auto out = dir / "cmd.out", err = dir / "cmd.err";
-  const std::string full = command + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string full = "cd '" + dir.string() + "' && " + command + " >" + out.string() + " 2>" +
+                           err.string() + " </dev/null";
   const int status = std::system(full.c_str());
   CommandResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

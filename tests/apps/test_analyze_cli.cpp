@@ -44,7 +44,8 @@ TEST(AnalyzeCli, ReferenceSeriesShowsThePlanarEvent) {
                    d);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   // Table: a units line, a header and one line per frame.
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 62);
+  // + the summary: a count line and one line per default criterion (5).
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 62 + 1 + 5);
   const std::string svg = slurp(d / "f.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
@@ -153,8 +154,11 @@ TEST(AnalyzeCli, ThreeDimensionalMapAllCriteria) {
 
 TEST(AnalyzeCli, CsvNeedsSigmaN) {
   auto d = scratchDir("csv");
-  expectOneLineError(analyze(maps() + "small_grid.csv", d), "sigma_n");
-  auto r = analyze(maps() + "small_grid.csv --sigma-n 2.4e6", d);
+  std::ofstream(d / "g.csv") << "# units: kPa\n1,2,3\n4,5,6\n";
+  expectOneLineError(analyze((d / "g.csv").string(), d), "sigma_n");
+  auto r = analyze((d / "g.csv").string() + " --sigma-n 2.4e6", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  r = analyze(maps() + "small_grid.csv", d);  // carries '# sigma_n:'
   EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 

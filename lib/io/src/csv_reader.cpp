@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -61,7 +62,8 @@ class CsvSource final : public FrameSource {
     variable_ = "csv";
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open");
-    std::string line, units;
+    std::string line;
+    std::optional<std::string> units;
     double dx = 1.0, dz = 1.0;
     std::optional<bool> periodic;
     char sep = 0;
@@ -114,7 +116,14 @@ class CsvSource final : public FrameSource {
       ++rows_;
     }
     if (rows_ == 0) throw InputError(path + ": no rows of numbers (empty grid)");
-    const double f = pressureUnitFactor(units, path + ": '# units'");
+    double f = 1.0;
+    if (options.units)
+      f = pressureUnitFactor(*options.units, "--units");
+    else if (units)
+      f = pressureUnitFactor(*units, path + ": '# units'");
+    else
+      warnings_.push_back(path +
+                          " has no '# units:' line; values read as Pa (give --units to override)");
     for (double& v : values_) v *= f;
     grid_.z = Axis::uniform("z", rows_, dz);
     grid_.x = Axis::uniform("x", ncol, dx, 0.0, options.periodic.value_or(periodic.value_or(true)));
@@ -133,8 +142,8 @@ class CsvSource final : public FrameSource {
   }
 
  private:
-  void parseComment(const std::string& text, std::size_t lineNo, std::string& units, double& dx,
-                    double& dz, std::optional<bool>& periodic) {
+  void parseComment(const std::string& text, std::size_t lineNo, std::optional<std::string>& units,
+                    double& dx, double& dz, std::optional<bool>& periodic) {
     std::size_t colon = text.find(':');
     const std::size_t eq = text.find('=');
     if (colon == std::string::npos || (eq != std::string::npos && eq < colon)) colon = eq;
@@ -151,13 +160,22 @@ class CsvSource final : public FrameSource {
         throw InputError(where + ": '" + value + "' is not a positive length");
       out = x * lengthUnitFactor(v.substr(i), where);
     };
-    if (key == "units") units = value;
-    if (key == "dx") length(dx);
-    if (key == "dz") length(dz);
-    if (key == "sigma_n") sigmaN_ = {parsePressureText(value, where)};
-    if (key == "periodic") {
+    if (key == "units") {
+      units = value;
+    } else if (key == "dx") {
+      length(dx);
+    } else if (key == "dz") {
+      length(dz);
+    } else if (key == "sigma_n") {
+      sigmaN_ = {parsePressureText(value, where)};
+    } else if (key == "periodic") {
       periodic = parseYesNo(value);
       if (!periodic) throw InputError(where + ": '" + value + "' is not yes or no");
+    } else if (!key.empty() && key.find_first_of(" \t") == std::string::npos) {
+      // A one-word key looks like a setting: refuse it rather than ignore it (a mistyped
+      // "# unit: kPa" would otherwise read kPa values as Pa). Prose comments have spaces.
+      throw InputError(path_ + ": line " + std::to_string(lineNo) + ": unknown header key '" + key +
+                       "' (known: units, dx, dz, sigma_n, periodic)");
     }
   }
 

@@ -243,6 +243,7 @@ class Hdf5Source final : public LayoutSource {
     checkFilters(where);
     describeDimensions(options, where);
     readDecoder(where);
+    settlePressureUnits(decoder_, options.units, where, warnings_);
     readSigmaN();
     space_ = Hid(H5Dget_space(ds_.get()), H5Sclose);
   }
@@ -449,6 +450,7 @@ class Hdf5Source final : public LayoutSource {
     CoordinateAttributes a;
     a.units = attrText(coord, "units").value_or("");
     a.positive = attrText(coord, "positive").value_or("");
+    a.standardName = attrText(coord, "standard_name").value_or("");
     a.periodicText = attrText(coord, "periodic");
     if (!a.periodicText) a.periodicNumber = attrNumber(coord, "periodic");
     finishCoordinate(role, decoderOf(coord, false, where), a, where, std::move(c), spec);
@@ -462,7 +464,7 @@ class Hdf5Source final : public LayoutSource {
     return dec;
   }
 
-  void readDecoder(const std::string& where) { decoder_ = decoderOf(ds_.get(), true, where); }
+  void readDecoder(const std::string& where) { decoder_ = decoderOf(ds_.get(), false, where); }
 
   // sigma_n: a dataset `sigma_n` beside the map or at the root (scalar or one per frame), else
   // an attribute `sigma_n` on the map dataset, else on the root group.

@@ -188,7 +188,8 @@ class NetcdfSource final : public LayoutSource {
     locateVariable(options);
     describeDimensions(options);
     const std::string where = path + ": variable '" + variable_ + "'";
-    decoder_ = decoderFor(nc_, gid_, varid_, true, where);
+    decoder_ = decoderFor(nc_, gid_, varid_, false, where);
+    settlePressureUnits(decoder_, options.units, where, warnings_);
     readSigmaN();
   }
   ~NetcdfSource() override {
@@ -381,6 +382,7 @@ class NetcdfSource final : public LayoutSource {
     CoordinateAttributes a;
     a.units = nc_.text(cv.gid, cv.varid, "units").value_or("");
     a.positive = nc_.text(cv.gid, cv.varid, "positive").value_or("");
+    a.standardName = nc_.text(cv.gid, cv.varid, "standard_name").value_or("");
     a.periodicText = nc_.text(cv.gid, cv.varid, "periodic");
     if (!a.periodicText) a.periodicNumber = nc_.number(cv.gid, cv.varid, "periodic");
     finishCoordinate(role, decoderFor(nc_, cv.gid, cv.varid, false, where), a, where, std::move(c),

@@ -187,14 +187,32 @@ void readCfDecoding(const AttributeNumbers& numbers, const AttributeText& text, 
   if (auto v = number("valid_max")) dec.validMax = *v;
   if (auto v = number("scale_factor")) dec.scale = *v;
   if (auto v = number("add_offset")) dec.offset = *v;
-  if (withUnits) dec.unitFactor = pressureUnitFactor(text("units").value_or(""), where);
+  dec.unitsText = text("units");
+  if (withUnits) dec.unitFactor = pressureUnitFactor(dec.unitsText.value_or(""), where);
+}
+
+void settlePressureUnits(ValueDecoder& dec, const std::optional<std::string>& override,
+                         const std::string& where, std::vector<std::string>& warnings) {
+  if (override) {
+    dec.unitFactor = pressureUnitFactor(*override, "--units");
+  } else if (dec.unitsText && !trim(*dec.unitsText).empty()) {
+    dec.unitFactor = pressureUnitFactor(*dec.unitsText, where);
+  } else {
+    dec.unitFactor = 1.0;
+    warnings.push_back(where + " has no units; read as Pa (give --units to override)");
+  }
 }
 
 void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAttributes& a,
                       const std::string& where, std::vector<double> c, DimSpec& spec) {
   double factor =
       role == Role::Time ? timeUnitFactor(a.units, where) : lengthUnitFactor(a.units, where);
-  if (role == Role::Z && lower(a.positive) == "down") factor = -factor;
+  // CF: a vertical coordinate named depth (or with standard_name depth...) without `positive`
+  // increases downwards.
+  const bool depth = lower(trim(spec.name)) == "depth" || lower(trim(a.standardName)) == "depth" ||
+                     lower(trim(a.standardName)).rfind("depth_below", 0) == 0;
+  const std::string positive = lower(trim(a.positive));
+  if (role == Role::Z && (positive == "down" || (positive.empty() && depth))) factor = -factor;
   for (double& v : c) v = decoder.decode(v) * factor;
   spec.coords = std::move(c);
   if (role == Role::X || role == Role::Y) {

@@ -69,9 +69,10 @@ struct DimSpec {
 struct ValueDecoder {
   std::vector<double> missing;  // _FillValue and missing_value, as stored
   std::optional<double> validMin, validMax;
-  double scale = 1.0, offset = 0.0;  // scale_factor, add_offset
-  double unitFactor = 1.0;           // Pa per unit
-  int unsignedBits = 0;              // _Unsigned = "true" on a signed integer type: its width
+  double scale = 1.0, offset = 0.0;      // scale_factor, add_offset
+  double unitFactor = 1.0;               // Pa per unit
+  int unsignedBits = 0;                  // _Unsigned = "true" on a signed integer type: its width
+  std::optional<std::string> unitsText;  // the `units` attribute as stored (nullopt: none)
 
   double decode(double raw) const;
 };
@@ -86,9 +87,14 @@ using AttributeText = std::function<std::optional<std::string>(const char* name)
 void readCfDecoding(const AttributeNumbers& numbers, const AttributeText& text, bool withUnits,
                     const std::string& where, ValueDecoder& dec);
 
+// The units of the pressure map itself, into dec.unitFactor: the --units override, else the
+// file's `units` (dec.unitsText), else Pa with a warning (pushed to `warnings`) naming `where`.
+void settlePressureUnits(ValueDecoder& dec, const std::optional<std::string>& override,
+                         const std::string& where, std::vector<std::string>& warnings);
 // The attributes of a coordinate variable that finishCoordinate reads.
 struct CoordinateAttributes {
   std::string units, positive;
+  std::string standardName;  // CF standard_name (a z named depth without `positive` is down)
   std::optional<std::string> periodicText;  // `periodic` as text ("yes", "true", "1", ...)
   std::optional<double> periodicNumber;     // or as a number (non-zero: periodic)
 };

@@ -119,6 +119,20 @@ SurfaceBounds surfaceBounds(const FieldView& f, const SurfaceOptions& options) {
   return b;
 }
 
+namespace {
+// A bound and the exact optimum sum the same cells in different orders, so they can differ by
+// rounding. A bound proves the verdict only when it clears the level by more than that
+// (kBoundRoundingRel relative, far above the ~1e-15 a sum of a million cells can drift);
+// within it, the exact search decides.
+constexpr double kBoundRoundingRel = 1e-12;
+bool clearlyAtLeast(double bound, double level) {
+  return bound >= level + kBoundRoundingRel * std::abs(level);
+}
+bool clearlyBelow(double bound, double level) {
+  return bound < level - kBoundRoundingRel * std::abs(level);
+}
+}  // namespace
+
 Decision decide(const FieldView& f, double sigmaN, const SurfaceOptions& options) {
   if (!(sigmaN > 0.0) || !std::isfinite(sigmaN))
     throw InputError("decide: sigma_n=" + std::to_string(sigmaN) + " must be > 0");
@@ -136,12 +150,12 @@ Decision decide(const FieldView& f, double sigmaN, const SurfaceOptions& options
   if (projected) {
     d.lowerBound = b.planarBest;
     d.upperBound = b.columnMaxMean;
-    if (!isMissing(b.planarBest) && b.planarBest >= sigmaN) {
+    if (!isMissing(b.planarBest) && clearlyAtLeast(b.planarBest, sigmaN)) {
       d.liquefied = true;
       d.certificate = "planar-lower-bound";
       return d;
     }
-    if (b.columnMaxMean < sigmaN) {
+    if (clearlyBelow(b.columnMaxMean, sigmaN)) {
       d.certificate = "column-max-upper-bound";
       return d;
     }
@@ -151,12 +165,12 @@ Decision decide(const FieldView& f, double sigmaN, const SurfaceOptions& options
       threeDBounds(p, b);
       if (!isMissing(b.invariantLower)) d.lowerBound = std::max(d.lowerBound, b.invariantLower);
       if (!isMissing(b.decoupledUpper)) d.upperBound = std::min(d.upperBound, b.decoupledUpper);
-      if (!isMissing(b.invariantLower) && b.invariantLower >= sigmaN) {
+      if (!isMissing(b.invariantLower) && clearlyAtLeast(b.invariantLower, sigmaN)) {
         d.liquefied = true;
         d.certificate = "invariant-lower-bound";
         return d;
       }
-      if (!isMissing(b.decoupledUpper) && b.decoupledUpper < sigmaN) {
+      if (!isMissing(b.decoupledUpper) && clearlyBelow(b.decoupledUpper, sigmaN)) {
         d.certificate = "decoupled-upper-bound";
         return d;
       }
