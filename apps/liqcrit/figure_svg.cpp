@@ -211,7 +211,8 @@ Layout makeLayout(const Scene& s) {
   L.subtitleLines = s.surfaceLabel.empty() ? 1 : 2;
   L.mapY = L.titleY + L.lineH * (L.subtitleLines + 1) + 24;
   L.barX = L.mapX + L.mapW + 18;
-  L.profX = L.barX + L.barW + 110;
+  // Colour-bar ticks and label (~90 px), then the profile's z tick labels and label (~70 px).
+  L.profX = L.barX + L.barW + 170;
   L.width = std::max(L.profX + L.profW + 40, 760.0);
   L.legendY = L.mapY + L.mapH + 52;
   L.height = L.legendY + 3 * L.lineH + 12;
@@ -236,7 +237,7 @@ void drawTitle(std::ostringstream& o, const Scene& s, const Layout& L, const Fig
   if (t.size() > maxChars) t = "..." + t.substr(t.size() - maxChars + 3);
   std::ostringstream sub;
   sub << "sigma_n = " << num(r.sigmaN * s.pu.scale) << " " << s.pu.name << ", tolerance "
-      << num(r.tolerance) << "   best plane <P>_h = " << num(s.planeBest * s.pu.scale) << " "
+      << num(r.tolerance) << ";  best plane <P>_h = " << num(s.planeBest * s.pu.scale) << " "
       << s.pu.name << " at z = " << num(s.planeZ)
       << " m: " << (s.planeLiquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
       << num(100 * s.planeMargin, 3) << "%)";
@@ -399,7 +400,7 @@ void drawColourBar(std::ostringstream& o, const Scene& s, const Layout& L) {
     << "<text x=\"" << L.barX + L.barW + 7 << "\" y=\"" << ySigma + 4
     << "\" font-weight=\"bold\">sigma_n</text>\n"
     << "<text id=\"colour-bar-label\" transform=\"translate("
-    << L.barX + L.barW + 22 + std::max(widest, 52.0) << "," << L.mapY + L.mapH / 2
+    << L.barX + L.barW + 26 + std::max(widest, 52.0) << "," << L.mapY + L.mapH / 2
     << ") rotate(-90)\" text-anchor=\"middle\">pore pressure P (" << s.pu.name
     << ")</text>\n</g>\n";
 }
@@ -469,7 +470,7 @@ void drawProfile(std::ostringstream& o, const Scene& s, const Layout& L, const M
     << "<text transform=\"translate(" << L.profX - 58 << "," << profY + L.mapH / 2
     << ") rotate(-90)\" text-anchor=\"middle\">z (m)</text>\n"
     << "<text x=\"" << L.profX << "\" y=\"" << profY - 8
-    << "\" fill=\"#555\">dashed: sigma_n; shaded: &lt;P&gt;_h &gt;= sigma_n (1 - tol)</text>\n"
+    << "\" fill=\"#555\">planar profile</text>\n"
     << "</g>\n";
 }
 
@@ -492,6 +493,8 @@ void drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
   if (s.surfaceSearched)
     items.push_back({lineSwatch("#ff7f00", "stroke-width=\"4\""),
                      "best surface (dotted on the profile: its average)"});
+  items.push_back({"<rect x=\"6\" y=\"-11\" width=\"14\" height=\"12\" fill=\"#fcbba1\"/>",
+                   "profile: <P>_h >= sigma_n (1 - tolerance); grey dashed: sigma_n"});
   if (s.masked)
     items.push_back(
         {"<rect x=\"6\" y=\"-11\" width=\"14\" height=\"12\" fill=\"#d9d9d9\" "
@@ -503,7 +506,7 @@ void drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
   o << "<g id=\"legend\">\n";
   double x = L.mapX, y = L.legendY;
   for (const Item& it : items) {
-    const double w = 34 + 6.6 * static_cast<double>(it.text.size()) + 24;
+    const double w = 34 + 6.1 * static_cast<double>(it.text.size()) + 20;
     if (x + w > L.width - 10 && x > L.mapX) {
       x = L.mapX;
       y += L.lineH + 4;
