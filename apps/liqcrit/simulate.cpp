@@ -2,6 +2,7 @@
 // simulator. Reads the scene, prepares (or loads) the packing, shears, writes the run file.
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "command_line.hpp"
 #include "commands.hpp"
@@ -159,6 +161,13 @@ int runSimulate(int argc, char** argv) {
   if (scenePath.empty()) throw InputError("simulate: no scene file given (see --help)");
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
+  {
+    // More threads than cores only slows the run; far more exhausts the machine.
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    if (threads < 1 || static_cast<unsigned>(threads) > cores)
+      throw InputError("--threads " + std::to_string(threads) + ": expected 1 to " +
+                       std::to_string(cores) + " (the cores of this machine)");
+  }
   const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
   // Output paths before any work: a run must not fail at its end because it cannot write.
   if (!out.empty()) checkOutputPath("--out", out);

@@ -1,6 +1,11 @@
 #include "liqcrit/field.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <utility>
+
+#include "liqcrit/error.hpp"
 
 namespace liqcrit {
 
@@ -46,6 +51,44 @@ std::size_t countValid(const FieldView& f) {
   std::size_t n = 0;
   for (std::size_t c = 0; c < f.size(); ++c) n += isMissing(f.values[c]) ? 0 : 1;
   return n;
+}
+
+namespace {
+std::string shortNumber(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << v;
+  return os.str();
+}
+void checkAxis(const Axis& a, const char* role) {
+  const std::string name = std::string(role) + " axis '" + a.name + "'";
+  for (std::size_t i = 0; i < a.centres.size(); ++i) {
+    if (!std::isfinite(a.centres[i]))
+      throw InputError(name + ": coordinate " + std::to_string(i) + " is not finite");
+    if (i > 0 && !(a.centres[i] > a.centres[i - 1]))
+      throw InputError(name + ": coordinates are not strictly increasing at " + std::to_string(i));
+  }
+  const double d = a.spacing();
+  if (!(d > 0.0) || !(d <= kMaxSpacing))
+    throw InputError(name + ": spacing " + shortNumber(d) + " m is outside (0, " +
+                     shortNumber(kMaxSpacing) + "] m (check its units)");
+}
+}  // namespace
+
+void checkFieldLimits(const FieldView& f) {
+  const Grid& g = *f.grid;
+  if (g.cells() == 0) throw InputError("the frame has no cells");
+  checkAxis(g.z, "z");
+  checkAxis(g.x, "x");
+  if (g.rank() == 3) checkAxis(g.y, "y");
+  double largest = 0.0;
+  for (std::size_t c = 0; c < f.size(); ++c)
+    if (!isMissing(f.values[c])) largest = std::max(largest, std::abs(f.values[c]));
+  if (!(largest <= kMaxPressureSum / static_cast<double>(g.cells())))
+    throw InputError("pressure values up to " + shortNumber(largest) + " Pa over " +
+                     std::to_string(g.cells()) +
+                     " cells would overflow the averages (check the units, scale_factor and "
+                     "add_offset)");
 }
 
 }  // namespace liqcrit

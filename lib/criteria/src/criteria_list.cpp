@@ -95,6 +95,7 @@ std::vector<std::unique_ptr<Criterion>> makeCriteria(const std::vector<std::stri
 
 std::vector<CriterionRecord> evaluateCriteria(std::vector<std::unique_ptr<Criterion>>& criteria,
                                               const FieldView& f, const CriterionContext& c) {
+  checkFieldLimits(f);
   std::vector<CriterionRecord> out;
   out.reserve(criteria.size());
   for (auto& cr : criteria) out.push_back(cr->evaluate(f, c));

@@ -73,6 +73,8 @@ class CsvSource final : public FrameSource {
     while (std::getline(in, line)) {
       ++lineNo;
       if (!line.empty() && line.back() == '\r') line.pop_back();
+      // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first field.
+      if (lineNo == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
       const std::string t = trim(line);
       if (t.empty()) continue;
       if (t[0] == '#') {
@@ -83,24 +85,32 @@ class CsvSource final : public FrameSource {
         sep = t.find(',') != std::string::npos ? ',' : t.find(';') != std::string::npos ? ';' : ' ';
       const std::vector<std::string> fields = splitFields(t, sep);
       std::vector<double> row(fields.size());
-      std::size_t bad = fields.size();
+      std::size_t bad = fields.size(), numeric = 0;
       for (std::size_t i = 0; i < fields.size(); ++i) {
         if (isMissingToken(fields[i])) {
           row[i] = kMissing;
         } else if (parseNumber(fields[i], row[i])) {
+          ++numeric;
           if (!std::isfinite(row[i])) row[i] = kMissing;
         } else if (bad == fields.size()) {
           bad = i;
         }
       }
       if (bad < fields.size()) {
-        if (!headerChecked) {  // the first line may be a header of column names
+        // The first line may be a header of column names: then none of its fields is a number.
+        // A line with some numbers is a data row with a typo, never a header to drop.
+        if (!headerChecked && numeric == 0) {
           headerChecked = true;
           continue;
         }
-        throw InputError(path + ": not a netCDF, HDF5 or CSV pressure grid: line " +
-                         std::to_string(lineNo) + ", field " + std::to_string(bad + 1) + " '" +
-                         fields[bad] + "' is not a number");
+        const std::string field =
+            fields[bad].size() > 40 ? fields[bad].substr(0, 40) + "..." : fields[bad];
+        throw InputError(path + ": " +
+                         (rows_ > 0 || numeric > 0 ? std::string("CSV grid")
+                                                   : std::string("not a netCDF, HDF5 or CSV "
+                                                                 "pressure grid")) +
+                         ": line " + std::to_string(lineNo) + ", field " + std::to_string(bad + 1) +
+                         " '" + field + "' is not a number");
       }
       headerChecked = true;
       if (rows_ == 0) {
@@ -156,9 +166,13 @@ class CsvSource final : public FrameSource {
       std::size_t i = 0;
       while (i < v.size() && !std::isspace(static_cast<unsigned char>(v[i]))) ++i;
       double x = 0.0;
-      if (!parseNumber(v.substr(0, i), x) || !(x > 0.0) || !std::isfinite(x))
+      if (!parseNumber(v.substr(0, i), x))
         throw InputError(where + ": '" + value + "' is not a positive length");
-      out = x * lengthUnitFactor(v.substr(i), where);
+      // Units first: '5e-324 mm' is a positive number but no positive length in metres.
+      x *= lengthUnitFactor(v.substr(i), where);
+      if (!(x > 0.0) || !std::isfinite(x))
+        throw InputError(where + ": '" + value + "' is not a positive finite length in metres");
+      out = x;
     };
     if (key == "units") {
       units = value;

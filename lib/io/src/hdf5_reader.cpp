@@ -533,10 +533,59 @@ herr_t findNcMarker(hid_t group, const char* name, const H5L_info_t* info, void*
   return 0;
 }
 
+// Data that lives outside the file: external raw storage, virtual datasets, external and
+// user-defined links. A reader that followed them would open files the user never named (a
+// crafted file could make `analyze` print the bytes of any local file), so they are refused.
+struct OutsideState {
+  std::string what;  // empty: nothing found
+};
+
+herr_t findOutsideData(hid_t group, const char* name, const H5L_info_t* info, void* data) {
+  auto* st = static_cast<OutsideState*>(data);
+  if (info->type == H5L_TYPE_EXTERNAL) {
+    st->what = std::string("'/") + name + "' is an external link to another file";
+    return 1;
+  }
+  if (info->type != H5L_TYPE_HARD && info->type != H5L_TYPE_SOFT) {
+    st->what = std::string("'/") + name + "' is a user-defined link";
+    return 1;
+  }
+  if (info->type != H5L_TYPE_HARD) return 0;
+  H5O_info_t oi;
+  if (H5Oget_info_by_name(group, name, &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_DATASET)
+    return 0;
+  Hid ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) return 0;
+  Hid dcpl(H5Dget_create_plist(ds.get()), H5Pclose);
+  if (!dcpl.valid()) return 0;
+  if (H5Pget_layout(dcpl.get()) == H5D_VIRTUAL) {
+    st->what =
+        std::string("dataset '/") + name + "' is a virtual dataset (its data is in other files)";
+    return 1;
+  }
+  if (H5Pget_external_count(dcpl.get()) > 0) {
+    st->what = std::string("dataset '/") + name + "' keeps its raw data in external files";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
+
+void refuseOutsideData(const std::string& path) {
+  silenceHdf5();
+  Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid())
+    throw InputError(path + ": cannot open as HDF5 or netCDF-4 (truncated or corrupt file?)");
+  OutsideState st;
+  H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, findOutsideData, &st);
+  if (!st.what.empty())
+    throw InputError(path + ": " + st.what + "; liqcrit reads only data stored in the file itself");
+}
 
 bool isNetcdf4(const std::string& path) {
   silenceHdf5();
+  refuseOutsideData(path);
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid())
     throw InputError(path + ": cannot open as HDF5 or netCDF-4 (truncated or corrupt file?)");

@@ -177,6 +177,16 @@ void readCfDecoding(const AttributeNumbers& numbers, const AttributeText& text, 
     if (!v) return std::nullopt;
     return (*v)[0];
   };
+  // CF decoding attributes are numbers; a text one would silently decode nothing.
+  for (const char* name : {"_FillValue", "missing_value", "valid_range", "valid_min", "valid_max",
+                           "scale_factor", "add_offset"}) {
+    if (!numbers(name)) {
+      if (const auto t = text(name))
+        throw InputError(where + ": attribute '" + name + "' is text ('" +
+                         (t->size() > 40 ? t->substr(0, 40) + "..." : *t) +
+                         "'); CF requires a number");
+    }
+  }
   if (auto m = numbers("missing_value"))
     dec.missing.insert(dec.missing.end(), m->begin(), m->end());
   if (auto r = numbers("valid_range"); r && r->size() >= 2) {

@@ -15,6 +15,9 @@ std::unique_ptr<FrameSource> openCsv(const std::string& path, const ReadOptions&
 // True when an HDF5 file carries netCDF-4 metadata (_NCProperties, or netCDF's dimension
 // bookkeeping attributes). Throws InputError when HDF5 cannot open it at all.
 bool isNetcdf4(const std::string& path);
+// Throws InputError when an HDF5 file keeps data outside itself (external raw storage, virtual
+// datasets, external or user-defined links). isNetcdf4 calls it on every HDF5 file.
+void refuseOutsideData(const std::string& path);
 
 // Classic/64-bit-offset/CDF5 files: netCDF reads missing bytes of a cut file as zeros, so the
 // header is parsed here and the file size compared with the data it describes. Throws

@@ -80,4 +80,13 @@ struct Frame {
 // Count of non-missing values.
 std::size_t countValid(const FieldView& f);
 
+// The limits within which every criterion's sums and lengths stay finite in double:
+//   |P| * cells < kMaxPressureSum (Pa), every axis's centres finite and strictly increasing,
+//   spacing in (0, kMaxSpacing] m.
+inline constexpr double kMaxPressureSum = 1e300;
+inline constexpr double kMaxSpacing = 1e100;
+// Throws InputError (one line, naming the axis or the largest value) when the frame is outside
+// those limits; the criteria call it before any sum, so no overflow yields a wrong number.
+void checkFieldLimits(const FieldView& f);
+
 }  // namespace liqcrit

@@ -152,6 +152,10 @@ std::vector<double> segmentLengths(const SurfaceProblem& p, int k) {
   return len;
 }
 
+// The arc-length search's per-start DPs make it quadratic in the row count: beyond this many cell
+// steps per Dinkelbach iteration (about 10 s on one core) it is refused with a message.
+constexpr double kArcWorkLimit = 4e9;
+
 // Arc-length (trapezoid) average of one surface; NaN-free, kImpassable through impassable cells.
 double arcAverage(const SurfaceProblem& p, const std::vector<int>& rows) {
   const std::size_t nx = p.nx, nz = p.nz;
@@ -242,8 +246,10 @@ void dinkelbach(const SurfaceProblem& p, SurfaceResult& r, std::vector<double>& 
   double lambda = arcAverage(p, r.rows);
   std::vector<int> rows;
   for (int it = 0; it < 200; ++it) {
+    rows.clear();
     arcParametric(p, lambda, rows, va, vb, back);
     ++r.iterations;
+    if (rows.size() != p.nx) break;  // no surface beats -inf: keep the start surface
     const double ratio = arcAverage(p, rows);
     if (!(ratio > lambda)) break;
     lambda = ratio;
@@ -413,6 +419,18 @@ void arcLength(GraphSurfaceSearch2D::Workspace& w, SurfaceResult& r) {
   r.algorithm = "dinkelbach+per-start-dp";
   // One column: the arc-length average is the cell value itself, so the projected optimum is it.
   if (p.nx == 1) return;
+  // Each Dinkelbach step is one DP per start row when periodic: Nz^2 Nx (2K + 1) cell steps.
+  const double starts = p.periodicX ? static_cast<double>(p.nz) : 1.0;
+  const double work =
+      starts * static_cast<double>(p.nz) * static_cast<double>(p.nx) * (2.0 * p.kxEff + 1.0);
+  if (work > kArcWorkLimit)
+    throw InputError("arc-length search: " + std::to_string(p.nz) + " rows x " +
+                     std::to_string(p.nx) + " columns (slope " + std::to_string(p.kxEff) +
+                     ") need about " + std::to_string(static_cast<long long>(work / 1e9)) +
+                     "e9 cell steps per iteration, above the limit of " +
+                     std::to_string(static_cast<long long>(kArcWorkLimit / 1e9)) +
+                     "e9 (about 10 s); the arc-length average is a diagnostic: use the "
+                     "projected surface (--criteria surface)");
   r.iterations = 0;
   dinkelbach(p, r, w.va, w.vb, w.back);
 }

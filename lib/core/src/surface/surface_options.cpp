@@ -48,6 +48,7 @@ void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfacePr
   const Grid& g = *f.grid;
   if (g.nz() == 0 || g.nx() == 0 || (g.rank() == 3 && g.ny() == 0))
     throw InputError("surface search: the grid has no cells");
+  checkFieldLimits(f);
   p.grid = &g;
   p.nz = g.nz();
   p.ny = g.ny();

@@ -1,0 +1,119 @@
+// Inputs that crashed liqcrit, read files it was not asked to read, or changed an answer
+// silently: each now gives one line and a non-zero exit (or, where the input is valid, the
+// right answer).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "run_command.hpp"
+
+namespace liqcrit::test {
+namespace {
+
+const std::string kExe = LIQCRIT_EXE;
+
+CommandResult liqcrit(const std::string& args, const std::filesystem::path& dir) {
+  return runShell(kExe + " " + args, dir);
+}
+
+void expectOneLineError(const CommandResult& r, const std::string& needle) {
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;  // 2: bad input (a signal gives -1 or 128+)
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "message lacks '" << needle << "': " << r.err;
+}
+
+// Overflowing sizes and values reached the arc-length search as an empty surface (segfault).
+TEST(Reliability, OverflowingSizesAndValuesAreRefused) {
+  auto d = scratchDir("overflow");
+  std::ofstream(d / "dx.csv") << "# units: Pa\n# sigma_n: 1\n# dx: 1e308 km\n1,2,3\n4,5,6\n";
+  std::ofstream(d / "tiny.csv") << "# units: Pa\n# sigma_n: 1\n# dz: 5e-324 mm\n1,2,3\n4,5,6\n";
+  std::ofstream(d / "big.csv") << "# units: Pa\n# sigma_n: 1\n1e308,1e308,1e308\n1e308,1,1\n";
+  expectOneLineError(liqcrit("analyze dx.csv --criteria all", d), "'1e308 km'");
+  expectOneLineError(liqcrit("analyze tiny.csv --criteria all", d), "'5e-324 mm'");
+  expectOneLineError(liqcrit("analyze big.csv --criteria all", d), "would overflow");
+  if (!havePython("netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  std::ofstream(d / "make.py")
+      << "import netCDF4, numpy as np\n"
+         "ds = netCDF4.Dataset('offset.nc', 'w')\n"
+         "ds.createDimension('z', 2); ds.createDimension('x', 3)\n"
+         "v = ds.createVariable('p', 'f8', ('z', 'x'))\n"
+         "v.units = 'Pa'; v.add_offset = 1e308; v.set_auto_scale(False)\n"
+         "v[:] = np.ones((2, 3)); ds.sigma_n = 1.0; ds.close()\n"
+         "ds = netCDF4.Dataset('textscale.nc', 'w')\n"
+         "ds.createDimension('z', 2); ds.createDimension('x', 3)\n"
+         "v = ds.createVariable('p', 'f8', ('z', 'x'))\n"
+         "v.units = 'Pa'; v.scale_factor = '0.1'; v.set_auto_scale(False)\n"
+         "v[:] = np.ones((2, 3)); ds.sigma_n = 1.0; ds.close()\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", d).exitCode, 0);
+  expectOneLineError(liqcrit("analyze offset.nc --criteria all", d), "would overflow");
+  expectOneLineError(liqcrit("analyze textscale.nc", d), "'scale_factor' is text");
+}
+
+TEST(Reliability, ArcLengthSearchIsBoundedOnHugeRowCounts) {
+  auto d = scratchDir("arc-rows");
+  {
+    std::ofstream f(d / "tall.csv");
+    f << "# units: Pa\n# sigma_n: 1\n";
+    for (int k = 0; k < 200000; ++k) f << (k % 7) << "," << (k % 5) << "," << (k % 3) << "\n";
+  }
+  expectOneLineError(liqcrit("analyze tall.csv --criteria arc -q", d), "arc-length search");
+  // The projected surface on the same map is fine (linear in rows for K = 1).
+  auto r = liqcrit("analyze tall.csv --criteria surface -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+TEST(Reliability, ThreadCountIsBoundedByTheMachine) {
+  auto d = scratchDir("threads");
+  expectOneLineError(
+      liqcrit("simulate " + sourceDir() + "/datasets/scenes/dry.ini --threads 100000", d),
+      "--threads 100000");
+  expectOneLineError(liqcrit("simulate " + sourceDir() + "/datasets/scenes/dry.ini --threads 0", d),
+                     "--threads 0");
+}
+
+// A typo in the first data row made it a header that was dropped (the verdict changed).
+TEST(Reliability, CsvTypoInTheFirstRowIsAnErrorAndBomIsAccepted) {
+  auto d = scratchDir("csv-typo");
+  std::ofstream(d / "typo.csv") << "# units: Pa\n# sigma_n: 3\n1,2.o,3\n4,5,6\n";
+  expectOneLineError(liqcrit("analyze typo.csv", d), "line 3, field 2 '2.o' is not a number");
+  std::ofstream(d / "header.csv") << "# units: Pa\n# sigma_n: 3\nx0,x1,x2\n1,2,3\n4,5,6\n";
+  auto r = liqcrit("analyze header.csv --json h.json", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  std::ofstream(d / "bom.csv") << "\xEF\xBB\xBF# units: Pa\n# sigma_n: 3\n1,2,3\n4,5,6\n";
+  r = liqcrit("analyze bom.csv --json b.json", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(slurp(d / "h.json").substr(slurp(d / "h.json").find("\"rank\"")),
+            slurp(d / "b.json").substr(slurp(d / "b.json").find("\"rank\"")));
+}
+
+// HDF5 external raw storage, virtual datasets and external links made the reader open files
+// the user never named (a crafted file printed the bytes of any local file).
+TEST(Reliability, Hdf5DataOutsideTheFileIsRefused) {
+  if (!havePython("h5py, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with h5py";
+  auto d = scratchDir("h5-external");
+  std::ofstream(d / "make.py")
+      << "import h5py, numpy as np\n"
+         "np.arange(12, dtype='<f8').tofile('secret.bin')\n"
+         "with h5py.File('external.h5', 'w') as f:\n"
+         "    ds = f.create_dataset('p', (3, 4), dtype='<f8', external=[('secret.bin', 0, 96)])\n"
+         "    ds.dims[0].label = 'z'; ds.dims[1].label = 'x'; ds.attrs['units'] = 'Pa'\n"
+         "    f.attrs['sigma_n'] = 1.0\n"
+         "with h5py.File('src.h5', 'w') as f:\n"
+         "    f['p'] = np.ones((3, 4))\n"
+         "with h5py.File('link.h5', 'w') as f:\n"
+         "    f['p'] = h5py.ExternalLink('src.h5', '/p')\n"
+         "    f.attrs['sigma_n'] = 1.0\n"
+         "layout = h5py.VirtualLayout(shape=(3, 4), dtype='f8')\n"
+         "layout[:] = h5py.VirtualSource('src.h5', 'p', shape=(3, 4))\n"
+         "with h5py.File('virtual.h5', 'w') as f:\n"
+         "    f.create_virtual_dataset('p', layout)\n"
+         "    f.attrs['sigma_n'] = 1.0\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", d).exitCode, 0);
+  expectOneLineError(liqcrit("analyze external.h5 --dims z,x", d), "external files");
+  expectOneLineError(liqcrit("analyze link.h5 --dims z,x", d), "external link");
+  expectOneLineError(liqcrit("analyze virtual.h5 --dims z,x", d), "virtual dataset");
+}
+
+}  // namespace
+}  // namespace liqcrit::test
