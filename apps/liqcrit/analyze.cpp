@@ -24,6 +24,7 @@
 #include "liqcrit/io/frames.hpp"
 #include "liqcrit/io/results_writer.hpp"
 #include "liqcrit/io/schema.hpp"
+#include "output_file.hpp"
 #include "output_paths.hpp"
 
 namespace po = boost::program_options;
@@ -351,6 +352,11 @@ int runAnalyze(int argc, char** argv) {
                                      {"--figure", opt.figure}})
     if (!path.empty()) checkOutputPath(option, path);
 
+  for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"--json", opt.json},
+                                     {"--out", opt.out},
+                                     {"--figure", opt.figure}})
+    refuseOverwritingInput(option, path, opt.input);
+
   io::ReadOptions ro;
   ro.variable = opt.variable;
   ro.dims = splitList(opt.dims);
@@ -380,15 +386,14 @@ int runAnalyze(int argc, char** argv) {
   for (std::size_t k = range.begin; k < range.end; ++k)
     sigmaNs.push_back(frameSigmaN(opt, *src, k));
 
-  std::ofstream jsonFile;
+  std::optional<OutputFile> jsonFile, ncFile, figureFile;
   std::ostream* jsonStream = nullptr;
   if (opt.json == "-") {
     jsonStream = &std::cout;
     opt.quiet = true;
   } else if (!opt.json.empty()) {
-    jsonFile.open(opt.json);
-    if (!jsonFile) throw InputError("--json " + opt.json + ": cannot open for writing");
-    jsonStream = &jsonFile;
+    jsonFile.emplace("--json", opt.json);
+    jsonStream = &jsonFile->stream();
   }
   std::unique_ptr<JsonWriter> js;
   if (jsonStream) {
@@ -419,7 +424,8 @@ int runAnalyze(int argc, char** argv) {
     wo.tolerance = opt.tolerance;
     wo.history = "liqcrit";
     for (int a = 0; a < argc; ++a) wo.history += std::string(" ") + argv[a];
-    nc = std::make_unique<io::ResultsWriter>(opt.out, grid, criteria, wo);
+    ncFile.emplace("--out", opt.out);
+    nc = std::make_unique<io::ResultsWriter>(ncFile->writePath(), grid, criteria, wo);
   }
 
   std::optional<Table> table;
@@ -444,10 +450,15 @@ int runAnalyze(int argc, char** argv) {
     CriterionContext ctx = base;
     ctx.sigmaN = r.sigmaN;
     r.records = evaluateCriteria(owned, view, ctx);
-    if (table) table->row(r);
+    if (table) {
+      table->row(r);
+      checkStdout();
+    }
     if (js) {
       writeJsonFrame(*js, grid, r);
       js->flush();
+      if (jsonFile) jsonFile->check();
+      if (opt.json == "-") checkStdout();
     }
     if (nc) nc->append({r.index, r.time, r.sigmaN}, r.records);
     const CriterionRecord* plane = r.find("planar");
@@ -464,17 +475,27 @@ int runAnalyze(int argc, char** argv) {
                    range.end - range.begin);
   }
   if (progress) std::fprintf(stderr, "\n");
-  if (table) table->summary();
+  if (table) {
+    table->summary();
+    checkStdout();
+  }
   if (js) {
     js->endArray();
     js->endObject();
     js->flush();
+    if (jsonFile) jsonFile->commit();
+    if (opt.json == "-") checkStdout();
   }
-  if (nc) nc->close();
+  if (nc) {
+    nc->close();
+    ncFile->commit();
+  }
   if (!opt.figure.empty() && figureReport) {
     FigureInput fi{&grid, FieldView{&grid, figureValues.data()}, &*figureReport, src->path(),
                    src->variable()};
-    writeFigureSvg(opt.figure, fi);
+    figureFile.emplace("--figure", opt.figure);
+    writeFigureSvg(figureFile->stream(), fi);
+    figureFile->commit();
   }
   return 0;
 }

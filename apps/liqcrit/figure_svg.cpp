@@ -520,9 +520,7 @@ void drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
 
 }  // namespace
 
-void writeFigureSvg(const std::string& path, const FigureInput& in) {
-  if (path.size() < 4 || path.substr(path.size() - 4) != ".svg")
-    throw InputError("--figure " + path + ": only .svg figures are written (name it FILE.svg)");
+void writeFigureSvg(std::ostream& out, const FigureInput& in) {
   const Scene s = makeScene(in);
   Layout L = makeLayout(s);
   const Mapper m{s, L};
@@ -548,11 +546,7 @@ void writeFigureSvg(const std::string& path, const FigureInput& in) {
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     << body.str() << "</svg>\n";
 
-  std::ofstream f(path);
-  if (!f) throw InputError("--figure " + path + ": cannot open for writing");
-  f << o.str();
-  f.close();
-  if (!f) throw InputError("--figure " + path + ": write failed");
+  out << o.str();
 }
 
 }  // namespace liqcrit::app

@@ -3,6 +3,7 @@
 // <P>_h(z) beside it. Plain SVG 1.1: opens in any browser, Inkscape or a LaTeX toolchain.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "frame_report.hpp"
@@ -18,7 +19,7 @@ struct FigureInput {
   std::string variable;  // variable name, for the title
 };
 
-// Throws InputError when `path` cannot be written or does not end in .svg.
-void writeFigureSvg(const std::string& path, const FigureInput& in);
+// Writes the SVG document to `out` (the caller checks the stream).
+void writeFigureSvg(std::ostream& out, const FigureInput& in);
 
 }  // namespace liqcrit::app

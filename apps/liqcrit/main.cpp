@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/frames.hpp"
 
 namespace {
 
@@ -22,6 +23,8 @@ void printUsage(std::ostream& os) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // analyze may read a run that `simulate` is still writing.
+  liqcrit::io::prepareLibraries(!(argc >= 2 && std::strcmp(argv[1], "analyze") == 0));
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     printUsage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,9 +24,22 @@
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "output_file.hpp"
 #include "output_paths.hpp"
 
 namespace liqcrit::app {
+
+namespace {
+// SIGINT / SIGTERM (a cluster's wall-time limit): stop at the next progress check, close the
+// run file cleanly and exit with 128 + the signal.
+volatile std::sig_atomic_t gStopSignal = 0;
+extern "C" void onStopSignal(int sig) {
+  gStopSignal = sig;
+}
+const char* signalName(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
+}
+}  // namespace
 
 namespace {
 
@@ -101,8 +115,10 @@ class Observer : public sim::ShearObserver {
   }
   bool progress(const sim::World& w, double t) override {
     progress_.update("shear", t, duration_, w.stepCount() - startSteps_, w.grainCount());
-    return true;
+    lastTime_ = t;
+    return gStopSignal == 0;
   }
+  double lastTime_ = 0.0;
   std::uint64_t startSteps_ = 0;
   double muSum_ = 0.0;
   std::size_t muCount_ = 0;
@@ -169,6 +185,8 @@ int runSimulate(int argc, char** argv) {
                        std::to_string(cores) + " (the cores of this machine)");
   }
   const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
+  refuseOverwritingInput("--out", out, scenePath);
+  if (!scene.grains.packing.empty()) refuseOverwritingInput("--out", out, scene.grains.packing);
   // Output paths before any work: a run must not fail at its end because it cannot write.
   if (!out.empty()) checkOutputPath("--out", out);
   if (!scene.output.packing.empty()) checkOutputPath("output.packing", scene.output.packing);
@@ -179,6 +197,8 @@ int runSimulate(int argc, char** argv) {
   wo.threads = threads;
   wo.profile = vm.count("profile") > 0;
   Progress progress(quiet);
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
   const Clock::time_point start = Clock::now();
 
   std::unique_ptr<sim::World> world;
@@ -216,6 +236,11 @@ int runSimulate(int argc, char** argv) {
       if (!os) throw InputError("output.packing " + scene.output.packing + ": cannot write");
     }
   }
+  if (gStopSignal) {
+    std::fprintf(stderr, "simulate: stopped by %s during the preparation; no run file written\n",
+                 signalName(gStopSignal));
+    return 128 + gStopSignal;
+  }
   std::unique_ptr<sim::FluidCoupling> fluidStage = sim::makeFluidStage(scene, *world);
   sim::FluidCoupling* fluid = fluidStage.get();
   if (fluid && !quiet) std::fprintf(stderr, "%s\n", sim::fluid::describeFluidStage(*fluid).c_str());
@@ -231,7 +256,18 @@ int runSimulate(int argc, char** argv) {
   const std::uint64_t steps = sim::shear(*world, obs);
   const double shearWall = std::chrono::duration<double>(Clock::now() - shearStart).count();
   progress.done();
+  if (gStopSignal && file)
+    file->writer().setAttribute("stopped_early", std::string(signalName(gStopSignal)) +
+                                                     " at shear time " +
+                                                     std::to_string(obs.lastTime_) + " s");
   if (file) file->close();
+  if (gStopSignal) {
+    std::fprintf(
+        stderr, "simulate: stopped by %s at shear time %.6g s%s\n", signalName(gStopSignal),
+        obs.lastTime_,
+        file ? (std::string("; ") + out + " closed with every record so far").c_str() : "");
+    return 128 + gStopSignal;
+  }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (!quiet) {
     std::fprintf(stderr,

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "run_command.hpp"
@@ -113,6 +115,78 @@ TEST(Reliability, Hdf5DataOutsideTheFileIsRefused) {
   expectOneLineError(liqcrit("analyze external.h5 --dims z,x", d), "external files");
   expectOneLineError(liqcrit("analyze link.h5 --dims z,x", d), "external link");
   expectOneLineError(liqcrit("analyze virtual.h5 --dims z,x", d), "virtual dataset");
+}
+
+// A full disk or a closed stdout gave exit 0 with a truncated result; --out segfaulted at exit.
+TEST(Reliability, FullDiskAndFullStdoutFailWithOneLine) {
+  auto d = scratchDir("full");
+  const std::string map = sourceDir() + "/datasets/maps/band_series.nc";
+  // The redirection inside sh -c, since runShell itself captures stdout.
+  auto r = runShell("sh -c '" + kExe + " analyze " + map + " > /dev/full'", d);
+  expectOneLineError(r, "stdout: write failed");
+  r = runShell("sh -c '" + kExe + " analyze " + map + " --json - > /dev/full'", d);
+  expectOneLineError(r, "stdout: write failed");
+  r = liqcrit("analyze " + map + " -q --json /dev/full", d);
+  expectOneLineError(r, "--json /dev/full: write failed");
+  // A small file system that fills up: no signal, no file under the final name.
+  const auto small = d / "small";
+  std::filesystem::create_directories(small);
+  if (std::system(
+          ("mount -t tmpfs -o size=64k tmpfs " + small.string() + " 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (not root?)";
+  r = liqcrit("analyze " + map + " -q --out small/r.nc", d);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(small / "r.nc"));
+  std::filesystem::remove(small / "r.nc.partial");
+  r = liqcrit("analyze " + map + " -q --json small/r.json", d);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(small / "r.json"));
+  EXPECT_EQ(std::system(("umount " + small.string()).c_str()), 0);
+}
+
+TEST(Reliability, AnOutputThatNamesAnInputIsRefused) {
+  auto d = scratchDir("overwrite");
+  std::ofstream(d / "in.csv") << "# units: Pa\n# sigma_n: 3\n1,2\n3,4\n";
+  const std::string before = slurp(d / "in.csv");
+  expectOneLineError(liqcrit("analyze in.csv --json in.csv", d), "is the input file");
+  expectOneLineError(liqcrit("analyze in.csv --out ./in.csv", d), "is the input file");
+  EXPECT_EQ(slurp(d / "in.csv"), before);
+  std::filesystem::copy(sourceDir() + "/datasets/scenes/dry.ini", d / "s.ini");
+  expectOneLineError(liqcrit("simulate s.ini --out s.ini", d), "is the input file");
+}
+
+// SIGTERM (a cluster's wall-time limit) closes the run file cleanly: every record so far, the
+// file marked complete and `stopped_early`, exit 128 + 15; analyze reads a run while it is being
+// written.
+TEST(Reliability, SigtermClosesTheRunFileAndRunsCanBeReadWhileWritten) {
+  auto d = scratchDir("sigterm");
+  const std::string scene = sourceDir() + "/datasets/scenes/drained.ini";
+  const std::string args =
+      " simulate " + scene +
+      " --set grains.columns=8 --set grains.rows=12 --set shear.compaction_max_time=0.005"
+      " --set shear.duration=50 --set output.frame_interval=0.002"
+      " --set output.grain_snapshots=false --out live.nc -q";
+  const std::string script = kExe + args + " 2>sim.err & pid=$!; " +
+                             "for i in $(seq 1 300); do sleep 0.1; " + kExe +
+                             " analyze live.nc --criteria planar -q --json live.json 2>an.err && "
+                             "break; done; kill -TERM $pid; wait $pid; echo $? > sim.rc";
+  runShell("bash -c '" + script + "'", d);
+  EXPECT_EQ(slurp(d / "sim.rc"), "143\n") << slurp(d / "sim.err");
+  EXPECT_NE(slurp(d / "sim.err").find("stopped by SIGTERM"), std::string::npos);
+  EXPECT_NE(slurp(d / "an.err").find("not marked complete"), std::string::npos)
+      << slurp(d / "an.err");
+  EXPECT_NE(slurp(d / "live.json").find("\"frames\""), std::string::npos);
+  auto r = liqcrit("analyze live.nc --criteria planar -q --json after.json", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("not marked complete"), std::string::npos) << r.err;
+  if (!havePython("netCDF4")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  auto p = runShell(
+      "/usr/bin/python3 -c \"import netCDF4; d = netCDF4.Dataset('live.nc'); "
+      "assert d.liqcrit_complete == 'yes' and d.stopped_early.startswith('SIGTERM'); "
+      "assert len(d['time']) > 0\"",
+      d);
+  EXPECT_EQ(p.exitCode, 0) << p.err;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // Anything else that is text is tried as a CSV grid; binary content is rejected.
 #include <array>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,13 @@ bool looksBinary(const std::vector<char>& head) {
 }
 
 }  // namespace
+
+void prepareLibraries(bool readsOnlyFinishedFiles) {
+  // HDF5 file locking refuses to open a file another process is writing (a run in progress):
+  // a reader turns it off for itself, so that a run's records can be analysed as they come.
+  if (!readsOnlyFinishedFiles) setenv("HDF5_USE_FILE_LOCKING", "FALSE", 0);
+  detail::prepareHdf5();
+}
 
 std::unique_ptr<FrameSource> openFrames(const std::string& path, const ReadOptions& options) {
   namespace fs = std::filesystem;

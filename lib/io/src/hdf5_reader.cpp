@@ -572,6 +572,13 @@ herr_t findOutsideData(hid_t group, const char* name, const H5L_info_t* info, vo
 
 }  // namespace
 
+void prepareHdf5() {
+  // No HDF5 atexit handler: after a failed write (a full disk) its clean-up at exit crashes
+  // inside libhdf5; liqcrit closes every file it writes itself.
+  H5dont_atexit();
+  silenceHdf5();
+}
+
 void refuseOutsideData(const std::string& path) {
   silenceHdf5();
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);

@@ -185,6 +185,10 @@ class NetcdfSource final : public LayoutSource {
     ncid_ = ncid;
     checkReadableSchema(path, nc_.text(ncid, NC_GLOBAL, "liqcrit_schema"),
                         nc_.number(ncid, NC_GLOBAL, "liqcrit_schema_version"));
+    if (nc_.text(ncid, NC_GLOBAL, "liqcrit_complete").value_or("yes") == "no")
+      warnings_.push_back(path +
+                          ": the file is not marked complete (still being written, or its writer "
+                          "stopped early); reading the frames it holds");
     locateVariable(options);
     describeDimensions(options);
     const std::string where = path + ": variable '" + variable_ + "'";

@@ -18,6 +18,8 @@ bool isNetcdf4(const std::string& path);
 // Throws InputError when an HDF5 file keeps data outside itself (external raw storage, virtual
 // datasets, external or user-defined links). isNetcdf4 calls it on every HDF5 file.
 void refuseOutsideData(const std::string& path);
+// Called once before any HDF5 or netCDF use (io::prepareLibraries).
+void prepareHdf5();
 
 // Classic/64-bit-offset/CDF5 files: netCDF reads missing bytes of a cut file as zeros, so the
 // header is parsed here and the file size compared with the data it describes. Throws

@@ -34,6 +34,8 @@ RunWriter::RunWriter(const std::string& path, const std::string& schema) : path_
   check(nc_put_att_text(ncid_, NC_GLOBAL, "Conventions", 6, "CF-1.8"), "Conventions");
   setAttribute("liqcrit_schema", schema);
   setAttribute("liqcrit_schema_version", static_cast<long long>(schemaVersion(schema)));
+  // "no" until close() completes: a killed or failed writer leaves that mark in the file.
+  setAttribute("liqcrit_complete", std::string("no"));
 }
 
 RunWriter::~RunWriter() {
@@ -183,6 +185,7 @@ void RunWriter::sync() {
 
 void RunWriter::close() {
   if (ncid_ < 0) return;
+  setAttribute("liqcrit_complete", std::string("yes"));
   const int status = nc_close(ncid_);
   ncid_ = -1;
   check(status, "close");

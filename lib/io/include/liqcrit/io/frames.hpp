@@ -54,6 +54,12 @@ class FrameSource {
   std::vector<std::string> warnings_;
 };
 
+// Call first in a program that reads or writes files through liqcrit (before any other HDF5 or
+// netCDF call): keeps libhdf5 from crashing at exit after a failed write, silences its stack
+// traces (liqcrit reports every error itself). A reader of runs in progress passes false: HDF5
+// file locking is then off for this process (HDF5_USE_FILE_LOCKING=FALSE unless already set).
+void prepareLibraries(bool readsOnlyFinishedFiles = true);
+
 // Opens a file by content (netCDF/HDF5 signature; otherwise CSV if it parses as a numeric grid).
 std::unique_ptr<FrameSource> openFrames(const std::string& path, const ReadOptions& options = {});
 

@@ -68,7 +68,7 @@ class RunWriter {
   void writeRecord(const std::string& var, std::size_t record, std::span<const double> values);
 
   void sync();   // flush to disk (nc_sync)
-  void close();  // idempotent
+  void close();  // idempotent; marks the file complete (liqcrit_complete = "yes") first
   const std::string& path() const { return path_; }
 
  private:
