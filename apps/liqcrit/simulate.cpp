@@ -46,12 +46,21 @@ namespace {
 namespace po = boost::program_options;
 using Clock = std::chrono::steady_clock;
 
+// A scene or packing file: a regular, non-empty file of at most 64 MiB (a device such as
+// /dev/zero would be read forever).
 std::string readText(const std::string& path, const char* what) {
+  namespace fs = std::filesystem;
+  const std::string head = std::string(what) + " " + path + ": ";
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(std::string(what) + " " + path + ": is a directory, not a file");
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(head + "no such file");
+  if (fs::is_directory(st)) throw InputError(head + "is a directory, not a file");
+  if (!fs::is_regular_file(st)) throw InputError(head + "is not a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size == 0) throw InputError(head + "is empty");
+  if (size > (std::uintmax_t{64} << 20)) throw InputError(head + "is larger than 64 MiB");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(std::string(what) + " " + path + ": cannot open");
+  if (!in) throw InputError(head + "cannot open");
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();

@@ -1,10 +1,14 @@
 // Scene keys: parsing (Boost.Program_options config syntax), formatting and validation.
 #include "liqcrit/sim/scene_def.hpp"
 
+#include <unistd.h>
 #include <boost/program_options.hpp>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -206,6 +210,8 @@ const std::vector<Key>& keys() {
                    [](SceneDef& s) -> bool& { return s.output.grain_snapshots; },
                    {{"true", true}, {"false", false}}),
       text("output.packing", [](SceneDef& s) -> std::string& { return s.output.packing; }),
+      real("limits.max_steps", [](SceneDef& s) -> double& { return s.limits.max_steps; }),
+      real("limits.max_memory", [](SceneDef& s) -> double& { return s.limits.max_memory; }),
   };
   return table;
 }
@@ -284,7 +290,12 @@ std::vector<std::string> validate(const SceneDef& s) {
   auto need = [&](bool ok, const std::string& key, const std::string& value, const char* why) {
     if (!ok) bad.push_back(key + " = " + value + ": " + why);
   };
-  auto r = formatReal;
+  // Messages show values to 6 significant digits (formatScene keeps every digit).
+  auto r = [](double v) {
+    std::ostringstream os;
+    os << std::setprecision(6) << v;
+    return os.str();
+  };
   const GrainsDef& g = s.grains;
   need(g.columns >= 3, "grains.columns", std::to_string(g.columns), "must be >= 3");
   need(g.rows >= 1, "grains.rows", std::to_string(g.rows), "must be >= 1");
@@ -334,6 +345,34 @@ std::vector<std::string> validate(const SceneDef& s) {
        "must be > 0");
   need(s.output.frame_interval >= 0.0, "output.frame_interval", r(s.output.frame_interval),
        "must be >= 0 (0: no frames)");
+  // Values that are finite but would overflow the dynamics or never finish.
+  need(std::abs(sh.velocity) <= 1e3, "shear.velocity", r(sh.velocity),
+       "must lie in [-1000, 1000] m/s (faster shear overflows the contact forces)");
+  need(c.tangential_damping_ratio <= 100.0, "contact.tangential_damping_ratio",
+       r(c.tangential_damping_ratio), "must be <= 100");
+  need(c.stiffness_number <= 1e9, "contact.stiffness_number", r(c.stiffness_number),
+       "must be <= 1e9");
+  need(sh.normal_stress <= 1e12, "shear.normal_stress", r(sh.normal_stress), "must be <= 1e12 Pa");
+  need(g.gravity <= 1e6, "grains.gravity", r(g.gravity), "must be <= 1e6 m/s^2");
+  need(g.diameter_max <= 1.0, "grains.diameter_max", r(g.diameter_max), "must be <= 1 m");
+  need(g.initial_spacing <= 10.0, "grains.initial_spacing", r(g.initial_spacing),
+       "must be <= 10 (a looser start only lengthens the compaction)");
+  need(s.walls.top_mass_scale >= 1e-3 && s.walls.top_mass_scale <= 1e6, "walls.top_mass_scale",
+       r(s.walls.top_mass_scale), "must lie in [1e-3, 1e6]");
+  need(s.limits.max_steps > 0.0, "limits.max_steps", r(s.limits.max_steps), "must be > 0");
+  need(s.limits.max_memory >= 0.0, "limits.max_memory", r(s.limits.max_memory),
+       "must be >= 0 (0: half of the physical memory)");
+  if (g.size_clip == SizeClip::kRedraw && g.diameter_sd > 0.0 && g.diameter_max >= g.diameter_min) {
+    // Redrawing loops until a draw of N(mean, sd) falls inside [min, max].
+    const auto phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+    const double inside = phi((g.diameter_max - g.diameter_mean) / g.diameter_sd) -
+                          phi((g.diameter_min - g.diameter_mean) / g.diameter_sd);
+    if (!(inside >= 1e-3))
+      bad.push_back("grains.diameter_sd = " + r(g.diameter_sd) + ": only a fraction " + r(inside) +
+                    " of the draws falls in [grains.diameter_min, " +
+                    "grains.diameter_max], so size_clip = redraw would never finish (use "
+                    "size_clip = clamp, a smaller sd or a wider window)");
+  }
   // The time step against the stability limit (only meaningful when the inputs are sane).
   if (bad.empty()) {
     const ContactScales sc = deriveScales(s);
@@ -353,8 +392,55 @@ std::vector<std::string> validate(const SceneDef& s) {
     if (g.columns * g.diameter_mean < 2.0 * cut)
       bad.push_back("grains.columns = " + std::to_string(g.columns) +
                     ": the layer is shorter than twice the neighbour cut-off");
+    const SceneCost cost = estimateCost(s);
+    if (!(cost.steps <= s.limits.max_steps))
+      bad.push_back("the scene needs about " + r(cost.steps) + " time steps of " +
+                    r(cost.timeStep) +
+                    " s (shear.compaction_max_time + shear.duration), above "
+                    "limits.max_steps = " +
+                    r(s.limits.max_steps) + " (raise it to run anyway)");
+    const double memory = s.limits.max_memory > 0.0 ? s.limits.max_memory : 0.5 * physicalMemory();
+    if (!(cost.memoryBytes <= memory))
+      bad.push_back("the scene needs about " + r(cost.memoryBytes / 1e9) + " GB (" +
+                    r(cost.grains) +
+                    " grains, neighbour cells, fluid grid), above limits."
+                    "max_memory = " +
+                    r(memory / 1e9) + " GB (" +
+                    (s.limits.max_memory > 0.0 ? "as set" : "half of this machine's memory") + ")");
   }
   return bad;
+}
+
+double physicalMemory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 8e9;
+}
+
+SceneCost estimateCost(const SceneDef& s) {
+  SceneCost c;
+  const GrainsDef& g = s.grains;
+  c.timeStep = deriveScales(s).timeStep;
+  const double compaction = s.grains.packing.empty() ? s.shear.compaction_max_time : 0.0;
+  c.steps = (compaction + s.shear.duration) / c.timeStep;
+  // The loose start (generateLoosePacking): lx = columns * diameter_mean, rows of lattice cells
+  // of pitch initial_spacing * diameter_max.
+  const double pitch = g.initial_spacing * g.diameter_max;
+  const double lx = static_cast<double>(g.columns) * g.diameter_mean;
+  const double free = static_cast<double>(g.columns) * static_cast<double>(g.rows);
+  const double perRow = std::max(1.0, std::floor(lx / pitch));
+  const double lz = (std::ceil(free / perRow) + 2.0) * pitch;
+  const double walls = 2.0 * lx / g.diameter_min;
+  c.grains = free + walls;
+  const double cut = g.diameter_max + s.contact.skin * g.diameter_mean;
+  const double cells = std::max(1.0, lx / cut) * std::max(1.0, lz / cut);
+  // Per grain: state, forces, contact history and neighbour pairs (about 1 KB); per neighbour
+  // cell a head index; per fluid cell about 60 doubles of fields and solver storage.
+  double bytes = 1024.0 * c.grains + 16.0 * cells;
+  if (s.fluid.model != FluidModel::kNone)
+    bytes +=
+        480.0 * std::max(1.0, lx / s.fluid.grid_spacing) * std::max(1.0, lz / s.fluid.grid_spacing);
+  c.memoryBytes = bytes;
+  return c;
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "../world_state.hpp"
@@ -49,8 +50,18 @@ bool needsNeighbourRebuild(const World::State& s) {
     const double dx = s.g.x[k] - s.g.x0[k], dz = s.g.z[k] - s.g.z0[k];
     maxD2 = std::max(maxD2, dx * dx + dz * dz);
   }
-  return 4.0 * maxD2 > s.skin * s.skin;
+  return !(4.0 * maxD2 <= s.skin * s.skin);  // NaN: rebuild, and the rebuild stops the run
 }
+
+namespace {
+[[noreturn]] void unstable(const World::State& s, std::size_t k) {
+  std::ostringstream os;
+  os << "the run became unstable at t = " << s.time << " s (step " << s.steps << "): grain "
+     << s.g.id[k] << " is at (x, z) = (" << s.g.x[k] << ", " << s.g.z[k]
+     << ") m (a time step too long for the contact stiffness, or a force that overflowed)";
+  throw std::runtime_error(os.str());
+}
+}  // namespace
 
 void rebuildNeighbours(World::State& s) {
   GrainArrays& g = s.g;
@@ -71,11 +82,16 @@ void rebuildNeighbours(World::State& s) {
   // 2. Wrap x into [0, lx) and lay the cell grid over the current extent.
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
   for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(g.x[k]) || !std::isfinite(g.z[k])) unstable(s, k);
     g.x[k] = wrapX(g.x[k], lx);
     zmin = std::min(zmin, g.z[k]);
     zmax = std::max(zmax, g.z[k]);
   }
   const double cut = 2.0 * s.maxRadius + s.skin;
+  if (!((zmax - zmin) / cut < 1e7))
+    throw std::runtime_error("the run became unstable at t = " + std::to_string(s.time) +
+                             " s (step " + std::to_string(s.steps) + "): the grains spread over " +
+                             std::to_string(zmax - zmin) + " m across the layer");
   const long ncx = std::max(1L, static_cast<long>(std::floor(lx / cut)));
   const double cw = lx / static_cast<double>(ncx);
   const long ncz = static_cast<long>(std::floor((zmax - zmin) / cut)) + 1;

@@ -71,13 +71,16 @@ void integratePositions(World::State& s) {
       a[k] += dt * w[k];
       const double ex = x[k] - x0[k], ez = z[k] - z0[k];
       const double d2 = ex * ex + ez * ez;
-      maxD2 = d2 > maxD2 ? d2 : maxD2;
+      // Sticky for NaN (a NaN position must trigger the rebuild, which stops the run).
+      maxD2 = (d2 > maxD2 || d2 != d2) ? d2 : maxD2;
     }
     blockMax[t] = maxD2;
   }
   s.freeMaxDisplacement2 = 0.0;
-  for (int t = 0; t < nt; ++t)
-    s.freeMaxDisplacement2 = std::max(s.freeMaxDisplacement2, blockMax[t]);
+  for (int t = 0; t < nt; ++t) {
+    const double b = blockMax[t];
+    if (b > s.freeMaxDisplacement2 || b != b) s.freeMaxDisplacement2 = b;
+  }
   // Top wall: half kick with last step's forces, then rigid drift of its grains.
   kickTopWall(s, h);
   s.top.vx = s.phase == Phase::kShear ? s.scene.shear.velocity : 0.0;

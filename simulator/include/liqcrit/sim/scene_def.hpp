@@ -143,6 +143,15 @@ struct OutputDef {
   std::string packing;
 };
 
+struct LimitsDef {
+  /// limits.max_steps: refuse scenes whose compaction plus shear would take more time steps
+  /// (estimated before anything is allocated). Raise it for long runs on purpose.
+  double max_steps = 1e9;
+  /// limits.max_memory (bytes): refuse scenes whose grains, neighbour cells and fluid grid are
+  /// estimated to need more (0: half of this machine's physical memory).
+  double max_memory = 0.0;
+};
+
 struct SceneDef {
   /// seed: the run's random seed (liqcrit::Rng streams: radii, positions, velocities, walls).
   std::uint64_t seed = 1;
@@ -152,7 +161,21 @@ struct SceneDef {
   ShearDef shear;
   FluidDef fluid;
   OutputDef output;
+  LimitsDef limits;
 };
+
+// What a scene will cost, estimated before anything is allocated (validate() refuses a scene
+// above its limits).
+struct SceneCost {
+  double steps = 0.0;         // compaction_max_time + duration, over the time step
+  double memoryBytes = 0.0;   // grains, neighbour cell list, fluid grid
+  double grains = 0.0;        // free + wall grains
+  double timeStep = 0.0;      // s
+};
+// Requires the scene's individual values to be valid (validate() calls it only then).
+SceneCost estimateCost(const SceneDef& scene);
+// This machine's physical memory (bytes).
+double physicalMemory();
 
 // Every problem with the scene, as one message each naming the key and value. Empty: valid.
 std::vector<std::string> validate(const SceneDef& scene);
