@@ -189,5 +189,31 @@ TEST(Reliability, SigtermClosesTheRunFileAndRunsCanBeReadWhileWritten) {
   EXPECT_EQ(p.exitCode, 0) << p.err;
 }
 
+TEST(Reliability, MessagesAreShortAndNanIsNan) {
+  auto d = scratchDir("messages");
+  std::ofstream(d / "u.csv") << "# units: " << std::string(300, 'k')
+                             << "\n# sigma_n: 1\n1,2\n3,4\n";
+  auto r = liqcrit("analyze u.csv", d);
+  expectOneLineError(r, "units 'kkk");
+  EXPECT_LT(r.err.size(), 250u) << r.err;
+  // A column with no valid cell: no admissible surface; the table says nan, not '-'.
+  std::ofstream(d / "m.csv") << "# units: Pa\n# sigma_n: 1\n1,nan,3\n4,nan,6\n";
+  r = liqcrit("analyze m.csv --criteria surface", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string row = r.out.substr(r.out.find("\n0 ") + 1);
+  EXPECT_NE(row.substr(0, row.find('\n')).find("nan"), std::string::npos) << r.out;
+  if (!havePython("netCDF4")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  // A small file that declares a huge dataset is refused before any allocation.
+  std::ofstream(d / "make.py")
+      << "import netCDF4\n"
+         "d = netCDF4.Dataset('huge.nc', 'w')\n"
+         "d.createDimension('z', 1000000); d.createDimension('x', 1000000)\n"
+         "v = d.createVariable('p', 'f4', ('z', 'x'), chunksizes=(1000, 1000), zlib=True)\n"
+         "v.units = 'Pa'; d.sigma_n = 1.0; d.close()\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", d).exitCode, 0);
+  ASSERT_LT(std::filesystem::file_size(d / "huge.nc"), 100000u);
+  expectOneLineError(liqcrit("analyze huge.nc", d), "larger than this machine can analyse");
+}
+
 }  // namespace
 }  // namespace liqcrit::test

@@ -1,5 +1,7 @@
 #include "reader_common.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -36,6 +38,10 @@ std::string trim(std::string_view s) {
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
   while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
   return std::string(s.substr(b, e - b));
+}
+
+std::string shortText(const std::string& s) {
+  return s.size() <= 40 ? s : s.substr(0, 37) + "...";
 }
 
 std::optional<bool> parseYesNo(std::string_view s) {
@@ -118,7 +124,7 @@ double lengthUnitFactor(const std::string& units, const std::string& where) {
   if (u == "um" || u == "\xc2\xb5m" || u == "micrometer" || u == "micrometre" || u == "micron" ||
       u == "microns")
     return 1e-6;
-  throw InputError(where + ": units '" + units +
+  throw InputError(where + ": units '" + shortText(units) +
                    "' are not a length unit liqcrit converts (m, mm, cm, dm, km, um)");
 }
 
@@ -133,7 +139,7 @@ double timeUnitFactor(const std::string& units, const std::string& where) {
   if (u == "min" || u == "mins" || u == "minute" || u == "minutes") return 60.0;
   if (u == "h" || u == "hr" || u == "hrs" || u == "hour" || u == "hours") return 3600.0;
   if (u == "d" || u == "day" || u == "days") return 86400.0;
-  throw InputError(where + ": units '" + units +
+  throw InputError(where + ": units '" + shortText(units) +
                    "' are not a time unit liqcrit converts (s, ms, us, min, h, d, or '<unit> "
                    "since <date>')");
 }
@@ -272,13 +278,26 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
                        (roles[d] == Role::Time ? "no frames" : "empty grid") + ")");
   }
 
-  // A corrupt header can claim absurd sizes; refuse before allocating (2^31 cells = 16 GiB).
+  // A small or corrupt file can declare absurd sizes; refuse before allocating. A frame costs
+  // about 32 bytes a cell (the stored values, the decoded frame, the criteria's workspaces), so
+  // the limit is a 32nd of the physical memory, and never above 2^31 cells.
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+  const double memory =
+      pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize) : 8e9;
+  const std::size_t maxCells =
+      static_cast<std::size_t>(std::min(static_cast<double>(std::size_t{1} << 31), memory / 32.0));
   std::size_t cells = 1;
   for (std::size_t d = 0; d < rank; ++d) {
     if (static_cast<int>(d) == timeDim_) continue;
-    if (lengths_[d] > (std::size_t{1} << 31) / cells)
-      throw InputError(where + ": one frame would have more than 2^31 cells (dimension '" +
-                       dims[d].name + "' has length " + std::to_string(lengths_[d]) + ")");
+    if (lengths_[d] > maxCells / cells) {
+      std::string shape;
+      for (std::size_t e = 0; e < rank; ++e)
+        if (static_cast<int>(e) != timeDim_)
+          shape += (shape.empty() ? "" : " x ") + std::to_string(lengths_[e]);
+      throw InputError(where + ": one frame of " + shape + " cells is larger than this machine " +
+                       "can analyse (at most " + std::to_string(maxCells) +
+                       " cells; a damaged header?)");
+    }
     cells *= lengths_[d];
   }
 

@@ -23,6 +23,8 @@ enum class Role { Time, Z, Y, X };
 const char* roleName(Role r);
 std::string lower(std::string_view s);
 std::string trim(std::string_view s);
+// `s` for a message: at most 40 characters ("..." marks a cut).
+std::string shortText(const std::string& s);
 // "yes"/"true"/"1" and "no"/"false"/"0" (any case, surrounding space ignored); nothing else.
 std::optional<bool> parseYesNo(std::string_view s);
 bool containsPressure(std::string_view s);

@@ -25,7 +25,8 @@ double pressureUnitFactor(const std::string& units, const std::string& where) {
   if (u == "dbar") return 1e4;               // oceanographic pressure
   if (u == "atm") return 101325.0;           // standard atmosphere
   if (u == "psi") return 6894.757293168361;  // lbf/in^2 (NIST SP 811)
-  throw InputError(where + ": units '" + units + "' are not a pressure unit liqcrit converts " +
+  throw InputError(where + ": units '" + detail::shortText(units) +
+                   "' are not a pressure unit liqcrit converts " +
                    "(Pa, hPa, kPa, MPa, GPa, mbar, bar, dbar, atm, psi)");
 }
 
