@@ -10,6 +10,15 @@ if(LIQCRIT_SANITIZE)
   target_link_options(liqcrit_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(LIQCRIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LIQCRIT_FUZZ needs clang (libFuzzer): use the `fuzz` preset")
+  endif()
+  # Coverage instrumentation for every liqcrit target; the fuzz targets add the driver.
+  target_compile_options(liqcrit_flags INTERFACE -fsanitize=fuzzer-no-link)
+  target_link_options(liqcrit_flags INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+
 function(liqcrit_setup_target target)
   target_link_libraries(${target} PRIVATE liqcrit_flags)
 endfunction()

@@ -18,6 +18,7 @@
 #include "figure_svg.hpp"
 #include "frame_report.hpp"
 #include "frame_selection.hpp"
+#include "isolate.hpp"
 #include "json_writer.hpp"
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
@@ -63,6 +64,8 @@ struct AnalyzeOptions {
   bool decide = false;
   double tolerance = kDefaultTolerance;
   std::optional<std::string> units;
+  bool isolate = false;
+  IsolateLimits limits;
 };
 
 SurfaceOptions surfaceOptions(const AnalyzeOptions& opt) {
@@ -321,7 +324,10 @@ int runAnalyze(int argc, char** argv) {
     ("out", po::value(&opt.out), "write every criterion's record per frame as CF netCDF-4 to FILE.nc")
     ("figure", po::value(&opt.figure), "draw one frame (map, sigma_n contour, best plane and surface, profile) to FILE.svg")
     ("figure-frame", po::value(&figureFrame), "frame drawn by --figure (default: the frame with the highest planar margin)")
-    ("quiet,q", po::bool_switch(&opt.quiet), "no table on stdout");
+    ("quiet,q", po::bool_switch(&opt.quiet), "no table on stdout")
+    ("isolate", po::bool_switch(&opt.isolate), "read and analyse in a child process with a time and memory limit (for services handling untrusted files: a crash or hang in a library becomes a one-line error)")
+    ("isolate-seconds", po::value(&opt.limits.seconds)->default_value(600.0), "--isolate: wall-clock limit (s)")
+    ("isolate-memory", po::value(&opt.limits.bytes)->default_value(0.0), "--isolate: address-space limit in bytes (0: half the physical memory)");
   // clang-format on
   const po::variables_map vm = parseCommandLine(argc, argv, visible, "input", opt.input, "analyze");
   if (vm.count("help")) {
@@ -356,6 +362,14 @@ int runAnalyze(int argc, char** argv) {
                                      {"--out", opt.out},
                                      {"--figure", opt.figure}})
     refuseOverwritingInput(option, path, opt.input);
+
+  if (opt.isolate) {
+    if (!(opt.limits.seconds > 0.0 && opt.limits.seconds < 1e7))
+      throw InputError("--isolate-seconds: expected a positive number of seconds");
+    if (!(opt.limits.bytes >= 0.0)) throw InputError("--isolate-memory: expected bytes >= 0");
+    const int code = forkIsolated(opt.limits, opt.input);
+    if (code >= 0) return code;  // the parent: the child did the work
+  }
 
   io::ReadOptions ro;
   ro.variable = opt.variable;

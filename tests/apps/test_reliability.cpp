@@ -215,5 +215,28 @@ TEST(Reliability, MessagesAreShortAndNanIsNan) {
   expectOneLineError(liqcrit("analyze huge.nc", d), "larger than this machine can analyse");
 }
 
+// --isolate: the same results from a child process; its limits turn exhaustion into one line.
+TEST(Reliability, IsolateGivesTheSameResultsAndEnforcesItsLimits) {
+  auto d = scratchDir("isolate");
+  const std::string map = sourceDir() + "/datasets/maps/band_series.nc";
+  ASSERT_EQ(liqcrit("analyze " + map + " -q --json plain.json", d).exitCode, 0);
+  auto r = liqcrit("analyze " + map + " -q --isolate --json isolated.json", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(slurp(d / "plain.json"), slurp(d / "isolated.json"));
+  {
+    std::ofstream f(d / "big.csv");
+    f << "# units: Pa\n# sigma_n: 1\n";
+    for (int k = 0; k < 1500; ++k) {
+      for (int i = 0; i < 1500; ++i) f << (i ? "," : "") << ((k * 7 + i * 13) % 101);
+      f << "\n";
+    }
+  }
+  r = liqcrit("analyze big.csv -q --isolate --isolate-memory 100000000", d);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  expectOneLineError(liqcrit("analyze big.csv --isolate --isolate-seconds -1", d),
+                     "--isolate-seconds");
+}
+
 }  // namespace
 }  // namespace liqcrit::test

@@ -304,11 +304,13 @@ struct GraphSurfaceSearch2D::Workspace {
         const double* v = p.column(forward ? step : nx - 1 - step);
         const double* a = fa.data() + k;
         double* b = fb.data() + k;
+        // Signed indices: a[z - d] reads the padding below row 0 (an unsigned z - d would wrap).
+        const auto n = static_cast<std::ptrdiff_t>(nz);
         if (k == 1) {
-          for (std::size_t z = 0; z < nz; ++z)
+          for (std::ptrdiff_t z = 0; z < n; ++z)
             b[z] = v[z] + std::max(std::max(a[z - 1], a[z]), a[z + 1]);
         } else {
-          for (std::size_t z = 0; z < nz; ++z) {
+          for (std::ptrdiff_t z = 0; z < n; ++z) {
             double m = a[z];
             for (int d = 1; d <= k; ++d) m = std::max(m, std::max(a[z - d], a[z + d]));
             b[z] = v[z] + m;

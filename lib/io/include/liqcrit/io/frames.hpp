@@ -22,6 +22,8 @@ struct ReadOptions {
   std::vector<std::string> dims;     // explicit dimension roles, e.g. {"time","z","x"} (HDF5)
   std::optional<bool> periodic;      // override: periodic in x (and y); default yes
   std::optional<std::string> units;  // override of the pressure units (Pa, kPa, MPa, bar, ...)
+  std::size_t maxFrameCells = 0;     // refuse larger frames (0: a 32nd of the physical memory
+                                     // over 32 bytes a cell, at most 2^31)
 };
 
 class FrameSource {

@@ -1,0 +1,81 @@
+// libFuzzer target for one reader (LIQCRIT_FUZZ_EXTENSION: csv, nc or h5): the input bytes are
+// written to a file, opened by content detection, and every frame (up to 4) goes through the
+// whole criteria list. A clean InputError is the expected outcome for a bad file; anything
+// else (a crash, a sanitizer report, another exception, a hang) is a finding.
+//   build: cmake --preset fuzz && cmake --build --preset fuzz;  run: scripts/fuzz.sh
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "liqcrit/criteria.hpp"
+#include "liqcrit/error.hpp"
+#include "liqcrit/io/frames.hpp"
+
+#ifndef LIQCRIT_FUZZ_EXTENSION
+#define LIQCRIT_FUZZ_EXTENSION "bin"
+#endif
+
+namespace {
+
+const std::string& scratchPath() {
+  static const std::string p =
+      "/tmp/liqcrit-fuzz-" + std::to_string(::getpid()) + "." + LIQCRIT_FUZZ_EXTENSION;
+  return p;
+}
+
+void analyse(const std::string& path) {
+  using namespace liqcrit;
+  io::ReadOptions ro;
+  ro.maxFrameCells = 1u << 20;  // the fuzzer's memory limit, not the machine's
+  auto src = io::openFrames(path, ro);
+  const Grid& grid = src->grid();
+  CriteriaOptions co;
+  auto criteria = makeCriteria(selectCriteria("all", grid.rank()), grid, co);
+  const std::size_t frames = std::min<std::size_t>(src->frameCount(), 4);
+  for (std::size_t k = 0; k < frames; ++k) {
+    Frame f = src->read(k);
+    if (countValid(f.view(grid)) == 0) continue;
+    CriterionContext c;
+    c.sigmaN = !src->sigmaN().empty() && src->sigmaN()[0] > 0 ? src->sigmaN()[0] : 1e6;
+    evaluateCriteria(criteria, f.view(grid), c);
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  liqcrit::io::prepareLibraries();
+  return 0;
+}
+
+namespace {
+// Printed when the fuzzer exits: how many inputs ended in a clean one-line error.
+struct Tally {
+  unsigned long long inputs = 0, cleanErrors = 0;
+  ~Tally() {
+    std::fprintf(stderr, "liqcrit fuzz: %llu inputs, %llu clean errors, %llu accepted\n", inputs,
+                 cleanErrors, inputs - cleanErrors);
+  }
+} gTally;
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  ++gTally.inputs;
+  const std::string& path = scratchPath();
+  if (FILE* f = std::fopen(path.c_str(), "wb")) {
+    if (size > 0) std::fwrite(data, 1, size, f);
+    std::fclose(f);
+  } else {
+    return 0;
+  }
+  try {
+    analyse(path);
+  } catch (const liqcrit::InputError&) {
+    ++gTally.cleanErrors;
+    // the contract: a one-line error for a bad file
+  }
+  return 0;
+}
