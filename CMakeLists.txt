@@ -9,6 +9,7 @@ option(LIQCRIT_BUILD_BENCH "Build the benchmarks" ON)
 option(LIQCRIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LIQCRIT_WERROR "Treat warnings as errors" OFF)
 option(LIQCRIT_FUZZ "Build the libFuzzer targets (tests/fuzz; clang)" OFF)
+option(LIQCRIT_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +20,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/Warnings.cmake)
+# The Python extension links the static libraries: they must be position independent.
+if(LIQCRIT_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -27,6 +32,9 @@ if(LIQCRIT_BUILD_SIMULATOR)
   add_subdirectory(simulator)
 endif()
 add_subdirectory(apps)
+if(LIQCRIT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(LIQCRIT_BUILD_TESTS)
   enable_testing()

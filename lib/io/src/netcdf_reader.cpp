@@ -515,7 +515,9 @@ void checkClassicSize(const std::string& path) {
   const int w = version == 5 ? 8 : 4;    // counts and lengths
   const int off = version == 1 ? 4 : 8;  // begin offsets
   const std::uint64_t numrecs = h.get(w);
-  if (numrecs == (w == 8 ? ~0ull : 0xffffffffull)) return;  // streaming: size unknown
+  // Streaming files do not know their record count: the header is still checked (a damaged
+  // name length makes libnetcdf allocate it whole), the file size is not.
+  const bool streaming = numrecs == (w == 8 ? ~0ull : 0xffffffffull);
   // A header that runs past the end of the file, or holds impossible values, is corrupt; only
   // judged when the whole file was read (a header beyond 16 MiB is left to netCDF).
   const bool whole = keep == fileSize;
@@ -580,6 +582,7 @@ void checkClassicSize(const std::string& path) {
     }
   }
   if (!h.ok) return corrupt("header runs past the end of the file");
+  if (streaming) return;
   std::uint64_t recsize = 0;
   int recordVars = 0;
   for (const Var& v : vars) {

@@ -75,6 +75,58 @@ std::string flagMeaning(const std::string& category) {
   return s;
 }
 
+std::vector<ResultsVariable> resultsVariables(const Grid& grid,
+                                              const std::vector<const Criterion*>& criteria) {
+  std::vector<ResultsVariable> out;
+  for (std::size_t ci = 0; ci < criteria.size(); ++ci) {
+    const Criterion* c = criteria[ci];
+    const std::string& n = c->name();
+    const auto add = [&](VariableSpec spec, int field, std::vector<int> flags = {}) {
+      out.push_back({std::move(spec), ci, field, std::move(flags)});
+    };
+    add(frameVariable(n + "_best_average", {"frame"}, "Pa", c->longName()), -1);
+    add(frameVariable(n + "_margin", {"frame"}, "1", n + ": (best_average - sigma_n) / sigma_n"),
+        -2);
+    add(frameVariable(n + "_effective_stress", {"frame"}, "Pa", n + ": sigma_n - best_average"),
+        -3);
+    VariableSpec liq = frameVariable(n + "_liquefied", {"frame"}, "",
+                                     n + ": 1 when sigma_n - best_average <= tolerance sigma_n");
+    liq.type = VarType::kByte;
+    liq.integerFill = -1;
+    liq.attributes.push_back({"flag_meanings", "no yes"});
+    add(liq, -4, {0, 1});
+    const auto& fields = c->fields();
+    for (std::size_t fi = 0; fi < fields.size(); ++fi) {
+      const FieldSpec& f = fields[fi];
+      if (!applies(f, grid)) continue;
+      VariableSpec v =
+          frameVariable(n + "_" + f.name, fieldDims(f.shape, grid), f.units, n + ": " + f.longName);
+      if (f.kind == FieldKind::kInteger) {
+        v.type = VarType::kInt;
+        v.integerFill = -1;
+      } else if (f.kind == FieldKind::kFlag || f.kind == FieldKind::kCategory) {
+        v.type = VarType::kByte;
+        v.integerFill = -1;
+      }
+      std::vector<int> values;
+      if (f.kind == FieldKind::kFlag) {
+        v.attributes.push_back({"flag_meanings", "no yes"});
+        values = {0, 1};
+      } else if (f.kind == FieldKind::kCategory) {
+        std::string meanings;
+        for (std::size_t q = 0; q < f.categories.size(); ++q) {
+          if (q) meanings.push_back(' ');
+          meanings.append(flagMeaning(f.categories[q]));
+          values.push_back(static_cast<int>(q));
+        }
+        v.attributes.push_back({"flag_meanings", meanings});
+      }
+      add(v, static_cast<int>(fi), values);
+    }
+  }
+  return out;
+}
+
 ResultsWriter::ResultsWriter(const std::string& path, const Grid& grid,
                              const std::vector<const Criterion*>& criteria,
                              const ResultsWriterOptions& options)
@@ -108,49 +160,9 @@ ResultsWriter::ResultsWriter(const std::string& path, const Grid& grid,
   w.addVariable(time);
   w.addVariable(frameVariable("sigma_n", {"frame"}, "Pa", "applied normal stress"));
 
-  for (const Criterion* c : criteria) {
-    const std::string& n = c->name();
-    VariableSpec best = frameVariable(n + "_best_average", {"frame"}, "Pa", c->longName());
-    w.addVariable(best);
-    w.addVariable(
-        frameVariable(n + "_margin", {"frame"}, "1", n + ": (best_average - sigma_n) / sigma_n"));
-    w.addVariable(
-        frameVariable(n + "_effective_stress", {"frame"}, "Pa", n + ": sigma_n - best_average"));
-    VariableSpec liq = frameVariable(n + "_liquefied", {"frame"}, "",
-                                     n + ": 1 when sigma_n - best_average <= tolerance sigma_n");
-    liq.type = VarType::kByte;
-    liq.integerFill = -1;
-    liq.attributes.push_back({"flag_meanings", "no yes"});
-    w.addVariable(liq);
-    const int flags[2] = {0, 1};
-    w.setVariableAttribute(liq.name, "flag_values", std::span<const int>(flags, 2));
-    for (const FieldSpec& f : c->fields()) {
-      if (!applies(f, grid)) continue;
-      VariableSpec v =
-          frameVariable(n + "_" + f.name, fieldDims(f.shape, grid), f.units, n + ": " + f.longName);
-      if (f.kind == FieldKind::kInteger) {
-        v.type = VarType::kInt;
-        v.integerFill = -1;
-      } else if (f.kind == FieldKind::kFlag || f.kind == FieldKind::kCategory) {
-        v.type = VarType::kByte;
-        v.integerFill = -1;
-      }
-      std::vector<int> values;
-      if (f.kind == FieldKind::kFlag) {
-        v.attributes.push_back({"flag_meanings", "no yes"});
-        values = {0, 1};
-      } else if (f.kind == FieldKind::kCategory) {
-        std::string meanings;
-        for (std::size_t q = 0; q < f.categories.size(); ++q) {
-          if (q) meanings.push_back(' ');
-          meanings.append(flagMeaning(f.categories[q]));
-          values.push_back(static_cast<int>(q));
-        }
-        v.attributes.push_back({"flag_meanings", meanings});
-      }
-      w.addVariable(v);
-      if (!values.empty()) w.setVariableAttribute(v.name, "flag_values", values);
-    }
+  for (const ResultsVariable& v : resultsVariables(grid, criteria)) {
+    w.addVariable(v.spec);
+    if (!v.flagValues.empty()) w.setVariableAttribute(v.spec.name, "flag_values", v.flagValues);
   }
   w.setAttribute("title", std::string("liqcrit analyze results"));
   w.setAttribute("tolerance", options.tolerance);

@@ -27,7 +27,9 @@
 #include <lemon/smart_graph.h>
 // Boost.Graph's edge iterators trip GCC 12's -Wmaybe-uninitialized (a known false positive in
 // adj_list_edge_iterator.hpp); silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 #include <boost/graph/push_relabel_max_flow.hpp>

@@ -22,6 +22,7 @@
 
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/field.hpp"
+#include "liqcrit/io/run_writer.hpp"
 
 namespace liqcrit::io {
 
@@ -39,6 +40,20 @@ struct FrameHeader {
   std::optional<double> time;  // s
   double sigmaN = kMissing;    // Pa
 };
+
+// One per-frame variable of a criterion in the results schema: its netCDF definition, which
+// criterion (index into the list) and which part of its record (field index >= 0, or -1 best,
+// -2 margin, -3 effective stress, -4 liquefied) it holds, and its CF flag_values.
+struct ResultsVariable {
+  VariableSpec spec;
+  std::size_t criterion = 0;
+  int field = -1;
+  std::vector<int> flagValues;
+};
+// The criteria's variables of the results schema, in file order (the writer and the Python
+// module build from this one table).
+std::vector<ResultsVariable> resultsVariables(const Grid& grid,
+                                              const std::vector<const Criterion*>& criteria);
 
 // The CF flag_meanings word for a category name (CF allows letters, digits, '_', '.', '-').
 std::string flagMeaning(const std::string& category);

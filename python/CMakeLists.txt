@@ -1,0 +1,28 @@
+# The Python module `liqcrit` (pybind11): the package python/liqcrit plus the extension
+# _liqcrit, laid out under <build>/python so that PYTHONPATH=<build>/python imports it, and
+# installed by `cmake --install` into the interpreter's site-packages (or LIQCRIT_PYTHON_DIR).
+# Debian's interpreter (its numpy, xarray, dask and pytest are the ones the set-up installs).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+set(LIQCRIT_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter of the Python module")
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(_liqcrit NO_EXTRAS src/module.cpp)
+target_link_libraries(_liqcrit PRIVATE liqcrit::io liqcrit::criteria liqcrit::core)
+liqcrit_setup_target(_liqcrit)
+set(LIQCRIT_PY_BUILD ${CMAKE_BINARY_DIR}/python/liqcrit)
+set_target_properties(_liqcrit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LIQCRIT_PY_BUILD})
+add_custom_command(OUTPUT ${LIQCRIT_PY_BUILD}/__init__.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/liqcrit/__init__.py
+          ${LIQCRIT_PY_BUILD}/__init__.py
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/liqcrit/__init__.py)
+add_custom_target(liqcrit_python_package ALL DEPENDS ${LIQCRIT_PY_BUILD}/__init__.py)
+add_dependencies(_liqcrit liqcrit_python_package)
+if(NOT LIQCRIT_PYTHON_DIR)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                  "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '${CMAKE_INSTALL_PREFIX}', 'base': '${CMAKE_INSTALL_PREFIX}'}))"
+                  OUTPUT_VARIABLE LIQCRIT_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+install(TARGETS _liqcrit LIBRARY DESTINATION ${LIQCRIT_PYTHON_DIR}/liqcrit)
+install(FILES liqcrit/__init__.py DESTINATION ${LIQCRIT_PYTHON_DIR}/liqcrit)

@@ -1,0 +1,512 @@
+"""liqcrit: when has a granular layer with heterogeneous pore pressure lost its strength?
+
+The layer liquefies when a continuous surface separating its two boundaries carries an average
+pore pressure at least equal to the applied normal stress sigma_n. This package runs liqcrit's
+criteria (the same C++ code as ``liqcrit analyze``) on numpy arrays, xarray objects and files:
+
+    import liqcrit
+    ds = liqcrit.analyze("run.nc")                   # an xarray.Dataset, as ``analyze --out``
+    rec = liqcrit.surface(p2d, sigma_n=2.4e6, spacing=(0.002, 0.002))
+    run = liqcrit.open_run("run.nc")                 # a simulator run as an xarray.Dataset
+
+Every criterion gives, per frame, ``best_average`` (Pa), ``margin`` = (best - sigma_n) / sigma_n,
+``effective_stress`` = sigma_n - best (Pa), ``liquefied`` (sigma_n - best <= tolerance sigma_n)
+and its geometry. Errors raise ValueError with the command line's one-line messages.
+Tutorial: docs/python.md.
+"""
+
+import os
+import subprocess
+import warnings
+
+import numpy as np
+
+from . import _liqcrit
+
+__all__ = ["analyze", "planar", "surface", "open_run", "simulate", "criteria", "DEFAULT_TOLERANCE"]
+
+DEFAULT_TOLERANCE = _liqcrit.default_tolerance
+
+# Dimension names read as each role, as the file readers do (docs/io.md "Frames and axes").
+_ROLE_NAMES = {
+    "time": {"time", "t", "times", "frame", "frames", "record", "rec", "nt", "step", "steps",
+             "snapshot", "snapshots", "frame_time"},
+    "z": {"z", "zc", "z_c", "nz", "height", "depth", "level", "lev", "row", "rows", "layer",
+          "z_centre", "z_center", "zdim", "z_dim"},
+    "y": {"y", "yc", "y_c", "ny", "y_centre", "y_center", "ydim", "y_dim"},
+    "x": {"x", "xc", "x_c", "nx", "col", "cols", "column", "columns", "x_centre", "x_center",
+          "xdim", "x_dim"},
+}
+_LENGTH = {"": 1.0, "m": 1.0, "meter": 1.0, "meters": 1.0, "metre": 1.0, "metres": 1.0,
+           "mm": 1e-3, "cm": 1e-2, "km": 1e3, "um": 1e-6, "micron": 1e-6}
+
+
+def criteria():
+    """The criteria liqcrit knows: a list of dicts (name, summary, rank, always, default)."""
+    return _liqcrit._criteria_table()
+
+
+def _role(name, coord):
+    if coord is not None:
+        axis = str(coord.attrs.get("axis", "")).lower()
+        if axis in ("x", "y", "z"):
+            return axis
+        if axis == "t":
+            return "time"
+        sn = str(coord.attrs.get("standard_name", "")).lower()
+        if sn == "time":
+            return "time"
+        if sn in ("height", "depth", "altitude") or sn.startswith(("height_above", "depth_below")):
+            return "z"
+    n = str(name).strip().lower()
+    for role, names in _ROLE_NAMES.items():
+        if n in names:
+            return role
+    return None
+
+
+def _length_factor(units, where):
+    u = str(units).strip()
+    if u in _LENGTH:
+        return _LENGTH[u]
+    raise ValueError(f"{where}: units '{u[:40]}' are not a length unit liqcrit converts "
+                     "(m, mm, cm, km, um)")
+
+
+def _sigma_from_attrs(attrs, where):
+    if "sigma_n" not in attrs:
+        return None
+    v = attrs["sigma_n"]
+    if isinstance(v, str):
+        return _liqcrit._parse_pressure(v)
+    factor = _liqcrit._pressure_factor(str(attrs.get("sigma_n_units", "")))
+    return np.asarray(v, dtype=float) * factor
+
+
+def _from_dataarray(da, dims, units, periodic):
+    """Frames of a DataArray: (values (nt, nz, [ny,] nx), axes, times, sigma_n, ...)."""
+    name = da.name if da.name is not None else "values"
+    where = f"DataArray '{name}'"
+    roles = {}
+    if dims is not None:
+        dims = list(dims)
+        if len(dims) != da.ndim:
+            raise ValueError(f"{where} has {da.ndim} dimensions but {len(dims)} dimension roles "
+                             f"were given ({', '.join(dims)})")
+        for d, r in zip(da.dims, dims):
+            r = {"t": "time", "frame": "time"}.get(r.lower(), r.lower())
+            if r not in ("time", "z", "y", "x"):
+                raise ValueError(f"dims: '{r}' is not time, z, y or x")
+            roles[r] = d
+    else:
+        for d in da.dims:
+            r = _role(d, da.coords[d] if d in da.coords else None)
+            if r is None:
+                raise ValueError(f"{where}: dimension '{d}' is not recognised as time, z, y or x "
+                                 "(rename it, give its coordinate an axis attribute, or pass "
+                                 "dims=...)")
+            if r in roles:
+                raise ValueError(f"{where}: dimensions '{roles[r]}' and '{d}' both read as {r}")
+            roles[r] = d
+    if "z" not in roles or "x" not in roles:
+        raise ValueError(f"{where}: dimensions ({', '.join(map(str, da.dims))}) do not include "
+                         "both z and x")
+    order = [roles[r] for r in ("time", "z", "y", "x") if r in roles]
+    da = da.transpose(*order)
+    if "time" not in roles:
+        da = da.expand_dims("__frame__")
+    axes, flips = {}, []
+    for r in ("z", "y", "x"):
+        if r not in roles:
+            continue
+        d = roles[r]
+        if d in da.coords:
+            c = da.coords[d]
+            f = _length_factor(c.attrs.get("units", ""), f"{where}: coordinate '{d}'")
+            positive = str(c.attrs.get("positive", "")).strip().lower()
+            depth = str(d).lower() == "depth" or str(c.attrs.get("standard_name", "")).lower() \
+                .startswith("depth")
+            if r == "z" and (positive == "down" or (positive == "" and depth)):
+                f = -f
+            v = np.asarray(c.values, dtype=float) * f
+        else:
+            v = np.arange(da.sizes[d], dtype=float) + 0.5
+        if v.size > 1 and np.all(np.diff(v) < 0):
+            v = v[::-1]
+            flips.append(order.index(d) + (0 if "time" in roles else 1))
+        axes[r] = np.ascontiguousarray(v)
+    values = da.data
+    if hasattr(values, "compute"):
+        values = values.compute()
+    values = np.asarray(values)
+    for axis in flips:
+        values = np.flip(values, axis=axis)
+    # Units of the pressure: the override, else the attribute, else Pa with a warning.
+    if units is not None:
+        factor = _liqcrit._pressure_factor(units)
+    elif str(da.attrs.get("units", "")).strip():
+        factor = _liqcrit._pressure_factor(str(da.attrs["units"]))
+    else:
+        warnings.warn(f"{where} has no units; read as Pa (give units= to override)",
+                      stacklevel=3)
+        factor = 1.0
+    if factor != 1.0:
+        values = values * factor
+    if values.dtype != np.float64 or not values.flags.c_contiguous:
+        values = np.ascontiguousarray(values, dtype=np.float64)
+    nt = values.shape[0]
+    if "time" in roles and roles["time"] in da.coords:
+        t = da.coords[roles["time"]].values
+        if np.issubdtype(t.dtype, np.datetime64):
+            t = (t - t[0]) / np.timedelta64(1, "s")
+        times, has_time = np.asarray(t, dtype=float), True
+    else:
+        times, has_time = np.full(nt, np.nan), False
+    sig = None
+    if "sigma_n" in da.coords:
+        sig = np.broadcast_to(np.asarray(da.coords["sigma_n"].values, dtype=float), (nt,))
+    else:
+        s = _sigma_from_attrs(da.attrs, where)
+        if s is not None:
+            sig = np.broadcast_to(np.asarray(s, dtype=float), (nt,))
+    px = periodic if periodic is not None else bool(da.attrs.get("periodic", True))
+    return dict(values=values, z=axes["z"], y=axes.get("y"), x=axes["x"], periodic_x=px,
+                periodic_y=px, times=times, has_time=has_time, sigma_n=sig,
+                frame_index=np.arange(nt), variable=str(name), path="")
+
+
+def _from_numpy(a, spacing, periodic):
+    a = np.asarray(a)
+    if a.ndim not in (2, 3):
+        raise ValueError(f"values: a numpy array is one frame, (z, x) or (z, y, x); got "
+                         f"{a.ndim} dimensions (use an xarray.DataArray for a series)")
+    if spacing is None:
+        raise ValueError("spacing: give the cell sizes in m, (dz, dx) or (dz, dy, dx), for a "
+                         "numpy array")
+    spacing = tuple(float(s) for s in np.atleast_1d(spacing))
+    if len(spacing) != a.ndim:
+        raise ValueError(f"spacing: expected {a.ndim} cell sizes, got {len(spacing)}")
+    axes = [(np.arange(n) + 0.5) * d for n, d in zip(a.shape, spacing)]
+    values = a if (a.dtype == np.float64 and a.flags.c_contiguous) else \
+        np.ascontiguousarray(a, dtype=np.float64)
+    p = True if periodic is None else bool(periodic)
+    return dict(values=values[np.newaxis], z=axes[0], y=axes[1] if a.ndim == 3 else None,
+                x=axes[-1], periodic_x=p, periodic_y=p, times=np.full(1, np.nan),
+                has_time=False, sigma_n=None, frame_index=np.arange(1), variable="values",
+                path="")
+
+
+def _frames(obj, *, spacing=None, dims=None, variable=None, units=None, periodic=None,
+            frames=None):
+    try:
+        import xarray as xr
+    except ImportError:  # pragma: no cover - xarray is a dependency of the package
+        xr = None
+    if isinstance(obj, (str, os.PathLike)):
+        begin = end = None
+        if frames is not None:
+            begin, end = (frames.start, frames.stop) if isinstance(frames, slice) else \
+                (int(frames), int(frames) + 1)
+        r = _liqcrit._read(os.fspath(obj), variable or "", list(dims or []), periodic, units,
+                           begin, end)
+        for w in r["warnings"]:
+            warnings.warn(w, stacklevel=3)
+        r["sigma_n"] = np.asarray(r["sigma_n"]) if len(r["sigma_n"]) else None
+        r["y"] = np.asarray(r["y"]) if "y" in r else None
+        return r
+    if xr is not None and isinstance(obj, xr.Dataset):
+        names = [v for v in obj.data_vars if obj[v].ndim >= 2]
+        if variable is None:
+            if len(names) != 1:
+                raise ValueError("Dataset: several variables could be the pressure map ("
+                                 f"{', '.join(names)}); choose one with variable=")
+            variable = names[0]
+        da = obj[variable]
+        if "sigma_n" not in da.attrs and "sigma_n" in obj.attrs:
+            da = da.assign_attrs(sigma_n=obj.attrs["sigma_n"])
+        obj = da
+    if xr is not None and isinstance(obj, xr.DataArray):
+        r = _from_dataarray(obj, dims, units, periodic)
+    else:
+        r = _from_numpy(obj, spacing, periodic)
+        if units is not None:
+            r["values"] = r["values"] * _liqcrit._pressure_factor(units)
+    if frames is not None:
+        sel = frames if isinstance(frames, slice) else slice(int(frames), int(frames) + 1)
+        for k in ("values", "times", "frame_index"):
+            r[k] = r[k][sel]
+        if r["sigma_n"] is not None:
+            r["sigma_n"] = r["sigma_n"][sel]
+    return r
+
+
+def _sigma(r, sigma_n):
+    nt = r["values"].shape[0]
+    if sigma_n is not None:
+        s = _liqcrit._parse_pressure(sigma_n) if isinstance(sigma_n, str) else sigma_n
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(s, dtype=float), (nt,)))
+    if r["sigma_n"] is None or len(r["sigma_n"]) == 0:
+        src = r["path"] or r["variable"]
+        raise ValueError(f"{src}: no sigma_n in the input (attribute or variable); give sigma_n=")
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(r["sigma_n"], dtype=float), (nt,)))
+
+
+def _run(r, sigma_n, criteria, slope, tolerance, decide, mask, max_angle, slope_y):
+    if isinstance(criteria, (list, tuple)):
+        criteria = ",".join(criteria)
+    return _liqcrit._analyze(
+        r["values"], np.ascontiguousarray(r["z"], dtype=float),
+        None if r["y"] is None else np.ascontiguousarray(r["y"], dtype=float),
+        np.ascontiguousarray(r["x"], dtype=float), bool(r["periodic_x"]), bool(r["periodic_y"]),
+        _sigma(r, sigma_n), DEFAULT_TOLERANCE if tolerance is None else float(tolerance),
+        criteria or "", int(slope), slope_y, max_angle, mask, bool(decide))
+
+
+def analyze(obj, sigma_n=None, criteria=None, slope=1, periodic=None, tolerance=None,
+            units=None, *, spacing=None, dims=None, variable=None, frames=None, decide=False,
+            mask="impassable", max_angle=None, slope_y=None):
+    """Every criterion's record for every frame, as an ``xarray.Dataset``.
+
+    obj: a path (netCDF, HDF5 or CSV, read as ``liqcrit analyze`` reads it), an
+    ``xarray.DataArray`` (or a Dataset with one pressure variable) whose dimensions are named
+    time/z/y/x (or aliases, CF ``axis`` attributes, or ``dims=``), or a numpy array holding one
+    frame (z, x) or (z, y, x) with ``spacing`` = cell sizes in m. A chunked (dask) DataArray
+    gives a lazy Dataset computed chunk by chunk of frames (``.compute()`` runs it, on any Dask
+    scheduler).
+
+    sigma_n: Pa (a number, one per frame, or text such as "2.4 MPa"); default: the input's.
+    criteria: comma list or list of names, or "all"; default: p_mean, p_max, planar, surface,
+    percolation. tolerance: relative; default DEFAULT_TOLERANCE (docs/physics.md 3.5).
+    units: the pressure units, overriding the input's (a DataArray without units is read as
+    Pa with a warning). periodic: the layer wraps around in x (and y); default: the input's.
+
+    The Dataset has the variables and attributes of ``liqcrit analyze --out``: ``sigma_n``,
+    ``time`` and ``frame_index`` over ``frame``, and for each criterion NAME
+    ``NAME_best_average``, ``NAME_margin``, ``NAME_effective_stress``, ``NAME_liquefied`` and
+    its geometry ``NAME_FIELD``.
+    """
+    import xarray as xr
+    if isinstance(obj, xr.DataArray) and obj.chunks is not None and frames is None:
+        return _analyze_dask(obj, sigma_n=sigma_n, criteria=criteria, slope=slope,
+                             periodic=periodic, tolerance=tolerance, units=units, dims=dims,
+                             decide=decide, mask=mask, max_angle=max_angle, slope_y=slope_y)
+    r = _frames(obj, spacing=spacing, dims=dims, variable=variable, units=units,
+                periodic=periodic, frames=frames)
+    out = _run(r, sigma_n, criteria, slope, tolerance, decide, mask, max_angle, slope_y)
+    return _dataset(r, out, _sigma(r, sigma_n),
+                    DEFAULT_TOLERANCE if tolerance is None else float(tolerance))
+
+
+def _dataset(r, out, sigma, tolerance):
+    import xarray as xr
+    nt = r["values"].shape[0]
+    coords = {
+        "z": ("z", np.asarray(r["z"], dtype=float),
+              {"units": "m", "long_name": "height above the bottom boundary", "axis": "Z",
+               "positive": "up"}),
+        "x": ("x", np.asarray(r["x"], dtype=float),
+              {"units": "m", "long_name": "position along the layer (x)", "axis": "X"}),
+    }
+    if out["rank"] == 3:
+        coords["y"] = ("y", np.asarray(r["y"], dtype=float),
+                       {"units": "m", "long_name": "position along the layer (y)", "axis": "Y"})
+    times = np.asarray(r["times"], dtype=float) if r["has_time"] else np.full(nt, np.nan)
+    coords["time"] = ("frame", times, {"units": "s", "long_name": "time of the frame",
+                                       "axis": "T"})
+    data = {
+        "frame_index": ("frame", np.asarray(r["frame_index"], dtype=np.int32),
+                        {"long_name": "frame index in the input"}),
+        "sigma_n": ("frame", sigma, {"units": "Pa", "long_name": "applied normal stress"}),
+    }
+    sizes = {"interval": (len(r["z"]) + 1) // 2, "bound": 2}
+    for v in out["variables"]:
+        rec = out["records"][v["criterion"]]
+        a = rec["fields"][v["part"]] if v["is_field"] else rec[v["part"]]
+        a = np.asarray(a)
+        if v["type"] != "float64":
+            a = a.astype(float)  # missing stays NaN (the file stores -1 as _FillValue)
+        attrs = {}
+        if v["units"]:
+            attrs["units"] = v["units"]
+        attrs["long_name"] = v["long_name"]
+        for k, val in v["attributes"].items():
+            if k != "coordinates":
+                attrs[k] = val
+        if v["flag_values"]:
+            attrs["flag_values"] = np.asarray(v["flag_values"], dtype=np.int8)
+        dims = list(v["dims"])
+        data[v["name"]] = (dims, a.reshape([nt if d == "frame" else
+                                            sizes.get(d, a.shape[dims.index(d)])
+                                            for d in dims]), attrs)
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update({
+        "Conventions": "CF-1.8",
+        "liqcrit_schema": "results",
+        "liqcrit_schema_version": _liqcrit.results_schema_version,
+        "title": "liqcrit analyze results",
+        "tolerance": tolerance,
+        "source_file": r.get("path", ""),
+        "source_variable": r.get("variable", ""),
+    })
+    return ds
+
+
+def _analyze_dask(da, **kw):
+    """A lazy Dataset over the frames of a chunked DataArray: xarray.map_blocks calls the
+    criteria once per chunk of frames, on whatever Dask scheduler is active."""
+    import xarray as xr
+    tdim = da.dims[0]
+    role = (kw["dims"][0].lower() if kw["dims"] is not None else
+            _role(tdim, da.coords[tdim] if tdim in da.coords else None))
+    if role not in ("time", "t", "frame"):
+        raise ValueError("dask: the DataArray's first dimension must be its frames (time), and "
+                         "only it may be chunked")
+    if any(len(c) > 1 for c in da.chunks[1:]):
+        da = da.chunk({d: -1 for d in da.dims[1:]})  # every frame is analysed whole
+
+    def block(chunk):
+        # The frame times come back from the input below; the blocks carry only the records.
+        ds = analyze(chunk, **kw).drop_vars("time")
+        return ds.rename_dims({"frame": tdim}) if tdim != "frame" else ds
+
+    plain = da.drop_vars([c for c in da.coords if tdim in da[c].dims])
+    sample = block(plain.isel({tdim: slice(0, 1)}).compute())
+    template = sample.isel({tdim: np.zeros(da.sizes[tdim], dtype=int)})
+    template = template.chunk({tdim: da.chunks[0]})
+    out = xr.map_blocks(block, plain, template=template)
+    if tdim != "frame":
+        out = out.rename_dims({tdim: "frame"})
+    times = np.full(da.sizes[tdim], np.nan)
+    if tdim in da.coords:
+        t = da[tdim].values
+        if np.issubdtype(t.dtype, np.datetime64):
+            t = (t - t[0]) / np.timedelta64(1, "s")
+        times = np.asarray(t, dtype=float)
+    out = out.assign_coords(time=("frame", times, {"units": "s", "long_name": "time of the frame",
+                                                   "axis": "T"}))
+    out["frame_index"] = ("frame", np.arange(da.sizes[tdim], dtype=np.int32),
+                          {"long_name": "frame index in the input"})
+    return out
+
+
+_SPECS = {}
+
+
+def _specs(name, rank):
+    key = (name, rank)
+    if key not in _SPECS:
+        _SPECS[key] = _liqcrit._field_specs(name, rank)
+    return _SPECS[key]
+
+
+_AXES = {}
+def _axes(shape, spacing):
+    key = (shape, spacing)
+    axes = _AXES.get(key)
+    if axes is None:
+        if len(spacing) != len(shape):
+            raise ValueError(f"spacing: expected {len(shape)} cell sizes, got {len(spacing)}")
+        axes = tuple((np.arange(n) + 0.5) * float(d) for n, d in zip(shape, spacing))
+        if len(_AXES) > 64:
+            _AXES.clear()
+        _AXES[key] = axes
+    return axes
+
+
+def _single(name, obj, sigma_n, spacing, frame, slope, tolerance, periodic, units, dims,
+            variable, decide, mask, max_angle, slope_y):
+    tol = DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
+    if type(obj) is np.ndarray and obj.ndim in (2, 3) and frame is None:
+        # The fast path: one frame, one criterion, the C++ workspace kept between calls.
+        if spacing is None:
+            raise ValueError("spacing: give the cell sizes in m, (dz, dx) or (dz, dy, dx), for "
+                             "a numpy array")
+        if sigma_n is None:
+            raise ValueError("values: no sigma_n for a numpy array; give sigma_n=")
+        axes = _axes(obj.shape, tuple(np.atleast_1d(spacing).tolist()))
+        values = obj if units is None else obj * _liqcrit._pressure_factor(units)
+        p = True if periodic is None else bool(periodic)
+        s = _liqcrit._parse_pressure(sigma_n) if isinstance(sigma_n, str) else float(sigma_n)
+        return _liqcrit._record(values, axes[0], axes[1] if obj.ndim == 3 else None, axes[-1],
+                                p, p, s, tol, name, int(slope), slope_y, max_angle, mask,
+                                bool(decide))
+    r = _frames(obj, spacing=spacing, dims=dims, variable=variable, units=units,
+                periodic=periodic, frames=0 if frame is None else frame)
+    if r["values"].shape[0] != 1:
+        raise ValueError("frame: choose one frame")
+    s = _sigma(r, sigma_n)[0]
+    return _liqcrit._record(r["values"][0], r["z"], r["y"], r["x"], bool(r["periodic_x"]),
+                            bool(r["periodic_y"]), float(s), tol, name, int(slope), slope_y,
+                            max_angle, mask, bool(decide))
+
+
+def planar(obj, sigma_n=None, *, spacing=None, frame=None, tolerance=None, periodic=None,
+           units=None, dims=None, variable=None):
+    """The best horizontal plane of one frame (``frame=`` picks it in a series): a dict with
+    best_average, margin, effective_stress, liquefied, best_row, best_z, profile (per row, Pa)
+    and intervals (an (n, 2) array of z-intervals, m, where the profile reaches
+    sigma_n (1 - tolerance)). obj, sigma_n and the keywords as for analyze()."""
+    return _single("planar", obj, sigma_n, spacing, frame, 1, tolerance, periodic, units, dims,
+                   variable, False, "impassable", None, None)
+
+
+def surface(obj, sigma_n=None, *, spacing=None, frame=None, slope=1, tolerance=None,
+            periodic=None, units=None, dims=None, variable=None, decide=False,
+            mask="impassable", max_angle=None, slope_y=None):
+    """The exact best separating surface of one frame within the slope bound (``slope=K`` rows
+    per column; 3D by minimum cut): a dict with best_average, margin, effective_stress,
+    liquefied, rows and z (per column, numpy arrays), slope, certificate, lower_bound,
+    upper_bound, ... obj, sigma_n and the keywords as for analyze(). Repeated calls on frames
+    of one grid reuse the search's workspace."""
+    return _single("surface", obj, sigma_n, spacing, frame, slope, tolerance, periodic, units,
+                   dims, variable, decide, mask, max_angle, slope_y)
+
+
+def open_run(path):
+    """A run file of ``liqcrit simulate`` as an ``xarray.Dataset`` (time series over ``time``,
+    pressure maps ``pore_pressure(frame, z, x)``). Refuses files of another liqcrit schema."""
+    import xarray as xr
+    ds = xr.open_dataset(os.fspath(path))
+    schema = ds.attrs.get("liqcrit_schema")
+    if schema is not None and schema != "run":
+        ds.close()
+        raise ValueError(f"{path}: a liqcrit {schema} file, not a run file")
+    if ds.attrs.get("liqcrit_complete", "yes") == "no":
+        warnings.warn(f"{path}: the file is not marked complete (still being written, or its "
+                      "writer stopped early)", stacklevel=2)
+    return ds
+
+
+def _executable():
+    exe = os.environ.get("LIQCRIT_EXE")
+    if exe:
+        return exe
+    here = os.path.dirname(os.path.abspath(__file__))
+    for candidate in (os.path.join(here, "..", "..", "apps", "liqcrit"),
+                      os.path.join(here, "..", "..", "..", "bin", "liqcrit"),
+                      os.path.join(here, "bin", "liqcrit")):
+        if os.path.isfile(candidate) and os.access(candidate, os.X_OK):
+            return os.path.normpath(candidate)
+    return "liqcrit"
+
+
+def simulate(scene, overrides=None, out=None, *, quiet=True):
+    """Runs a scene of the reference simulator (``liqcrit simulate SCENE --set K=V ... --out
+    OUT``). overrides: a dict {"section.key": value} or a list of "section.key=value". Returns
+    the run as open_run(out) when out is given, else None. Scene problems raise ValueError with
+    the simulator's one-line message."""
+    args = [_executable(), "simulate", os.fspath(scene)]
+    if isinstance(overrides, dict):
+        overrides = [f"{k}={v}" for k, v in overrides.items()]
+    for o in overrides or []:
+        args += ["--set", str(o)]
+    if out is not None:
+        args += ["--out", os.fspath(out)]
+    if quiet:
+        args.append("-q")
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        lines = [line for line in p.stderr.splitlines() if line.startswith("liqcrit")]
+        msg = lines[-1] if lines else p.stderr.strip()
+        raise ValueError(msg.removeprefix("liqcrit: "))
+    return open_run(out) if out is not None else None

@@ -1,0 +1,519 @@
+// _liqcrit: the criterion library for Python (pybind11). The package liqcrit (python/liqcrit)
+// wraps it into numpy and xarray objects; this file only moves arrays in and records out.
+//
+//   _analyze(values, z, y, x, periodic_x, periodic_y, sigma_n, tolerance, criteria, slope,
+//            slope_y, max_angle, mask, decide) -> dict: names, specs, records
+//   _read(path, variable, dims, periodic, units, begin, end) -> dict: values, axes, times, ...
+//   _zero_copy(array) -> bool: whether _analyze reads `array` in place
+//   _cpp_seconds_per_call(values2d, z, x, repeats, criteria) -> float: the C++ loop alone
+//
+// Float64 C-contiguous input is read in place (no copy); other dtypes and layouts are converted
+// once. The GIL is released while the criteria run. liqcrit::InputError becomes ValueError
+// with the command line's one-line message.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "liqcrit/criteria.hpp"
+#include "liqcrit/error.hpp"
+#include "liqcrit/io/frames.hpp"
+#include "liqcrit/io/results_writer.hpp"
+#include "liqcrit/io/schema.hpp"
+
+namespace py = pybind11;
+using namespace liqcrit;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Axis makeAxis(const char* name, const Array& c, bool periodic) {
+  Axis a;
+  a.name = name;
+  a.periodic = periodic;
+  a.centres.assign(c.data(), c.data() + c.size());
+  return a;
+}
+
+const char* shapeName(FieldShape s) {
+  switch (s) {
+    case FieldShape::kScalar:
+      return "scalar";
+    case FieldShape::kRows:
+      return "rows";
+    case FieldShape::kColumns:
+      return "columns";
+    case FieldShape::kIntervals:
+      return "intervals";
+  }
+  return "scalar";
+}
+const char* kindName(FieldKind k) {
+  switch (k) {
+    case FieldKind::kReal:
+      return "real";
+    case FieldKind::kInteger:
+      return "integer";
+    case FieldKind::kFlag:
+      return "flag";
+    case FieldKind::kCategory:
+      return "category";
+  }
+  return "real";
+}
+
+std::vector<py::ssize_t> fieldShape(FieldShape s, std::size_t frames, const Grid& g) {
+  const auto n = static_cast<py::ssize_t>(frames);
+  switch (s) {
+    case FieldShape::kScalar:
+      return {n};
+    case FieldShape::kRows:
+      return {n, static_cast<py::ssize_t>(g.nz())};
+    case FieldShape::kColumns:
+      if (g.rank() == 3)
+        return {n, static_cast<py::ssize_t>(g.ny()), static_cast<py::ssize_t>(g.nx())};
+      return {n, static_cast<py::ssize_t>(g.nx())};
+    case FieldShape::kIntervals:
+      return {n, static_cast<py::ssize_t>((g.nz() + 1) / 2), 2};
+  }
+  return {n};
+}
+
+SurfaceOptions surfaceOptions(int slope, std::optional<int> slopeY, std::optional<double> maxAngle,
+                              const std::string& mask) {
+  SurfaceOptions so;
+  so.slope = slope;
+  so.slopeY = slopeY;
+  so.maxAngleDeg = maxAngle;
+  if (mask == "impassable") {
+    so.mask = MaskPolicy::Impassable;
+  } else if (mask == "row-mean") {
+    so.mask = MaskPolicy::FillRowMean;
+  } else if (mask.rfind("fill:", 0) == 0) {
+    so.mask = MaskPolicy::FillValue;
+    try {
+      so.fillValue = std::stod(mask.substr(5));
+    } catch (const std::exception&) {
+      throw InputError("mask '" + mask + "': expected fill:VALUE with VALUE in Pa");
+    }
+  } else {
+    throw InputError("mask '" + mask + "': expected impassable, row-mean or fill:VALUE");
+  }
+  so.validate();
+  return so;
+}
+
+py::dict analyze(py::object valuesObj, Array z, std::optional<Array> y, Array x, bool periodicX,
+                 bool periodicY, Array sigmaN, double tolerance, const std::string& criteriaList,
+                 int slope, std::optional<int> slopeY, std::optional<double> maxAngle,
+                 const std::string& mask, bool decideMode) {
+  const Array values = Array::ensure(valuesObj);
+  if (!values) throw InputError("values: expected an array of numbers");
+  Grid grid;
+  grid.z = makeAxis("z", z, false);
+  grid.x = makeAxis("x", x, periodicX);
+  if (y) grid.y = makeAxis("y", *y, periodicY);
+  const int rank = grid.rank();
+  if (values.ndim() != rank + 1)
+    throw InputError("values: expected " + std::to_string(rank + 1) + " dimensions (frame, z, " +
+                     (rank == 3 ? "y, " : "") + "x), got " + std::to_string(values.ndim()));
+  const auto frames = static_cast<std::size_t>(values.shape(0));
+  if (static_cast<std::size_t>(values.shape(1)) != grid.nz() ||
+      static_cast<std::size_t>(values.shape(values.ndim() - 1)) != grid.nx() ||
+      (rank == 3 && static_cast<std::size_t>(values.shape(2)) != grid.ny()))
+    throw InputError("values: the shape does not match the coordinates");
+  if (static_cast<std::size_t>(sigmaN.size()) != frames)
+    throw InputError("sigma_n: expected one value per frame");
+  if (!(tolerance >= 0.0 && tolerance < 1.0))
+    throw InputError("tolerance " + std::to_string(tolerance) + ": must be in [0, 1)");
+  for (std::size_t k = 0; k < frames; ++k)
+    if (!(sigmaN.data()[k] > 0.0) || !std::isfinite(sigmaN.data()[k]))
+      throw InputError("sigma_n = " + std::to_string(sigmaN.data()[k]) +
+                       " Pa: sigma_n must be a positive number of pascals");
+  CriteriaOptions co;
+  co.surface = surfaceOptions(slope, slopeY, maxAngle, mask);
+  co.decide = decideMode;
+  const std::vector<std::string> names = selectCriteria(criteriaList, rank);
+  auto criteria = makeCriteria(names, grid, co);
+
+  // Output arrays, allocated with the GIL held; filled without it.
+  struct Out {
+    py::array_t<double> best, margin, effective;
+    py::array_t<bool> liquefied;
+    std::vector<py::array_t<double>> fields;
+    std::vector<double*> fieldData;
+  };
+  std::vector<Out> outs(criteria.size());
+  py::dict specs;
+  const auto n = static_cast<py::ssize_t>(frames);
+  for (std::size_t c = 0; c < criteria.size(); ++c) {
+    Out& o = outs[c];
+    o.best = py::array_t<double>(n);
+    o.margin = py::array_t<double>(n);
+    o.effective = py::array_t<double>(n);
+    o.liquefied = py::array_t<bool>(n);
+    py::list fieldSpecs;
+    for (const FieldSpec& f : criteria[c]->fields()) {
+      o.fields.emplace_back(fieldShape(f.shape, frames, grid));
+      o.fieldData.push_back(o.fields.back().mutable_data());
+      py::dict d;
+      d["name"] = f.name;
+      d["shape"] = shapeName(f.shape);
+      d["kind"] = kindName(f.kind);
+      d["units"] = f.units;
+      d["long_name"] = f.longName;
+      d["categories"] = f.categories;
+      d["rank"] = f.rank;
+      fieldSpecs.append(d);
+    }
+    py::dict cs;
+    cs["long_name"] = criteria[c]->longName();
+    cs["fields"] = fieldSpecs;
+    specs[py::str(names[c])] = cs;
+  }
+  std::vector<double*> best(criteria.size()), margin(criteria.size()), effective(criteria.size());
+  std::vector<bool*> liquefied(criteria.size());
+  for (std::size_t c = 0; c < criteria.size(); ++c) {
+    best[c] = outs[c].best.mutable_data();
+    margin[c] = outs[c].margin.mutable_data();
+    effective[c] = outs[c].effective.mutable_data();
+    liquefied[c] = outs[c].liquefied.mutable_data();
+  }
+  const double* data = values.data();
+  const double* sigma = sigmaN.data();
+  {
+    py::gil_scoped_release release;
+    const std::size_t cells = grid.cells();
+    for (std::size_t k = 0; k < frames; ++k) {
+      const FieldView view{&grid, data + k * cells};
+      if (countValid(view) == 0)
+        throw InputError("frame " + std::to_string(k) + ": every cell is missing");
+      const CriterionContext ctx{sigma[k], tolerance};
+      const std::vector<CriterionRecord> records = evaluateCriteria(criteria, view, ctx);
+      for (std::size_t c = 0; c < criteria.size(); ++c) {
+        const CriterionRecord& r = records[c];
+        best[c][k] = r.best;
+        margin[c][k] = r.margin;
+        effective[c][k] = r.effectiveStress;
+        liquefied[c][k] = r.liquefied;
+        const auto& fs = criteria[c]->fields();
+        for (std::size_t s = 0; s < fs.size(); ++s) {
+          const std::size_t per = [&] {
+            switch (fs[s].shape) {
+              case FieldShape::kScalar:
+                return std::size_t{1};
+              case FieldShape::kRows:
+                return grid.nz();
+              case FieldShape::kColumns:
+                return grid.rowCells();
+              case FieldShape::kIntervals:
+                return 2 * ((grid.nz() + 1) / 2);
+            }
+            return std::size_t{1};
+          }();
+          double* dst = outs[c].fieldData[s] + k * per;
+          const std::vector<double>& src = r.fields[s];
+          for (std::size_t q = 0; q < per; ++q) dst[q] = q < src.size() ? src[q] : kMissing;
+        }
+      }
+    }
+  }
+  py::dict records;
+  for (std::size_t c = 0; c < criteria.size(); ++c) {
+    py::dict rec;
+    rec["best_average"] = outs[c].best;
+    rec["margin"] = outs[c].margin;
+    rec["effective_stress"] = outs[c].effective;
+    rec["liquefied"] = outs[c].liquefied;
+    py::dict fields;
+    const auto& fs = criteria[c]->fields();
+    for (std::size_t s = 0; s < fs.size(); ++s) fields[py::str(fs[s].name)] = outs[c].fields[s];
+    rec["fields"] = fields;
+    records[py::str(names[c])] = rec;
+  }
+  // The results schema (the one `analyze --out` writes), for the xarray Dataset.
+  std::vector<const Criterion*> pointers;
+  for (const auto& c : criteria) pointers.push_back(c.get());
+  py::list variables;
+  static const char* kParts[] = {"best_average", "margin", "effective_stress", "liquefied"};
+  for (const io::ResultsVariable& v : io::resultsVariables(grid, pointers)) {
+    py::dict d;
+    d["name"] = v.spec.name;
+    d["dims"] = v.spec.dims;
+    d["units"] = v.spec.units;
+    d["long_name"] = v.spec.longName;
+    py::dict attrs;
+    for (const auto& [k, value] : v.spec.attributes) attrs[py::str(k)] = value;
+    d["attributes"] = attrs;
+    d["flag_values"] = v.flagValues;
+    d["criterion"] = names[v.criterion];
+    d["part"] = v.field >= 0
+                    ? criteria[v.criterion]->fields()[static_cast<std::size_t>(v.field)].name
+                    : std::string(kParts[-v.field - 1]);
+    d["is_field"] = v.field >= 0;
+    d["type"] = v.spec.type == io::VarType::kInt    ? "int32"
+                : v.spec.type == io::VarType::kByte ? "int8"
+                                                    : "float64";
+    variables.append(d);
+  }
+  py::dict result;
+  result["variables"] = variables;
+  result["names"] = names;
+  result["specs"] = specs;
+  result["records"] = records;
+  result["rank"] = rank;
+  return result;
+}
+
+py::dict readFrames(const std::string& path, const std::string& variable,
+                    const std::vector<std::string>& dims, std::optional<bool> periodic,
+                    std::optional<std::string> units, std::optional<long long> begin,
+                    std::optional<long long> end) {
+  io::ReadOptions ro;
+  ro.variable = variable;
+  ro.dims = dims;
+  ro.periodic = periodic;
+  ro.units = units;
+  if (units) io::pressureUnitFactor(*units, "units");
+  auto src = io::openFrames(path, ro);
+  const Grid& g = src->grid();
+  const auto count = static_cast<long long>(src->frameCount());
+  long long a = begin.value_or(0), b = end.value_or(count);
+  if (a < 0) a += count;
+  if (b < 0) b += count;
+  if (a < 0 || b > count || a >= b)
+    throw InputError("frames " + std::to_string(a) + ":" + std::to_string(b) +
+                     ": outside the file's " + std::to_string(count) + " frames");
+  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(b - a), static_cast<py::ssize_t>(g.nz())};
+  if (g.rank() == 3) shape.push_back(static_cast<py::ssize_t>(g.ny()));
+  shape.push_back(static_cast<py::ssize_t>(g.nx()));
+  py::array_t<double> values(shape);
+  py::array_t<double> times(b - a);
+  std::vector<double> frameSigma;
+  double* dst = values.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (long long k = a; k < b; ++k) {
+      Frame f = src->read(static_cast<std::size_t>(k));
+      std::memcpy(dst + static_cast<std::size_t>(k - a) * g.cells(), f.values.data(),
+                  g.cells() * sizeof(double));
+      times.mutable_data()[k - a] = f.time ? *f.time : kMissing;
+    }
+  }
+  py::dict r;
+  r["values"] = values;
+  r["z"] = g.z.centres;
+  r["x"] = g.x.centres;
+  if (g.rank() == 3) r["y"] = g.y.centres;
+  r["periodic_x"] = g.x.periodic;
+  r["periodic_y"] = g.rank() == 3 ? g.y.periodic : false;
+  r["times"] = times;
+  r["has_time"] = !src->times().empty();
+  r["frame_index"] = std::vector<long long>();
+  std::vector<long long> index;
+  for (long long k = a; k < b; ++k) index.push_back(k);
+  r["frame_index"] = index;
+  const auto& s = src->sigmaN();
+  std::vector<double> sig;
+  if (s.size() == 1) sig.assign(static_cast<std::size_t>(b - a), s[0]);
+  if (s.size() == src->frameCount() && s.size() != 1) sig.assign(s.begin() + a, s.begin() + b);
+  r["sigma_n"] = sig;
+  r["variable"] = src->variable();
+  r["format"] = src->format();
+  r["path"] = src->path();
+  r["warnings"] = src->warnings();
+  return r;
+}
+
+// One criterion on one frame, for liqcrit.surface() / planar(): the criterion object (and its
+// workspace) is kept per thread between calls on the same grid and options, so a series of
+// calls runs warm; returns the record as a dict.
+py::dict record(py::object valuesObj, Array z, std::optional<Array> y, Array x, bool periodicX,
+                bool periodicY, double sigmaN, double tolerance, const std::string& name, int slope,
+                std::optional<int> slopeY, std::optional<double> maxAngle, const std::string& mask,
+                bool decideMode) {
+  const Array values = Array::ensure(valuesObj);
+  if (!values) throw InputError("values: expected an array of numbers");
+  struct Cached {
+    std::string key;
+    Grid grid;
+    std::unique_ptr<Criterion> criterion;
+  };
+  thread_local Cached cache;
+  std::string key = name + "|" + std::to_string(slope) + "|" + std::to_string(slopeY.value_or(-1)) +
+                    "|" + std::to_string(maxAngle.value_or(-1.0)) + "|" + mask + "|" +
+                    std::to_string(decideMode) + "|" + std::to_string(periodicX) +
+                    std::to_string(periodicY);
+  const auto sameAxis = [](const Axis& a, const Array& c) {
+    return a.centres.size() == static_cast<std::size_t>(c.size()) &&
+           std::equal(a.centres.begin(), a.centres.end(), c.data());
+  };
+  const bool hit = cache.criterion && cache.key == key && sameAxis(cache.grid.z, z) &&
+                   sameAxis(cache.grid.x, x) &&
+                   (y ? sameAxis(cache.grid.y, *y) : cache.grid.y.size() == 0);
+  if (!hit) {
+    Grid grid;
+    grid.z = makeAxis("z", z, false);
+    grid.x = makeAxis("x", x, periodicX);
+    if (y) grid.y = makeAxis("y", *y, periodicY);
+    CriteriaOptions co;
+    co.surface = surfaceOptions(slope, slopeY, maxAngle, mask);
+    co.decide = decideMode;
+    selectCriteria(name, grid.rank());  // refuses a name not defined for this rank
+    auto made = makeCriteria({name}, grid, co);
+    cache.criterion = std::move(made.front());
+    cache.grid = std::move(grid);
+    cache.key = std::move(key);
+  }
+  const Grid& grid = cache.grid;
+  if (static_cast<std::size_t>(values.size()) != grid.cells())
+    throw InputError("values: " + std::to_string(values.size()) + " cells for a grid of " +
+                     std::to_string(grid.cells()));
+  if (!(sigmaN > 0.0) || !std::isfinite(sigmaN))
+    throw InputError("sigma_n = " + std::to_string(sigmaN) +
+                     " Pa: sigma_n must be a positive number of pascals");
+  if (!(tolerance >= 0.0 && tolerance < 1.0))
+    throw InputError("tolerance " + std::to_string(tolerance) + ": must be in [0, 1)");
+  const FieldView view{&grid, values.data()};
+  CriterionRecord r;
+  {
+    py::gil_scoped_release release;
+    if (countValid(view) == 0) throw InputError("every cell of the frame is missing");
+    checkFieldLimits(view);
+    r = cache.criterion->evaluate(view, CriterionContext{sigmaN, tolerance});
+  }
+  // The record as the dict liqcrit.surface() / planar() return: scalars as Python numbers,
+  // flags as bools, categories as strings (None when missing), geometry as numpy arrays.
+  py::dict d;
+  d["best_average"] = r.best;
+  d["margin"] = r.margin;
+  d["effective_stress"] = r.effectiveStress;
+  d["liquefied"] = r.liquefied;
+  const auto& specs = cache.criterion->fields();
+  for (std::size_t f = 0; f < specs.size() && f < r.fields.size(); ++f) {
+    const FieldSpec& spec = specs[f];
+    if (spec.rank != 0 && spec.rank != grid.rank()) continue;
+    const std::vector<double>& v = r.fields[f];
+    const py::str key(spec.name);
+    if (spec.shape == FieldShape::kScalar) {
+      const double x = v.empty() ? kMissing : v[0];
+      if (std::isnan(x)) {
+        d[key] = spec.kind == FieldKind::kReal ? py::object(py::float_(x)) : py::object(py::none());
+      } else if (spec.kind == FieldKind::kFlag) {
+        d[key] = x != 0.0;
+      } else if (spec.kind == FieldKind::kCategory) {
+        d[key] = spec.categories.at(static_cast<std::size_t>(x));
+      } else if (spec.kind == FieldKind::kInteger) {
+        d[key] = static_cast<long long>(x);
+      } else {
+        d[key] = x;
+      }
+    } else if (spec.shape == FieldShape::kIntervals) {
+      std::size_t n = 0;
+      while (2 * n + 1 < v.size() && !std::isnan(v[2 * n])) ++n;
+      py::array_t<double> a({static_cast<py::ssize_t>(n), py::ssize_t{2}});
+      std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(2 * n), a.mutable_data());
+      d[key] = a;
+    } else if (spec.kind == FieldKind::kReal) {
+      py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+      std::copy(v.begin(), v.end(), a.mutable_data());
+      d[key] = a;
+    } else {
+      py::array_t<long long> a(static_cast<py::ssize_t>(v.size()));
+      long long* out = a.mutable_data();
+      for (double x : v) *out++ = std::isnan(x) ? -1 : static_cast<long long>(x);
+      d[key] = a;
+    }
+  }
+  d["criterion"] = name;
+  return d;
+}
+
+// The field table of a criterion for maps of `rank`.
+py::list fieldSpecs(const std::string& name, int rank) {
+  Grid g = rank == 3 ? Grid::uniform3D(2, 2, 2, 1, 1, 1) : Grid::uniform2D(2, 2, 1, 1);
+  auto made = makeCriteria({name}, g, CriteriaOptions{});
+  py::list out;
+  for (const FieldSpec& f : made.front()->fields()) {
+    py::dict d;
+    d["name"] = f.name;
+    d["shape"] = shapeName(f.shape);
+    d["kind"] = kindName(f.kind);
+    d["units"] = f.units;
+    d["long_name"] = f.longName;
+    d["categories"] = f.categories;
+    d["rank"] = f.rank;
+    out.append(d);
+  }
+  return out;
+}
+
+bool zeroCopy(py::object obj) {
+  if (!py::isinstance<py::array>(obj)) return false;
+  const py::array in = py::reinterpret_borrow<py::array>(obj);
+  const Array converted = Array::ensure(obj);
+  return converted && converted.data() == in.data();
+}
+
+// The same criterion as liqcrit.surface() / planar() evaluate, in a C++ loop (warm workspace).
+double cppSecondsPerCall(Array values, Array z, Array x, int repeats, const std::string& name) {
+  Grid grid;
+  grid.z = makeAxis("z", z, false);
+  grid.x = makeAxis("x", x, true);
+  CriteriaOptions co;
+  auto criteria = makeCriteria({name}, grid, co);
+  const FieldView view{&grid, values.data()};
+  const CriterionContext ctx{1.0, kDefaultTolerance};
+  py::gil_scoped_release release;
+  evaluateCriteria(criteria, view, ctx);  // warm
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeats; ++r) evaluateCriteria(criteria, view, ctx);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+}
+
+py::list criteriaTable() {
+  py::list out;
+  for (const CriterionEntry& e : criterionList()) {
+    py::dict d;
+    d["name"] = e.name;
+    d["summary"] = e.summary;
+    d["rank"] = e.rank;
+    d["always"] = e.always;
+    d["default"] = e.byDefault;
+    out.append(d);
+  }
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_liqcrit, m) {
+  m.doc() = "liqcrit's C++ core (use the liqcrit package)";
+  io::prepareLibraries(false);
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  m.def("_analyze", &analyze, py::arg("values"), py::arg("z"), py::arg("y"), py::arg("x"),
+        py::arg("periodic_x"), py::arg("periodic_y"), py::arg("sigma_n"), py::arg("tolerance"),
+        py::arg("criteria"), py::arg("slope"), py::arg("slope_y"), py::arg("max_angle"),
+        py::arg("mask"), py::arg("decide"));
+  m.def("_read", &readFrames, py::arg("path"), py::arg("variable"), py::arg("dims"),
+        py::arg("periodic"), py::arg("units"), py::arg("begin"), py::arg("end"));
+  m.def("_zero_copy", &zeroCopy);
+  m.def("_record", &record);
+  m.def("_field_specs", &fieldSpecs);
+  m.def("_cpp_seconds_per_call", &cppSecondsPerCall);
+  m.def("_criteria_table", &criteriaTable);
+  m.def("_pressure_factor",
+        [](const std::string& units) { return io::pressureUnitFactor(units, "units"); });
+  m.def("_parse_pressure",
+        [](const std::string& text) { return io::parsePressure(text, "sigma_n"); });
+  m.attr("default_tolerance") = kDefaultTolerance;
+  m.attr("results_schema_version") = io::kResultsSchemaVersion;
+}

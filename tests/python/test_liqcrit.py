@@ -1,0 +1,182 @@
+"""The Python module against the command line, on the shipped maps and on random maps."""
+import os
+import subprocess
+import warnings
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import liqcrit
+
+SRC = os.environ.get("LIQCRIT_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+EXE = os.environ.get("LIQCRIT_EXE", "liqcrit")
+MAPS = os.path.join(SRC, "datasets", "maps")
+EXACT = 1e-12  # two exact algorithms summing the same cells (tests/support/tolerances.hpp)
+
+
+def cli(*args, cwd):
+    p = subprocess.run([EXE, *map(str, args)], cwd=cwd, capture_output=True, text=True)
+    return p
+
+
+def cli_results(tmp_path, *args):
+    out = tmp_path / "cli.nc"
+    p = cli("analyze", *args, "-q", "--out", out, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    return xr.open_dataset(out, mask_and_scale=True)
+
+
+def assert_same_dataset(py, ref):
+    assert set(py.data_vars) == set(ref.data_vars) - {"time"} or \
+        set(py.data_vars) | {"time"} == set(ref.data_vars) | {"time"}, \
+        (set(py.data_vars) ^ set(ref.data_vars))
+    for name in ref.data_vars:
+        if name == "time":
+            continue
+        a, b = py[name], ref[name]
+        assert a.dims == b.dims, name
+        for key in ("units", "long_name", "flag_meanings"):
+            assert a.attrs.get(key) == b.attrs.get(key), (name, key)
+        av = np.asarray(a.values, dtype=float)
+        bv = np.asarray(b.values, dtype=float)
+        both_nan = np.isnan(av) & np.isnan(bv)
+        assert np.array_equal(av[~both_nan], bv[~both_nan]), name
+    for key in ("liqcrit_schema", "liqcrit_schema_version", "tolerance", "Conventions"):
+        assert py.attrs[key] == ref.attrs[key], key
+
+
+@pytest.mark.parametrize("map_name, extra", [("band_series.nc", []),
+                                             ("band_series.nc", ["all", "--decide"]),
+                                             ("band_3d.nc", ["all"]),
+                                             ("small_grid.csv", ["all"])])
+def test_analyze_equals_the_command_line(tmp_path, map_name, extra):
+    path = os.path.join(MAPS, map_name)
+    criteria = extra[0] if extra else None
+    decide = "--decide" in extra
+    args = [path] + (["--criteria", criteria] if criteria else []) + (["--decide"] if decide else [])
+    ref = cli_results(tmp_path, *args)
+    py = liqcrit.analyze(path, criteria=criteria, decide=decide)
+    assert_same_dataset(py, ref)
+
+
+def test_random_maps_and_masked_cells_equal_the_command_line(tmp_path):
+    rng = np.random.default_rng(20261216)
+    for trial in range(12):
+        nz, nx = rng.integers(2, 14), rng.integers(2, 20)
+        p = rng.uniform(0, 3e6, (nz, nx))
+        if trial % 3 == 0:
+            p[rng.uniform(size=p.shape) < 0.1] = np.nan
+        csv = tmp_path / f"r{trial}.csv"
+        with open(csv, "w") as f:
+            f.write("# units: Pa\n# sigma_n: 2.4e6\n# dx: 2 mm\n# dz: 2 mm\n")
+            for row in p:
+                f.write(",".join("nan" if np.isnan(v) else repr(float(v)) for v in row) + "\n")
+        ref = cli_results(tmp_path, csv, "--criteria", "all")
+        from_file = liqcrit.analyze(csv, criteria="all")
+        assert_same_dataset(from_file, ref)
+        # The same frame as a numpy array with spacings: the same records.
+        rec = liqcrit.surface(p, sigma_n=2.4e6, spacing=(0.002, 0.002))
+        best = float(ref.surface_best_average[0])
+        if np.isnan(best):
+            assert np.isnan(rec["best_average"])
+        else:
+            assert abs(rec["best_average"] - best) <= EXACT * abs(best)
+            assert np.array_equal(rec["rows"], ref.surface_rows[0].values.astype(int))
+        pl = liqcrit.planar(p, sigma_n=2.4e6, spacing=(0.002, 0.002))
+        assert pl["best_average"] == float(ref.planar_best_average[0]) or \
+            np.isnan(pl["best_average"])
+
+
+def test_dataarray_units_dims_and_warnings():
+    path = os.path.join(MAPS, "band_series.nc")
+    da = xr.open_dataset(path)["pore_pressure"]
+    direct = liqcrit.analyze(path)
+    via = liqcrit.analyze(da, sigma_n=2.4e6)
+    assert np.array_equal(via.planar_best_average.values, direct.planar_best_average.values)
+    kpa = (da.astype(float) / 1e3).assign_attrs(units="kPa")
+    assert np.allclose(liqcrit.analyze(kpa, sigma_n="2.4 MPa").surface_best_average.values,
+                       direct.surface_best_average.values, rtol=1e-12)
+    bare = (da * 1.0).assign_attrs({})
+    with pytest.warns(UserWarning, match="has no units; read as Pa"):
+        liqcrit.analyze(bare, sigma_n=2.4e6)
+    # Dimensions in another order and a depth axis (positive down) are read as the CLI reads them.
+    flipped = da.transpose("time", "x", "z")
+    assert np.array_equal(liqcrit.analyze(flipped, sigma_n=2.4e6).planar_best_average.values,
+                          direct.planar_best_average.values)
+    depth = da.isel(z=slice(None, None, -1)).rename(z="depth")
+    depth = depth.assign_coords(depth=("depth", 0.024 - depth["depth"].values, {"units": "m"}))
+    assert np.array_equal(liqcrit.analyze(depth, sigma_n=2.4e6).planar_profile.values,
+                          direct.planar_profile.values)
+
+
+def test_bad_input_raises_value_error_with_the_cli_message(tmp_path):
+    with pytest.raises(ValueError, match="no such file"):
+        liqcrit.analyze(tmp_path / "nope.nc")
+    with pytest.raises(ValueError, match="sigma_n must be a positive number"):
+        liqcrit.analyze(os.path.join(MAPS, "band_series.nc"), sigma_n=-1)
+    with pytest.raises(ValueError, match="unknown criterion 'nosuch'"):
+        liqcrit.analyze(os.path.join(MAPS, "band_series.nc"), criteria="nosuch")
+    with pytest.raises(ValueError, match="spacing"):
+        liqcrit.surface(np.ones((3, 4)), sigma_n=1.0)
+    with pytest.raises(ValueError, match="is not recognised as time, z, y or x"):
+        liqcrit.analyze(xr.DataArray(np.ones((3, 4)), dims=("a", "b")), sigma_n=1.0)
+    p = cli("analyze", tmp_path / "nope.nc", cwd=tmp_path)
+    try:
+        liqcrit.analyze(tmp_path / "nope.nc")
+    except ValueError as e:
+        assert p.stderr.strip() == "liqcrit: " + str(e)
+
+
+def test_zero_copy_for_float64_c_order():
+    a = np.random.default_rng(1).uniform(size=(2, 12, 35))
+    assert liqcrit._liqcrit._zero_copy(a)
+    assert not liqcrit._liqcrit._zero_copy(a.astype(np.float32))
+    assert not liqcrit._liqcrit._zero_copy(np.asfortranarray(a))
+    # Other dtypes and layouts are converted once and give the same answer.
+    f = liqcrit.surface(a[0].astype(np.float32), sigma_n=1.0, spacing=(1, 1))
+    g = liqcrit.surface(a[0].astype(np.float32).astype(np.float64), sigma_n=1.0, spacing=(1, 1))
+    assert f["best_average"] == g["best_average"]
+
+
+def test_open_run_and_simulate(tmp_path):
+    run = liqcrit.open_run(os.path.join(SRC, "datasets", "runs", "undrained_seed1.nc"))
+    assert run.attrs["liqcrit_schema"] == "run" and "mu_a" in run and "pore_pressure" in run
+    ds = liqcrit.analyze(os.path.join(SRC, "datasets", "runs", "undrained_seed1.nc"))
+    assert int(ds.planar_liquefied.sum()) == 17
+    out = tmp_path / "tiny.nc"
+    r = liqcrit.simulate(os.path.join(SRC, "datasets", "scenes", "drained.ini"),
+                         {"grains.columns": 8, "grains.rows": 12, "shear.duration": 0.002,
+                          "shear.compaction_max_time": 0.005,
+                          "output.grain_snapshots": "false"}, out)
+    assert "pore_pressure" in r and r.sizes["time"] > 0
+    with pytest.raises(ValueError, match="unknown key 'grains.colour'"):
+        liqcrit.simulate(os.path.join(SRC, "datasets", "scenes", "dry.ini"),
+                         ["grains.colour=red"])
+    with pytest.raises(ValueError, match="a liqcrit results file"):
+        p = cli("analyze", os.path.join(MAPS, "band_series.nc"), "-q", "--out",
+                tmp_path / "res.nc", cwd=tmp_path)
+        assert p.returncode == 0
+        liqcrit.open_run(tmp_path / "res.nc")
+
+
+def test_dask_local_cluster_equals_the_serial_call():
+    distributed = pytest.importorskip("distributed")
+    path = os.path.join(MAPS, "band_series.nc")
+    serial = liqcrit.analyze(path, criteria="all")
+    da = xr.open_dataset(path)["pore_pressure"].chunk({"time": 16})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                      dashboard_address=None) as cluster, \
+                distributed.Client(cluster):
+            lazy = liqcrit.analyze(da, sigma_n=2.4e6, criteria="all")
+            assert lazy.planar_best_average.chunks is not None
+            result = lazy.compute()
+    for name in serial.data_vars:
+        if name in ("time", "frame_index"):
+            continue
+        a = np.asarray(result[name].values, dtype=float)
+        b = np.asarray(serial[name].values, dtype=float)
+        assert a.shape == b.shape, name
+        assert np.array_equal(np.nan_to_num(a, nan=-7.0), np.nan_to_num(b, nan=-7.0)), name
