@@ -1,6 +1,6 @@
 # The Python module `liqcrit` (pybind11): the package python/liqcrit plus the extension
 # _liqcrit, laid out under <build>/python so that PYTHONPATH=<build>/python imports it, and
-# installed by `cmake --install` into the interpreter's site-packages (or LIQCRIT_PYTHON_DIR).
+# installed by `cmake --install` (with the liqcrit command) under the install prefix.
 # Debian's interpreter (its numpy, xarray, dask and pytest are the ones the set-up installs).
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
@@ -19,10 +19,12 @@ add_custom_command(OUTPUT ${LIQCRIT_PY_BUILD}/__init__.py
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/liqcrit/__init__.py)
 add_custom_target(liqcrit_python_package ALL DEPENDS ${LIQCRIT_PY_BUILD}/__init__.py)
 add_dependencies(_liqcrit liqcrit_python_package)
+# Relative to the install prefix: <prefix>/lib/python3.N/dist-packages, which Debian's
+# interpreter reads for the default prefix /usr/local (elsewhere: PYTHONPATH, or set
+# LIQCRIT_PYTHON_DIR).
 if(NOT LIQCRIT_PYTHON_DIR)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c
-                  "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '${CMAKE_INSTALL_PREFIX}', 'base': '${CMAKE_INSTALL_PREFIX}'}))"
-                  OUTPUT_VARIABLE LIQCRIT_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(LIQCRIT_PYTHON_DIR
+      lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
 endif()
 install(TARGETS _liqcrit LIBRARY DESTINATION ${LIQCRIT_PYTHON_DIR}/liqcrit)
 install(FILES liqcrit/__init__.py DESTINATION ${LIQCRIT_PYTHON_DIR}/liqcrit)

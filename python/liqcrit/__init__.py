@@ -482,9 +482,10 @@ def _executable():
     if exe:
         return exe
     here = os.path.dirname(os.path.abspath(__file__))
+    # The build tree (<build>/python/liqcrit -> <build>/apps/liqcrit), then an installed
+    # prefix (<prefix>/lib/python3.N/dist-packages/liqcrit -> <prefix>/bin/liqcrit).
     for candidate in (os.path.join(here, "..", "..", "apps", "liqcrit"),
-                      os.path.join(here, "..", "..", "..", "bin", "liqcrit"),
-                      os.path.join(here, "bin", "liqcrit")):
+                      os.path.join(here, "..", "..", "..", "..", "bin", "liqcrit")):
         if os.path.isfile(candidate) and os.access(candidate, os.X_OK):
             return os.path.normpath(candidate)
     return "liqcrit"
