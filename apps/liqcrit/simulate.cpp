@@ -200,7 +200,6 @@ int runSimulate(int argc, char** argv) {
   if (!out.empty()) checkOutputPath("--out", out);
   if (!scene.output.packing.empty()) checkOutputPath("output.packing", scene.output.packing);
   const std::string sceneText = sim::formatScene(scene);
-  sim::fluid::checkSceneFluid(scene);  // refuse an unstable fluid before compaction starts
   const bool quiet = vm.count("quiet") > 0;
   sim::WorldOptions wo;
   wo.threads = threads;

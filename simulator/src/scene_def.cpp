@@ -14,6 +14,7 @@
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/contact_law.hpp"
+#include "liqcrit/sim/fluid/world_stage.hpp"
 #include "liqcrit/sim/world.hpp"
 
 namespace liqcrit::sim {
@@ -335,12 +336,8 @@ std::vector<std::string> validate(const SceneDef& s) {
   need(sh.compaction_max_time >= 2.0 * sh.compaction_window, "shear.compaction_max_time",
        r(sh.compaction_max_time), "must be >= 2 * shear.compaction_window");
   need(sh.compaction_speed > 0.0, "shear.compaction_speed", r(sh.compaction_speed), "must be > 0");
-  const FluidDef& f = s.fluid;
-  need(f.permeability_carman_kozeny || f.permeability > 0.0, "fluid.permeability",
-       r(f.permeability), "must be > 0 (m^2) or carman-kozeny");
-  need(f.viscosity > 0.0, "fluid.viscosity", r(f.viscosity), "must be > 0");
-  need(f.compressibility > 0.0, "fluid.compressibility", r(f.compressibility), "must be > 0");
-  need(f.grid_spacing > 0.0, "fluid.grid_spacing", r(f.grid_spacing), "must be > 0");
+  // The fluid's keys are checked by the fluid itself (sceneFluidProblems, below), only when
+  // the scene has a fluid.
   need(s.output.series_interval > 0.0, "output.series_interval", r(s.output.series_interval),
        "must be > 0");
   need(s.output.frame_interval >= 0.0, "output.frame_interval", r(s.output.frame_interval),
@@ -373,6 +370,13 @@ std::vector<std::string> validate(const SceneDef& s) {
                     "grains.diameter_max], so size_clip = redraw would never finish (use "
                     "size_clip = clamp, a smaller sd or a wider window)");
   }
+  // The fluid's own values, reported with the rest (the coupling's stability needs valid
+  // contact scales: it is checked below).
+  if (!bad.empty()) {
+    const std::vector<std::string> fluid = fluid::sceneFluidProblems(s, false);
+    bad.insert(bad.end(), fluid.begin(), fluid.end());
+    return bad;
+  }
   // The time step against the stability limit (only meaningful when the inputs are sane).
   if (bad.empty()) {
     const ContactScales sc = deriveScales(s);
@@ -392,6 +396,8 @@ std::vector<std::string> validate(const SceneDef& s) {
     if (g.columns * g.diameter_mean < 2.0 * cut)
       bad.push_back("grains.columns = " + std::to_string(g.columns) +
                     ": the layer is shorter than twice the neighbour cut-off");
+    const std::vector<std::string> fluid = fluid::sceneFluidProblems(s, true);
+    bad.insert(bad.end(), fluid.begin(), fluid.end());
     const SceneCost cost = estimateCost(s);
     if (!(cost.steps <= s.limits.max_steps))
       bad.push_back("the scene needs about " + r(cost.steps) + " time steps of " +

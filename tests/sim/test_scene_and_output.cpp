@@ -61,12 +61,12 @@ TEST(Scene, FormatThenParseIsIdentity) {
 
 TEST(Scene, SetOverridesEveryKindOfKey) {
   const SceneDef s = loadScene("seed = 3\n[shear]\nduration = 1\n",
-                               {"seed=9", "shear.duration=0.25", "fluid.model=lumped",
+                               {"seed=9", "shear.duration=0.25", "fluid.model=grid",
                                 "fluid.boundary=drained", "fluid.permeability=1e-9"},
                                "x");
   EXPECT_EQ(s.seed, 9u);
   EXPECT_EQ(s.shear.duration, 0.25);
-  EXPECT_EQ(s.fluid.model, FluidModel::kLumped);
+  EXPECT_EQ(s.fluid.model, FluidModel::kGrid);
   EXPECT_EQ(s.fluid.boundary, FluidBoundary::kDrained);
   EXPECT_FALSE(s.fluid.permeability_carman_kozeny);
 }

@@ -2,9 +2,12 @@
 // reason; a state that becomes NaN stops the run at once, naming when and which grain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/packing.hpp"
@@ -94,6 +97,62 @@ TEST(SceneLimits, ANanStateStopsTheRunNamingTheGrain) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("became unstable"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("grain"), std::string::npos) << e.what();
+  }
+}
+
+// One validation: a scene with bad grain and bad fluid values reports both, in one message,
+// under the scene's key names; and every key a validation message names is a real scene key.
+TEST(SceneValidation, OneMessageWithEveryProblemUnderSceneKeys) {
+  std::string m;
+  try {
+    loadScene(
+        "[contact]\nfriction = -1\n[fluid]\nmodel = grid\ngrid_spacing = 0\n"
+        "compressibility = 1\n",
+        {}, "bad.ini");
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  EXPECT_NE(m.find("scene bad.ini"), std::string::npos) << m;
+  EXPECT_NE(m.find("contact.friction = -1"), std::string::npos) << m;
+  EXPECT_NE(m.find("fluid.grid_spacing = 0"), std::string::npos) << m;
+  EXPECT_NE(m.find("fluid.compressibility = 1"), std::string::npos) << m;
+  EXPECT_EQ(m.find("cell_size"), std::string::npos) << m;
+
+  const std::vector<std::string> keys = sceneKeys();
+  const std::vector<std::vector<std::string>> bad = {
+      {"contact.friction=-1", "fluid.model=grid", "fluid.grid_spacing=0"},
+      {"fluid.model=grid", "fluid.viscosity=1e9", "fluid.kozeny_constant=0"},
+      {"fluid.model=lumped", "fluid.boundary=drained"},
+      {"fluid.model=grid", "fluid.permeability=1", "fluid.substeps=5000"},
+      {"fluid.model=grid", "fluid.coefficient_tolerance=2", "fluid.lumped_ratio_max=-1"},
+      {"grains.diameter_sd=1e6", "walls.top_mass_scale=0", "shear.velocity=1e9"},
+      {"contact.steps_per_contact=1e9"},
+      {"output.series_interval=1e-12"},
+      {"grains.columns=1"},
+      {"fluid.model=grid", "fluid.permeability=1e-18", "fluid.compressibility=1e-13",
+       "fluid.grid_spacing=0.004", "contact.steps_per_contact=4"},  // an unstable coupling
+  };
+  for (const auto& sets : bad) {
+    std::string msg;
+    try {
+      loadScene("", sets, "t.ini");
+    } catch (const InputError& e) {
+      msg = e.what();
+    }
+    ASSERT_FALSE(msg.empty()) << sets.front();
+    // Every "section.key" token of the message.
+    for (std::size_t at = 0; (at = msg.find('.', at)) != std::string::npos; ++at) {
+      std::size_t b = at, e = at + 1;
+      while (b > 0 && (std::islower(static_cast<unsigned char>(msg[b - 1])) || msg[b - 1] == '_'))
+        --b;
+      while (e < msg.size() && (std::islower(static_cast<unsigned char>(msg[e])) || msg[e] == '_'))
+        ++e;
+      if (b == at || e == at + 1) continue;  // not a word.word token (a number, "t.ini")
+      const std::string token = msg.substr(b, e - b);
+      if (token == "t.ini") continue;
+      EXPECT_NE(std::find(keys.begin(), keys.end(), token), keys.end())
+          << "'" << token << "' in: " << msg;
+    }
   }
 }
 

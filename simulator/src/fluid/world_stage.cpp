@@ -260,23 +260,23 @@ class WorldFluidStage final : public FluidCoupling {
 
 }  // namespace
 
-void checkSceneFluid(const SceneDef& scene) {
+std::vector<std::string> sceneFluidProblems(const SceneDef& scene, bool scalesValid) {
   const FluidOptions o = fluidOptionsFromScene(scene);
-  if (o.model == FluidModel::None) return;
-  try {
-    o.validate();
-  } catch (const InputError& e) {
-    throw InputError(std::string("scene [fluid]: ") + e.what());
-  }
+  if (o.model == FluidModel::None) return {};
+  std::vector<std::string> bad = o.problems();
+  if (!bad.empty() || !scalesValid) return bad;
   // Before compaction: a dense 2D packing has a porosity of about 0.16-0.2.
   std::string message;
   const ContactScales scales = deriveScales(scene);
-  if (!couplingStable(scene, o, scales, 0.18, scales.timeStep, &message)) throw InputError(message);
-  if (o.substeps > 1 &&
-      !couplingStable(scene, o, scales, 0.18, 10.0 * o.substeps * scales.timeStep, &message))
-    throw InputError("fluid.substeps = " + std::to_string(o.substeps) +
-                     ": held fluid forces would be anti-damped (" + message +
-                     " at 10 x substeps x dt); use fluid.substeps = 1");
+  if (!couplingStable(scene, o, scales, 0.18, scales.timeStep, &message)) {
+    bad.push_back(message);
+  } else if (o.substeps > 1 && !couplingStable(scene, o, scales, 0.18,
+                                               10.0 * o.substeps * scales.timeStep, &message)) {
+    bad.push_back("fluid.substeps = " + std::to_string(o.substeps) +
+                  ": held fluid forces would be anti-damped (" + message +
+                  " at 10 x substeps x dt); use fluid.substeps = 1");
+  }
+  return bad;
 }
 
 std::unique_ptr<FluidCoupling> makeWorldFluidStage(const SceneDef& scene, World& world) {

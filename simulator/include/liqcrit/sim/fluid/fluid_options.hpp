@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace liqcrit::sim::fluid {
 
@@ -59,7 +60,10 @@ struct FluidOptions {
   // relaxes within this many time steps (ratio tau_1 / dt, see pore_pressure_model.hpp).
   double lumpedRatioMax = 1.0;
 
-  // Throws liqcrit::InputError naming every bad key ("fluid.<key> = value: why"), all at once.
+  // Every problem, each naming the scene key it comes from ("fluid.grid_spacing = 0: ...";
+  // options a scene cannot set are named "fluid option <name>"). Empty: valid.
+  std::vector<std::string> problems() const;
+  // Throws liqcrit::InputError listing problems(), all at once.
   void validate() const;
 };
 

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "liqcrit/sim/fluid/fluid_options.hpp"
 #include "liqcrit/sim/run_file.hpp"
@@ -23,9 +24,10 @@ namespace liqcrit::sim::fluid {
 // The fluid options a scene describes (d for Carman-Kozeny = grains.diameter_mean).
 FluidOptions fluidOptionsFromScene(const SceneDef& scene);
 
-// Checks the scene's fluid before anything runs: every bad fluid key at once, and the coupling
-// stability (stability.hpp) at the scene's time step and lightest grain. Throws InputError.
-void checkSceneFluid(const SceneDef& scene);
+// The fluid's problems with the scene, named by scene keys: its values (FluidOptions::problems)
+// and, when they and the contact scales are valid, the stability of the coupling at the packed
+// porosity. sim::validate(SceneDef) includes them, so loadScene reports them with the rest.
+std::vector<std::string> sceneFluidProblems(const SceneDef& scene, bool scalesValid);
 
 // Validates, checks the coupling stability against the world's time step and lightest grain,
 // chooses the model and builds the stage (nullptr for fluid.model = none). Throws InputError.
