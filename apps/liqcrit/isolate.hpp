@@ -9,7 +9,8 @@ namespace liqcrit::app {
 
 struct IsolateLimits {
   double seconds = 600.0;  // wall-clock limit of the child
-  double bytes = 0.0;      // address-space limit of the child (0: half the physical memory)
+  double bytes = 0.0;      // address-space limit of the child (0: half the physical memory;
+                           // not enforceable in AddressSanitizer builds)
 };
 
 // Forks. In the child: applies the limits and returns -1 (the caller goes on with the work).

@@ -287,7 +287,12 @@ int runSimulate(int argc, char** argv) {
                  obs.last_.porosity);
     if (file) std::fprintf(stderr, "wrote %s\n", out.c_str());
   }
-  if (wo.profile) printProfile(*world, wall);
+  if (wo.profile) {
+    printProfile(*world, wall);
+    if (fluid)
+      std::fprintf(stderr, "  fluid pressure solves short of their tolerance: %d\n",
+                   sim::fluid::nonConvergedSolves(*fluid));
+  }
   return 0;
 }
 

@@ -223,6 +223,12 @@ TEST(Reliability, IsolateGivesTheSameResultsAndEnforcesItsLimits) {
   auto r = liqcrit("analyze " + map + " -q --isolate --json isolated.json", d);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(slurp(d / "plain.json"), slurp(d / "isolated.json"));
+  expectOneLineError(liqcrit("analyze " + map + " --isolate --isolate-seconds -1", d),
+                     "--isolate-seconds");
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space: an RLIMIT_AS limit cannot apply.
+  GTEST_SKIP() << "the address-space limit is not testable under AddressSanitizer";
+#endif
   {
     std::ofstream f(d / "big.csv");
     f << "# units: Pa\n# sigma_n: 1\n";
@@ -234,8 +240,6 @@ TEST(Reliability, IsolateGivesTheSameResultsAndEnforcesItsLimits) {
   r = liqcrit("analyze big.csv -q --isolate --isolate-memory 100000000", d);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  expectOneLineError(liqcrit("analyze big.csv --isolate --isolate-seconds -1", d),
-                     "--isolate-seconds");
 }
 
 }  // namespace

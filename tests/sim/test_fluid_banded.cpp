@@ -136,6 +136,10 @@ TEST(FluidJacobi, MatchesTheSparseDirectSolverWhereStorageDominates) {
       Eigen::VectorXd x = Eigen::VectorXd::Zero(xr.size());  // a cold start
       const int sweeps = jacobi.solve(s.rhs().data(), x.data(), 1e-13);
       EXPECT_LT(sweeps, 60);
+      EXPECT_TRUE(jacobi.lastConverged());
+      Eigen::VectorXd once = Eigen::VectorXd::Zero(xr.size());
+      jacobi.solve(s.rhs().data(), once.data(), 1e-13, 1);  // one sweep from a cold start
+      EXPECT_FALSE(jacobi.lastConverged()) << "seed " << seed << " dt " << dt;
       EXPECT_LE((x - xr).lpNorm<Eigen::Infinity>(), kDirectRel * xr.lpNorm<Eigen::Infinity>())
           << "seed " << seed << " dt " << dt << " r " << r;
       ++iterated;

@@ -352,6 +352,26 @@ TEST(FluidSolvers, FastSolversMatchTheDirectReferenceOnRandomSystems) {
   EXPECT_EQ(cases, 18);
 }
 
+// An iterative solver stopped at its iteration limit says so (the grid model counts these and
+// stops the run past GridPressureModel::kMaxNonConvergedSolves); a full solve says it converged.
+TEST(FluidSolvers, IterativeSolversReportNonConvergence) {
+  RandomSystem r(3, 12, 10, true, false, 1e-5);
+  for (auto kind : {PressureSolverKind::ConjugateGradient, PressureSolverKind::FftPcg}) {
+    PressureLinearSolver limited(kind, 1e-15, 1);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.grid.cells()));
+    limited.solve(r.system, x);
+    EXPECT_FALSE(limited.lastConverged()) << static_cast<int>(kind);
+    PressureLinearSolver full(kind, 1e-12, 5000);
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.grid.cells()));
+    full.solve(r.system, y);
+    EXPECT_TRUE(full.lastConverged()) << static_cast<int>(kind);
+  }
+  PressureLinearSolver direct(PressureSolverKind::Direct, 1e-12, 1);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.grid.cells()));
+  direct.solve(r.system, z);
+  EXPECT_TRUE(direct.lastConverged());
+}
+
 TEST(FluidSolvers, FftPreconditionerIsExactForXUniformCoefficients) {
   // Coefficients constant along x: M = A, so PCG converges in one iteration.
   FluidOptions o;

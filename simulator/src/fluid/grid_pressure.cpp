@@ -60,6 +60,14 @@ bool changedMoreThan(const std::vector<double>& a, const std::vector<double>& b,
 
 }  // namespace
 
+void GridPressureModel::noteConvergence(bool converged) {
+  if (converged) return;
+  if (++nonConverged_ > kMaxNonConvergedSolves)
+    throw std::runtime_error("fluid: " + std::to_string(nonConverged_) +
+                             " pressure solves stopped short of their tolerance (the pressure "
+                             "system is ill-conditioned: try fluid.solver = direct)");
+}
+
 void GridPressureModel::solve(const WallsState& walls, double dt) {
   (void)walls;
   const std::size_t n = grid_.cells();
@@ -115,6 +123,7 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
         x_[static_cast<Eigen::Index>(c)] =
             extrapolate ? 2.0 * pressure_[c] - previous_[c] : pressure_[c];
       jacobiSolver_.solve(rhs_.data(), x_.data(), kJacobiRelTolerance);
+      noteConvergence(jacobiSolver_.lastConverged());
     } else {
       x_.resize(static_cast<Eigen::Index>(n));
       bandedSolver_.solve(rhs_.data(), x_.data());
@@ -123,6 +132,7 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
     system_.assemble(matrixGrid_, storage_, faces_, divergence_, wp, matrixDt_, pressure_);
     x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
     solver_.solve(system_, x_);
+    noteConvergence(solver_.lastConverged());
     diagonal = &system_.storageDiagonal();
   }
 

@@ -67,6 +67,7 @@ int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance,
   double* from = x;
   double* to = next_.data();
   int sweep = 0;
+  bool converged = false;
   while (sweep < maxSweeps) {
     ++sweep;
     double change = 0.0, size = 0.0;
@@ -99,8 +100,12 @@ int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance,
       put(row + nx - 1, cellValue(r, row + nx - 1, row, row + nx - 2));
     }
     std::swap(from, to);
-    if (bound * change <= relTolerance * size) break;
+    if (bound * change <= relTolerance * size) {
+      converged = true;
+      break;
+    }
   }
+  lastConverged_ = converged;
   if (from != x) std::copy(from, from + n, x);
   lastSweeps_ = sweep;
   return sweep;

@@ -153,6 +153,7 @@ void PressureLinearSolver::solve(const PressureSystem& system, Eigen::VectorXd& 
       m.ldlt.compute(a);
       ++factorisations_;
       x = m.ldlt.solve(b);
+      lastConverged_ = m.ldlt.info() == Eigen::Success;
       return;
     case PressureSolverKind::DirectReuse:
       if (m.analysedPattern != system.patternVersion()) {
@@ -166,6 +167,7 @@ void PressureLinearSolver::solve(const PressureSystem& system, Eigen::VectorXd& 
         ++factorisations_;
       }
       x = m.ldlt.solve(b);
+      lastConverged_ = m.ldlt.info() == Eigen::Success;
       return;
     case PressureSolverKind::ConjugateGradient:
       if (!m.factorised || system.matrixChanged() || m.analysedPattern != system.patternVersion()) {
@@ -178,21 +180,28 @@ void PressureLinearSolver::solve(const PressureSystem& system, Eigen::VectorXd& 
       }
       x = m.cg.solveWithGuess(b, x);
       lastIterations_ = static_cast<int>(m.cg.iterations());
+      lastConverged_ = m.cg.info() == Eigen::Success;
       return;
     case PressureSolverKind::FftPcg: {
       m.fft.setup(system);
       const double bnorm = b.norm();
       if (bnorm == 0.0) {
         x.setZero();
+        lastConverged_ = true;
         return;
       }
+      lastConverged_ = false;
       m.r = b - a * x;
       m.z.resize(b.size());
       m.fft.apply(m.r, m.z);
       m.p = m.z;
       double rz = m.r.dot(m.z);
-      for (int it = 0; it < maxIt_; ++it) {
-        if (m.r.norm() <= tol_ * bnorm) break;
+      for (int it = 0; it <= maxIt_; ++it) {
+        if (m.r.norm() <= tol_ * bnorm) {
+          lastConverged_ = true;
+          break;
+        }
+        if (it == maxIt_) break;
         m.ap = a * m.p;
         const double alpha = rz / m.p.dot(m.ap);
         x += alpha * m.p;

@@ -300,6 +300,13 @@ std::string describeFluidStage(const FluidCoupling& stage) {
   return os.str();
 }
 
+int nonConvergedSolves(const FluidCoupling& stage) {
+  const auto* s = dynamic_cast<const WorldFluidStage*>(&stage);
+  if (!s) return 0;
+  const auto* grid = dynamic_cast<const GridPressureModel*>(&s->model());
+  return grid ? grid->nonConvergedSolves() : 0;
+}
+
 void addFluidOutputs(FluidCoupling& stage, RunFile& file, const World& world) {
   auto* s = dynamic_cast<WorldFluidStage*>(&stage);
   if (!s) return;

@@ -63,6 +63,10 @@ class GridPressureModel final : public PorePressureModel {
   const BandedPressureSolver& bandedSolver() const { return bandedSolver_; }
   const JacobiPressureSolver& jacobiSolver() const { return jacobiSolver_; }
   int coefficientRefreshes() const { return refreshes_; }
+  // Pressure solves that stopped short of their tolerance (an iterative solver at its iteration
+  // limit). Past kMaxNonConvergedSolves the run stops (std::runtime_error, naming the time).
+  int nonConvergedSolves() const { return nonConverged_; }
+  static constexpr int kMaxNonConvergedSolves = 100;
   WallPressures wallPressures() const;
   // Volume balance of the last step (m^2/s per metre): sum_c beta Phi_c A_c dP_c/dt + s_c A_c
   // minus the wall inflow; zero up to solver tolerance (mass conservation diagnostic).
@@ -70,6 +74,7 @@ class GridPressureModel final : public PorePressureModel {
   double lastBalanceScale() const { return balanceScale_; }
 
  private:
+  void noteConvergence(bool converged);
   void updateGradient();
 
   FluidOptions options_;
@@ -85,6 +90,7 @@ class GridPressureModel final : public PorePressureModel {
   double matrixDt_ = 0.0;
   bool matrixValid_ = false;
   int refreshes_ = 0;
+  int nonConverged_ = 0;
   PressureSystem system_;
   PressureLinearSolver solver_;
   bool banded_ = false, iterate_ = false;

@@ -35,11 +35,14 @@ class JacobiPressureSolver {
   double ratio() const { return ratio_; }
   int setups() const { return setups_; }
   int lastSweeps() const { return lastSweeps_; }
+  // Whether the last solve met its error bound (false: it stopped at maxSweeps).
+  bool lastConverged() const { return lastConverged_; }
 
  private:
   int nx_ = 0, nz_ = 0;
   double ratio_ = 0.0;
   int setups_ = 0, lastSweeps_ = 0;
+  bool lastConverged_ = true;
   // Per cell: 1 / A_cc and the transmissibilities to the east, west, north and south neighbour
   // (zero where there is none).
   std::vector<double> inverseDiagonal_, east_, west_, north_, south_;

@@ -81,6 +81,8 @@ class PressureLinearSolver {
 
   PressureSolverKind kind() const { return kind_; }
   int lastIterations() const { return lastIterations_; }
+  // Whether the last solve reached its tolerance (direct solvers: factorised and solved).
+  bool lastConverged() const { return lastConverged_; }
   int factorisations() const { return factorisations_; }
 
  private:
@@ -89,6 +91,7 @@ class PressureLinearSolver {
   double tol_;
   int maxIt_;
   int lastIterations_ = 0;
+  bool lastConverged_ = true;
   int factorisations_ = 0;
   std::unique_ptr<Impl> impl_;
 };
