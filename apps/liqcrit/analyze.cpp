@@ -27,6 +27,7 @@
 #include "liqcrit/io/schema.hpp"
 #include "output_file.hpp"
 #include "output_paths.hpp"
+#include "pressure_unit.hpp"
 
 namespace po = boost::program_options;
 
@@ -125,21 +126,11 @@ double frameSigmaN(const AnalyzeOptions& opt, const io::FrameSource& src, std::s
 
 // --- table ------------------------------------------------------------------------------------
 
-struct TableUnit {
-  double scale;
-  const char* name;
-};
-TableUnit tableUnit(double sigmaN) {
-  if (sigmaN >= 1e6) return {1e-6, "MPa"};
-  if (sigmaN >= 1e3) return {1e-3, "kPa"};
-  return {1.0, "Pa"};
-}
-
 class Table {
  public:
   Table(std::ostream& os, const std::vector<const Criterion*>& criteria, double firstSigmaN,
         double tolerance)
-      : os_(os), criteria_(criteria), unit_(tableUnit(firstSigmaN)) {
+      : os_(os), criteria_(criteria), unit_(pressureUnit(firstSigmaN)) {
     os_ << "# pressures in " << unit_.name
         << "; margin = (best - sigma_n) / sigma_n; liquefied: sigma_n - best <= " << tolerance
         << " sigma_n\n";
@@ -193,7 +184,7 @@ class Table {
   static constexpr int kValue = 12, kMargin = 10;
   std::ostream& os_;
   std::vector<const Criterion*> criteria_;
-  TableUnit unit_;
+  PressureUnit unit_;
   std::vector<Tally> tally_ = std::vector<Tally>(criteria_.size());
   std::size_t frames_ = 0;
 };

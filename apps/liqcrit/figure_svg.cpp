@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "liqcrit/error.hpp"
+#include "pressure_unit.hpp"
 
 namespace liqcrit::app {
 
@@ -61,17 +62,6 @@ std::string num(double v, int precision = 4) {
   std::ostringstream os;
   os << std::setprecision(precision) << v;
   return os.str();
-}
-
-// Pressure with a unit chosen by magnitude.
-struct PressureUnit {
-  double scale;
-  const char* name;
-};
-PressureUnit pressureUnit(double magnitude) {
-  if (magnitude >= 1e6) return {1e-6, "MPa"};
-  if (magnitude >= 1e3) return {1e-3, "kPa"};
-  return {1.0, "Pa"};
 }
 
 std::string escape(const std::string& s) {

@@ -1,8 +1,10 @@
 // Runs the liqcrit executable (or any shell command) and captures its exit code and output.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -55,6 +57,15 @@ inline std::filesystem::path scratchDir(const std::string& name) {
 
 inline bool havePython(const std::string& modules) {
   return std::system(("/usr/bin/python3 -c 'import " + modules + "' >/dev/null 2>&1").c_str()) == 0;
+}
+
+// The error contract for bad input: exit code 2, exactly one line on stderr, naming `needle`,
+// and no uncaught exception.
+inline void expectOneLineError(const CommandResult& r, const std::string& needle) {
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "message lacks '" << needle << "': " << r.err;
+  EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
 }
 
 }  // namespace liqcrit::test

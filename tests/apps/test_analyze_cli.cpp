@@ -20,14 +20,6 @@ CommandResult analyze(const std::string& args, const std::filesystem::path& dir)
   return runShell(kExe + " analyze " + args, dir);
 }
 
-// The error contract: non-zero exit, exactly one line on stderr, naming `needle`.
-void expectOneLineError(const CommandResult& r, const std::string& needle) {
-  EXPECT_NE(r.exitCode, 0) << r.out;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << "message lacks '" << needle << "': " << r.err;
-  EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
-}
-
 TEST(AnalyzeCli, HelpListsTheOptions) {
   auto d = scratchDir("help");
   auto r = analyze("--help", d);

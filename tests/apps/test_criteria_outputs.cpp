@@ -21,12 +21,6 @@ CommandResult liqcrit(const std::string& args, const std::filesystem::path& dir)
   return runShell(kExe + " " + args, dir);
 }
 
-void expectOneLineError(const CommandResult& r, const std::string& needle) {
-  EXPECT_NE(r.exitCode, 0) << r.out;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << "message lacks '" << needle << "': " << r.err;
-}
-
 CommandResult python(const std::string& code, const std::filesystem::path& dir) {
   std::ofstream(dir / "check.py") << code;
   return runShell("/usr/bin/python3 " + (dir / "check.py").string(), dir);

@@ -19,12 +19,6 @@ CommandResult liqcrit(const std::string& args, const std::filesystem::path& dir)
   return runShell(kExe + " " + args, dir);
 }
 
-void expectOneLineError(const CommandResult& r, const std::string& needle) {
-  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;  // 2: bad input (a signal gives -1 or 128+)
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << "message lacks '" << needle << "': " << r.err;
-}
-
 // Overflowing sizes and values reached the arc-length search as an empty surface (segfault).
 TEST(Reliability, OverflowingSizesAndValuesAreRefused) {
   auto d = scratchDir("overflow");

@@ -7,18 +7,12 @@
 #include <cstdlib>
 #include <string>
 
+#include "fuzz_tally.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 
 namespace {
-// Printed when the fuzzer exits: how many inputs ended in a clean one-line error.
-struct Tally {
-  unsigned long long inputs = 0, cleanErrors = 0;
-  ~Tally() {
-    std::fprintf(stderr, "liqcrit fuzz: %llu inputs, %llu clean errors, %llu accepted\n", inputs,
-                 cleanErrors, inputs - cleanErrors);
-  }
-} gTally;
+liqcrit::fuzz::Tally gTally;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "liqcrit/field.hpp"
@@ -105,6 +106,24 @@ class Criterion {
   virtual const std::vector<FieldSpec>& fields() const = 0;
   // Throws InputError when the frame cannot be evaluated (e.g. every cell missing).
   virtual CriterionRecord evaluate(const FieldView& f, const CriterionContext& c) = 0;
+};
+
+// For implementers: a record of criterion `name` with `best` and the verdict filled in (the
+// geometry fields are the caller's).
+CriterionRecord makeRecord(const std::string& name, double best, const CriterionContext& c);
+
+// For implementers: the name, long name and field table held as data.
+class CriterionBase : public Criterion {
+ public:
+  CriterionBase(std::string name, std::string longName, std::vector<FieldSpec> specs)
+      : name_(std::move(name)), longName_(std::move(longName)), specs_(std::move(specs)) {}
+  const std::string& name() const override { return name_; }
+  const std::string& longName() const override { return longName_; }
+  const std::vector<FieldSpec>& fields() const override { return specs_; }
+
+ private:
+  std::string name_, longName_;
+  std::vector<FieldSpec> specs_;
 };
 
 }  // namespace liqcrit

@@ -1,9 +1,9 @@
-// The layer mean and the maximum as criteria (the paper's <P> and max P; docs/physics.md section
-// 3).
-//   p_mean: best = mean of the valid cells [Pa]; geometry: the count of valid cells
-//   p_max:  best = max over valid cells [Pa];    geometry: the centre of the lowest such cell
-#include <stdexcept>
-
+// The layer mean, the maximum and the best plane as criteria (the paper's <P>, max P and
+// <P>_h(z); docs/physics.md section 3).
+//   p_mean: best = mean of the valid cells [Pa];   geometry: the count of valid cells
+//   p_max:  best = max over valid cells [Pa];      geometry: the centre of the lowest such cell
+//   planar: best = max_k <P>_h(z_k) [Pa];          geometry: best row and z, the profile and
+//           the z-intervals where it reaches sigma_n (1 - tolerance)
 #include "liqcrit/criteria_core.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/planar.hpp"
@@ -12,55 +12,40 @@ namespace liqcrit {
 
 namespace {
 
-void requireValid(const BasicMetrics& b) {
+using S = FieldShape;
+using K = FieldKind;
+
+BasicMetrics validMetrics(const FieldView& f) {
+  const BasicMetrics b = computeBasicMetrics(f);
   if (b.validCells == 0) throw InputError("every cell of the frame is missing");
+  return b;
 }
 
-class MeanCriterion final : public Criterion {
+class MeanCriterion final : public CriterionBase {
  public:
-  const std::string& name() const override { return name_; }
-  const std::string& longName() const override { return longName_; }
-  const std::vector<FieldSpec>& fields() const override { return specs_; }
+  MeanCriterion()
+      : CriterionBase(
+            "p_mean", "layer mean pore pressure",
+            {{"valid_cells", S::kScalar, K::kInteger, "1", "valid (unmasked) cells", {}, 0}}) {}
   CriterionRecord evaluate(const FieldView& f, const CriterionContext& c) override {
-    const BasicMetrics b = computeBasicMetrics(f);
-    requireValid(b);
-    CriterionRecord r;
-    r.name = name_;
-    r.best = b.mean;
-    const Verdict v = verdict(r.best, c.sigmaN, c.tolerance);
-    r.margin = v.margin;
-    r.effectiveStress = v.effectiveStress;
-    r.liquefied = v.liquefied;
+    const BasicMetrics b = validMetrics(f);
+    CriterionRecord r = makeRecord(name(), b.mean, c);
     r.fields = {{static_cast<double>(b.validCells)}};
     return r;
   }
-
- private:
-  std::string name_ = "p_mean", longName_ = "layer mean pore pressure";
-  std::vector<FieldSpec> specs_{{"valid_cells",
-                                 FieldShape::kScalar,
-                                 FieldKind::kInteger,
-                                 "1",
-                                 "valid (unmasked) cells",
-                                 {},
-                                 0}};
 };
 
-class MaxCriterion final : public Criterion {
+class MaxCriterion final : public CriterionBase {
  public:
-  const std::string& name() const override { return name_; }
-  const std::string& longName() const override { return longName_; }
-  const std::vector<FieldSpec>& fields() const override { return specs_; }
+  MaxCriterion()
+      : CriterionBase("p_max", "maximum pore pressure",
+                      {{"z", S::kScalar, K::kReal, "m", "height of the maximum", {}, 0},
+                       {"y", S::kScalar, K::kReal, "m", "y of the maximum", {}, 3},
+                       {"x", S::kScalar, K::kReal, "m", "x of the maximum", {}, 0},
+                       {"row", S::kScalar, K::kInteger, "1", "row of the maximum", {}, 0}}) {}
   CriterionRecord evaluate(const FieldView& f, const CriterionContext& c) override {
-    const BasicMetrics b = computeBasicMetrics(f);
-    requireValid(b);
-    CriterionRecord r;
-    r.name = name_;
-    r.best = b.max;
-    const Verdict v = verdict(r.best, c.sigmaN, c.tolerance);
-    r.margin = v.margin;
-    r.effectiveStress = v.effectiveStress;
-    r.liquefied = v.liquefied;
+    const BasicMetrics b = validMetrics(f);
+    CriterionRecord r = makeRecord(name(), b.max, c);
     const Grid& g = *f.grid;
     r.fields = {{g.z.centres[b.maxK]},
                 {g.rank() == 3 ? g.y.centres[b.maxJ] : kMissing},
@@ -68,31 +53,31 @@ class MaxCriterion final : public Criterion {
                 {static_cast<double>(b.maxK)}};
     return r;
   }
-
- private:
-  std::string name_ = "p_max", longName_ = "maximum pore pressure";
-  std::vector<FieldSpec> specs_{
-      {"z", FieldShape::kScalar, FieldKind::kReal, "m", "height of the maximum", {}, 0},
-      {"y", FieldShape::kScalar, FieldKind::kReal, "m", "y of the maximum", {}, 3},
-      {"x", FieldShape::kScalar, FieldKind::kReal, "m", "x of the maximum", {}, 0},
-      {"row", FieldShape::kScalar, FieldKind::kInteger, "1", "row of the maximum", {}, 0}};
 };
 
-class PlanarCriterion final : public Criterion {
+class PlanarCriterion final : public CriterionBase {
  public:
-  const std::string& name() const override { return name_; }
-  const std::string& longName() const override { return longName_; }
-  const std::vector<FieldSpec>& fields() const override { return specs_; }
+  PlanarCriterion()
+      : CriterionBase("planar", "best horizontal-plane average pore pressure",
+                      {{"best_row", S::kScalar, K::kInteger, "1", "row of the best plane", {}, 0},
+                       {"best_z", S::kScalar, K::kReal, "m", "height of the best plane", {}, 0},
+                       {"profile",
+                        S::kRows,
+                        K::kReal,
+                        "Pa",
+                        "horizontal-plane average pore pressure <P>_h(z)",
+                        {},
+                        0},
+                       {"intervals",
+                        S::kIntervals,
+                        K::kReal,
+                        "m",
+                        "z-intervals where <P>_h(z) >= sigma_n (1 - tolerance)",
+                        {},
+                        0}}) {}
   CriterionRecord evaluate(const FieldView& f, const CriterionContext& c) override {
-    const double level = liquefactionLevel(c.sigmaN, c.tolerance);
-    const PlanarResult p = computePlanar(f, level);
-    CriterionRecord r;
-    r.name = name_;
-    r.best = p.bestAverage;
-    const Verdict v = verdict(r.best, c.sigmaN, c.tolerance);
-    r.margin = v.margin;
-    r.effectiveStress = v.effectiveStress;
-    r.liquefied = v.liquefied;
+    const PlanarResult p = computePlanar(f, liquefactionLevel(c.sigmaN, c.tolerance));
+    CriterionRecord r = makeRecord(name(), p.bestAverage, c);
     std::vector<double> iv;
     for (const ZInterval& z : p.intervals) iv.insert(iv.end(), {z.begin, z.end});
     const bool found = !isMissing(p.bestAverage);
@@ -100,26 +85,6 @@ class PlanarCriterion final : public Criterion {
         {found ? static_cast<double>(p.bestRow) : kMissing}, {p.bestZ}, p.profile, std::move(iv)};
     return r;
   }
-
- private:
-  std::string name_ = "planar", longName_ = "best horizontal-plane average pore pressure";
-  std::vector<FieldSpec> specs_{
-      {"best_row", FieldShape::kScalar, FieldKind::kInteger, "1", "row of the best plane", {}, 0},
-      {"best_z", FieldShape::kScalar, FieldKind::kReal, "m", "height of the best plane", {}, 0},
-      {"profile",
-       FieldShape::kRows,
-       FieldKind::kReal,
-       "Pa",
-       "horizontal-plane average pore pressure <P>_h(z)",
-       {},
-       0},
-      {"intervals",
-       FieldShape::kIntervals,
-       FieldKind::kReal,
-       "m",
-       "z-intervals where <P>_h(z) >= sigma_n (1 - tolerance)",
-       {},
-       0}};
 };
 
 }  // namespace

@@ -19,6 +19,17 @@ Verdict verdict(double best, double sigmaN, double tolerance) {
   return v;
 }
 
+CriterionRecord makeRecord(const std::string& name, double best, const CriterionContext& c) {
+  CriterionRecord r;
+  r.name = name;
+  r.best = best;
+  const Verdict v = verdict(best, c.sigmaN, c.tolerance);
+  r.margin = v.margin;
+  r.effectiveStress = v.effectiveStress;
+  r.liquefied = v.liquefied;
+  return r;
+}
+
 const std::vector<double>* CriterionRecord::field(const std::vector<FieldSpec>& specs,
                                                   const std::string& fieldName) const {
   for (std::size_t s = 0; s < specs.size() && s < fields.size(); ++s)

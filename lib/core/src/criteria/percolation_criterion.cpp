@@ -77,42 +77,32 @@ double percolationLevel(const FieldView& f) {
 
 namespace {
 
-class PercolationCriterion final : public Criterion {
+class PercolationCriterion final : public CriterionBase {
  public:
-  const std::string& name() const override { return name_; }
-  const std::string& longName() const override { return longName_; }
-  const std::vector<FieldSpec>& fields() const override { return specs_; }
+  PercolationCriterion()
+      : CriterionBase("percolation",
+                      "percolation level: highest P whose super-level set separates the layer",
+                      {{"cells_in_set",
+                        FieldShape::kScalar,
+                        FieldKind::kInteger,
+                        "1",
+                        "cells with P >= sigma_n (1 - tolerance)",
+                        {},
+                        0},
+                       {"cells_reached_from_bottom",
+                        FieldShape::kScalar,
+                        FieldKind::kInteger,
+                        "1",
+                        "cells outside that set joined to the bottom row",
+                        {},
+                        0}}) {}
   CriterionRecord evaluate(const FieldView& f, const CriterionContext& c) override {
-    CriterionRecord r;
-    r.name = name_;
-    r.best = percolationLevel(f);
-    const Verdict v = verdict(r.best, c.sigmaN, c.tolerance);
-    r.margin = v.margin;
-    r.effectiveStress = v.effectiveStress;
-    r.liquefied = v.liquefied;
+    CriterionRecord r = makeRecord(name(), percolationLevel(f), c);
     const PercolationResult p = percolates(f, liquefactionLevel(c.sigmaN, c.tolerance));
     r.fields = {{static_cast<double>(p.cellsInSet)},
                 {static_cast<double>(p.cellsReachedFromBottom)}};
     return r;
   }
-
- private:
-  std::string name_ = "percolation",
-              longName_ = "percolation level: highest P whose super-level set separates the layer";
-  std::vector<FieldSpec> specs_{{"cells_in_set",
-                                 FieldShape::kScalar,
-                                 FieldKind::kInteger,
-                                 "1",
-                                 "cells with P >= sigma_n (1 - tolerance)",
-                                 {},
-                                 0},
-                                {"cells_reached_from_bottom",
-                                 FieldShape::kScalar,
-                                 FieldKind::kInteger,
-                                 "1",
-                                 "cells outside that set joined to the bottom row",
-                                 {},
-                                 0}};
 };
 
 }  // namespace

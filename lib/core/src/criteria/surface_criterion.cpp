@@ -52,13 +52,11 @@ double categoryIndex(const std::vector<std::string>& names, const std::string& v
   return other != names.end() ? static_cast<double>(other - names.begin()) : kMissing;
 }
 
-class SurfaceCriterion final : public Criterion {
+class SurfaceCriterion final : public CriterionBase {
  public:
   SurfaceCriterion(std::string name, std::string longName, SurfaceSearch search)
-      : name_(std::move(name)), longName_(std::move(longName)), search_(std::move(search)) {}
-  const std::string& name() const override { return name_; }
-  const std::string& longName() const override { return longName_; }
-  const std::vector<FieldSpec>& fields() const override { return surfaceFieldSpecs(); }
+      : CriterionBase(std::move(name), std::move(longName), surfaceFieldSpecs()),
+        search_(std::move(search)) {}
 
   CriterionRecord evaluate(const FieldView& f, const CriterionContext& c) override {
     std::optional<SurfaceResult> found;
@@ -69,8 +67,7 @@ class SurfaceCriterion final : public Criterion {
     } else {
       found = search_.search(f);
     }
-    CriterionRecord r;
-    r.name = name_;
+    double best = kMissing;
     const Grid& g = *f.grid;
     const std::size_t columns = g.rowCells();
     std::vector<double> rows(columns, kMissing), z(columns, kMissing);
@@ -82,7 +79,7 @@ class SurfaceCriterion final : public Criterion {
       const SurfaceResult& s = *found;
       admissible = s.admissible ? 1 : 0;
       if (s.admissible) {
-        r.best = s.average;
+        best = s.average;
         projected = s.projectedAverage;
         for (std::size_t q = 0; q < columns && q < s.rows.size(); ++q) {
           rows[q] = s.rows[q];
@@ -102,11 +99,8 @@ class SurfaceCriterion final : public Criterion {
       iterations = s.iterations;
     }
     double certificate = categoryIndex(certificateNames(), "exact-search");
-    double lower = r.best, upper = r.best;
-    const Verdict v = verdict(r.best, c.sigmaN, c.tolerance);
-    r.margin = v.margin;
-    r.effectiveStress = v.effectiveStress;
-    r.liquefied = v.liquefied;
+    double lower = best, upper = best;
+    CriterionRecord r = makeRecord(name(), best, c);
     if (decision) {
       certificate = categoryIndex(certificateNames(), decision->certificate);
       lower = decision->lowerBound;
@@ -128,7 +122,6 @@ class SurfaceCriterion final : public Criterion {
   }
 
  private:
-  std::string name_, longName_;
   SurfaceSearch search_;
 };
 
