@@ -70,6 +70,18 @@ const char* kindName(FieldKind k) {
   return "real";
 }
 
+py::dict specDict(const FieldSpec& f) {
+  py::dict d;
+  d["name"] = f.name;
+  d["shape"] = shapeName(f.shape);
+  d["kind"] = kindName(f.kind);
+  d["units"] = f.units;
+  d["long_name"] = f.longName;
+  d["categories"] = f.categories;
+  d["rank"] = f.rank;
+  return d;
+}
+
 std::vector<py::ssize_t> fieldShape(FieldShape s, std::size_t frames, const Grid& g) {
   const auto n = static_cast<py::ssize_t>(frames);
   switch (s) {
@@ -164,15 +176,7 @@ py::dict analyze(py::object valuesObj, Array z, std::optional<Array> y, Array x,
     for (const FieldSpec& f : criteria[c]->fields()) {
       o.fields.emplace_back(fieldShape(f.shape, frames, grid));
       o.fieldData.push_back(o.fields.back().mutable_data());
-      py::dict d;
-      d["name"] = f.name;
-      d["shape"] = shapeName(f.shape);
-      d["kind"] = kindName(f.kind);
-      d["units"] = f.units;
-      d["long_name"] = f.longName;
-      d["categories"] = f.categories;
-      d["rank"] = f.rank;
-      fieldSpecs.append(d);
+      fieldSpecs.append(specDict(f));
     }
     py::dict cs;
     cs["long_name"] = criteria[c]->longName();
@@ -442,17 +446,7 @@ py::list fieldSpecs(const std::string& name, int rank) {
   Grid g = rank == 3 ? Grid::uniform3D(2, 2, 2, 1, 1, 1) : Grid::uniform2D(2, 2, 1, 1);
   auto made = makeCriteria({name}, g, CriteriaOptions{});
   py::list out;
-  for (const FieldSpec& f : made.front()->fields()) {
-    py::dict d;
-    d["name"] = f.name;
-    d["shape"] = shapeName(f.shape);
-    d["kind"] = kindName(f.kind);
-    d["units"] = f.units;
-    d["long_name"] = f.longName;
-    d["categories"] = f.categories;
-    d["rank"] = f.rank;
-    out.append(d);
-  }
+  for (const FieldSpec& f : made.front()->fields()) out.append(specDict(f));
   return out;
 }
 
