@@ -28,9 +28,12 @@ int forkIsolated(const IsolateLimits& limits, const std::string& what) {
       const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
       bytes = 0.5 * static_cast<double>(pages) * static_cast<double>(size);
     }
+#if !defined(__SANITIZE_ADDRESS__)
+    // (An AddressSanitizer build reserves terabytes of address space: no limit applies there.)
     rlimit r{};
     r.rlim_cur = r.rlim_max = static_cast<rlim_t>(bytes);
     setrlimit(RLIMIT_AS, &r);
+#endif
     ::alarm(static_cast<unsigned>(std::ceil(limits.seconds)));  // SIGALRM ends the child
     return -1;
   }

@@ -219,6 +219,9 @@ TEST(Verdict, ToleranceBoundaryIsSigmaNTimesOneMinusTolerance) {
 void expectLevelIsThreshold(const Map& m, int& finite, int& missing) {
   const FieldView f = m.view();
   const double level = percolationLevel(f);
+  // Both queues give the same level (kAuto picks the binary heap on these small maps).
+  const double radix = percolationLevel(f, PercolationQueue::kRadixHeap);
+  EXPECT_TRUE(radix == level || (isMissing(radix) && isMissing(level))) << m.label;
   if (isMissing(level)) {
     ++missing;
     EXPECT_FALSE(percolates(f, -1e300).percolates) << m.label;
@@ -275,6 +278,28 @@ double bruteForceLevel(const Map& m) {
     if (percolates(m.view(), t).percolates && (isMissing(best) || t > best)) best = t;
   }
   return best;
+}
+
+// Large enough for kAuto to take the radix heap: the threshold property and the other queue.
+TEST(PercolationLevel, RadixHeapOnLargerMapsIsTheThreshold) {
+  Rng rng(20261216, 7);
+  for (int trial = 0; trial < 12; ++trial) {
+    const std::size_t nz = 40 + 5 * static_cast<std::size_t>(trial), nx = 120;
+    Grid g = Grid::uniform2D(nz, nx, 1.0, 1.0, trial % 2 == 0);
+    std::vector<double> v(g.cells());
+    for (double& x : v) {
+      x = trial % 3 == 0 ? std::floor(10.0 * rng.uniform()) : rng.uniform();
+      if (trial % 4 == 1 && rng.uniform() < 0.05) x = kMissing;
+    }
+    const FieldView f{&g, v.data()};
+    ASSERT_GE(g.cells(), 4096u);
+    const double level = percolationLevel(f);
+    const double binary = percolationLevel(f, PercolationQueue::kBinaryHeap);
+    EXPECT_TRUE(level == binary || (isMissing(level) && isMissing(binary))) << trial;
+    if (isMissing(level)) continue;
+    EXPECT_TRUE(percolates(f, level).percolates) << trial;
+    EXPECT_FALSE(percolates(f, std::nextafter(level, kInf)).percolates) << trial;
+  }
 }
 
 TEST(PercolationLevel, MatchesBruteForceOnTinyGrids) {

@@ -46,6 +46,9 @@ std::unique_ptr<Criterion> makeArcCriterion(const SurfaceOptions& options);
 // separates the bottom row from the top one, i.e. the least, over the face-connected paths from
 // the bottom row to the top row, of the largest value on the path (masked cells count as -inf).
 // NaN when masked cells alone join the two rows. percolates(f, t).percolates == (t <= level).
-double percolationLevel(const FieldView& f);
+// The queue of the bottleneck search: a radix heap on large maps, a binary heap on small ones
+// (kAuto: below 4096 cells); both give the same level.
+enum class PercolationQueue { kAuto, kBinaryHeap, kRadixHeap };
+double percolationLevel(const FieldView& f, PercolationQueue queue = PercolationQueue::kAuto);
 
 }  // namespace liqcrit
