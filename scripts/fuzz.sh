@@ -12,7 +12,7 @@ runs=${1:-20000}
 shift || true
 targets=("$@")
 [[ ${#targets[@]} -gt 0 ]] || targets=(csv netcdf hdf5 scene)
-scripts/install_packages.sh clang
+scripts/install_packages.sh clang libclang-rt-dev  # libFuzzer and the sanitizer runtimes
 cmake --preset fuzz >/dev/null
 jobs=$(nproc 2>/dev/null || echo 2)
 build_targets=()
