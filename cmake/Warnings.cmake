@@ -1,6 +1,6 @@
 # Project-wide compile flags, applied to liqcrit targets through liqcrit_setup_target().
 add_library(liqcrit_flags INTERFACE)
-target_compile_options(liqcrit_flags INTERFACE -Wall -Wextra)
+target_compile_options(liqcrit_flags INTERFACE -Wall -Wextra -Wshadow -Wconversion -Wpedantic)
 if(LIQCRIT_WERROR)
   target_compile_options(liqcrit_flags INTERFACE -Werror)
 endif()

@@ -406,35 +406,36 @@ py::dict record(py::object valuesObj, Array z, std::optional<Array> y, Array x, 
     const FieldSpec& spec = specs[f];
     if (spec.rank != 0 && spec.rank != grid.rank()) continue;
     const std::vector<double>& v = r.fields[f];
-    const py::str key(spec.name);
+    const py::str field(spec.name);
     if (spec.shape == FieldShape::kScalar) {
-      const double x = v.empty() ? kMissing : v[0];
-      if (std::isnan(x)) {
-        d[key] = spec.kind == FieldKind::kReal ? py::object(py::float_(x)) : py::object(py::none());
+      const double value = v.empty() ? kMissing : v[0];
+      if (std::isnan(value)) {
+        d[field] =
+            spec.kind == FieldKind::kReal ? py::object(py::float_(value)) : py::object(py::none());
       } else if (spec.kind == FieldKind::kFlag) {
-        d[key] = x != 0.0;
+        d[field] = value != 0.0;
       } else if (spec.kind == FieldKind::kCategory) {
-        d[key] = spec.categories.at(static_cast<std::size_t>(x));
+        d[field] = spec.categories.at(static_cast<std::size_t>(value));
       } else if (spec.kind == FieldKind::kInteger) {
-        d[key] = static_cast<long long>(x);
+        d[field] = static_cast<long long>(value);
       } else {
-        d[key] = x;
+        d[field] = value;
       }
     } else if (spec.shape == FieldShape::kIntervals) {
       std::size_t n = 0;
       while (2 * n + 1 < v.size() && !std::isnan(v[2 * n])) ++n;
       py::array_t<double> a({static_cast<py::ssize_t>(n), py::ssize_t{2}});
       std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(2 * n), a.mutable_data());
-      d[key] = a;
+      d[field] = a;
     } else if (spec.kind == FieldKind::kReal) {
       py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
       std::copy(v.begin(), v.end(), a.mutable_data());
-      d[key] = a;
+      d[field] = a;
     } else {
       py::array_t<long long> a(static_cast<py::ssize_t>(v.size()));
       long long* out = a.mutable_data();
-      for (double x : v) *out++ = std::isnan(x) ? -1 : static_cast<long long>(x);
-      d[key] = a;
+      for (double q : v) *out++ = std::isnan(q) ? -1 : static_cast<long long>(q);
+      d[field] = a;
     }
   }
   d["criterion"] = name;

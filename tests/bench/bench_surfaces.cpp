@@ -145,7 +145,7 @@ int benchRefine() {
     std::vector<double> v(g.cells());
     for (std::size_t k = 0; k < n; ++k) {
       for (std::size_t i = 0; i < n; ++i) {
-        const double x = (i + 0.5) * h, z = (k + 0.5) * h;
+        const double x = (static_cast<double>(i) + 0.5) * h, z = (static_cast<double>(k) + 0.5) * h;
         const double zc = 0.5 + 0.15 * std::sin(2 * M_PI * x) + 0.05 * std::sin(6 * M_PI * x);
         v[k * n + i] = std::exp(-std::pow((z - zc) / 0.08, 2)) + 0.2 * z * std::cos(2 * M_PI * x);
       }
@@ -158,8 +158,8 @@ int benchRefine() {
     avg.push_back(a);
   }
   for (std::size_t i = 0; i < ns.size(); ++i)
-    std::printf("refine,%zu,%.6g,1,%.12g,%.3g,%.4g\n", ns[i], 1.0 / ns[i], avg[i],
-                std::abs(avg[i] - avg.back()), times[i]);
+    std::printf("refine,%zu,%.6g,1,%.12g,%.3g,%.4g\n", ns[i], 1.0 / static_cast<double>(ns[i]),
+                avg[i], std::abs(avg[i] - avg.back()), times[i]);
   return 0;
 }
 

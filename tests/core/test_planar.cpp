@@ -38,8 +38,8 @@ TEST(Planar, MatchesDirectComputationOnRandomFields) {
       }
       total += rowSum;
       count += rowCount;
-      if (rowCount > 0 && (std::isnan(best) || rowSum / rowCount > best)) {
-        best = rowSum / rowCount;
+      if (rowCount > 0 && (std::isnan(best) || rowSum / static_cast<double>(rowCount) > best)) {
+        best = rowSum / static_cast<double>(rowCount);
         bestRow = k;
       }
     }
@@ -51,7 +51,7 @@ TEST(Planar, MatchesDirectComputationOnRandomFields) {
       EXPECT_TRUE(std::isnan(p.bestAverage));
       continue;
     }
-    EXPECT_TRUE(relClose(m.mean, total / count, kExactRel)) << "seed " << seed;
+    EXPECT_TRUE(relClose(m.mean, total / static_cast<double>(count), kExactRel)) << "seed " << seed;
     EXPECT_EQ(m.max, mx);
     EXPECT_EQ(v[g.index(m.maxK, m.maxJ, m.maxI)], mx);
     EXPECT_TRUE(relClose(p.bestAverage, best, kExactRel)) << "seed " << seed;

@@ -33,7 +33,9 @@ Case randomCase(std::uint64_t seed, bool integerValues, double budget = 3e4) {
   for (;;) {
     const std::size_t nz = 1 + rng.below(6), nx = 1 + rng.below(7);
     const int k = static_cast<int>(rng.below(4));
-    const double count = nz * std::pow(std::min<double>(2 * k + 1, nz), nx - 1.0);
+    const double count =
+        static_cast<double>(nz) * std::pow(std::min<double>(2.0 * k + 1, static_cast<double>(nz)),
+                                           static_cast<double>(nx) - 1.0);
     if (count > budget) continue;
     c.grid = Grid::uniform2D(nz, nx, 0.5, 1.0, rng.below(2) == 0);
     c.options.slope = k;

@@ -22,7 +22,10 @@ TEST(SurfaceSweep, TwoDimensionalAgainstEnumeration) {
     Rng rng(seed, 21);
     const std::size_t nz = 1 + rng.below(7), nx = 1 + rng.below(8);
     const int k = static_cast<int>(rng.below(4));
-    if (nz * std::pow(std::min<double>(2 * k + 1, nz), nx - 1.0) > 2e5) continue;
+    if (static_cast<double>(nz) * std::pow(std::min<double>(2.0 * k + 1, static_cast<double>(nz)),
+                                           static_cast<double>(nx) - 1.0) >
+        2e5)
+      continue;
     Grid g = Grid::uniform2D(nz, nx, 1.0, 1.0, rng.below(2) == 0);
     std::vector<double> v =
         test::randomValues(seed + 3, g.cells(), -1.0, 1.0, rng.below(3) == 0 ? 0.2 : 0.0);

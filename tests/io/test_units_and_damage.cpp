@@ -44,7 +44,8 @@ std::size_t damageAndOpen(const TempDir& dir, const std::string& good, std::uint
     for (int c = 0; c < changes; ++c)
       b[static_cast<std::size_t>(rng.uniform() * static_cast<double>(b.size()))] =
           static_cast<char>(rng.uniform() * 256);
-    if (rng.uniform() < 0.3) b.resize(static_cast<std::size_t>(rng.uniform() * b.size()));
+    if (rng.uniform() < 0.3)
+      b.resize(static_cast<std::size_t>(rng.uniform() * static_cast<double>(b.size())));
     const std::string path = dir.file("damaged");
     writeText(path, b);
     try {

@@ -60,7 +60,8 @@ TEST(WriterRoundTrip, TwoDimensionalFloat64IsExact) {
   TempDir dir;
   const Grid g = unevenGrid2D(7, 5);
   std::vector<Frame> frames = randomFrames(g, 4, 11, 0.15);
-  for (std::size_t t = 0; t < frames.size(); ++t) frames[t].sigmaN = 2.4e6 + 1e3 * t;
+  for (std::size_t t = 0; t < frames.size(); ++t)
+    frames[t].sigmaN = 2.4e6 + 1e3 * static_cast<double>(t);
   const std::string path = dir.file("a.nc");
   MapWriteOptions o;
   o.title = "round trip";
@@ -82,7 +83,7 @@ TEST(WriterRoundTrip, TwoDimensionalFloat64IsExact) {
     ASSERT_TRUE(f.time.has_value());
     EXPECT_EQ(*f.time, 0.25 * static_cast<double>(t));
     ASSERT_TRUE(f.sigmaN.has_value());
-    EXPECT_EQ(*f.sigmaN, 2.4e6 + 1e3 * t);
+    EXPECT_EQ(*f.sigmaN, 2.4e6 + 1e3 * static_cast<double>(t));
     expectValues(frames[t].values, f.values, 0.0);
     EXPECT_LT(countValid(f.view(src->grid())), g.cells());  // some cells really are masked
   }

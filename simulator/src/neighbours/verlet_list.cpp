@@ -110,7 +110,8 @@ void rebuildNeighbours(World::State& s) {
   s.order.resize(s.nFree);
   {
     s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
-    for (std::size_t k = 0; k < s.nFree; ++k) s.order[s.cursor[s.cellOf[k]]++] = k;
+    for (std::size_t k = 0; k < s.nFree; ++k)
+      s.order[s.cursor[s.cellOf[k]]++] = static_cast<std::uint32_t>(k);
   }
   g.permuteFront(s.order, s.scratch, s.scratchId);
 
@@ -121,7 +122,8 @@ void rebuildNeighbours(World::State& s) {
   s.cellGrains.resize(n);
   {
     s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
-    for (std::size_t k = 0; k < n; ++k) s.cellGrains[s.cursor[s.cellOf[k]]++] = k;
+    for (std::size_t k = 0; k < n; ++k)
+      s.cellGrains[s.cursor[s.cellOf[k]]++] = static_cast<std::uint32_t>(k);
   }
 
   // 5. Pairs: each free grain i against grains j > i in the 3 x 3 cells around it.

@@ -84,7 +84,8 @@ TEST(UndrainedLiquefaction, ShippedSceneReachesTerzaghiCriterion) {
   const double sigmaN = scene.shear.normal_stress;
   const std::size_t n = t.size();
   const std::size_t endFrom =
-      n - std::max<std::size_t>(1, static_cast<std::size_t>(kEndWindowFraction * n));
+      n - std::max<std::size_t>(
+              1, static_cast<std::size_t>(kEndWindowFraction * static_cast<double>(n)));
   const double pEnd = meanFrom(p, endFrom), muEnd = meanFrom(mu, endFrom);
   const double muMin = *std::min_element(mu.begin(), mu.end());
   double tLiquefied = -1.0;  // first record with P >= 0.95 sigma_n and mu_a < 0.01

@@ -334,8 +334,8 @@ struct GraphSurfaceSearch2D::Workspace {
     const double margin =
         2.0 * static_cast<double>(nx) * 2.3e-16 * static_cast<double>(nx) * maxAbs;
     for (std::size_t s = 0; s < nz; ++s) {
-      const double back = fa[s + static_cast<std::size_t>(k)];
-      ub[s] = std::min(ub[s], back == kImpassable ? kImpassable : back + margin);
+      const double backward = fa[s + static_cast<std::size_t>(k)];
+      ub[s] = std::min(ub[s], backward == kImpassable ? kImpassable : backward + margin);
     }
   }
   // No start in (lo, hi) can beat (or tie lower than) the incumbent.
