@@ -1,6 +1,10 @@
 # Project-wide compile flags, applied to liqcrit targets through liqcrit_setup_target().
 add_library(liqcrit_flags INTERFACE)
 target_compile_options(liqcrit_flags INTERFACE -Wall -Wextra -Wshadow -Wconversion -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Clang's -Wconversion also covers sign conversions, which GCC's does not in C++: the same set.
+  target_compile_options(liqcrit_flags INTERFACE -Wno-sign-conversion)
+endif()
 if(LIQCRIT_WERROR)
   target_compile_options(liqcrit_flags INTERFACE -Werror)
 endif()
