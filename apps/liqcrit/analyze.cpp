@@ -276,8 +276,7 @@ int runAnalyze(int argc, char** argv) {
     if (e.always)
       criteriaHelp += e.name + " ";
     else
-      (e.byDefault ? defaults : optional) +=
-          (e.byDefault ? "" : "") + e.name + " (" + e.summary + ") ";
+      (e.byDefault ? defaults : optional) += e.name + " (" + e.summary + ") ";
   }
   criteriaHelp += "; by default also: " + defaults + "; on request: " + optional;
   po::options_description visible(

@@ -170,15 +170,9 @@ Scene makeScene(const FigureInput& in) {
             << (s.surfaceLiquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
             << num(100 * s.surfaceMargin, 3) << "%)";
     } else {
-      const std::vector<double>* cert = r.field("surface", "certificate");
-      std::string certificate = "bounds";
-      for (std::size_t c = 0; c < r.criteria.size(); ++c)
-        if (r.criteria[c]->name() == "surface")
-          for (const FieldSpec& f : r.criteria[c]->fields())
-            if (f.name == "certificate" && cert && !cert->empty() && !std::isnan((*cert)[0]))
-              certificate = f.categories[static_cast<std::size_t>((*cert)[0])];
-      label << "surface criterion proven by " << certificate << ": "
-            << (s.surfaceLiquefied ? "LIQUEFIED" : "not liquefied");
+      const std::string certificate = r.category("surface", "certificate");
+      label << "surface criterion proven by " << (certificate.empty() ? "bounds" : certificate)
+            << ": " << (s.surfaceLiquefied ? "LIQUEFIED" : "not liquefied");
     }
     s.surfaceLabel = label.str();
   }

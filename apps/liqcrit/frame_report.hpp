@@ -31,6 +31,19 @@ struct FrameReport {
       if (records[c].name == name) return records[c].field(criteria[c]->fields(), field);
     return nullptr;
   }
+  // The category name a category field holds ("" when absent or missing).
+  std::string category(const std::string& name, const std::string& fieldName) const {
+    for (std::size_t c = 0; c < records.size(); ++c) {
+      if (records[c].name != name) continue;
+      const auto& specs = criteria[c]->fields();
+      for (std::size_t s = 0; s < specs.size() && s < records[c].fields.size(); ++s) {
+        const std::vector<double>& v = records[c].fields[s];
+        if (specs[s].name == fieldName && !v.empty() && !isMissing(v[0]))
+          return specs[s].categories.at(static_cast<std::size_t>(v[0]));
+      }
+    }
+    return "";
+  }
   double scalar(const std::string& name, const std::string& fieldName) const {
     const std::vector<double>* v = field(name, fieldName);
     return v && !v->empty() ? (*v)[0] : kMissing;

@@ -183,10 +183,7 @@ def _from_numpy(a, spacing, periodic):
     if spacing is None:
         raise ValueError("spacing: give the cell sizes in m, (dz, dx) or (dz, dy, dx), for a "
                          "numpy array")
-    spacing = tuple(float(s) for s in np.atleast_1d(spacing))
-    if len(spacing) != a.ndim:
-        raise ValueError(f"spacing: expected {a.ndim} cell sizes, got {len(spacing)}")
-    axes = [(np.arange(n) + 0.5) * d for n, d in zip(a.shape, spacing)]
+    axes = _axes(a.shape, tuple(np.atleast_1d(spacing).tolist()))
     values = a if (a.dtype == np.float64 and a.flags.c_contiguous) else \
         np.ascontiguousarray(a, dtype=np.float64)
     p = True if periodic is None else bool(periodic)

@@ -94,7 +94,7 @@ std::vector<py::ssize_t> fieldShape(FieldShape s, std::size_t frames, const Grid
         return {n, static_cast<py::ssize_t>(g.ny()), static_cast<py::ssize_t>(g.nx())};
       return {n, static_cast<py::ssize_t>(g.nx())};
     case FieldShape::kIntervals:
-      return {n, static_cast<py::ssize_t>((g.nz() + 1) / 2), 2};
+      return {n, static_cast<py::ssize_t>(intervalSlots(g)), 2};
   }
   return {n};
 }
@@ -210,19 +210,7 @@ py::dict analyze(py::object valuesObj, Array z, std::optional<Array> y, Array x,
         liquefied[c][k] = r.liquefied;
         const auto& fs = criteria[c]->fields();
         for (std::size_t s = 0; s < fs.size(); ++s) {
-          const std::size_t per = [&] {
-            switch (fs[s].shape) {
-              case FieldShape::kScalar:
-                return std::size_t{1};
-              case FieldShape::kRows:
-                return grid.nz();
-              case FieldShape::kColumns:
-                return grid.rowCells();
-              case FieldShape::kIntervals:
-                return 2 * ((grid.nz() + 1) / 2);
-            }
-            return std::size_t{1};
-          }();
+          const std::size_t per = fieldSize(fs[s].shape, grid);
           double* dst = outs[c].fieldData[s] + k * per;
           const std::vector<double>& src = r.fields[s];
           for (std::size_t q = 0; q < per; ++q) dst[q] = q < src.size() ? src[q] : kMissing;
@@ -321,7 +309,6 @@ py::dict readFrames(const std::string& path, const std::string& variable,
   r["periodic_y"] = g.rank() == 3 ? g.y.periodic : false;
   r["times"] = times;
   r["has_time"] = !src->times().empty();
-  r["frame_index"] = std::vector<long long>();
   std::vector<long long> index;
   for (long long k = a; k < b; ++k) index.push_back(k);
   r["frame_index"] = index;

@@ -11,10 +11,6 @@ namespace liqcrit::io {
 
 namespace {
 
-std::size_t intervalSlots(const Grid& g) {
-  return (g.nz() + 1) / 2;
-}
-
 bool applies(const FieldSpec& s, const Grid& g) {
   return s.rank == 0 || s.rank == g.rank();
 }
@@ -32,20 +28,6 @@ std::vector<std::string> fieldDims(FieldShape shape, const Grid& g) {
       return {"frame", "interval", "bound"};
   }
   return {"frame"};
-}
-
-std::size_t fieldSize(FieldShape shape, const Grid& g) {
-  switch (shape) {
-    case FieldShape::kScalar:
-      return 1;
-    case FieldShape::kRows:
-      return g.nz();
-    case FieldShape::kColumns:
-      return g.rowCells();
-    case FieldShape::kIntervals:
-      return 2 * intervalSlots(g);
-  }
-  return 1;
 }
 
 VariableSpec frameVariable(std::string name, std::vector<std::string> dims, std::string units,

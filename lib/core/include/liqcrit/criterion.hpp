@@ -71,6 +71,12 @@ struct FieldSpec {
   int rank = 0;                         // 0: every rank; 2 or 3: only maps of that rank
 };
 
+// How many values a field of `shape` holds on `grid`: 1, Nz, Ny*Nx, or 2 per interval slot
+// ((Nz + 1) / 2 slots: an interval needs a row at or above the level and one below between
+// two). Records may hold fewer intervals; writers pad to this size.
+std::size_t intervalSlots(const Grid& grid);
+std::size_t fieldSize(FieldShape shape, const Grid& grid);
+
 // What one criterion found on one frame.
 struct CriterionRecord {
   std::string name;

@@ -30,6 +30,24 @@ CriterionRecord makeRecord(const std::string& name, double best, const Criterion
   return r;
 }
 
+std::size_t intervalSlots(const Grid& grid) {
+  return (grid.nz() + 1) / 2;
+}
+
+std::size_t fieldSize(FieldShape shape, const Grid& grid) {
+  switch (shape) {
+    case FieldShape::kScalar:
+      return 1;
+    case FieldShape::kRows:
+      return grid.nz();
+    case FieldShape::kColumns:
+      return grid.rowCells();
+    case FieldShape::kIntervals:
+      return 2 * intervalSlots(grid);
+  }
+  return 1;
+}
+
 const std::vector<double>* CriterionRecord::field(const std::vector<FieldSpec>& specs,
                                                   const std::string& fieldName) const {
   for (std::size_t s = 0; s < specs.size() && s < fields.size(); ++s)
