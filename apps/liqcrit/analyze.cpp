@@ -76,11 +76,11 @@ SurfaceOptions surfaceOptions(const AnalyzeOptions& opt) {
   so.maxAngleDeg = opt.maxAngle;
   // Periodicity comes from the grid's axes (the reader applies --periodic to them).
   if (opt.mask == "impassable") {
-    so.mask = MaskPolicy::Impassable;
+    so.mask = MaskPolicy::kImpassable;
   } else if (opt.mask == "row-mean") {
-    so.mask = MaskPolicy::FillRowMean;
+    so.mask = MaskPolicy::kFillRowMean;
   } else if (opt.mask.rfind("fill:", 0) == 0) {
-    so.mask = MaskPolicy::FillValue;
+    so.mask = MaskPolicy::kFillValue;
     try {
       std::size_t used = 0;
       so.fillValue = std::stod(opt.mask.substr(5), &used);

@@ -106,11 +106,11 @@ SurfaceOptions surfaceOptions(int slope, std::optional<int> slopeY, std::optiona
   so.slopeY = slopeY;
   so.maxAngleDeg = maxAngle;
   if (mask == "impassable") {
-    so.mask = MaskPolicy::Impassable;
+    so.mask = MaskPolicy::kImpassable;
   } else if (mask == "row-mean") {
-    so.mask = MaskPolicy::FillRowMean;
+    so.mask = MaskPolicy::kFillRowMean;
   } else if (mask.rfind("fill:", 0) == 0) {
-    so.mask = MaskPolicy::FillValue;
+    so.mask = MaskPolicy::kFillValue;
     try {
       so.fillValue = std::stod(mask.substr(5));
     } catch (const std::exception&) {

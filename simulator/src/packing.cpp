@@ -1,6 +1,7 @@
 // Loose packing generation and the packing text format.
 #include "liqcrit/sim/packing.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,7 +25,9 @@ enum RngStream : std::uint64_t {
 
 // One wall: glued grains with centres on the line z, diameters from the scene's distribution,
 // side by side around the period (spacing scaled by lx / sum(d) <= 1, so neighbours overlap a
-// little and no free grain can slip between them). Roughness comes from the size spread.
+// little and no free grain can slip between them). Roughness comes from the size spread, or,
+// with walls.grain_diameter, from glued grains all of that size (ceil(lx / D) of them, evenly
+// spaced).
 double drawDiameter(const GrainsDef& grains, Rng& rng) {
   for (;;) {
     const double v = grains.diameter_mean + grains.diameter_sd * rng.normal();
@@ -38,6 +41,11 @@ double drawDiameter(const GrainsDef& grains, Rng& rng) {
 void addWall(const SceneDef& scene, std::uint64_t stream, double z, GrainKind kind, Packing& p) {
   std::vector<double> d;
   double sum = 0.0;
+  const double fixed = scene.walls.grain_diameter;
+  if (fixed > 0.0) {
+    d.assign(static_cast<std::size_t>(std::ceil(p.lx / fixed)), fixed);
+    sum = fixed * static_cast<double>(d.size());
+  }
   Rng rng(scene.seed, stream);
   while (sum < p.lx) {
     d.push_back(drawDiameter(scene.grains, rng));
@@ -77,7 +85,9 @@ Packing generateLoosePacking(const SceneDef& scene) {
   const std::size_t perRow = std::max<std::size_t>(1, static_cast<std::size_t>(p.lx / pitch));
   const std::size_t rows = (nFree + perRow - 1) / perRow;
   const double dxCell = p.lx / static_cast<double>(perRow);
-  const double z0 = gd.initial_spacing * gd.diameter_max;  // clear of the bottom wall
+  // Clear of the bottom wall: one pitch, plus what glued grains larger than diameter_max add.
+  const double wallExtra = std::max(0.0, 0.5 * (scene.walls.grain_diameter - gd.diameter_max));
+  const double z0 = gd.initial_spacing * gd.diameter_max + wallExtra;
   Rng pos(scene.seed, kStreamPositions), vel(scene.seed, kStreamVelocities);
   for (std::size_t k = 0; k < nFree; ++k) {
     const std::size_t row = k / perRow, col = k % perRow;
@@ -91,7 +101,8 @@ Packing generateLoosePacking(const SceneDef& scene) {
     p.grains.push_back(g);
   }
   p.bottomZ = 0.0;
-  p.topZ = z0 + static_cast<double>(rows - 1) * pitch + gd.initial_spacing * gd.diameter_max;
+  p.topZ =
+      z0 + static_cast<double>(rows - 1) * pitch + gd.initial_spacing * gd.diameter_max + wallExtra;
   addWall(scene, kStreamBottomDiameters, p.bottomZ, GrainKind::kBottom, p);
   addWall(scene, kStreamTopDiameters, p.topZ, GrainKind::kTop, p);
   return p;

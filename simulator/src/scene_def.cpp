@@ -142,6 +142,8 @@ const std::vector<Key>& keys() {
       real("contact.stiffness_ratio",
            [](SceneDef& s) -> double& { return s.contact.stiffness_ratio; }),
       real("contact.friction", [](SceneDef& s) -> double& { return s.contact.friction; }),
+      real("contact.rolling_friction",
+           [](SceneDef& s) -> double& { return s.contact.rolling_friction; }),
       real("contact.restitution", [](SceneDef& s) -> double& { return s.contact.restitution; }),
       real("contact.tangential_damping_ratio",
            [](SceneDef& s) -> double& { return s.contact.tangential_damping_ratio; }),
@@ -150,6 +152,7 @@ const std::vector<Key>& keys() {
       real("contact.time_step", [](SceneDef& s) -> double& { return s.contact.time_step; }),
       real("contact.skin", [](SceneDef& s) -> double& { return s.contact.skin; }),
       real("walls.top_mass_scale", [](SceneDef& s) -> double& { return s.walls.top_mass_scale; }),
+      real("walls.grain_diameter", [](SceneDef& s) -> double& { return s.walls.grain_diameter; }),
       real("shear.normal_stress", [](SceneDef& s) -> double& { return s.shear.normal_stress; }),
       real("shear.velocity", [](SceneDef& s) -> double& { return s.shear.velocity; }),
       real("shear.duration", [](SceneDef& s) -> double& { return s.shear.duration; }),
@@ -315,6 +318,9 @@ std::vector<std::string> validate(const SceneDef& s) {
   need(c.stiffness_number > 0.0, "contact.stiffness_number", r(c.stiffness_number), "must be > 0");
   need(c.stiffness_ratio > 0.0, "contact.stiffness_ratio", r(c.stiffness_ratio), "must be > 0");
   need(c.friction >= 0.0, "contact.friction", r(c.friction), "must be >= 0");
+  need(c.rolling_friction >= 0.0 && c.rolling_friction <= 0.4, "contact.rolling_friction",
+       r(c.rolling_friction),
+       "must be in [0, 0.4] (the rolling spring's stiffness grows as mu_r^2)");
   const double eMin = clampedRestitution(0.999);
   need(c.restitution >= eMin && c.restitution <= 1.0, "contact.restitution", r(c.restitution),
        "must lie in [0.21, 1] (the clamped spring-dashpot cannot give less)");
@@ -356,6 +362,14 @@ std::vector<std::string> validate(const SceneDef& s) {
        "must be <= 10 (a looser start only lengthens the compaction)");
   need(s.walls.top_mass_scale >= 1e-3 && s.walls.top_mass_scale <= 1e6, "walls.top_mass_scale",
        r(s.walls.top_mass_scale), "must lie in [1e-3, 1e6]");
+  {
+    const double wd = s.walls.grain_diameter;
+    const double period = g.columns * g.diameter_mean;
+    need(wd == 0.0 || (wd >= g.diameter_min && wd <= 10.0 * g.diameter_max && wd <= period / 3.0),
+         "walls.grain_diameter", r(wd),
+         "must be 0 (drawn like the free grains) or in [grains.diameter_min, 10 "
+         "grains.diameter_max] and at most a third of grains.columns * grains.diameter_mean");
+  }
   need(s.limits.max_steps > 0.0, "limits.max_steps", r(s.limits.max_steps), "must be > 0");
   need(s.limits.max_memory >= 0.0, "limits.max_memory", r(s.limits.max_memory),
        "must be >= 0 (0: half of the physical memory)");

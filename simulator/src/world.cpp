@@ -19,6 +19,7 @@ ContactScales deriveScales(const SceneDef& scene) {
   c.law.friction = k.friction;
   c.law.zeta = dampingRatioForRestitution(k.restitution);
   c.law.gammaTRatio = k.tangential_damping_ratio;
+  c.law.rollingFriction = k.rolling_friction;
   const double rmin = 0.5 * scene.grains.diameter_min;
   c.massMin = scene.grains.density * M_PI * rmin * rmin;
   const double omega0 = std::sqrt(c.law.kn / (0.5 * c.massMin));
@@ -342,13 +343,12 @@ double World::totalMechanicalEnergy() const {
   double e = diagnostics().kineticEnergy;
   const double gacc = s.scene.grains.gravity;
   for (std::size_t k = 0; k < s.nFree; ++k) e += s.g.mass[k] * gacc * s.g.z[k];
-  const double kn = s.scales.law.kn;
   for (std::size_t k = 0; k < s.pairs.size(); ++k) {
     const std::uint32_t a = s.pairs.i[k], b = s.pairs.j[k];
     const double dx = s.g.x[b] + s.pairs.shiftX[k] - s.g.x[a], dz = s.g.z[b] - s.g.z[a];
     const double delta = s.g.radius[a] + s.g.radius[b] - std::sqrt(dx * dx + dz * dz);
     if (delta > 0.0)
-      e += 0.5 * kn * delta * delta + 0.5 * s.scales.law.kt * s.pairs.xi[k] * s.pairs.xi[k];
+      e += s.scales.law.energy(s.pairs.state[k], delta, s.g.radius[a], s.g.radius[b]);
   }
   if (s.top.mass > 0.0)
     e += 0.5 * s.top.mass * s.top.vz * s.top.vz +

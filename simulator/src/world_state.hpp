@@ -41,9 +41,10 @@ struct GrainArrays {
 // Verlet pair list (i < j; i is always a free grain) and the per-pair contact state.
 struct PairList {
   std::vector<std::uint32_t> i, j;
-  std::vector<double> shiftX;          // periodic image of j relative to i (0 or +-lx)
-  std::vector<double> gammaN;          // normal damping of this pair (N s/m^2)
-  std::vector<double> xi;              // tangential spring elongation (m): the contact history
+  std::vector<double> shiftX;  // periodic image of j relative to i (0 or +-lx)
+  // The law's per-pair constants and its state (the contact history), opaque to the list.
+  std::vector<ContactLaw::PairConstants> constants;
+  std::vector<ContactLaw::PairState> state;
   std::vector<double> fx, fz, ti, tj;  // this step's force on i and torques on i, j
   // Gather index: pairs with first grain g are firstBegin[g] .. firstBegin[g+1]; pairs whose
   // second grain is g are secondPair[secondBegin[g] .. secondBegin[g+1]].

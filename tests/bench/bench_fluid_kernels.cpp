@@ -24,6 +24,7 @@
 
 namespace {
 
+using namespace liqcrit::sim;
 using namespace liqcrit::sim::fluid;
 
 struct Layer {

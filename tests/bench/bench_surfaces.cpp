@@ -114,13 +114,13 @@ int bench3D(std::size_t n, std::size_t nz, const std::string& backend, bool plai
   MinCutOptions m;
   m.columnPreflow = !plain;
   if (backend == "native")
-    m.backend = MaxFlowBackend::Native;
+    m.backend = MaxFlowBackend::kNative;
   else if (backend == "lemon")
-    m.backend = MaxFlowBackend::LemonPreflow;
+    m.backend = MaxFlowBackend::kLemonPreflow;
   else if (backend == "bk")
-    m.backend = MaxFlowBackend::BoostBoykovKolmogorov;
+    m.backend = MaxFlowBackend::kBoostBoykovKolmogorov;
   else if (backend == "pr")
-    m.backend = MaxFlowBackend::BoostPushRelabel;
+    m.backend = MaxFlowBackend::kBoostPushRelabel;
   else
     return 2;
   MinCutStats st;

@@ -98,7 +98,7 @@ TEST(Surface2D, TiesGiveTheLowestOptimalSurface) {
 TEST(Surface2D, ArcLengthMatchesExhaustive) {
   for (std::uint64_t seed = 0; seed < 600; ++seed) {
     Case c = randomCase(seed + 200000, false, 5e3);
-    c.options.objective = SurfaceObjective::ArcLength;
+    c.options.objective = SurfaceObjective::kArcLength;
     const FieldView f{&c.grid, c.values.data()};
     const SurfaceResult oracle = searchSurface2DExhaustive(f, c.options);
     expectSame(searchSurface2D(f, c.options), oracle, c.label, false);
@@ -135,7 +135,7 @@ TEST(Surface2D, SlopeZeroReproducesPlanarExactly) {
     for (int r : s.rows) EXPECT_EQ(r, static_cast<int>(p.bestRow));
     // Masked cells filled with the row mean: the K = 0 surface is the planar profile again.
     v[3] = kMissing;
-    o.mask = MaskPolicy::FillRowMean;
+    o.mask = MaskPolicy::kFillRowMean;
     const SurfaceResult sm = searchSurface2D(f, o);
     EXPECT_TRUE(relClose(sm.average, computePlanar(f, 1.5e3).bestAverage, kExactRel));
     EXPECT_EQ(sm.filledCells, 1u);
@@ -210,7 +210,7 @@ TEST(Surface2D, MaskedColumnMeansNoAdmissibleSurface) {
   EXPECT_TRUE(r.rows.empty());
   EXPECT_TRUE(std::isnan(r.average));
   EXPECT_EQ(decide(f, 0.5, o).certificate, "no-admissible-surface");
-  o.mask = MaskPolicy::FillValue;
+  o.mask = MaskPolicy::kFillValue;
   o.fillValue = 7.0;
   const SurfaceResult filled = searchSurface2D(f, o);
   ASSERT_TRUE(filled.admissible);
@@ -305,9 +305,9 @@ TEST(Surface2D, ArcLengthRewardsZigZagsProjectedDoesNot) {
   std::vector<double> projected, arc;
   for (int k : {1, 4, 8}) {
     o.slope = k;
-    o.objective = SurfaceObjective::Projected;
+    o.objective = SurfaceObjective::kProjected;
     projected.push_back(searchSurface2D(f, o).average);
-    o.objective = SurfaceObjective::ArcLength;
+    o.objective = SurfaceObjective::kArcLength;
     const SurfaceResult a = searchSurface2D(f, o);
     EXPECT_EQ(a.objective, "arc-length");
     EXPECT_GE(a.iterations, 1);

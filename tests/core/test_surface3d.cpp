@@ -44,7 +44,7 @@ Case3D randomCase(std::uint64_t seed, bool integerValues) {
       if (!isMissing(v)) v = std::floor(v * 2.0);
     }
   }
-  c.options.mask = rng.below(2) == 0 ? MaskPolicy::Impassable : MaskPolicy::FillRowMean;
+  c.options.mask = rng.below(2) == 0 ? MaskPolicy::kImpassable : MaskPolicy::kFillRowMean;
   c.label = "seed " + std::to_string(seed) + " " + std::to_string(c.grid.nz()) + "x" +
             std::to_string(c.grid.ny()) + "x" + std::to_string(c.grid.nx()) + " K " +
             std::to_string(c.options.slope) + "," + std::to_string(*c.options.slopeY) +
@@ -75,8 +75,8 @@ TEST(Surface3D, MinCutGivesTheLowestOptimalSurfaceUnderTies) {
 
 TEST(Surface3D, EveryBackendAgrees) {
   for (MaxFlowBackend b :
-       {MaxFlowBackend::Native, MaxFlowBackend::LemonPreflow, MaxFlowBackend::BoostBoykovKolmogorov,
-        MaxFlowBackend::BoostPushRelabel}) {
+       {MaxFlowBackend::kNative, MaxFlowBackend::kLemonPreflow,
+        MaxFlowBackend::kBoostBoykovKolmogorov, MaxFlowBackend::kBoostPushRelabel}) {
     for (bool pre : {false, true}) {
       for (std::uint64_t seed = 0; seed < 150; ++seed)
         check(randomCase(seed + 90000, seed % 2 == 0), MinCutOptions{b, pre});
@@ -164,7 +164,7 @@ TEST(Surface3D, ArcLengthIsRejectedIn3D) {
   Grid g = Grid::uniform3D(2, 2, 2, 1.0, 1.0, 1.0);
   std::vector<double> v(8, 1.0);
   SurfaceOptions o;
-  o.objective = SurfaceObjective::ArcLength;
+  o.objective = SurfaceObjective::kArcLength;
   EXPECT_THROW(searchSurface3D(FieldView{&g, v.data()}, o), InputError);
 }
 

@@ -98,7 +98,7 @@ TEST(SurfaceSweep, ThreeDimensionalNativeAgainstLemonOnMediumGrids) {
     const FieldView f{&g, v.data()};
     const SurfaceResult a = searchSurface3D(f, o);
     const SurfaceResult b =
-        searchSurface3D(f, o, MinCutOptions{MaxFlowBackend::LemonPreflow, false});
+        searchSurface3D(f, o, MinCutOptions{MaxFlowBackend::kLemonPreflow, false});
     ASSERT_TRUE(relClose(a.average, b.average, kExactRel)) << seed;
     ASSERT_EQ(a.rows, b.rows) << seed;
   }

@@ -452,7 +452,7 @@ TEST(CriterionRecords, MatchTheirAlgorithmsOnRandom2DMaps) {
     // arc: the reference with the arc-length objective.
     const CriterionRecord& arc = recordOf(records, "arc");
     SurfaceOptions arcOptions = o.surface;
-    arcOptions.objective = SurfaceObjective::ArcLength;
+    arcOptions.objective = SurfaceObjective::kArcLength;
     const SurfaceResult arcRef = searchSurface2DReference(f, arcOptions);
     if (arcRef.admissible) {
       EXPECT_TRUE(relClose(arc.best, arcRef.average, kExactRel))

@@ -95,7 +95,7 @@ TEST(WriterRoundTrip, ThreeDimensionalFloat32WithinFloatRounding) {
   const std::vector<Frame> frames = randomFrames(g, 3, 23, 0.1);
   const std::string path = dir.file("b.nc");
   MapWriteOptions o;
-  o.storage = MapStorage::Float32;
+  o.storage = MapStorage::kFloat32;
   o.sigmaN = 1.5e6;
   o.deflateLevel = 4;
   io::writeMapSeriesNetcdf(path, g, frames, o);
@@ -120,7 +120,7 @@ TEST(WriterRoundTrip, Int16PackingWithinHalfAStep) {
   const std::vector<Frame> frames = randomFrames(g, 2, 5, 0.2);
   const std::string path = dir.file("c.nc");
   MapWriteOptions o;
-  o.storage = MapStorage::Int16;
+  o.storage = MapStorage::kInt16;
   o.units = "kPa";
   io::writeMapSeriesNetcdf(path, g, frames, o);
   double lo = 1e300, hi = -1e300;

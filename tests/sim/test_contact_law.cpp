@@ -3,6 +3,7 @@
 // 2007), and Coulomb sliding of a disc against the analytic slide-to-roll transition.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../../simulator/src/world_state.hpp"
@@ -140,6 +141,104 @@ TEST(ContactLawCoulomb, SlidingDiscStartsRollingAtAnalyticTimeAndSpeed) {
   EXPECT_TRUE(relClose(tRoll, tStar, 1e-2)) << tRoll << " vs " << tStar;
   EXPECT_TRUE(relClose(s.vx[0], 2.0 * v0 / 3.0, 1e-3)) << s.vx[0];
   EXPECT_TRUE(relClose(-s.spin[0] * r, 2.0 * v0 / 3.0, 1e-3));
+}
+
+// Rolling resistance: a disc rolling without slip on a flat support under gravity. The rolling
+// torque mu_r R m g (R = r r_s / (r + r_s), r_s the support's radius) decelerates it at
+// a = (2/3) mu_r g R / r (I = m r^2 / 2), so it stops at t_s = v0 / a, at distance v0^2 / (2a).
+// The spring then holds it: it does not roll back.
+constexpr double kRollingRel = 1e-2;  // the tangential and rolling springs' transients
+
+TEST(ContactLawRolling, RollingDiscDeceleratesAsTheAnalyticLawSays) {
+  SceneDef scene = test::unitScene(0.5, 0.4, 20.0);
+  scene.grains.gravity = 9.81;
+  scene.contact.rolling_friction = 0.1;
+  const double r = 0.5e-3, big = 10.0, v0 = 0.05;
+  const ContactScales sc = deriveScales(scene);
+  const double m = scene.grains.density * M_PI * r * r;
+  const double overlap = m * scene.grains.gravity / sc.law.kn;
+  Packing p;
+  p.lx = 100.0;
+  PackedGrain disc = test::grain(50.0, r - overlap, v0, 0.0, r);
+  disc.spin = -v0 / r;  // rolling towards +x
+  p.grains.push_back(disc);
+  p.grains.push_back(test::grain(50.0, -big, 0.0, 0.0, big, GrainKind::kBottom));
+  World w(scene, p);
+  const double g = scene.grains.gravity, rr = r * big / (r + big);
+  const double a = 2.0 / 3.0 * scene.contact.rolling_friction * g * rr / r;
+  const double tStop = v0 / a;
+  double tHalf = -1.0, tZero = -1.0;
+  double slipWorst = 0.0;
+  while (w.time() < 1.5 * tStop) {
+    w.step();
+    const GrainSnapshot s = w.snapshot();
+    if (tHalf < 0.0 && s.vx[0] <= 0.5 * v0) tHalf = w.time();
+    if (tZero < 0.0 && s.vx[0] <= 0.0) tZero = w.time();
+    if (tZero < 0.0 && w.time() > 0.05 * tStop)
+      slipWorst = std::max(slipWorst, std::abs(s.vx[0] + s.spin[0] * r) / v0);
+  }
+  const GrainSnapshot s = w.snapshot();
+  EXPECT_TRUE(relClose(tHalf, 0.5 * tStop, kRollingRel)) << tHalf << " vs " << 0.5 * tStop;
+  EXPECT_TRUE(relClose(tZero, tStop, kRollingRel)) << tZero << " vs " << tStop;
+  EXPECT_TRUE(relClose(s.x[0] - 50.0, v0 * v0 / (2.0 * a), kRollingRel)) << s.x[0] - 50.0;
+  EXPECT_LT(std::abs(s.vx[0]), 1e-2 * v0);  // held, not rolling back
+  EXPECT_LT(slipWorst, 1e-3);               // it rolls: the contact point does not slide
+}
+
+// Without the term (mu_r = 0) the same disc keeps rolling: the deceleration above is the term's.
+TEST(ContactLawRolling, WithoutRollingFrictionTheDiscKeepsRolling) {
+  SceneDef scene = test::unitScene(0.5, 0.4, 20.0);
+  scene.grains.gravity = 9.81;
+  const double r = 0.5e-3, big = 10.0, v0 = 0.05;
+  const ContactScales sc = deriveScales(scene);
+  const double m = scene.grains.density * M_PI * r * r;
+  Packing p;
+  p.lx = 100.0;
+  PackedGrain disc = test::grain(50.0, r - m * scene.grains.gravity / sc.law.kn, v0, 0.0, r);
+  disc.spin = -v0 / r;
+  p.grains.push_back(disc);
+  p.grains.push_back(test::grain(50.0, -big, 0.0, 0.0, big, GrainKind::kBottom));
+  World w(scene, p);
+  for (int k = 0; k < 20000; ++k) w.step();
+  EXPECT_TRUE(relClose(w.snapshot().vx[0], v0, 1e-4)) << w.snapshot().vx[0];
+}
+
+// The rolling couple conserves angular momentum: two spinning discs pressed together, no
+// gravity, keep their total angular momentum about the origin; and the term acts (the relative
+// spin differs from the same contact without it).
+struct SpinningPair {
+  double l0, l, relativeSpin;
+};
+SpinningPair spinPair(double rollingFriction) {
+  SceneDef scene = test::unitScene(0.5, 0.5, 20.0);
+  scene.contact.rolling_friction = rollingFriction;
+  const double r = 0.5e-3;
+  Packing p;
+  p.lx = 0.1;
+  PackedGrain a = test::grain(0.05 - r + 2e-6, 0.01, 0.02, 0.0, r);
+  PackedGrain b = test::grain(0.05 + r - 2e-6, 0.01, -0.02, 0.001, r);
+  a.spin = 300.0;
+  b.spin = -100.0;
+  p.grains = {a, b};
+  World w(scene, p);
+  auto momentum = [&]() {
+    const GrainSnapshot s = w.snapshot();
+    const double m = scene.grains.density * M_PI * r * r, inertia = 0.5 * m * r * r;
+    double l = 0.0;
+    for (int k = 0; k < 2; ++k)
+      l += m * (s.x[k] * s.vz[k] - s.z[k] * s.vx[k]) + inertia * s.spin[k];
+    return l;
+  };
+  const double l0 = momentum();
+  for (int k = 0; k < 200; ++k) w.step();
+  return {l0, momentum(), w.snapshot().spin[0] - w.snapshot().spin[1]};
+}
+
+TEST(ContactLawRolling, RollingCoupleConservesAngularMomentum) {
+  const SpinningPair with = spinPair(0.3), without = spinPair(0.0);
+  EXPECT_NEAR(with.l, with.l0, 1e-9 * std::abs(with.l0));
+  EXPECT_GT(std::abs(with.relativeSpin - without.relativeSpin),
+            1e-3 * std::abs(without.relativeSpin));
 }
 
 }  // namespace

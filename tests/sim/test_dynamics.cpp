@@ -157,12 +157,13 @@ TEST(Neighbours, TangentialHistorySurvivesRebuildsAndSorting) {
   auto& s = w.state();
   // Total history by id pair before and after a forced rebuild (which re-sorts the grains).
   auto history = [&]() {
-    std::vector<std::pair<std::uint64_t, double>> h;
+    std::vector<std::pair<std::uint64_t, std::pair<double, double>>> h;
     for (std::size_t k = 0; k < s.pairs.size(); ++k)
-      if (s.pairs.xi[k] != 0.0) {
+      if (s.pairs.state[k].xi != 0.0) {
         std::uint32_t a = s.g.id[s.pairs.i[k]], b = s.g.id[s.pairs.j[k]];
         if (a > b) std::swap(a, b);
-        h.emplace_back((std::uint64_t(a) << 32) | b, s.pairs.xi[k]);
+        h.emplace_back((std::uint64_t(a) << 32) | b,
+                       std::make_pair(s.pairs.state[k].xi, s.pairs.state[k].rollingTorque));
       }
     std::sort(h.begin(), h.end());
     return h;

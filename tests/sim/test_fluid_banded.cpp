@@ -79,7 +79,7 @@ TEST(FluidBanded, MatchesTheSparseDirectSolverOnRandomSystems) {
       for (const double dt : {1e-9, 1e-7, 1e-5}) {
         const FluidGrid g = layer(shape.nx, shape.nz);
         const PressureSystem s = randomSystem(g, seed, seed % 2 == 0, seed >= 3, dt);
-        PressureLinearSolver reference(PressureSolverKind::Direct, 1e-12, 1000);
+        PressureLinearSolver reference(FluidSolver::kDirect, 1e-12, 1000);
         Eigen::VectorXd xr = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(g.cells()));
         reference.solve(s, xr);
         BandedPressureSolver banded;
@@ -130,7 +130,7 @@ TEST(FluidJacobi, MatchesTheSparseDirectSolverWhereStorageDominates) {
       }
       EXPECT_TRUE(relClose(r, expected, kExactRel)) << "seed " << seed << " dt " << dt;
       if (r > kJacobiMaxRatio) continue;
-      PressureLinearSolver reference(PressureSolverKind::Direct, 1e-12, 1000);
+      PressureLinearSolver reference(FluidSolver::kDirect, 1e-12, 1000);
       Eigen::VectorXd xr = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(g.cells()));
       reference.solve(s, xr);
       Eigen::VectorXd x = Eigen::VectorXd::Zero(xr.size());  // a cold start
@@ -174,13 +174,13 @@ TEST(FluidBanded, AutoModelFollowsTheDirectReuseModelStepByStep) {
   for (const bool drained : {true, false}) {
     for (const bool carmanKozeny : {true, false}) {
       FluidOptions o;
-      o.bottom = o.top = drained ? FluidBoundary::Drained : FluidBoundary::Undrained;
+      o.bottom = o.top = drained ? FluidBoundary::kDrained : FluidBoundary::kUndrained;
       if (!carmanKozeny) {
-        o.permeability.model = PermeabilityModel::Imposed;
+        o.permeability.model = PermeabilityModel::kImposed;
         o.permeability.imposed = 1e-14;
       }
       FluidOptions reference = o;
-      reference.solver = PressureSolverKind::DirectReuse;
+      reference.solver = FluidSolver::kDirectReuse;
       MovingLayer layerA, layerB;
       GridPressureModel fast(o, layerA.grid), slow(reference, layerB.grid);
       ASSERT_TRUE(fast.bandedPath());

@@ -125,16 +125,16 @@ TEST(FluidPermeability, MappingSendsHexagonalToFccAndMatchesTable) {
   EXPECT_LE(cellPermeability(o, 1.0), o.permeability.maximum);
   EXPECT_GE(cellPermeability(o, 0.0), o.permeability.minimum);
   // Imposed.
-  o.permeability.model = PermeabilityModel::Imposed;
+  o.permeability.model = PermeabilityModel::kImposed;
   o.permeability.imposed = 1e-14;
   EXPECT_EQ(cellPermeability(o, 0.3), 1e-14);
 }
 
 TEST(FluidStorage, PorosityChoiceIsAParameter) {
   FluidOptions o;
-  o.storage = StoragePorosity::Porosity2D;
+  o.storage = FluidStorage::k2D;
   EXPECT_NEAR(storagePorosity(o, 0.82), 0.18, 1e-15);
-  o.storage = StoragePorosity::Porosity3D;
+  o.storage = FluidStorage::k3D;
   EXPECT_NEAR(storagePorosity(o, 0.82), porosity3DFromSolid2D(0.82), 1e-15);
   EXPECT_GT(storagePorosity(o, 0.82), 0.3);  // the 3D pore fraction is about twice the 2D one
 }
@@ -188,7 +188,7 @@ struct ForceFixture {
 };
 
 TEST(FluidForce, SumOfGrainForcesIsMinusIntegralOfGradP) {
-  for (const FluidBoundary b : {FluidBoundary::Drained, FluidBoundary::Undrained}) {
+  for (const FluidBoundary b : {FluidBoundary::kDrained, FluidBoundary::kUndrained}) {
     FluidOptions o;
     o.bottom = o.top = b;
     o.bottomPressure = 3e5;
@@ -301,7 +301,7 @@ TEST(FluidForce, LinearPressureGivesForceMinusGradPOverSolidFraction) {
 
 TEST(FluidForce, TopWallFeelsTheTopRowPressure) {
   const FluidGrid g = testGrid();
-  for (const FluidBoundary b : {FluidBoundary::Undrained, FluidBoundary::Drained}) {
+  for (const FluidBoundary b : {FluidBoundary::kUndrained, FluidBoundary::kDrained}) {
     FluidOptions o;
     o.top = b;
     ForceFixture f(o, test::cellCentredGrains(g, 0.8));

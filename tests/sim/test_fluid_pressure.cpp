@@ -36,9 +36,8 @@ TEST(FluidTerzaghi, ErrorIsSmallAndConvergesAtSecondOrderInSpaceFirstInTime) {
 }
 
 TEST(FluidTerzaghi, AllSolversAgree) {
-  const double ref = test::runTerzaghi(16, 40, 0.2, PressureSolverKind::Direct).maxError;
-  for (auto kind : {PressureSolverKind::DirectReuse, PressureSolverKind::ConjugateGradient,
-                    PressureSolverKind::FftPcg})
+  const double ref = test::runTerzaghi(16, 40, 0.2, FluidSolver::kDirect).maxError;
+  for (auto kind : {FluidSolver::kDirectReuse, FluidSolver::kCg, FluidSolver::kFftPcg})
     EXPECT_NEAR(test::runTerzaghi(16, 40, 0.2, kind).maxError, ref, 1e-9);
 }
 
@@ -54,10 +53,10 @@ FluidGrid column(int nx, int nz) {
 
 TEST(FluidSeepage, ConstantKGivesLinearPressureAndDarcyFlux) {
   FluidOptions o;
-  o.bottom = o.top = FluidBoundary::Drained;
+  o.bottom = o.top = FluidBoundary::kDrained;
   o.bottomPressure = 2e5;
   o.topPressure = 0.0;
-  o.permeability.model = PermeabilityModel::Imposed;
+  o.permeability.model = PermeabilityModel::kImposed;
   o.permeability.imposed = 1e-12;
   const FluidGrid g = column(3, 10);
   const test::TestGrains grains = test::cellCentredGrains(g, 0.8);
@@ -81,7 +80,7 @@ TEST(FluidSeepage, ConstantKGivesLinearPressureAndDarcyFlux) {
 
 TEST(FluidSeepage, LayeredKGivesHarmonicSeriesFlux) {
   FluidOptions o;
-  o.bottom = o.top = FluidBoundary::Drained;
+  o.bottom = o.top = FluidBoundary::kDrained;
   o.bottomPressure = 1e5;
   o.permeability.grainDiameter = 2e-3;
   const FluidGrid g = column(2, 12);
@@ -148,10 +147,10 @@ TEST(FluidUndrained, GridCompactionFollowsTheLogFormulaAtFirstOrder) {
     double previousError = 0.0;
     for (const int steps : {100, 200}) {
       FluidOptions o;
-      o.storage = StoragePorosity::Porosity2D;
+      o.storage = FluidStorage::k2D;
       o.porosityMin = 0.01;
       o.coefficientTolerance = 0.0;  // refresh every step: the first-order check below
-      o.permeability.model = PermeabilityModel::Imposed;
+      o.permeability.model = PermeabilityModel::kImposed;
       o.permeability.imposed = jitter ? 1e-9 : 1e-14;  // uniform source: any k gives uniform P
       Compaction c(4, 6, 0.78, jitter);
       const double h1 = 0.99 * c.h0, tEnd = 1e-3, hdot = (h1 - c.h0) / tEnd;
@@ -184,8 +183,8 @@ TEST(FluidUndrained, FrozenCoefficientsStayWithinTheirTolerance) {
     FluidOptions o;
     o.porosityMin = 0.01;
     o.coefficientTolerance = tol;
-    o.solver = PressureSolverKind::DirectReuse;
-    o.permeability.model = PermeabilityModel::Imposed;  // CK k moves ~11x faster than Phi
+    o.solver = FluidSolver::kDirectReuse;
+    o.permeability.model = PermeabilityModel::kImposed;  // CK k moves ~11x faster than Phi
     o.permeability.imposed = 1e-12;
     Compaction c(4, 6, 0.78, true);
     const double h1 = 0.99 * c.h0, tEnd = 1e-3, hdot = (h1 - c.h0) / tEnd;
@@ -205,14 +204,14 @@ TEST(FluidUndrained, FrozenCoefficientsStayWithinTheirTolerance) {
 }
 
 TEST(FluidUndrained, LumpedIsExactFor2DStorageAndMatchesQuadratureFor3D) {
-  for (const auto storage : {StoragePorosity::Porosity2D, StoragePorosity::Porosity3D}) {
+  for (const auto storage : {FluidStorage::k2D, FluidStorage::k3D}) {
     FluidOptions o;
     o.storage = storage;
     o.porosityMin = 0.01;
     o.coefficientTolerance = 0.0;
     // Cell-centred grains keep a uniform solid fraction under affine compaction, so the cell
     // mean of Phi_3D is Phi_3D of the mean (jittered grains for the exact 2D case).
-    const bool twoD = storage == StoragePorosity::Porosity2D;
+    const bool twoD = storage == FluidStorage::k2D;
     Compaction c(4, 6, 0.78, twoD);
     LumpedPressureModel m(o, c.grid, c.grains.view());
     const double h1 = 0.99 * c.h0, tEnd = 1e-3, hdot = (h1 - c.h0) / tEnd;
@@ -220,7 +219,7 @@ TEST(FluidUndrained, LumpedIsExactFor2DStorageAndMatchesQuadratureFor3D) {
     for (int s = 1; s <= steps; ++s)
       m.advance(c.grains.view(), c.at(c.h0 + hdot * tEnd * s / steps, hdot), tEnd / steps);
     double exact = 0.0;
-    if (storage == StoragePorosity::Porosity2D) {
+    if (storage == FluidStorage::k2D) {
       exact = undrainedFormula(o.compressibility, c.porosity2D(c.h0), c.porosity2D(h1));
       EXPECT_TRUE(relClose(m.pressure(), exact, 1e-9));
     } else {
@@ -242,11 +241,11 @@ TEST(FluidUndrained, LumpedIsExactFor2DStorageAndMatchesQuadratureFor3D) {
 TEST(FluidUndrained, LumpedAndGridAgreeWhenDiffusionIsFast) {
   // Sealed layer, k = 1e-9 m^2 (paper's undrained run), non-uniform compaction: jittered grains
   // plus random velocity noise. Both models are valid; compare the mean pressure.
-  for (const auto storage : {StoragePorosity::Porosity2D, StoragePorosity::Porosity3D}) {
+  for (const auto storage : {FluidStorage::k2D, FluidStorage::k3D}) {
     FluidOptions o;
     o.storage = storage;
     o.porosityMin = 0.01;
-    o.permeability.model = PermeabilityModel::Imposed;
+    o.permeability.model = PermeabilityModel::kImposed;
     o.permeability.imposed = 1e-9;
     o.coefficientTolerance = 0.0;
     Compaction c(6, 8, 0.8, true);
@@ -333,13 +332,12 @@ TEST(FluidSolvers, FastSolversMatchTheDirectReferenceOnRandomSystems) {
       const bool db = seed % 2 == 0, dtop = seed % 3 == 0;
       const int nx = 3 + static_cast<int>(seed) * 3, nz = 4 + static_cast<int>(seed) * 2;
       RandomSystem r(seed, nx, nz, db, dtop, dt);
-      PressureLinearSolver ref(PressureSolverKind::Direct, 1e-12, 1000);
+      PressureLinearSolver ref(FluidSolver::kDirect, 1e-12, 1000);
       Eigen::VectorXd xr = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.grid.cells()));
       ref.solve(r.system, xr);
       // The reference really solves the system.
       EXPECT_LT((r.system.matrix() * xr - r.system.rhs()).norm(), 1e-10 * r.system.rhs().norm());
-      for (auto kind : {PressureSolverKind::DirectReuse, PressureSolverKind::ConjugateGradient,
-                        PressureSolverKind::FftPcg}) {
+      for (auto kind : {FluidSolver::kDirectReuse, FluidSolver::kCg, FluidSolver::kFftPcg}) {
         PressureLinearSolver s(kind, 1e-13, 5000);
         Eigen::VectorXd x = Eigen::VectorXd::Zero(xr.size());
         s.solve(r.system, x);
@@ -356,7 +354,7 @@ TEST(FluidSolvers, FastSolversMatchTheDirectReferenceOnRandomSystems) {
 // stops the run past GridPressureModel::kMaxNonConvergedSolves); a full solve says it converged.
 TEST(FluidSolvers, IterativeSolversReportNonConvergence) {
   RandomSystem r(3, 12, 10, true, false, 1e-5);
-  for (auto kind : {PressureSolverKind::ConjugateGradient, PressureSolverKind::FftPcg}) {
+  for (auto kind : {FluidSolver::kCg, FluidSolver::kFftPcg}) {
     PressureLinearSolver limited(kind, 1e-15, 1);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.grid.cells()));
     limited.solve(r.system, x);
@@ -366,7 +364,7 @@ TEST(FluidSolvers, IterativeSolversReportNonConvergence) {
     full.solve(r.system, y);
     EXPECT_TRUE(full.lastConverged()) << static_cast<int>(kind);
   }
-  PressureLinearSolver direct(PressureSolverKind::Direct, 1e-12, 1);
+  PressureLinearSolver direct(FluidSolver::kDirect, 1e-12, 1);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.grid.cells()));
   direct.solve(r.system, z);
   EXPECT_TRUE(direct.lastConverged());
@@ -375,10 +373,10 @@ TEST(FluidSolvers, IterativeSolversReportNonConvergence) {
 TEST(FluidSolvers, FftPreconditionerIsExactForXUniformCoefficients) {
   // Coefficients constant along x: M = A, so PCG converges in one iteration.
   FluidOptions o;
-  o.bottom = FluidBoundary::Drained;
-  o.permeability.model = PermeabilityModel::Imposed;
+  o.bottom = FluidBoundary::kDrained;
+  o.permeability.model = PermeabilityModel::kImposed;
   o.permeability.imposed = 1e-12;
-  o.solver = PressureSolverKind::FftPcg;
+  o.solver = FluidSolver::kFftPcg;
   const FluidGrid g = column(16, 9);
   const test::TestGrains grains = test::cellCentredGrains(g, 0.8);
   GridPressureModel m(o, g);
@@ -392,8 +390,8 @@ TEST(FluidSolvers, FftPreconditionerIsExactForXUniformCoefficients) {
 
 TEST(FluidSolvers, DirectReuseSkipsRefactorisationWhenTheMatrixIsUnchanged) {
   FluidOptions o;
-  o.top = FluidBoundary::Drained;
-  o.solver = PressureSolverKind::DirectReuse;
+  o.top = FluidBoundary::kDrained;
+  o.solver = FluidSolver::kDirectReuse;
   const FluidGrid g = column(5, 5);
   const test::TestGrains grains = test::cellCentredGrains(g, 0.8);
   GridPressureModel m(o, g);
@@ -413,28 +411,28 @@ TEST(FluidModelChoice, AutoPicksLumpedForThePaperUndrainedCaseAndGridOtherwise) 
       test::jitteredPacking(81, g.lx, g.zBottom, g.zTop, 2e-3, 0.9e-3, 0.5);
   const WallsState walls{g.zBottom, g.zTop, 0.0, 0.0};
   const ModelChoice undrained = chooseModel(o, grains.view(), walls, g.lx, 1e-7);
-  EXPECT_EQ(undrained.model, FluidModel::Lumped) << undrained.reason;
+  EXPECT_EQ(undrained.model, FluidModel::kLumped) << undrained.reason;
   EXPECT_LT(undrained.ratio, 1.0);
   auto model = makePorePressureModel(o, grains.view(), walls, g.lx, 1e-7);
   ASSERT_TRUE(model);
-  EXPECT_EQ(model->kind(), FluidModel::Lumped);
+  EXPECT_EQ(model->kind(), FluidModel::kLumped);
   // Drained walls, or low permeability: grid.
   FluidOptions d = o;
-  d.top = FluidBoundary::Drained;
-  EXPECT_EQ(chooseModel(d, grains.view(), walls, g.lx, 1e-7).model, FluidModel::Grid);
+  d.top = FluidBoundary::kDrained;
+  EXPECT_EQ(chooseModel(d, grains.view(), walls, g.lx, 1e-7).model, FluidModel::kGrid);
   FluidOptions tight = o;
-  tight.permeability.model = PermeabilityModel::Imposed;
+  tight.permeability.model = PermeabilityModel::kImposed;
   tight.permeability.imposed = 1e-14;
   const ModelChoice t = chooseModel(tight, grains.view(), walls, g.lx, 1e-7);
-  EXPECT_EQ(t.model, FluidModel::Grid);
+  EXPECT_EQ(t.model, FluidModel::kGrid);
   EXPECT_GT(t.ratio, 1e3);
   // Override.
   FluidOptions forced = o;
-  forced.model = FluidModel::Grid;
+  forced.model = FluidModel::kGrid;
   EXPECT_EQ(makePorePressureModel(forced, grains.view(), walls, g.lx, 1e-7)->kind(),
-            FluidModel::Grid);
+            FluidModel::kGrid);
   FluidOptions none = o;
-  none.model = FluidModel::None;
+  none.model = FluidModel::kNone;
   EXPECT_EQ(makePorePressureModel(none, grains.view(), walls, g.lx, 1e-7), nullptr);
 }
 
@@ -442,8 +440,8 @@ TEST(FluidOptionsValidation, ReportsEveryProblemWithItsKey) {
   FluidOptions o;
   o.compressibility = 1e-3;
   o.viscosity = -1.0;
-  o.model = FluidModel::Lumped;
-  o.top = FluidBoundary::Drained;
+  o.model = FluidModel::kLumped;
+  o.top = FluidBoundary::kDrained;
   try {
     o.validate();
     FAIL() << "no error";
@@ -455,7 +453,7 @@ TEST(FluidOptionsValidation, ReportsEveryProblemWithItsKey) {
     EXPECT_EQ(m.find('\n'), std::string::npos);
   }
   FluidOptions k;
-  k.permeability.model = PermeabilityModel::Imposed;
+  k.permeability.model = PermeabilityModel::kImposed;
   k.permeability.imposed = 1e-3;
   EXPECT_THROW(k.validate(), InputError);
   EXPECT_NO_THROW(FluidOptions{}.validate());
@@ -468,7 +466,7 @@ TEST(FluidStability, CouplingCheckRefusesATimeStepAboveTheFluidLimit) {
   c.minGrainRadius = 0.8e-3;
   c.minGrainMass = 2650.0 * std::numbers::pi * 0.8e-3 * 0.8e-3;
   c.cellSize = 4e-3;
-  o.permeability.model = PermeabilityModel::Imposed;
+  o.permeability.model = PermeabilityModel::kImposed;
   o.permeability.imposed = 1e-18;  // no diffusion relief: k_eff = k_f
   const double kf = fluidGrainStiffness(o, c.minGrainRadius, c.cellSize, c.porosity);
   const double limit = std::sqrt(c.minGrainMass / kf);

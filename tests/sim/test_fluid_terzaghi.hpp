@@ -32,16 +32,16 @@ struct TerzaghiRun {
   int steps = 0;
 };
 
-inline TerzaghiRun runTerzaghi(
-    int nz, int steps, double timeFactorEnd,
-    sim::fluid::PressureSolverKind solver = sim::fluid::PressureSolverKind::DirectReuse) {
+inline TerzaghiRun runTerzaghi(int nz, int steps, double timeFactorEnd,
+                               sim::FluidSolver solver = sim::FluidSolver::kDirectReuse) {
+  using namespace sim;
   using namespace sim::fluid;
   FluidOptions o;
-  o.bottom = FluidBoundary::Undrained;
-  o.top = FluidBoundary::Drained;
-  o.permeability.model = PermeabilityModel::Imposed;
+  o.bottom = FluidBoundary::kUndrained;
+  o.top = FluidBoundary::kDrained;
+  o.permeability.model = PermeabilityModel::kImposed;
   o.permeability.imposed = 1e-14;  // the paper's drained run
-  o.storage = StoragePorosity::Porosity2D;
+  o.storage = FluidStorage::k2D;
   o.solver = solver;
   const double height = 0.012, p0 = 1e6, solid = 0.8;
   FluidGrid g;

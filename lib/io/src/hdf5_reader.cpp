@@ -412,8 +412,8 @@ class Hdf5Source final : public LayoutSource {
     } else if (!anyLabel) {
       if (rank == 2) {
         // Documented default: an unlabelled 2-D array is [z][x], row 0 at the bottom.
-        dims[0].role = Role::Z;
-        dims[1].role = Role::X;
+        dims[0].role = Role::kZ;
+        dims[1].role = Role::kX;
       } else {
         throw InputError(where + " has " + std::to_string(rank) +
                          " unlabelled dimensions; label them (dimension scales or "

@@ -77,7 +77,7 @@ MapSeriesWriter::MapSeriesWriter(std::string path, const Grid& grid, MapWriteOpt
     : path_(std::move(path)), grid_(grid), options_(std::move(options)) {
   std::vector<std::string> problems = options_.validate();
   for (auto& g : gridProblems(grid_)) problems.push_back(std::move(g));
-  if (options_.storage == MapStorage::Int16 && !options_.packRange)
+  if (options_.storage == MapStorage::kInt16 && !options_.packRange)
     problems.push_back("Int16 storage needs packRange");
   if (!problems.empty()) {
     std::string m = path_ + ": cannot write the map series:";
@@ -85,7 +85,7 @@ MapSeriesWriter::MapSeriesWriter(std::string path, const Grid& grid, MapWriteOpt
     throw InputError(m);
   }
   unitFactor_ = pressureUnitFactor(options_.units, "units");
-  if (options_.storage == MapStorage::Int16) {
+  if (options_.storage == MapStorage::kInt16) {
     // Pack in written units: v = stored * scale + offset covers the range with 65533 levels.
     const double lo = options_.packRange->first / unitFactor_;
     const double hi = options_.packRange->second / unitFactor_;
@@ -122,9 +122,9 @@ MapSeriesWriter::MapSeriesWriter(std::string path, const Grid& grid, MapWriteOpt
   std::vector<int> dims = {timeDim_, dz};
   if (is3D) dims.push_back(dy);
   dims.push_back(dx);
-  const nc_type type = options_.storage == MapStorage::Float64   ? NC_DOUBLE
-                       : options_.storage == MapStorage::Float32 ? NC_FLOAT
-                                                                 : NC_SHORT;
+  const nc_type type = options_.storage == MapStorage::kFloat64   ? NC_DOUBLE
+                       : options_.storage == MapStorage::kFloat32 ? NC_FLOAT
+                                                                  : NC_SHORT;
   check(nc_def_var(ncid_, options_.variable.c_str(), type, static_cast<int>(dims.size()),
                    dims.data(), &varid_),
         "variable '" + options_.variable + "'");
@@ -223,7 +223,7 @@ void MapSeriesWriter::append(const FieldView& frame, std::optional<double> time,
   }
   count.push_back(grid_.nx());
   const std::size_t n = grid_.cells();
-  if (options_.storage == MapStorage::Int16) {
+  if (options_.storage == MapStorage::kInt16) {
     std::vector<short> packed(n);
     for (std::size_t c = 0; c < n; ++c) {
       const double v = frame.values[c];
@@ -237,8 +237,9 @@ void MapSeriesWriter::append(const FieldView& frame, std::optional<double> time,
     check(nc_put_vara_short(ncid_, varid_, start.data(), count.data(), packed.data()),
           "frame " + std::to_string(k));
   } else {
-    const double fill = options_.storage == MapStorage::Float32 ? static_cast<double>(NC_FILL_FLOAT)
-                                                                : NC_FILL_DOUBLE;
+    const double fill = options_.storage == MapStorage::kFloat32
+                            ? static_cast<double>(NC_FILL_FLOAT)
+                            : NC_FILL_DOUBLE;
     std::vector<double> out(n);
     for (std::size_t c = 0; c < n; ++c) {
       const double v = frame.values[c];
@@ -277,7 +278,7 @@ void MapSeriesWriter::close() {
 void writeMapSeriesNetcdf(const std::string& path, const Grid& grid,
                           const std::vector<Frame>& frames, const MapWriteOptions& options) {
   MapWriteOptions o = options;
-  if (o.storage == MapStorage::Int16 && !o.packRange) {
+  if (o.storage == MapStorage::kInt16 && !o.packRange) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const Frame& f : frames) {
       for (double v : f.values) {

@@ -229,7 +229,7 @@ class NetcdfSource final : public LayoutSource {
       g = parent;
     }
     // The time-like fallback is for time dimensions only (never for a dimension named x or z).
-    if (auto r = roleFromName(name); r && *r != Role::Time) return std::nullopt;
+    if (auto r = roleFromName(name); r && *r != Role::kTime) return std::nullopt;
     int nvars = 0;
     nc_.check(nc_inq_nvars(gid_, &nvars), "cannot list variables");
     std::optional<CoordVar> found;
@@ -262,9 +262,9 @@ class NetcdfSource final : public LayoutSource {
       if (auto s = nc_.text(cv->gid, cv->varid, "standard_name")) {
         if (auto r = roleFromStandardName(*s)) return r;
       }
-      if (nc_.text(cv->gid, cv->varid, "positive")) return Role::Z;  // CF: only vertical axes
+      if (nc_.text(cv->gid, cv->varid, "positive")) return Role::kZ;  // CF: only vertical axes
       const std::string units = lower(nc_.text(cv->gid, cv->varid, "units").value_or(""));
-      if (units.find(" since ") != std::string::npos) return Role::Time;
+      if (units.find(" since ") != std::string::npos) return Role::kTime;
       if (auto r = roleFromName(nc_.varName(cv->gid, cv->varid))) return r;
     }
     return std::nullopt;
@@ -289,7 +289,7 @@ class NetcdfSource final : public LayoutSource {
       if (!r || seen[static_cast<int>(*r)]) return false;
       seen[static_cast<int>(*r)] = true;
     }
-    return seen[static_cast<int>(Role::Z)] && seen[static_cast<int>(Role::X)];
+    return seen[static_cast<int>(Role::kZ)] && seen[static_cast<int>(Role::kX)];
   }
 
   void locateVariable(const ReadOptions& options) {
@@ -368,7 +368,7 @@ class NetcdfSource final : public LayoutSource {
         if (auto cv = coordinateOf(dimids[d])) {
           // A variable found by the time-like fallback only serves a time dimension.
           const bool sameName = nc_.varName(cv->gid, cv->varid) == dims[d].name;
-          if (sameName || *dims[d].role == Role::Time) readCoordinate(*cv, *dims[d].role, dims[d]);
+          if (sameName || *dims[d].role == Role::kTime) readCoordinate(*cv, *dims[d].role, dims[d]);
         }
       }
     }

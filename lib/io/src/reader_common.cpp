@@ -15,13 +15,13 @@ namespace liqcrit::io::detail {
 
 const char* roleName(Role r) {
   switch (r) {
-    case Role::Time:
+    case Role::kTime:
       return "time";
-    case Role::Z:
+    case Role::kZ:
       return "z";
-    case Role::Y:
+    case Role::kY:
       return "y";
-    case Role::X:
+    case Role::kX:
       return "x";
   }
   return "?";
@@ -72,39 +72,39 @@ std::optional<Role> roleFromName(std::string_view name) {
                                            "col",      "cols",     "column", "columns",
                                            "x_centre", "x_center", "xdim",   "x_dim"};
   const std::string n = lower(trim(name));
-  if (kTime.count(n)) return Role::Time;
-  if (kZ.count(n)) return Role::Z;
-  if (kY.count(n)) return Role::Y;
-  if (kX.count(n)) return Role::X;
+  if (kTime.count(n)) return Role::kTime;
+  if (kZ.count(n)) return Role::kZ;
+  if (kY.count(n)) return Role::kY;
+  if (kX.count(n)) return Role::kX;
   return std::nullopt;
 }
 
 std::optional<Role> roleFromAxis(std::string_view axis) {
   const std::string a = lower(trim(axis));
-  if (a == "x") return Role::X;
-  if (a == "y") return Role::Y;
-  if (a == "z") return Role::Z;
-  if (a == "t") return Role::Time;
+  if (a == "x") return Role::kX;
+  if (a == "y") return Role::kY;
+  if (a == "z") return Role::kZ;
+  if (a == "t") return Role::kTime;
   return std::nullopt;
 }
 
 std::optional<Role> roleFromStandardName(std::string_view standardName) {
   const std::string s = lower(trim(standardName));
-  if (s == "time") return Role::Time;
-  if (s == "projection_x_coordinate") return Role::X;
-  if (s == "projection_y_coordinate") return Role::Y;
+  if (s == "time") return Role::kTime;
+  if (s == "projection_x_coordinate") return Role::kX;
+  if (s == "projection_y_coordinate") return Role::kY;
   if (s == "height" || s == "depth" || s == "altitude" || s.rfind("height_above", 0) == 0 ||
       s.rfind("depth_below", 0) == 0)
-    return Role::Z;
+    return Role::kZ;
   return std::nullopt;
 }
 
 Role roleFromOption(const std::string& s, const std::string& where) {
   const std::string l = lower(trim(s));
-  if (l == "time" || l == "t" || l == "frame") return Role::Time;
-  if (l == "z") return Role::Z;
-  if (l == "y") return Role::Y;
-  if (l == "x") return Role::X;
+  if (l == "time" || l == "t" || l == "frame") return Role::kTime;
+  if (l == "z") return Role::kZ;
+  if (l == "y") return Role::kY;
+  if (l == "x") return Role::kX;
   throw InputError(where + ": dimension role '" + s + "' is not one of time, z, y, x");
 }
 
@@ -222,16 +222,16 @@ void settlePressureUnits(ValueDecoder& dec, const std::optional<std::string>& ov
 void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAttributes& a,
                       const std::string& where, std::vector<double> c, DimSpec& spec) {
   double factor =
-      role == Role::Time ? timeUnitFactor(a.units, where) : lengthUnitFactor(a.units, where);
+      role == Role::kTime ? timeUnitFactor(a.units, where) : lengthUnitFactor(a.units, where);
   // CF: a vertical coordinate named depth (or with standard_name depth...) without `positive`
   // increases downwards.
   const bool depth = lower(trim(spec.name)) == "depth" || lower(trim(a.standardName)) == "depth" ||
                      lower(trim(a.standardName)).rfind("depth_below", 0) == 0;
   const std::string positive = lower(trim(a.positive));
-  if (role == Role::Z && (positive == "down" || (positive.empty() && depth))) factor = -factor;
+  if (role == Role::kZ && (positive == "down" || (positive.empty() && depth))) factor = -factor;
   for (double& v : c) v = decoder.decode(v) * factor;
   spec.coords = std::move(c);
-  if (role == Role::X || role == Role::Y) {
+  if (role == Role::kX || role == Role::kY) {
     if (a.periodicText) {
       if (const std::optional<bool> p = parseYesNo(*a.periodicText)) spec.periodic = *p;
     } else if (a.periodicNumber) {
@@ -263,19 +263,19 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
                        "' and '" + dims[d].name + "' are both taken as " + roleName(roles[d]));
     pos[r] = static_cast<int>(d);
   }
-  if (pos[static_cast<int>(Role::Z)] < 0 || pos[static_cast<int>(Role::X)] < 0) {
+  if (pos[static_cast<int>(Role::kZ)] < 0 || pos[static_cast<int>(Role::kX)] < 0) {
     std::vector<std::string> names;
     for (const auto& d : dims) names.push_back(d.name);
     throw InputError(where + ": dimensions (" + joinList(names) + ") do not include both z and x");
   }
-  timeDim_ = pos[static_cast<int>(Role::Time)];
+  timeDim_ = pos[static_cast<int>(Role::kTime)];
 
   lengths_.resize(rank);
   for (std::size_t d = 0; d < rank; ++d) {
     lengths_[d] = dims[d].length;
     if (dims[d].length == 0)
       throw InputError(where + ": dimension '" + dims[d].name + "' has length 0 (" +
-                       (roles[d] == Role::Time ? "no frames" : "empty grid") + ")");
+                       (roles[d] == Role::kTime ? "no frames" : "empty grid") + ")");
   }
 
   // A small or corrupt file can declare absurd sizes; refuse before allocating. A frame costs
@@ -336,14 +336,14 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
     } else {
       a.centres = Axis::uniform(spec.name, spec.length, 1.0).centres;
     }
-    if (role != Role::Z) {
+    if (role != Role::kZ) {
       a.periodic = options.periodic.value_or(spec.periodic.value_or(defaultPeriodic));
     }
     return a;
   };
-  grid_.z = makeAxis(Role::Z, false);
-  grid_.y = makeAxis(Role::Y, true);
-  grid_.x = makeAxis(Role::X, true);
+  grid_.z = makeAxis(Role::kZ, false);
+  grid_.y = makeAxis(Role::kY, true);
+  grid_.x = makeAxis(Role::kX, true);
 
   if (timeDim_ >= 0) {
     const DimSpec& t = dims[static_cast<std::size_t>(timeDim_)];
@@ -362,9 +362,9 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
   const auto ny = static_cast<std::ptrdiff_t>(grid_.ny());
   for (std::size_t d = 0; d < rank; ++d) {
     std::ptrdiff_t s = 0;
-    if (roles[d] == Role::X) s = 1;
-    if (roles[d] == Role::Y) s = nx;
-    if (roles[d] == Role::Z) s = nx * ny;
+    if (roles[d] == Role::kX) s = 1;
+    if (roles[d] == Role::kY) s = nx;
+    if (roles[d] == Role::kZ) s = nx * ny;
     if (reversed[d]) {
       outBase_ += static_cast<std::ptrdiff_t>(lengths_[d] - 1) * s;
       s = -s;

@@ -18,7 +18,7 @@
 
 namespace liqcrit::io::detail {
 
-enum class Role { Time, Z, Y, X };
+enum class Role { kTime, kZ, kY, kX };
 
 const char* roleName(Role r);
 std::string lower(std::string_view s);

@@ -348,9 +348,10 @@ ClosureGraph withExplicitReverseArcs(const ClosureGraph& g) {
 }
 
 std::vector<std::uint8_t> solveBoost(const ClosureGraph& input, MaxFlowBackend backend) {
-  const ClosureGraph split =
-      backend == MaxFlowBackend::BoostPushRelabel ? withExplicitReverseArcs(input) : ClosureGraph{};
-  const ClosureGraph& g = backend == MaxFlowBackend::BoostPushRelabel ? split : input;
+  const ClosureGraph split = backend == MaxFlowBackend::kBoostPushRelabel
+                                 ? withExplicitReverseArcs(input)
+                                 : ClosureGraph{};
+  const ClosureGraph& g = backend == MaxFlowBackend::kBoostPushRelabel ? split : input;
   BoostGraph bg(g.n + 2);
   auto capMap = boost::get(boost::edge_capacity, bg);
   auto revMap = boost::get(boost::edge_reverse, bg);
@@ -366,7 +367,7 @@ std::vector<std::uint8_t> solveBoost(const ClosureGraph& input, MaxFlowBackend b
     fwd[e] = ab;
   }
   const double eps = 1e-13 * g.scale;
-  if (backend == MaxFlowBackend::BoostBoykovKolmogorov) {
+  if (backend == MaxFlowBackend::kBoostBoykovKolmogorov) {
     boost::boykov_kolmogorov_max_flow(bg, g.n, g.n + 1);
   } else {
     boost::push_relabel_max_flow(bg, g.n, g.n + 1);
@@ -383,13 +384,13 @@ std::vector<std::uint8_t> solveBoost(const ClosureGraph& input, MaxFlowBackend b
 SurfaceResult searchSurface3D(const FieldView& f, const SurfaceOptions& options,
                               const MinCutOptions& minCut, MinCutStats* stats) {
   if (f.grid->rank() == 2) return searchSurface2D(f, options);
-  if (options.objective != SurfaceObjective::Projected)
+  if (options.objective != SurfaceObjective::kProjected)
     throw InputError(
         "3D surface search: only the projected objective is exact in 3D "
         "(arc length / surface area is a non-separable ratio)");
   SurfaceProblem p;
   detail::resolveProblem(f, options, p);
-  const bool native = minCut.backend == MaxFlowBackend::Native;
+  const bool native = minCut.backend == MaxFlowBackend::kNative;
   const ClosureGraph g = buildGraph(p, minCut.columnPreflow, native);
   if (stats) {
     stats->nodes = g.n + 2;
@@ -397,7 +398,7 @@ SurfaceResult searchSurface3D(const FieldView& f, const SurfaceOptions& options,
     stats->graphBytes = static_cast<double>(g.from.size()) * (4 + 4 + 8 + 8);
   }
   const std::vector<std::uint8_t> source = native ? solveNative(g)
-                                           : minCut.backend == MaxFlowBackend::LemonPreflow
+                                           : minCut.backend == MaxFlowBackend::kLemonPreflow
                                                ? solveLemon(g)
                                                : solveBoost(g, minCut.backend);
   SurfaceResult r;
@@ -415,16 +416,16 @@ SurfaceResult searchSurface3D(const FieldView& f, const SurfaceOptions& options,
   r.objective = "projected";
   r.iterations = 1;
   switch (minCut.backend) {
-    case MaxFlowBackend::Native:
+    case MaxFlowBackend::kNative:
       r.algorithm = "min-cut:native-push-relabel";
       break;
-    case MaxFlowBackend::LemonPreflow:
+    case MaxFlowBackend::kLemonPreflow:
       r.algorithm = "min-cut:lemon-preflow";
       break;
-    case MaxFlowBackend::BoostBoykovKolmogorov:
+    case MaxFlowBackend::kBoostBoykovKolmogorov:
       r.algorithm = "min-cut:boost-bk";
       break;
-    case MaxFlowBackend::BoostPushRelabel:
+    case MaxFlowBackend::kBoostPushRelabel:
       r.algorithm = "min-cut:boost-push-relabel";
       break;
   }

@@ -1,8 +1,8 @@
-// The pair loop: the contact law (contact_law.hpp, linear spring-dashpot + Cundall-Strack) for
-// every pair of the Verlet list, then the per-grain gather. Each pair writes only its own slots
-// and each grain sums its pairs in list order, so the result is bit-identical for any number
-// of threads. (A branch-free variant of the law measured slower: a pair's touch and slide
-// outcomes change slowly, so the branches predict well.)
+// The pair loop: a template over the pair law (contact_law.hpp describes the shape a law has;
+// the scenes use ContactLaw) for every pair of the Verlet list, then the per-grain gather. Each
+// pair writes only its own slots and each grain sums its pairs in list order, so the result is
+// bit-identical for any number of threads. (A branch-free variant of the law measured slower: a
+// pair's touch and slide outcomes change slowly, so the branches predict well.)
 #include <algorithm>
 #include <cmath>
 
@@ -41,7 +41,8 @@ inline GrainForceSum sumPairForces(const PairList& p, std::size_t g, std::size_t
 
 }  // namespace
 
-void computeContacts(World::State& s) {
+template <class Law>
+void computeContactsWith(World::State& s, const Law& law) {
   PairList& p = s.pairs;
   const long np = static_cast<long>(p.size());
   if (np == 0) {  // no pair: no contact force on any grain
@@ -50,13 +51,12 @@ void computeContacts(World::State& s) {
     std::fill(s.g.torque.begin(), s.g.torque.end(), 0.0);
     return;
   }
-  const LinearSpringDashpot law = s.scales.law;
   const double dt = s.scales.timeStep;
   const std::uint32_t* pi = p.i.data();
   const std::uint32_t* pj = p.j.data();
   const double* sx = p.shiftX.data();
-  const double* gn = p.gammaN.data();
-  double* xi = p.xi.data();
+  const typename Law::PairConstants* pc = p.constants.data();
+  typename Law::PairState* st = p.state.data();
   double* fx = p.fx.data();
   double* fz = p.fz.data();
   double* ti = p.ti.data();
@@ -71,8 +71,8 @@ void computeContacts(World::State& s) {
   auto evaluatePair = [&](std::size_t k) {
     const std::uint32_t a = pi[k], b = pj[k];
     ContactForce f;
-    evaluateContact(law, gn[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
-                    vz[a] - vz[b], w[a], w[b], xi[k], f);
+    evaluateContact(law, pc[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
+                    vz[a] - vz[b], w[a], w[b], st[k], f);
     fx[k] = f.fx;
     fz[k] = f.fz;
     ti[k] = f.ti;
@@ -128,6 +128,11 @@ void computeContacts(World::State& s) {
          ++g)
       gather(g);
   }
+}
+
+void computeContacts(World::State& s) {
+  const ContactLaw law = s.scales.law;
+  computeContactsWith(s, law);
 }
 
 // The per-grain sums were made by computeContacts (scattered on one thread, gathered in list

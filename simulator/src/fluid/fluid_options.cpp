@@ -11,20 +11,20 @@ namespace liqcrit::sim::fluid {
 
 std::string toString(FluidModel m) {
   switch (m) {
-    case FluidModel::None:
+    case FluidModel::kNone:
       return "none";
-    case FluidModel::Lumped:
+    case FluidModel::kLumped:
       return "lumped";
-    case FluidModel::Grid:
+    case FluidModel::kGrid:
       return "grid";
-    case FluidModel::Auto:
+    case FluidModel::kAuto:
       return "auto";
   }
   return "?";
 }
 
 std::string toString(FluidBoundary b) {
-  return b == FluidBoundary::Drained ? "drained" : "undrained";
+  return b == FluidBoundary::kDrained ? "drained" : "undrained";
 }
 
 namespace {
@@ -49,12 +49,12 @@ void requireRange(std::vector<std::string>& problems, const char* key, double v,
 
 std::vector<std::string> FluidOptions::problems() const {
   std::vector<std::string> problems;
-  if (model == FluidModel::None) return problems;
+  if (model == FluidModel::kNone) return problems;
   requireRange(problems, "fluid.compressibility", compressibility, kCompressibilityLow,
                kCompressibilityHigh, "1/Pa, tested stable range");
   requireRange(problems, "fluid.viscosity", viscosity, 1e-7, 1e3, "Pa s");
   const PermeabilityOptions& k = permeability;
-  if (k.model == PermeabilityModel::Imposed) {
+  if (k.model == PermeabilityModel::kImposed) {
     requireRange(problems, "fluid.permeability", k.imposed, kPermeabilityLow, kPermeabilityHigh,
                  "m^2, tested stable range");
   } else {
@@ -86,8 +86,8 @@ std::vector<std::string> FluidOptions::problems() const {
   requireRange(problems, "fluid.lumped_ratio_max", lumpedRatioMax, 0.0, 1e6, "dimensionless");
   if (!std::isfinite(bottomPressure) || !std::isfinite(topPressure))
     problems.push_back("fluid option bottom_pressure / top_pressure must be finite");
-  if (model == FluidModel::Lumped &&
-      (bottom == FluidBoundary::Drained || top == FluidBoundary::Drained))
+  if (model == FluidModel::kLumped &&
+      (bottom == FluidBoundary::kDrained || top == FluidBoundary::kDrained))
     problems.push_back(
         "fluid.model = lumped needs fluid.boundary = undrained (a drained wall makes P "
         "non-uniform)");

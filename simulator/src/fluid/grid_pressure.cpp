@@ -22,15 +22,14 @@ GridPressureModel::GridPressureModel(const FluidOptions& options, const FluidGri
   solid_.solidFraction.assign(grid.cells(), 0.0);
   // Where auto would pick the reused sparse factorisation, the banded one is the same solve
   // without Eigen's sparse overhead (tests/sim/test_fluid_banded.cpp compares them).
-  banded_ =
-      options.solver == PressureSolverKind::Auto &&
-      resolveSolver(PressureSolverKind::Auto, grid.cells()) == PressureSolverKind::DirectReuse;
+  banded_ = options.solver == FluidSolver::kAuto &&
+            resolveSolver(FluidSolver::kAuto, grid.cells()) == FluidSolver::kDirectReuse;
 }
 
 WallPressures GridPressureModel::wallPressures() const {
   WallPressures w;
-  w.drainedBottom = options_.bottom == FluidBoundary::Drained;
-  w.drainedTop = options_.top == FluidBoundary::Drained;
+  w.drainedBottom = options_.bottom == FluidBoundary::kDrained;
+  w.drainedTop = options_.top == FluidBoundary::kDrained;
   w.bottom = options_.bottomPressure;
   w.top = options_.topPressure;
   return w;
@@ -72,7 +71,7 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
   (void)walls;
   const std::size_t n = grid_.cells();
   // An imposed k does not depend on the porosity: computed once.
-  const bool imposedK = options_.permeability.model == PermeabilityModel::Imposed;
+  const bool imposedK = options_.permeability.model == PermeabilityModel::kImposed;
   if (!imposedK || kFresh_.size() != n)
     computePermeability(options_, solid_.solidFraction, kFresh_);
   storageFresh_.resize(n);

@@ -22,7 +22,7 @@ void LumpedPressureModel::advance(const GrainsView& grains, const WallsState& wa
   grid_.zTop = walls.zTop;
   if (area1 == area0) return;
   const double beta = options_.compressibility;
-  if (options_.storage == StoragePorosity::Porosity2D) {
+  if (options_.storage == FluidStorage::k2D) {
     pressure_ -= std::log((area1 - solidArea_) / (area0 - solidArea_)) / beta;
   } else {
     // Mean of Phi_3D over the deposited cells (as the grid model's sum of beta Phi_c A_c):

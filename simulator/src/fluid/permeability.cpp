@@ -16,7 +16,7 @@ double porosity3DFromSolid2D(double solid2D) {
 
 double cellPermeability(const FluidOptions& options, double porosity2D) {
   const PermeabilityOptions& o = options.permeability;
-  if (o.model == PermeabilityModel::Imposed) return o.imposed;
+  if (o.model == PermeabilityModel::kImposed) return o.imposed;
   const double phi2 = std::clamp(porosity2D, options.porosityMin, options.porosityMax);
   const double phi3 = porosity3DFromSolid2D(1.0 - phi2);
   const double k = o.grainDiameter * o.grainDiameter * phi3 * phi3 * phi3 /

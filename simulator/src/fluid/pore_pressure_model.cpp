@@ -21,7 +21,7 @@ ModelChoice chooseModel(const FluidOptions& options, const GrainsView& grains,
                         const WallsState& walls, double lx, double dt) {
   ModelChoice choice;
   choice.model = options.model;
-  if (options.model == FluidModel::None) {
+  if (options.model == FluidModel::kNone) {
     choice.reason = "fluid.model = none";
     return choice;
   }
@@ -39,12 +39,12 @@ ModelChoice chooseModel(const FluidOptions& options, const GrainsView& grains,
                       (std::numbers::pi * std::numbers::pi * kMin);
   choice.ratio = tau1 / dt;
   const bool sealed =
-      options.bottom == FluidBoundary::Undrained && options.top == FluidBoundary::Undrained;
+      options.bottom == FluidBoundary::kUndrained && options.top == FluidBoundary::kUndrained;
   std::ostringstream why;
   why << "tau_1 / dt = " << choice.ratio << " (tau_1 = " << tau1 << " s, dt = " << dt << " s)";
-  if (options.model == FluidModel::Auto) {
+  if (options.model == FluidModel::kAuto) {
     choice.model =
-        sealed && choice.ratio <= options.lumpedRatioMax ? FluidModel::Lumped : FluidModel::Grid;
+        sealed && choice.ratio <= options.lumpedRatioMax ? FluidModel::kLumped : FluidModel::kGrid;
     why << (sealed ? "" : ", a wall is drained") << ": auto -> " << toString(choice.model);
   } else {
     why << ": fluid.model = " << toString(options.model);
@@ -58,13 +58,13 @@ std::unique_ptr<PorePressureModel> makePorePressureModel(const FluidOptions& opt
                                                          const WallsState& walls, double lx,
                                                          double dt) {
   options.validate();
-  if (options.model == FluidModel::None) return nullptr;
+  if (options.model == FluidModel::kNone) return nullptr;
   if (!(dt > 0.0)) throw InputError("fluid: time step must be positive");
   if (!(walls.zTop > walls.zBottom))
     throw InputError("fluid: the top wall must be above the bottom wall");
   const ModelChoice choice = chooseModel(options, grains, walls, lx, dt);
   const FluidGrid grid = FluidGrid::forLayer(lx, walls.zBottom, walls.zTop, options.cellSize);
-  if (choice.model == FluidModel::Lumped)
+  if (choice.model == FluidModel::kLumped)
     return std::make_unique<LumpedPressureModel>(options, grid, grains);
   auto model = std::make_unique<GridPressureModel>(options, grid);
   model->deposit(grains, walls);

@@ -130,13 +130,12 @@ struct PressureLinearSolver::Impl {
   Eigen::VectorXd r, z, p, ap;
 };
 
-PressureSolverKind resolveSolver(PressureSolverKind requested, std::size_t cells) {
-  if (requested != PressureSolverKind::Auto) return requested;
-  return cells < 1024 ? PressureSolverKind::DirectReuse : PressureSolverKind::FftPcg;
+FluidSolver resolveSolver(FluidSolver requested, std::size_t cells) {
+  if (requested != FluidSolver::kAuto) return requested;
+  return cells < 1024 ? FluidSolver::kDirectReuse : FluidSolver::kFftPcg;
 }
 
-PressureLinearSolver::PressureLinearSolver(PressureSolverKind kind, double relTolerance,
-                                           int maxIterations)
+PressureLinearSolver::PressureLinearSolver(FluidSolver kind, double relTolerance, int maxIterations)
     : kind_(kind), tol_(relTolerance), maxIt_(maxIterations), impl_(std::make_unique<Impl>()) {}
 
 PressureLinearSolver::~PressureLinearSolver() = default;
@@ -144,18 +143,18 @@ PressureLinearSolver::~PressureLinearSolver() = default;
 void PressureLinearSolver::solve(const PressureSystem& system, Eigen::VectorXd& x) {
   const SparseMatrix& a = system.matrix();
   const Eigen::VectorXd& b = system.rhs();
-  const PressureSolverKind kind = resolveSolver(kind_, static_cast<std::size_t>(b.size()));
+  const FluidSolver kind = resolveSolver(kind_, static_cast<std::size_t>(b.size()));
   Impl& m = *impl_;
   lastIterations_ = 0;
   switch (kind) {
-    case PressureSolverKind::Auto:
-    case PressureSolverKind::Direct:
+    case FluidSolver::kAuto:
+    case FluidSolver::kDirect:
       m.ldlt.compute(a);
       ++factorisations_;
       x = m.ldlt.solve(b);
       lastConverged_ = m.ldlt.info() == Eigen::Success;
       return;
-    case PressureSolverKind::DirectReuse:
+    case FluidSolver::kDirectReuse:
       if (m.analysedPattern != system.patternVersion()) {
         m.ldlt.analyzePattern(a);
         m.analysedPattern = system.patternVersion();
@@ -169,7 +168,7 @@ void PressureLinearSolver::solve(const PressureSystem& system, Eigen::VectorXd& 
       x = m.ldlt.solve(b);
       lastConverged_ = m.ldlt.info() == Eigen::Success;
       return;
-    case PressureSolverKind::ConjugateGradient:
+    case FluidSolver::kCg:
       if (!m.factorised || system.matrixChanged() || m.analysedPattern != system.patternVersion()) {
         m.cg.setTolerance(tol_);
         m.cg.setMaxIterations(maxIt_);
@@ -182,7 +181,7 @@ void PressureLinearSolver::solve(const PressureSystem& system, Eigen::VectorXd& 
       lastIterations_ = static_cast<int>(m.cg.iterations());
       lastConverged_ = m.cg.info() == Eigen::Success;
       return;
-    case PressureSolverKind::FftPcg: {
+    case FluidSolver::kFftPcg: {
       m.fft.setup(system);
       const double bnorm = b.norm();
       if (bnorm == 0.0) {

@@ -11,7 +11,7 @@ namespace liqcrit::sim::fluid {
 
 double storagePorosity(const FluidOptions& options, double solid2D) {
   const double phi2 = std::clamp(1.0 - solid2D, options.porosityMin, options.porosityMax);
-  if (options.storage == StoragePorosity::Porosity2D) return phi2;
+  if (options.storage == FluidStorage::k2D) return phi2;
   return porosity3DFromSolid2D(1.0 - phi2);
 }
 

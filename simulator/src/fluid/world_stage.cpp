@@ -20,28 +20,13 @@ namespace liqcrit::sim::fluid {
 FluidOptions fluidOptionsFromScene(const SceneDef& scene) {
   const FluidDef& f = scene.fluid;
   FluidOptions o;
-  switch (f.model) {
-    case sim::FluidModel::kNone:
-      o.model = FluidModel::None;
-      break;
-    case sim::FluidModel::kLumped:
-      o.model = FluidModel::Lumped;
-      break;
-    case sim::FluidModel::kGrid:
-      o.model = FluidModel::Grid;
-      break;
-    case sim::FluidModel::kAuto:
-      o.model = FluidModel::Auto;
-      break;
-  }
-  o.bottom = o.top = f.boundary == sim::FluidBoundary::kDrained ? FluidBoundary::Drained
-                                                                : FluidBoundary::Undrained;
+  o.model = f.model;
+  o.bottom = o.top = f.boundary;
   o.compressibility = f.compressibility;
   o.viscosity = f.viscosity;
-  o.storage = f.storage_porosity == FluidStorage::k2D ? StoragePorosity::Porosity2D
-                                                      : StoragePorosity::Porosity3D;
+  o.storage = f.storage_porosity;
   o.permeability.model =
-      f.permeability_carman_kozeny ? PermeabilityModel::CarmanKozeny : PermeabilityModel::Imposed;
+      f.permeability_carman_kozeny ? PermeabilityModel::kCarmanKozeny : PermeabilityModel::kImposed;
   if (!f.permeability_carman_kozeny) o.permeability.imposed = f.permeability;
   o.permeability.grainDiameter = scene.grains.diameter_mean;
   o.permeability.kozenyConstant = f.kozeny_constant;
@@ -49,23 +34,7 @@ FluidOptions fluidOptionsFromScene(const SceneDef& scene) {
   o.lumpedRatioMax = f.lumped_ratio_max;
   o.substeps = f.substeps;
   o.coefficientTolerance = f.coefficient_tolerance;
-  switch (f.solver) {
-    case FluidSolver::kAuto:
-      o.solver = PressureSolverKind::Auto;
-      break;
-    case FluidSolver::kDirect:
-      o.solver = PressureSolverKind::Direct;
-      break;
-    case FluidSolver::kDirectReuse:
-      o.solver = PressureSolverKind::DirectReuse;
-      break;
-    case FluidSolver::kCg:
-      o.solver = PressureSolverKind::ConjugateGradient;
-      break;
-    case FluidSolver::kFftPcg:
-      o.solver = PressureSolverKind::FftPcg;
-      break;
-  }
+  o.solver = f.solver;
   return o;
 }
 
@@ -123,7 +92,7 @@ class WorldFluidStage final : public FluidCoupling {
     choice_ = chooseModel(options_, view_, walls, s.lx, dt_);
     model_ = makePorePressureModel(options_, view_, walls, s.lx, dt_);
     substeps_ = chooseSubsteps(scene, options_, world);
-    grainForces_ = model_->kind() == FluidModel::Grid;
+    grainForces_ = model_->kind() == FluidModel::kGrid;
     // Positions at the last fluid update, by permanent grain id.
     std::uint32_t maxId = 0;
     for (std::size_t k = 0; k < g.count; ++k) maxId = std::max(maxId, g.id[k]);
@@ -262,7 +231,7 @@ class WorldFluidStage final : public FluidCoupling {
 
 std::vector<std::string> sceneFluidProblems(const SceneDef& scene, bool scalesValid) {
   const FluidOptions o = fluidOptionsFromScene(scene);
-  if (o.model == FluidModel::None) return {};
+  if (o.model == FluidModel::kNone) return {};
   std::vector<std::string> bad = o.problems();
   if (!bad.empty() || !scalesValid) return bad;
   // Before compaction: a dense 2D packing has a porosity of about 0.16-0.2.
@@ -281,7 +250,7 @@ std::vector<std::string> sceneFluidProblems(const SceneDef& scene, bool scalesVa
 
 std::unique_ptr<FluidCoupling> makeWorldFluidStage(const SceneDef& scene, World& world) {
   const FluidOptions o = fluidOptionsFromScene(scene);
-  if (o.model == FluidModel::None) return nullptr;
+  if (o.model == FluidModel::kNone) return nullptr;
   o.validate();
   std::string message;
   if (!couplingStable(scene, o, world.scales(), world.diagnostics().porosity, world.timeStep(),

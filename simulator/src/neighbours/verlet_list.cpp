@@ -27,18 +27,18 @@ double imageShift(double dx, double lx) {
   return 0.0;
 }
 
-// The tangential history of new pair (a, b) (indices after the re-sort) in the previous list:
-// the old index of free grain a is order[a] (walls keep theirs); the pair was stored under
-// either grain as first, so both short per-grain ranges are scanned.
-double previousHistory(const World::State& s, std::uint32_t a, std::uint32_t b) {
+// The contact history (the law's PairState) of new pair (a, b) (indices after the re-sort) in the
+// previous list: the old index of free grain a is order[a] (walls keep theirs); the pair was stored
+// under either grain as first, so both short per-grain ranges are scanned.
+ContactLaw::PairState previousHistory(const World::State& s, std::uint32_t a, std::uint32_t b) {
   const PairList& old = s.oldPairs;
   const std::uint32_t oa = a < s.nFree ? s.order[a] : a;
   const std::uint32_t ob = b < s.nFree ? s.order[b] : b;
   for (std::uint32_t k = old.firstBegin[oa]; k < old.firstBegin[oa + 1]; ++k)
-    if (old.j[k] == ob) return old.xi[k];
+    if (old.j[k] == ob) return old.state[k];
   for (std::uint32_t q = old.secondBegin[oa]; q < old.secondBegin[oa + 1]; ++q)
-    if (old.i[old.secondPair[q]] == ob) return old.xi[old.secondPair[q]];
-  return 0.0;
+    if (old.i[old.secondPair[q]] == ob) return old.state[old.secondPair[q]];
+  return {};
 }
 
 }  // namespace
@@ -73,7 +73,7 @@ void rebuildNeighbours(World::State& s) {
   PairList& old = s.oldPairs;
   std::swap(old.i, p.i);
   std::swap(old.j, p.j);
-  std::swap(old.xi, p.xi);
+  std::swap(old.state, p.state);
   std::swap(old.firstBegin, p.firstBegin);
   std::swap(old.secondBegin, p.secondBegin);
   std::swap(old.secondPair, p.secondPair);
@@ -165,8 +165,8 @@ void rebuildNeighbours(World::State& s) {
   for (std::size_t a = s.nFree; a <= n; ++a) p.firstBegin[a] = static_cast<std::uint32_t>(np);
 
   // 6. Per-pair damping, carried-over history, gather index.
-  p.gammaN.resize(np);
-  p.xi.resize(np);
+  p.constants.resize(np);
+  p.state.resize(np);
   p.fx.assign(np, 0.0);
   p.fz.assign(np, 0.0);
   p.ti.assign(np, 0.0);
@@ -176,8 +176,8 @@ void rebuildNeighbours(World::State& s) {
     const std::uint32_t a = p.i[k], b = p.j[k];
     const double ma = g.mass[a];
     const double reduced = b < s.nFree ? ma * g.mass[b] / (ma + g.mass[b]) : ma;
-    p.gammaN[k] = s.scales.law.gammaN(reduced);
-    p.xi[k] = haveOld ? previousHistory(s, a, b) : 0.0;
+    p.constants[k] = s.scales.law.pairConstants(reduced);
+    p.state[k] = haveOld ? previousHistory(s, a, b) : ContactLaw::PairState{};
     p.secondBegin[b + 1] += 1;
   }
   for (std::size_t k = 0; k < n; ++k) p.secondBegin[k + 1] += p.secondBegin[k];

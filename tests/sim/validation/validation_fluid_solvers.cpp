@@ -29,16 +29,15 @@ TEST(FluidValidationSolvers, TimePerStepAgainstGridSize) {
     g.lx = nx * 2e-3;
     g.zTop = nz * 2e-3;
     FluidOptions o;
-    o.bottom = o.top = FluidBoundary::Drained;
+    o.bottom = o.top = FluidBoundary::kDrained;
     const std::size_t n = g.cells();
     const int steps = n > 20000 ? 5 : 40;
     Rng rng(7, 1);
     std::vector<double> rho(n), k, storage(n), source(n), p(n, 0.0);
     for (auto& r : rho) r = 0.78 + 0.08 * rng.uniform();
     PressureSystem system;
-    const PressureSolverKind kinds[] = {PressureSolverKind::Direct, PressureSolverKind::DirectReuse,
-                                        PressureSolverKind::ConjugateGradient,
-                                        PressureSolverKind::FftPcg};
+    const FluidSolver kinds[] = {FluidSolver::kDirect, FluidSolver::kDirectReuse, FluidSolver::kCg,
+                                 FluidSolver::kFftPcg};
     double seconds[4] = {0, 0, 0, 0}, maxDiff = 0.0;
     int fftIterations = 0;
     PressureLinearSolver solvers[4] = {{kinds[0], 1e-12, 5000},

@@ -106,14 +106,14 @@ TEST(FluidValidationStability, StressTable) {
       "| boundary | k (m^2) | beta (1/Pa) | dt (s) | check | finite | max E/E0 | "
       "max P (Pa) | verdict |\n|---|---|---|---|---|---|---|---|---|\n");
   int accepted = 0, acceptedStable = 0, refused = 0, refusedUnstable = 0;
-  for (const FluidBoundary b : {FluidBoundary::Drained, FluidBoundary::Undrained}) {
+  for (const FluidBoundary b : {FluidBoundary::kDrained, FluidBoundary::kUndrained}) {
     for (const double k : {1e-18, 1e-14, 1e-10, 1e-6}) {
       for (const double beta : {1e-12, 1e-10, 4.5e-10, 1e-7}) {
         for (const double dt : {1e-8, 1e-7, demLimit}) {
           FluidOptions o;
           o.bottom = o.top = b;
           o.compressibility = beta;
-          o.permeability.model = PermeabilityModel::Imposed;
+          o.permeability.model = PermeabilityModel::kImposed;
           o.permeability.imposed = k;
           o.permeability.maximum = 1e-5;
           CouplingCheck c;
@@ -154,7 +154,7 @@ TEST(FluidValidationStability, StressTable) {
   bad.compressibility = 1e-14;
   EXPECT_THROW(bad.validate(), InputError);
   bad = FluidOptions{};
-  bad.permeability.model = PermeabilityModel::Imposed;
+  bad.permeability.model = PermeabilityModel::kImposed;
   bad.permeability.imposed = 1e-4;
   EXPECT_THROW(bad.validate(), InputError);
 }

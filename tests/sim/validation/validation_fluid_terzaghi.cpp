@@ -47,14 +47,14 @@ TEST(FluidValidationTerzaghi, ErrorTableAndObservedOrders) {
   std::printf("\nSolvers on nz = 96, 400 steps (same error expected)\n\n");
   std::printf("| solver | max error / P0 | run time (s) | time / direct |\n|---|---|---|---|\n");
   double direct = 0.0;
-  const std::pair<const char*, PressureSolverKind> solvers[] = {
-      {"Direct (LDLT each step)", PressureSolverKind::Direct},
-      {"DirectReuse", PressureSolverKind::DirectReuse},
-      {"ConjugateGradient (IC, warm)", PressureSolverKind::ConjugateGradient},
-      {"FftPcg", PressureSolverKind::FftPcg}};
+  const std::pair<const char*, FluidSolver> solvers[] = {
+      {"Direct (LDLT each step)", FluidSolver::kDirect},
+      {"DirectReuse", FluidSolver::kDirectReuse},
+      {"ConjugateGradient (IC, warm)", FluidSolver::kCg},
+      {"FftPcg", FluidSolver::kFftPcg}};
   for (const auto& [name, kind] : solvers) {
     const test::TerzaghiRun r = test::runTerzaghi(96, 400, kTimeFactor, kind);
-    if (kind == PressureSolverKind::Direct) direct = r.seconds;
+    if (kind == FluidSolver::kDirect) direct = r.seconds;
     std::printf("| %s | %.3e | %.4f | %.2f |\n", name, r.maxError, r.seconds, r.seconds / direct);
   }
   // Backward Euler is first order in time; the cell-centred scheme second order in space.

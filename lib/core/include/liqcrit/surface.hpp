@@ -39,22 +39,22 @@ namespace liqcrit {
 
 // What to do with masked (NaN) cells.
 enum class MaskPolicy {
-  Impassable,   // no surface may pass through a masked cell (the default)
-  FillValue,    // treat masked cells as holding SurfaceOptions::fillValue (Pa)
-  FillRowMean,  // treat masked cells as holding the mean of the valid cells of their row (the
-                // planar profile value), so K = 0 reproduces computePlanar on masked frames
+  kImpassable,   // no surface may pass through a masked cell (the default)
+  kFillValue,    // treat masked cells as holding SurfaceOptions::fillValue (Pa)
+  kFillRowMean,  // treat masked cells as holding the mean of the valid cells of their row (the
+                 // planar profile value), so K = 0 reproduces computePlanar on masked frames
 };
 
-enum class SurfaceObjective { Projected, ArcLength };
+enum class SurfaceObjective { kProjected, kArcLength };
 
 struct SurfaceOptions {
   int slope = 1;                      // K along x, rows per column; >= 0
   std::optional<int> slopeY;          // Ky along y (3D); unset: same as the x bound
   std::optional<double> maxAngleDeg;  // if set, K = floor(tan(angle) dx / dz) (and Ky with dy)
   std::optional<bool> periodic;       // unset: each axis's own periodic flag; set: x (and y)
-  MaskPolicy mask = MaskPolicy::Impassable;
-  double fillValue = 0.0;  // Pa, used by MaskPolicy::FillValue
-  SurfaceObjective objective = SurfaceObjective::Projected;
+  MaskPolicy mask = MaskPolicy::kImpassable;
+  double fillValue = 0.0;  // Pa, used by MaskPolicy::kFillValue
+  SurfaceObjective objective = SurfaceObjective::kProjected;
 
   // Throws InputError listing every problem at once (one line).
   void validate() const;
@@ -115,7 +115,7 @@ SurfaceResult searchSurface2DExhaustive(const FieldView& f, const SurfaceOptions
 // --- bounds, hierarchy, decision --------------------------------------------------------------
 
 // layer mean <= planar best (K = 0) <= surface(K) <= surface(K+1) <= column-max mean <= max P
-// holds for frames without masked cells (and with MaskPolicy::FillRowMean for the K = 0 link);
+// holds for frames without masked cells (and with MaskPolicy::kFillRowMean for the K = 0 link);
 // with impassable masked cells the planar link uses the best fully valid row instead.
 struct SurfaceBounds {
   double layerMean = kMissing;      // Pa

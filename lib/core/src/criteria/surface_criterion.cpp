@@ -206,7 +206,7 @@ std::unique_ptr<Criterion> makeSurfaceCriterion2D(const SurfaceOptions& options,
 
 std::unique_ptr<Criterion> makeArcCriterion(const SurfaceOptions& options) {
   SurfaceOptions arc = options;
-  arc.objective = SurfaceObjective::ArcLength;
+  arc.objective = SurfaceObjective::kArcLength;
   arc.validate();
   SurfaceSearch s;
   auto search = std::make_shared<GraphSurfaceSearch2D>(arc);

@@ -447,7 +447,7 @@ const SurfaceResult& GraphSurfaceSearch2D::run(const FieldView& f) {
   SurfaceResult& r = result_;
   r.iterations = 0;
   r.admissible = false;
-  if (options_.objective == SurfaceObjective::Projected) {
+  if (options_.objective == SurfaceObjective::kProjected) {
     projectedFast(w, r);
     r.objective = "projected";
   } else {
@@ -456,8 +456,8 @@ const SurfaceResult& GraphSurfaceSearch2D::run(const FieldView& f) {
   }
   detail::finishResult(w.prob, r);
   if (r.admissible)
-    r.average = options_.objective == SurfaceObjective::Projected ? r.projectedAverage
-                                                                  : arcAverage(w.prob, r.rows);
+    r.average = options_.objective == SurfaceObjective::kProjected ? r.projectedAverage
+                                                                   : arcAverage(w.prob, r.rows);
   return r;
 }
 
@@ -471,7 +471,7 @@ SurfaceResult searchSurface2DReference(const FieldView& f, const SurfaceOptions&
   SurfaceProblem p;
   detail::resolveProblem(f, options, p);
   SurfaceResult r;
-  if (options.objective == SurfaceObjective::ArcLength) {
+  if (options.objective == SurfaceObjective::kArcLength) {
     // Dinkelbach from the best flat-or-any admissible surface found by the per-start DP below.
     std::vector<double> va, vb;
     std::vector<int> back, rows;
@@ -512,8 +512,8 @@ SurfaceResult searchSurface2DReference(const FieldView& f, const SurfaceOptions&
   }
   detail::finishResult(p, r);
   if (r.admissible)
-    r.average = options.objective == SurfaceObjective::Projected ? r.projectedAverage
-                                                                 : arcAverage(p, r.rows);
+    r.average = options.objective == SurfaceObjective::kProjected ? r.projectedAverage
+                                                                  : arcAverage(p, r.rows);
   return r;
 }
 
@@ -527,7 +527,7 @@ SurfaceResult searchSurface2DExhaustive(const FieldView& f, const SurfaceOptions
       static_cast<double>(nz) * std::pow(static_cast<double>(std::min<std::size_t>(2 * k + 1, nz)),
                                          static_cast<double>(nx - 1));
   if (estimate > 2e7) throw InputError("exhaustive surface search: grid too large for enumeration");
-  const bool arc = options.objective == SurfaceObjective::ArcLength;
+  const bool arc = options.objective == SurfaceObjective::kArcLength;
   std::vector<int> cur(nx), best, lowest;
   double bestValue = kImpassable;
   // Depth-first enumeration in lexicographic order of (f(0), f(1), ...).

@@ -146,7 +146,7 @@ Decision decide(const FieldView& f, double sigmaN, const SurfaceOptions& options
     d.certificate = "no-admissible-surface";
     return d;
   }
-  const bool projected = options.objective == SurfaceObjective::Projected;
+  const bool projected = options.objective == SurfaceObjective::kProjected;
   if (projected) {
     d.lowerBound = b.planarBest;
     d.upperBound = b.columnMaxMean;

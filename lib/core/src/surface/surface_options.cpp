@@ -19,7 +19,7 @@ void SurfaceOptions::validate() const {
     s << "max-angle=" << *maxAngleDeg << " must be in [0, 90) degrees";
     problems.push_back(s.str());
   }
-  if (mask == MaskPolicy::FillValue && !std::isfinite(fillValue)) {
+  if (mask == MaskPolicy::kFillValue && !std::isfinite(fillValue)) {
     std::ostringstream s;
     s << "fill value=" << fillValue << " must be finite";
     problems.push_back(s.str());
@@ -69,9 +69,9 @@ void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfacePr
   p.kxEff = std::min(p.kx, top);
   p.kyEff = std::min(p.ky, top);
 
-  // Row means of the valid cells, for MaskPolicy::FillRowMean.
+  // Row means of the valid cells, for MaskPolicy::kFillRowMean.
   std::vector<double> rowMean;
-  if (options.mask == MaskPolicy::FillRowMean) rowMean = rowProfile(f);
+  if (options.mask == MaskPolicy::kFillRowMean) rowMean = rowProfile(f);
   const std::size_t nc = p.columns(), nz = p.nz;
   p.value.resize(nc * nz);
   p.filledCells = 0;
@@ -88,14 +88,14 @@ void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfacePr
           double v = row[c];
           if (isMissing(v)) [[unlikely]] {
             switch (options.mask) {
-              case MaskPolicy::Impassable:
+              case MaskPolicy::kImpassable:
                 v = kImpassable;
                 break;
-              case MaskPolicy::FillValue:
+              case MaskPolicy::kFillValue:
                 v = options.fillValue;
                 ++p.filledCells;
                 break;
-              case MaskPolicy::FillRowMean:
+              case MaskPolicy::kFillRowMean:
                 // A row without any valid cell stays impassable: there is no mean to fill with.
                 v = isMissing(rowMean[k]) ? kImpassable : rowMean[k];
                 if (!isMissing(rowMean[k])) ++p.filledCells;

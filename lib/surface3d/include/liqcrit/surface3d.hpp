@@ -21,15 +21,15 @@
 namespace liqcrit {
 
 enum class MaxFlowBackend {
-  Native,                 // liqcrit's FIFO push-relabel with gap and global relabelling,
-                          // first phase only, on the z-flipped graph (see push_relabel.hpp)
-  LemonPreflow,           // lemon/preflow.h, Goldberg-Tarjan push-relabel (Boost licence 1.0)
-  BoostBoykovKolmogorov,  // boost/graph/boykov_kolmogorov_max_flow.hpp (BSL-1.0)
-  BoostPushRelabel,       // boost/graph/push_relabel_max_flow.hpp (BSL-1.0)
+  kNative,                 // liqcrit's FIFO push-relabel with gap and global relabelling,
+                           // first phase only, on the z-flipped graph (see push_relabel.hpp)
+  kLemonPreflow,           // lemon/preflow.h, Goldberg-Tarjan push-relabel (Boost licence 1.0)
+  kBoostBoykovKolmogorov,  // boost/graph/boykov_kolmogorov_max_flow.hpp (BSL-1.0)
+  kBoostPushRelabel,       // boost/graph/push_relabel_max_flow.hpp (BSL-1.0)
 };
 
 struct MinCutOptions {
-  MaxFlowBackend backend = MaxFlowBackend::Native;
+  MaxFlowBackend backend = MaxFlowBackend::kNative;
   // Route each column's source excess down its own column before the max-flow call (a greedy
   // initial flow; the cut is unchanged, the solver has less to do).
   bool columnPreflow = true;

@@ -1,4 +1,5 @@
-// Linear spring-dashpot contact with a Cundall-Strack tangential spring and Coulomb limit.
+// Linear spring-dashpot contact with a Cundall-Strack tangential spring and Coulomb limit, and
+// an optional rolling resistance (below).
 // This is the exemplar pair law: copy its layout (equation, units, reference, then a small
 // evaluator used by the one pair loop in src/contact/compute_contacts.cpp) for a new law.
 //
@@ -46,34 +47,83 @@ inline double dampingRatioForRestitution(double e) {
   return 0.5 * (lo + hi);
 }
 
-// The pair law parameters as the pair loop uses them.
+// The pair law: its parameters, what it keeps per pair, and its evaluation.
+//
+// The shape every pair law has (the pair loop, src/contact/compute_contacts.cpp, is a template
+// over it; the neighbour rebuild copies PairState from the old list to the new one without
+// looking inside):
+//   struct PairState      carried from step to step and across rebuilds; PairState{} for a new
+//                         contact, and evaluate() resets it when the discs separate
+//   struct PairConstants  set once per pair when the list is built (pairConstants())
+//   evaluate()            the force and torques of one pair, updating its state
+//   energy()              the elastic energy stored in one pair (J/m), for the energy checks
+//
+// Rolling resistance (contact.rolling_friction = mu_r; the usual stand-in for grain angularity in
+// 2D, Estrada, Taboada & Radjai 2008, Phys Rev E 78, 021301): an elastic-plastic rolling spring
+// ("model C" of Ai, Chen, Rotter & Ooi 2011, Powder Technol 206, 269). With the relative rolling
+// rate w_i - w_j, the rolling radius R = r_i r_j / (r_i + r_j) and k_r = 2.25 k_n mu_r^2 R^2 (N):
+//
+//   M <- M - k_r (w_i - w_j) dt ;  |M| <= mu_r R f_n   (clamped: the contact rolls)
+//   torque_i += M,  torque_j -= M                         (a couple: momentum is unchanged)
+//
+// M is in N (N m per metre of depth). A disc rolling on a flat support under gravity then
+// decelerates at (2/3) mu_r g (R / r) (I = m r^2 / 2; tested). mu_r = 0 skips the term.
 struct LinearSpringDashpot {
-  double kn = 0.0;           // N/m^2
-  double kt = 0.0;           // N/m^2
-  double friction = 0.0;     // mu_p
-  double zeta = 0.0;         // normal damping ratio
-  double gammaTRatio = 0.0;  // gamma_t / gamma_n
+  double kn = 0.0;               // N/m^2
+  double kt = 0.0;               // N/m^2
+  double friction = 0.0;         // mu_p
+  double zeta = 0.0;             // normal damping ratio
+  double gammaTRatio = 0.0;      // gamma_t / gamma_n
+  double rollingFriction = 0.0;  // mu_r (dimensionless)
+
+  struct PairState {
+    double xi = 0.0;             // tangential spring elongation (m)
+    double rollingTorque = 0.0;  // M (N)
+    bool operator==(const PairState& o) const {
+      return xi == o.xi && rollingTorque == o.rollingTorque;
+    }
+  };
+  struct PairConstants {
+    double gammaN = 0.0;  // normal damping of this pair (N s/m^2)
+  };
 
   double gammaN(double reducedMass) const { return 2.0 * zeta * std::sqrt(reducedMass * kn); }
+  PairConstants pairConstants(double reducedMass) const { return {gammaN(reducedMass)}; }
+  double rollingStiffness(double ri, double rj) const {
+    const double rr = ri * rj / (ri + rj);
+    return 2.25 * kn * rollingFriction * rollingFriction * rr * rr;
+  }
+  // Elastic energy of one pair with overlap delta > 0: normal, tangential and rolling springs.
+  double energy(const PairState& st, double delta, double ri, double rj) const {
+    double e = 0.5 * kn * delta * delta + 0.5 * kt * st.xi * st.xi;
+    if (rollingFriction > 0.0)
+      e += 0.5 * st.rollingTorque * st.rollingTorque / rollingStiffness(ri, rj);
+    return e;
+  }
 };
 
+// The law of the scenes.
+using ContactLaw = LinearSpringDashpot;
+
 // One contact evaluation (see the equations above). Returns false when the discs do not touch;
-// then the history is cleared. Inputs are the pair geometry and relative velocities.
+// then the pair's state is cleared. Inputs are the pair geometry and relative velocities.
 struct ContactForce {
   double fx, fz;  // force on i (N/m)
   double ti, tj;  // torques on i and j (N)
 };
 
-inline bool evaluateContact(const LinearSpringDashpot& law, double gammaN, double dt, double dx,
+inline bool evaluateContact(const LinearSpringDashpot& law,
+                            const LinearSpringDashpot::PairConstants& pc, double dt, double dx,
                             double dz, double ri, double rj, double dvx, double dvz, double wi,
-                            double wj, double& xi, ContactForce& out) {
+                            double wj, LinearSpringDashpot::PairState& st, ContactForce& out) {
   const double rsum = ri + rj;
   const double d2 = dx * dx + dz * dz;
   if (d2 >= rsum * rsum) {
-    xi = 0.0;
+    st = {};
     out = {0.0, 0.0, 0.0, 0.0};
     return false;
   }
+  const double gammaN = pc.gammaN;
   const double d = std::sqrt(d2);
   const double inv = 1.0 / d;
   const double nx = dx * inv, nz = dz * inv;
@@ -85,18 +135,27 @@ inline bool evaluateContact(const LinearSpringDashpot& law, double gammaN, doubl
   double fn = law.kn * delta + gammaN * vn;
   fn = fn > 0.0 ? fn : 0.0;
   const double gammaT = law.gammaTRatio * gammaN;
-  double xiNew = xi + vt * dt;
+  double xiNew = st.xi + vt * dt;
   double ft = -law.kt * xiNew - gammaT * vt;
   const double fmax = law.friction * fn;
   if (std::abs(ft) > fmax) {
     ft = std::copysign(fmax, ft);
     xiNew = -(ft + gammaT * vt) / law.kt;
   }
-  xi = xiNew;
+  st.xi = xiNew;
   out.fx = -fn * nx + ft * tx;
   out.fz = -fn * nz + ft * tz;
   out.ti = li * ft;
   out.tj = lj * ft;
+  if (law.rollingFriction > 0.0) {
+    const double rr = ri * rj / rsum;
+    double m = st.rollingTorque - law.rollingStiffness(ri, rj) * (wi - wj) * dt;
+    const double mmax = law.rollingFriction * rr * fn;
+    if (std::abs(m) > mmax) m = std::copysign(mmax, m);
+    st.rollingTorque = m;
+    out.ti += m;
+    out.tj -= m;
+  }
   return true;
 }
 

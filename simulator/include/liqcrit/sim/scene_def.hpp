@@ -58,6 +58,9 @@ struct ContactDef {
   double stiffness_ratio = 2.0 / 7.0;
   /// contact.friction: Coulomb coefficient mu_p.
   double friction = 0.5;
+  /// contact.rolling_friction: rolling-resistance coefficient mu_r (0: none), the usual stand-in
+  /// for grain angularity in 2D; range [0, 0.4]. See contact_law.hpp.
+  double rolling_friction = 0.0;
   /// contact.restitution: normal restitution coefficient e of a binary collision with the force
   /// law as implemented (clamped at zero); sets the damping ratio. Range [0.21, 1].
   double restitution = 0.5;
@@ -72,9 +75,18 @@ struct ContactDef {
   double skin = 0.1;
 };
 
+// The walls are one row of glued grains each, centres on the wall's centre line, side by side
+// around the period with a small overlap (so no free grain slips between them). Their roughness
+// is the size of the glued grains: drawn like the free grains (the default, bumps about as high
+// as the spread of the free sizes), or all of one diameter, which gives bumps and valleys of that
+// size and ties the free grains next to the wall to it (docs/simulator.md "Walls").
 struct WallsDef {
   /// walls.top_mass_scale: top wall mass = scale * total mass of its glued grains.
   double top_mass_scale = 1.0;
+  /// walls.grain_diameter (m): diameter of every glued grain; 0 draws them from the free grains'
+  /// distribution. Range: 0, or [grains.diameter_min, 10 grains.diameter_max] and at most a
+  /// third of the period.
+  double grain_diameter = 0.0;
 };
 
 struct ShearDef {
@@ -167,10 +179,10 @@ struct SceneDef {
 // What a scene will cost, estimated before anything is allocated (validate() refuses a scene
 // above its limits).
 struct SceneCost {
-  double steps = 0.0;         // compaction_max_time + duration, over the time step
-  double memoryBytes = 0.0;   // grains, neighbour cell list, fluid grid
-  double grains = 0.0;        // free + wall grains
-  double timeStep = 0.0;      // s
+  double steps = 0.0;        // compaction_max_time + duration, over the time step
+  double memoryBytes = 0.0;  // grains, neighbour cell list, fluid grid
+  double grains = 0.0;       // free + wall grains
+  double timeStep = 0.0;     // s
 };
 // Requires the scene's individual values to be valid (validate() calls it only then).
 SceneCost estimateCost(const SceneDef& scene);

@@ -36,7 +36,7 @@ namespace liqcrit::sim {
 
 // Contact scales derived from a scene (all per unit depth).
 struct ContactScales {
-  LinearSpringDashpot law;
+  ContactLaw law;
   double massMin = 0.0;      // lightest free grain (kg/m)
   double contactTime = 0.0;  // t_c of a collision of two lightest grains (s)
   double timeStep = 0.0;     // dt used (s)

@@ -25,9 +25,9 @@
 namespace liqcrit::io {
 
 enum class MapStorage {
-  Float64,  // exact
-  Float32,  // relative rounding 6e-8
-  Int16,    // packed with scale_factor/add_offset over packRange: absolute error <= range/131066
+  kFloat64,  // exact
+  kFloat32,  // relative rounding 6e-8
+  kInt16,    // packed with scale_factor/add_offset over packRange: absolute error <= range/131066
 };
 
 struct MapWriteOptions {
@@ -37,7 +37,7 @@ struct MapWriteOptions {
   std::string title;              // global `title`, omitted when empty
   std::string timeName = "time";  // name of the time dimension and coordinate
   std::optional<double> sigmaN;   // Pa: global attribute sigma_n
-  MapStorage storage = MapStorage::Float64;
+  MapStorage storage = MapStorage::kFloat64;
   int deflateLevel = 0;  // 0 (none) to 9; gzip through netCDF-4/HDF5
   // Int16 storage: the range (Pa) the 65533 levels cover. writeMapSeriesNetcdf computes it from
   // the frames when unset; MapSeriesWriter needs it up front.

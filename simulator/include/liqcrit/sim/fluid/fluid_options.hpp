@@ -5,25 +5,21 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/sim/scene_def.hpp"
+
 namespace liqcrit::sim::fluid {
 
-// Which pressure model runs (scene key fluid.model = none|lumped|grid|auto).
-enum class FluidModel { None, Lumped, Grid, Auto };
-// Wall condition (fluid.boundary): drained P = P_wall (0 unless set), undrained no flux.
-enum class FluidBoundary { Drained, Undrained };
-// Which porosity enters the storage term beta*Phi (see storage_porosity.hpp).
-enum class StoragePorosity { Porosity2D, Porosity3D };
-enum class PermeabilityModel { CarmanKozeny, Imposed };
-// Linear solver for the implicit step. Direct = reference (SimplicialLDLT, full factorisation
-// every step); DirectReuse = same factorisation, symbolic analysis once, numeric refactorisation
-// skipped when the matrix did not change; ConjugateGradient = incomplete-Cholesky PCG warm-started
-// from the previous pressure; FftPcg = PCG preconditioned by the x-averaged operator solved
-// exactly with FFTs along the periodic x axis (FFTW). Auto = DirectReuse below 1024 cells, FftPcg
-// above.
-enum class PressureSolverKind { Auto, Direct, DirectReuse, ConjugateGradient, FftPcg };
+// The enums are the scene's (scene_def.hpp): FluidModel, FluidBoundary, FluidStorage (which
+// porosity enters beta*Phi, storage_porosity.hpp) and FluidSolver (the implicit step's linear
+// solver: kDirect = reference SimplicialLDLT, full factorisation every step; kDirectReuse = the
+// same with the symbolic analysis once and the numeric refactorisation skipped while the matrix
+// is unchanged; kCg = incomplete-Cholesky PCG warm-started from the previous pressure; kFftPcg =
+// PCG preconditioned by the x-averaged operator solved exactly with FFTs along the periodic x
+// axis (FFTW); kAuto = kDirectReuse below 1024 cells, kFftPcg above).
+enum class PermeabilityModel { kCarmanKozeny, kImposed };
 
 struct PermeabilityOptions {
-  PermeabilityModel model = PermeabilityModel::CarmanKozeny;
+  PermeabilityModel model = PermeabilityModel::kCarmanKozeny;
   double imposed = 1e-14;         // m^2, used when model == Imposed (paper's drained run)
   double grainDiameter = 1e-3;    // m, mean grain diameter d in k = d^2 Phi^3 / (C (1-Phi)^2)
   double kozenyConstant = 180.0;  // C, dimensionless (Carman 1937 for spheres)
@@ -32,19 +28,19 @@ struct PermeabilityOptions {
 };
 
 struct FluidOptions {
-  FluidModel model = FluidModel::Auto;
-  FluidBoundary bottom = FluidBoundary::Undrained;
-  FluidBoundary top = FluidBoundary::Undrained;
+  FluidModel model = FluidModel::kAuto;
+  FluidBoundary bottom = FluidBoundary::kUndrained;
+  FluidBoundary top = FluidBoundary::kUndrained;
   double bottomPressure = 0.0;       // Pa, wall value when bottom is drained
   double topPressure = 0.0;          // Pa, wall value when top is drained
   double compressibility = 4.5e-10;  // beta, 1/Pa (water)
   double viscosity = 1e-3;           // eta, Pa s (water)
-  StoragePorosity storage = StoragePorosity::Porosity3D;
+  FluidStorage storage = FluidStorage::k3D;
   PermeabilityOptions permeability;
   double cellSize = 2e-3;    // m, target pressure cell (about two grain diameters)
   double porosityMin = 0.1;  // clamp of the 2D porosity used in k and beta*Phi (sphere: 0.1)
   double porosityMax = 0.9;  // upper clamp (sphere: 0.9)
-  PressureSolverKind solver = PressureSolverKind::Auto;
+  FluidSolver solver = FluidSolver::kAuto;
   // The matrix coefficients (k, beta Phi, cell height, dt) are refreshed, and the matrix
   // refactorised, only when one of them has changed by more than this relative amount since the
   // last refresh (0: every step). Between refreshes only the right-hand side (source, P^n)

@@ -20,7 +20,7 @@ class GridPressureModel final : public PorePressureModel {
   // options must be valid (validate()); the grid fixes nx, nz and lx for the run.
   GridPressureModel(const FluidOptions& options, const FluidGrid& grid);
 
-  FluidModel kind() const override { return FluidModel::Grid; }
+  FluidModel kind() const override { return FluidModel::kGrid; }
   void advance(const GrainsView& grains, const WallsState& walls, double dt) override;
   void addGrainForces(const GrainsView& grains, GrainForcesOut out) const override;
   // The same for the grains of the last deposit, unmoved since: reuses their kernel stencils.

@@ -26,7 +26,7 @@ class LumpedPressureModel final : public PorePressureModel {
   LumpedPressureModel(const FluidOptions& options, const FluidGrid& outputGrid,
                       const GrainsView& grains);
 
-  FluidModel kind() const override { return FluidModel::Lumped; }
+  FluidModel kind() const override { return FluidModel::kLumped; }
   void advance(const GrainsView& grains, const WallsState& walls, double dt) override;
   void addGrainForces(const GrainsView&, GrainForcesOut) const override {}
   double topWallForce() const override { return grid_.lx * pressure_; }

@@ -8,7 +8,7 @@
 //   3. advance(): deposit Phi^{n+1}, u_s^{n+1}; compute k, beta Phi and div u_s; solve the
 //      implicit step for P^{n+1}; compute grad P^{n+1} for the next step's forces.
 //
-// Choice (FluidModel::Auto): a sealed layer (both walls undrained) whose slowest pressure mode
+// Choice (FluidModel::kAuto): a sealed layer (both walls undrained) whose slowest pressure mode
 // relaxes within a step is run lumped. The ratio is
 //   R = tau_1 / dt,  tau_1 = beta Phi eta H^2 / (pi^2 k)     (lowest no-flux mode cos(pi z / H))
 // with Phi the mean storage porosity and k the smallest cell permeability (conservative). With
@@ -49,17 +49,17 @@ class PorePressureModel {
 };
 
 struct ModelChoice {
-  FluidModel model = FluidModel::Grid;
+  FluidModel model = FluidModel::kGrid;
   double ratio = 0.0;  // R = tau_1 / dt
   std::string reason;
 };
 
-// Resolves FluidModel::Auto (other values are returned as given, with R for information).
+// Resolves FluidModel::kAuto (other values are returned as given, with R for information).
 ModelChoice chooseModel(const FluidOptions& options, const GrainsView& grains,
                         const WallsState& walls, double lx, double dt);
 
 // Validates options, checks the stability range (stability.hpp) and builds the chosen model
-// with the grains' initial state (P = 0). Returns nullptr for FluidModel::None.
+// with the grains' initial state (P = 0). Returns nullptr for FluidModel::kNone.
 std::unique_ptr<PorePressureModel> makePorePressureModel(const FluidOptions& options,
                                                          const GrainsView& grains,
                                                          const WallsState& walls, double lx,

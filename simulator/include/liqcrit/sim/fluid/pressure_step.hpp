@@ -72,14 +72,14 @@ class PressureSystem {
 // and the solution on return.
 class PressureLinearSolver {
  public:
-  PressureLinearSolver(PressureSolverKind kind, double relTolerance, int maxIterations);
+  PressureLinearSolver(FluidSolver kind, double relTolerance, int maxIterations);
   ~PressureLinearSolver();
   PressureLinearSolver(const PressureLinearSolver&) = delete;
   PressureLinearSolver& operator=(const PressureLinearSolver&) = delete;
 
   void solve(const PressureSystem& system, Eigen::VectorXd& x);
 
-  PressureSolverKind kind() const { return kind_; }
+  FluidSolver kind() const { return kind_; }
   int lastIterations() const { return lastIterations_; }
   // Whether the last solve reached its tolerance (direct solvers: factorised and solved).
   bool lastConverged() const { return lastConverged_; }
@@ -87,7 +87,7 @@ class PressureLinearSolver {
 
  private:
   struct Impl;
-  PressureSolverKind kind_;
+  FluidSolver kind_;
   double tol_;
   int maxIt_;
   int lastIterations_ = 0;
@@ -97,6 +97,6 @@ class PressureLinearSolver {
 };
 
 // The solver Auto resolves to on a grid of `cells` cells.
-PressureSolverKind resolveSolver(PressureSolverKind requested, std::size_t cells);
+FluidSolver resolveSolver(FluidSolver requested, std::size_t cells);
 
 }  // namespace liqcrit::sim::fluid

@@ -6,7 +6,7 @@
 // (about 0.16-0.20 in a dense packing), but the disc packing stands for a 3D granular layer whose
 // pore fraction is the 3D-equivalent Phi_3D (about 0.34-0.36, the same mapping that feeds
 // Carman-Kozeny). The undrained stiffness 1/(beta Phi) differs by about 2x between the two.
-// liqcrit's default is Phi_3D (fluid_options.hpp, StoragePorosity::Porosity3D): the compressed
+// liqcrit's default is Phi_3D (fluid_options.hpp, FluidStorage::k3D): the compressed
 // fluid volume is the pore volume of the 3D material the run represents, and one porosity then
 // describes both storage and permeability. Porosity2D is kept for comparison and for the exact
 // undrained formula P - P0 = -(1/beta) ln[Phi (1-Phi0) / (Phi0 (1-Phi))] with Phi = Phi_2D.
