@@ -251,12 +251,12 @@ int runSimulate(int argc, char** argv) {
   }
   std::unique_ptr<sim::FluidCoupling> fluidStage = sim::makeFluidStage(scene, *world);
   sim::FluidCoupling* fluid = fluidStage.get();
-  if (fluid && !quiet) std::fprintf(stderr, "%s\n", sim::fluid::describeFluidStage(*fluid).c_str());
+  if (fluid && !quiet) std::fprintf(stderr, "%s\n", fluid->describe().c_str());
   world->setFluidCoupling(std::move(fluidStage));
 
   std::unique_ptr<sim::RunFile> file;
   if (!out.empty()) file = std::make_unique<sim::RunFile>(out, *world, sceneText);
-  if (file && fluid) sim::fluid::addFluidOutputs(*fluid, *file, *world);
+  if (file && fluid) fluid->addOutputs(*file, *world);
   Observer obs(file.get(), progress, scene.shear.duration);
   obs.startSteps_ = world->stepCount();
   progress.reset(0);
@@ -291,7 +291,7 @@ int runSimulate(int argc, char** argv) {
     printProfile(*world, wall);
     if (fluid)
       std::fprintf(stderr, "  fluid pressure solves short of their tolerance: %d\n",
-                   sim::fluid::nonConvergedSolves(*fluid));
+                   fluid->nonConvergedSolves());
   }
   return 0;
 }

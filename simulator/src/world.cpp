@@ -159,14 +159,7 @@ void World::step() {
   gatherForces(s);
   mark(Stage::kGatherForces);
   if (s.fluid) {
-    FluidStepContext ctx;
-    ctx.time = s.time;
-    ctx.dt = s.scales.timeStep;
-    ctx.lx = s.lx;
-    ctx.bottomZ = s.bottomZ;
-    ctx.topZ = s.top.z;
-    ctx.topVz = s.top.vz;
-    ctx.grains = grains();
+    FluidStepContext ctx = fluidContext();
     s.fluid->addForces(ctx);
     s.top.fluidFz = ctx.topWallForceZ;
     mark(Stage::kFluidForces);
@@ -187,6 +180,19 @@ void World::setPhase(Phase phase) {
 Phase World::phase() const {
   return s_->phase;
 }
+FluidStepContext World::fluidContext() {
+  const State& s = *s_;
+  FluidStepContext ctx;
+  ctx.time = s.time;
+  ctx.dt = s.scales.timeStep;
+  ctx.lx = s.lx;
+  ctx.bottomZ = s.bottomZ;
+  ctx.topZ = s.top.z;
+  ctx.topVz = s.top.vz;
+  ctx.grains = grains();
+  return ctx;
+}
+
 void World::setFluidCoupling(std::unique_ptr<FluidCoupling> fluid) {
   s_->fluid = std::move(fluid);
 }

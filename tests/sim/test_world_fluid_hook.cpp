@@ -18,6 +18,7 @@ class PushUp : public FluidCoupling {
     EXPECT_GT(c.grains.freeCount, 0u);
     c.topWallForceZ = wallForce_;
   }
+  std::string describe() const override { return "push up"; }
 
  private:
   double wallForce_;
@@ -44,6 +45,7 @@ class Drag : public FluidCoupling {
   void addForces(FluidStepContext& c) override {
     for (std::size_t k = 0; k < c.grains.freeCount; ++k) c.grains.fx[k] += 1e-3;
   }
+  std::string describe() const override { return "drag"; }
 };
 
 TEST(FluidHook, GrainForcesAreIntegrated) {

@@ -84,13 +84,13 @@ class WorldFluidStage final : public FluidCoupling {
  public:
   WorldFluidStage(const SceneDef& scene, const FluidOptions& options, World& world)
       : options_(options) {
-    const World::State& s = world.state();
-    const WallsState walls{s.bottomZ, s.top.z, 0.0, s.top.vz};
-    const GrainView g = world.grains();
+    const FluidStepContext ctx = world.fluidContext();
+    const WallsState walls{ctx.bottomZ, ctx.topZ, 0.0, ctx.topVz};
+    const GrainView& g = ctx.grains;
     view(g, walls, g.vx, g.vz);
-    dt_ = world.timeStep();
-    choice_ = chooseModel(options_, view_, walls, s.lx, dt_);
-    model_ = makePorePressureModel(options_, view_, walls, s.lx, dt_);
+    dt_ = ctx.dt;
+    choice_ = chooseModel(options_, view_, walls, ctx.lx, dt_);
+    model_ = makePorePressureModel(options_, view_, walls, ctx.lx, dt_);
     substeps_ = chooseSubsteps(scene, options_, world);
     grainForces_ = model_->kind() == FluidModel::kGrid;
     // Positions at the last fluid update, by permanent grain id.
@@ -101,8 +101,18 @@ class WorldFluidStage final : public FluidCoupling {
     forceX_.assign(maxId + 1, 0.0);
     forceZ_.assign(maxId + 1, 0.0);
     remember(g, walls);
-    lx_ = s.lx;
+    lx_ = ctx.lx;
   }
+
+  std::string describe() const override {
+    const FluidGrid& g = model_->grid();
+    std::ostringstream os;
+    os << "fluid: " << toString(model_->kind()) << " model on " << g.nz << " x " << g.nx
+       << " cells, updated every " << substeps_ << " step(s) (" << choice_.reason << ")";
+    return os.str();
+  }
+  int nonConvergedSolves() const override { return model_->nonConvergedSolves(); }
+  void addOutputs(RunFile& file, const World& world) override;
 
   void addForces(FluidStepContext& ctx) override {
     const GrainView& g = ctx.grains;
@@ -172,7 +182,7 @@ class WorldFluidStage final : public FluidCoupling {
     // Grid model (lumped returned above): the stencils of this deposit are reused. Every step,
     // the free grains' forces go straight to the grains. Wall grains are not integrated: the
     // top wall's share goes to the wall's resultant.
-    const auto& grid = static_cast<const GridPressureModel&>(*model_);
+    const PorePressureModel& grid = *model_;
     const std::size_t nWall = g.count - g.freeCount;
     wallFx_.assign(nWall, 0.0);
     wallFz_.assign(nWall, 0.0);
@@ -259,26 +269,8 @@ std::unique_ptr<FluidCoupling> makeWorldFluidStage(const SceneDef& scene, World&
   return std::make_unique<WorldFluidStage>(scene, o, world);
 }
 
-std::string describeFluidStage(const FluidCoupling& stage) {
-  const auto* s = dynamic_cast<const WorldFluidStage*>(&stage);
-  if (!s) return "";
-  const FluidGrid& g = s->model().grid();
-  std::ostringstream os;
-  os << "fluid: " << toString(s->model().kind()) << " model on " << g.nz << " x " << g.nx
-     << " cells, updated every " << s->substeps() << " step(s) (" << s->choice().reason << ")";
-  return os.str();
-}
-
-int nonConvergedSolves(const FluidCoupling& stage) {
-  const auto* s = dynamic_cast<const WorldFluidStage*>(&stage);
-  if (!s) return 0;
-  const auto* grid = dynamic_cast<const GridPressureModel*>(&s->model());
-  return grid ? grid->nonConvergedSolves() : 0;
-}
-
-void addFluidOutputs(FluidCoupling& stage, RunFile& file, const World& world) {
-  auto* s = dynamic_cast<WorldFluidStage*>(&stage);
-  if (!s) return;
+void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
+  WorldFluidStage* s = this;
   io::RunWriter& w = file.writer();
   const FluidGrid g0 = s->model().grid();
   w.addDimension("z", static_cast<std::size_t>(g0.nz));

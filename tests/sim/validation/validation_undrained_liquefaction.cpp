@@ -62,14 +62,14 @@ TEST(UndrainedLiquefaction, ShippedSceneReachesTerzaghiCriterion) {
   ASSERT_TRUE(c.settled);
   std::unique_ptr<FluidCoupling> stage = makeFluidStage(scene, w);
   ASSERT_TRUE(stage);
-  const std::string model = fluid::describeFluidStage(*stage);
+  const std::string model = stage->describe();
   FluidCoupling* fluid = stage.get();
   w.setFluidCoupling(std::move(stage));
   const std::string path = testing::TempDir() + "liqcrit_undrained_validation_" +
                            std::to_string(static_cast<long>(getpid())) + ".nc";
   {
     RunFile file(path, w, formatScene(scene));
-    fluid::addFluidOutputs(*fluid, file, w);
+    fluid->addOutputs(file, w);
     shear(w, file);
     file.close();
   }

@@ -92,10 +92,23 @@ struct FluidStepContext {
   double topWallForceZ = 0.0;  // out: vertical fluid force on the top wall (N/m), +z up
 };
 
+class RunFile;
+class World;
+
+// The fluid stage's interface: the World calls addForces once per step; the app asks it what it
+// is (describe), how its solves went (nonConvergedSolves) and to declare its run-file outputs
+// (addOutputs). It sees the World only through FluidStepContext and the public accessors.
 class FluidCoupling {
  public:
   virtual ~FluidCoupling() = default;
   virtual void addForces(FluidStepContext& context) = 0;
+  // One line: what runs and why (for the run's summary).
+  virtual std::string describe() const = 0;
+  // Pressure solves that stopped short of their tolerance so far (none without a solver).
+  virtual int nonConvergedSolves() const { return 0; }
+  // Declares its variables in `file` and registers their writers at each series record and
+  // frame (nothing by default).
+  virtual void addOutputs(RunFile& /*file*/, const World& /*world*/) {}
 };
 
 enum class Phase {
@@ -159,6 +172,8 @@ class World {
   GrainSnapshot snapshot() const;
   Packing packing() const;
   GrainView grains();
+  // The fluid stage's view of the current state (what step() passes to addForces).
+  FluidStepContext fluidContext();
   const StepProfile& profile() const;
   // Total energy terms for verification: kinetic (free grains) + elastic normal springs
   // (1/2 k_n delta^2 summed over contacts) + gravitational potential (J/m).

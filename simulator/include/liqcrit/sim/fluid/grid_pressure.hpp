@@ -28,7 +28,7 @@ class GridPressureModel final : public PorePressureModel {
   // The same for the grains [first, last) of the last deposit, written to out[p - first] (the
   // World stage sends the free grains straight to their force arrays).
   void addGrainForcesAtDeposit(const GrainsView& grains, std::size_t first, std::size_t last,
-                               GrainForcesOut out) const;
+                               GrainForcesOut out) const override;
   double topWallForce() const override;
   double meanPressure() const override;
   double maxPressure() const override;
@@ -65,7 +65,7 @@ class GridPressureModel final : public PorePressureModel {
   int coefficientRefreshes() const { return refreshes_; }
   // Pressure solves that stopped short of their tolerance (an iterative solver at its iteration
   // limit). Past kMaxNonConvergedSolves the run stops (std::runtime_error, naming the time).
-  int nonConvergedSolves() const { return nonConverged_; }
+  int nonConvergedSolves() const override { return nonConverged_; }
   static constexpr int kMaxNonConvergedSolves = 100;
   WallPressures wallPressures() const;
   // Volume balance of the last step (m^2/s per metre): sum_c beta Phi_c A_c dP_c/dt + s_c A_c

@@ -29,6 +29,8 @@ class LumpedPressureModel final : public PorePressureModel {
   FluidModel kind() const override { return FluidModel::kLumped; }
   void advance(const GrainsView& grains, const WallsState& walls, double dt) override;
   void addGrainForces(const GrainsView&, GrainForcesOut) const override {}
+  void addGrainForcesAtDeposit(const GrainsView&, std::size_t, std::size_t,
+                               GrainForcesOut) const override {}  // grad P = 0
   double topWallForce() const override { return grid_.lx * pressure_; }
   double meanPressure() const override { return pressure_; }
   double maxPressure() const override { return pressure_; }

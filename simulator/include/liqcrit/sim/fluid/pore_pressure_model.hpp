@@ -37,6 +37,12 @@ class PorePressureModel {
   virtual void advance(const GrainsView& grains, const WallsState& walls, double dt) = 0;
   // Step 1 above: adds F_i for every grain (N per metre).
   virtual void addGrainForces(const GrainsView& grains, GrainForcesOut out) const = 0;
+  // The same forces for grains [first, last), from the stencils of the last advance() (the
+  // grains must not have moved since; the grid model reuses them instead of recomputing).
+  virtual void addGrainForcesAtDeposit(const GrainsView& grains, std::size_t first,
+                                       std::size_t last, GrainForcesOut out) const = 0;
+  // Pressure solves that stopped short of their tolerance (0 for a model without a solver).
+  virtual int nonConvergedSolves() const { return 0; }
   // Vertical fluid force on the top wall plate, N per metre, positive upwards (+z).
   virtual double topWallForce() const = 0;
 

@@ -33,14 +33,4 @@ std::vector<std::string> sceneFluidProblems(const SceneDef& scene, bool scalesVa
 // chooses the model and builds the stage (nullptr for fluid.model = none). Throws InputError.
 std::unique_ptr<FluidCoupling> makeWorldFluidStage(const SceneDef& scene, World& world);
 
-// One line: the model chosen and why (empty if `stage` is not a fluid stage).
-std::string describeFluidStage(const FluidCoupling& stage);
-// Pressure solves of the stage that stopped short of their tolerance (0 for the lumped model).
-int nonConvergedSolves(const FluidCoupling& stage);
-
-// Adds p_mean, p_max (time) and pore_pressure, porosity_map (frame, z, x) with coordinates to
-// the run file (pore_pressure carries the attribute sigma_n), written at every series record
-// and frame.
-void addFluidOutputs(FluidCoupling& stage, RunFile& file, const World& world);
-
 }  // namespace liqcrit::sim::fluid
