@@ -13,7 +13,8 @@ scripts/install_packages.sh build-essential cmake pkg-config libeigen3-dev libhd
   libnetcdf-dev netcdf-bin hdf5-tools libfftw3-dev \
   libboost-program-options-dev libboost-graph-dev liblemon-dev libgtest-dev libbenchmark-dev \
   python3 python3-dev python3-numpy python3-netcdf4 python3-h5py python3-xarray \
-  pybind11-dev python3-pybind11 python3-pytest python3-dask python3-distributed
+  pybind11-dev python3-pybind11 python3-pytest python3-dask python3-distributed \
+  openmpi-bin libopenmpi-dev
 
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake --preset "$preset" >/dev/null

@@ -16,6 +16,7 @@ void printUsage(std::ostream& os) {
         "usage:\n"
         "  liqcrit analyze INPUT [options]      search pressure maps for separating surfaces\n"
         "  liqcrit simulate SCENE.ini [options] run the reference grain + pore-fluid simulator\n"
+        "  liqcrit study STUDY.ini [options]    many runs from one study file (--jobs N, MPI)\n"
         "  liqcrit COMMAND --help               options of a command\n"
         "  liqcrit --version\n";
 }
@@ -37,7 +38,11 @@ int main(int argc, char** argv) {
     }
     if (command == "analyze") return liqcrit::app::runAnalyze(argc - 1, argv + 1);
     if (command == "simulate") return liqcrit::app::runSimulate(argc - 1, argv + 1);
-    std::cerr << "liqcrit: unknown command '" << command << "' (expected analyze or simulate)\n";
+#ifdef LIQCRIT_HAVE_SIMULATOR
+    if (command == "study") return liqcrit::app::runStudy(argc - 1, argv + 1);
+#endif
+    std::cerr << "liqcrit: unknown command '" << command
+              << "' (expected analyze, simulate or study)\n";
     return 2;
   } catch (const liqcrit::InputError& e) {
     std::cerr << "liqcrit: " << e.what() << "\n";

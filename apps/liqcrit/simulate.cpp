@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -17,6 +18,8 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/run_writer.hpp"
+#include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/fluid/world_stage.hpp"
 #include "liqcrit/sim/fluid_stage.hpp"
 #include "liqcrit/sim/packing.hpp"
@@ -45,26 +48,6 @@ namespace {
 
 namespace po = boost::program_options;
 using Clock = std::chrono::steady_clock;
-
-// A scene or packing file: a regular, non-empty file of at most 64 MiB (a device such as
-// /dev/zero would be read forever).
-std::string readText(const std::string& path, const char* what) {
-  namespace fs = std::filesystem;
-  const std::string head = std::string(what) + " " + path + ": ";
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw InputError(head + "no such file");
-  if (fs::is_directory(st)) throw InputError(head + "is a directory, not a file");
-  if (!fs::is_regular_file(st)) throw InputError(head + "is not a regular file");
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec || size == 0) throw InputError(head + "is empty");
-  if (size > (std::uintmax_t{64} << 20)) throw InputError(head + "is larger than 64 MiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(head + "cannot open");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 std::string clockText(double seconds) {
   char buf[32];
@@ -122,11 +105,21 @@ class Observer : public sim::ShearObserver {
   void frame(sim::World& w, double t) override {
     if (file_) file_->frame(w, t);
   }
-  bool progress(const sim::World& w, double t) override {
+  bool progress(const sim::World& w, double t, const sim::ShearCursor& c) override {
     progress_.update("shear", t, duration_, w.stepCount() - startSteps_, w.grainCount());
     lastTime_ = t;
+    cursor_ = c;
+    if (checkpoint_ && Clock::now() - lastCheckpoint_ >= checkpointEvery_) {
+      checkpoint_();
+      lastCheckpoint_ = Clock::now();
+    }
     return gStopSignal == 0;
   }
+  // Writes a checkpoint of the current state (set by runSimulate when there is a run file).
+  std::function<void()> checkpoint_;
+  std::chrono::duration<double> checkpointEvery_{600.0};
+  Clock::time_point lastCheckpoint_ = Clock::now();
+  sim::ShearCursor cursor_;
   double lastTime_ = 0.0;
   std::uint64_t startSteps_ = 0;
   double muSum_ = 0.0;
@@ -159,6 +152,175 @@ void printProfile(const sim::World& world, double wall) {
 
 }  // namespace
 
+namespace {
+
+struct ShearSetup {
+  const sim::SceneDef& scene;
+  const std::string& sceneText;
+  sim::World& world;
+  const std::string& out;  // the run file ("" : none)
+  bool quiet, profile;
+  double checkpointInterval;
+  Clock::time_point start;
+};
+
+// What a checkpoint holds besides the World and the fluid (checkpoint.hpp): the scene, where
+// the records so far are, and the shear loop's and this app's counters.
+struct RunCounters {
+  std::uint64_t series = 0, frames = 0, startSteps = 0, muCount = 0;
+  double muSum = 0.0, lastTime = 0.0;
+};
+
+void writeCheckpoint(const std::string& path, const std::string& sceneText,
+                     const std::string& recordsIn, const RunCounters& n,
+                     const sim::ShearCursor& cursor, const sim::World& world,
+                     const sim::FluidCoupling* fluid) {
+  sim::CheckpointWriter w;
+  w.putText("scene", sceneText);
+  w.putText("records_in", recordsIn);
+  w.put("counters", n);
+  w.put("cursor", cursor);
+  w.put("has_fluid", fluid != nullptr);
+  world.saveState(w);
+  if (fluid) fluid->save(w);
+  w.save(path);
+}
+
+// Shears (from the start, or from `resumed`), writing the run file and checkpoints; closes the
+// file cleanly on a stop signal after a last checkpoint. `resumed` has been read up to the
+// fluid's state; the fluid stage is built here.
+int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& progress,
+               const std::string& recordsFrom = "", const RunCounters& before = {},
+               const sim::ShearCursor& cursorIn = {}) {
+  sim::World& world = su.world;
+  std::unique_ptr<sim::FluidCoupling> fluidStage = sim::makeFluidStage(su.scene, world);
+  sim::FluidCoupling* fluid = fluidStage.get();
+  if (resumed && fluid) fluid->load(*resumed);
+  if (fluid && !su.quiet) std::fprintf(stderr, "%s\n", fluid->describe().c_str());
+  world.setFluidCoupling(std::move(fluidStage));
+
+  // A resumed run writes the other of RUN.nc and RUN.nc.resume than the one holding its
+  // records, so that a stop during it leaves the checkpoint's records intact.
+  const std::string resumePath = su.out + ".resume";
+  const std::string target = resumed && recordsFrom == su.out ? resumePath : su.out;
+  const std::string checkpointPath = su.out + ".checkpoint";
+  std::unique_ptr<sim::RunFile> file;
+  if (!su.out.empty()) file = std::make_unique<sim::RunFile>(target, world, su.sceneText);
+  if (file && fluid) fluid->addOutputs(*file, world);
+  if (file && resumed) {
+    io::copyRunData(recordsFrom, file->writer(), before.series, before.frames);
+    file->setCounts(before.series, before.frames);
+    file->writer().sync();
+  }
+  Observer obs(file.get(), progress, su.scene.shear.duration);
+  obs.startSteps_ = resumed ? before.startSteps : world.stepCount();
+  obs.muSum_ = before.muSum;
+  obs.muCount_ = before.muCount;
+  obs.lastTime_ = before.lastTime;
+  obs.cursor_ = cursorIn;
+  auto counters = [&]() {
+    RunCounters n;
+    n.series = file->seriesCount();
+    n.frames = file->frameCount();
+    n.startSteps = obs.startSteps_;
+    n.muCount = obs.muCount_;
+    n.muSum = obs.muSum_;
+    n.lastTime = obs.lastTime_;
+    return n;
+  };
+  if (file) {
+    obs.checkpointEvery_ = std::chrono::duration<double>(su.checkpointInterval);
+    obs.checkpoint_ = [&]() {
+      file->writer().sync();
+      writeCheckpoint(checkpointPath, su.sceneText, target, counters(), obs.cursor_, world, fluid);
+    };
+  }
+  progress.reset(0);
+  const Clock::time_point shearStart = Clock::now();
+  const std::uint64_t steps = sim::shear(world, obs, resumed ? &cursorIn : nullptr);
+  const double shearWall = std::chrono::duration<double>(Clock::now() - shearStart).count();
+  progress.done();
+  if (gStopSignal && file) {
+    obs.checkpoint_();
+    file->writer().setAttribute("stopped_early", std::string(signalName(gStopSignal)) +
+                                                     " at shear time " +
+                                                     std::to_string(obs.lastTime_) + " s");
+  }
+  if (file) file->close();
+  if (gStopSignal) {
+    std::fprintf(stderr, "simulate: stopped by %s at shear time %.6g s%s\n",
+                 signalName(gStopSignal), obs.lastTime_,
+                 file ? (std::string("; ") + target + " closed with every record so far; " +
+                         "continue with: liqcrit simulate --resume " + su.out)
+                            .c_str()
+                      : "");
+    return 128 + gStopSignal;
+  }
+  if (file) {
+    std::error_code ec;
+    if (target != su.out) std::filesystem::rename(target, su.out, ec);
+    if (ec) throw InputError("--out " + su.out + ": cannot replace (" + ec.message() + ")");
+    std::filesystem::remove(resumePath, ec);
+    std::filesystem::remove(checkpointPath, ec);
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - su.start).count();
+  if (!su.quiet) {
+    std::fprintf(stderr,
+                 "shear: %llu steps of %.4g s in %.3g s (%.3g particle-steps/s); mean mu_a over "
+                 "the second half %.4f; final porosity %.4f\n",
+                 static_cast<unsigned long long>(steps), world.timeStep(), shearWall,
+                 shearWall > 0 ? static_cast<double>(steps * world.grainCount()) / shearWall : 0.0,
+                 obs.muCount_ ? obs.muSum_ / static_cast<double>(obs.muCount_) : 0.0,
+                 obs.last_.porosity);
+    if (file) std::fprintf(stderr, "wrote %s\n", su.out.c_str());
+  }
+  if (su.profile) {
+    printProfile(world, wall);
+    if (fluid)
+      std::fprintf(stderr, "  fluid pressure solves short of their tolerance: %d\n",
+                   fluid->nonConvergedSolves());
+  }
+  return 0;
+}
+
+int resumeSimulate(const std::string& run, int threads, double checkpointInterval, bool quiet,
+                   bool profile) {
+  const std::string checkpointPath = run + ".checkpoint";
+  if (!std::filesystem::exists(checkpointPath))
+    throw InputError("--resume " + run + ": no checkpoint " + checkpointPath +
+                     " (the run finished, or was started without --out)");
+  sim::CheckpointReader in(checkpointPath);
+  const std::string sceneText = in.getText("scene");
+  const std::string recordsIn = in.getText("records_in");
+  RunCounters before;
+  sim::ShearCursor cursor;
+  bool hasFluid = false;
+  in.get("counters", before);
+  in.get("cursor", cursor);
+  in.get("has_fluid", hasFluid);
+  const sim::SceneDef scene = sim::loadScene(sceneText, {}, checkpointPath);
+  if (!std::filesystem::exists(recordsIn))
+    throw InputError("--resume " + run + ": the checkpoint's records are in " + recordsIn +
+                     ", which is missing");
+  sim::WorldOptions wo;
+  wo.threads = threads;
+  wo.profile = profile;
+  sim::World world(scene, sim::generateLoosePacking(scene), wo);
+  world.loadState(in);
+  if (hasFluid != (scene.fluid.model != sim::FluidModel::kNone))
+    throw InputError("checkpoint " + checkpointPath + ": fluid state does not match the scene");
+  Progress progress(quiet);
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  if (!quiet)
+    std::fprintf(stderr, "resuming %s at shear time %.6g s (%llu series records)\n", run.c_str(),
+                 before.lastTime, static_cast<unsigned long long>(before.series));
+  ShearSetup setup{scene, sceneText, world, run, quiet, profile, checkpointInterval, Clock::now()};
+  return shearPhase(setup, &in, progress, recordsIn, before, cursor);
+}
+
+}  // namespace
+
 int runSimulate(int argc, char** argv) {
   po::options_description opts(
       "usage: liqcrit simulate SCENE.ini [--set section.key=value ...] [--out RUN.nc]\n\n"
@@ -166,8 +328,9 @@ int runSimulate(int argc, char** argv) {
       "under shear.normal_stress, shears it for shear.duration and writes a CF netCDF-4 run\n"
       "file (time series over `time`, grain snapshots over `frame`). Options");
   std::vector<std::string> sets;
-  std::string out, packing, savePacking, scenePath;
+  std::string out, packing, savePacking, scenePath, resume;
   int threads = 1;
+  double checkpointInterval = 600.0;
   opts.add_options()("help,h", "this help, then every scene key with its default")(
       "set", po::value(&sets)->composing(), "override a scene key: section.key=value (repeatable)")(
       "out,o", po::value(&out), "run file to write (netCDF-4); default: none, summary only")(
@@ -175,17 +338,18 @@ int runSimulate(int argc, char** argv) {
       "save-packing", po::value(&savePacking), "save the prepared packing (= output.packing)")(
       "threads,j", po::value(&threads)->default_value(1),
       "threads (results do not depend on the count)")(
-      "profile", "print the time spent in each stage of the step")("quiet,q",
-                                                                   "no progress display");
+      "profile", "print the time spent in each stage of the step")(
+      "checkpoint-interval", po::value(&checkpointInterval)->default_value(600.0),
+      "wall seconds between checkpoints (RUN.nc.checkpoint; also written on SIGINT/SIGTERM)")(
+      "resume", po::value(&resume),
+      "continue the stopped run RUN.nc from its checkpoint (the scene comes from it)")(
+      "quiet,q", "no progress display");
   const po::variables_map vm = parseCommandLine(argc, argv, opts, "scene", scenePath, "simulate");
   if (vm.count("help")) {
     std::cout << opts << "\nScene keys and defaults (INI sections; --set section.key=value):\n"
               << sim::formatScene(sim::SceneDef{});
     return 0;
   }
-  if (scenePath.empty()) throw InputError("simulate: no scene file given (see --help)");
-  if (!packing.empty()) sets.push_back("grains.packing=" + packing);
-  if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
   {
     // More threads than cores only slows the run; far more exhausts the machine.
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -193,6 +357,20 @@ int runSimulate(int argc, char** argv) {
       throw InputError("--threads " + std::to_string(threads) + ": expected 1 to " +
                        std::to_string(cores) + " (the cores of this machine)");
   }
+  if (!(checkpointInterval > 0.0))
+    throw InputError("--checkpoint-interval " + std::to_string(checkpointInterval) +
+                     ": must be > 0 seconds");
+  if (!resume.empty()) {
+    if (!scenePath.empty() || !sets.empty() || !out.empty() || !packing.empty() ||
+        !savePacking.empty())
+      throw InputError("--resume " + resume +
+                       ": takes no scene, --set, --out or packing (they come from the checkpoint)");
+    return resumeSimulate(resume, threads, checkpointInterval, vm.count("quiet") > 0,
+                          vm.count("profile") > 0);
+  }
+  if (scenePath.empty()) throw InputError("simulate: no scene file given (see --help)");
+  if (!packing.empty()) sets.push_back("grains.packing=" + packing);
+  if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
   const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
   refuseOverwritingInput("--out", out, scenePath);
   if (!scene.grains.packing.empty()) refuseOverwritingInput("--out", out, scene.grains.packing);
@@ -249,51 +427,8 @@ int runSimulate(int argc, char** argv) {
                  signalName(gStopSignal));
     return 128 + gStopSignal;
   }
-  std::unique_ptr<sim::FluidCoupling> fluidStage = sim::makeFluidStage(scene, *world);
-  sim::FluidCoupling* fluid = fluidStage.get();
-  if (fluid && !quiet) std::fprintf(stderr, "%s\n", fluid->describe().c_str());
-  world->setFluidCoupling(std::move(fluidStage));
-
-  std::unique_ptr<sim::RunFile> file;
-  if (!out.empty()) file = std::make_unique<sim::RunFile>(out, *world, sceneText);
-  if (file && fluid) fluid->addOutputs(*file, *world);
-  Observer obs(file.get(), progress, scene.shear.duration);
-  obs.startSteps_ = world->stepCount();
-  progress.reset(0);
-  const Clock::time_point shearStart = Clock::now();
-  const std::uint64_t steps = sim::shear(*world, obs);
-  const double shearWall = std::chrono::duration<double>(Clock::now() - shearStart).count();
-  progress.done();
-  if (gStopSignal && file)
-    file->writer().setAttribute("stopped_early", std::string(signalName(gStopSignal)) +
-                                                     " at shear time " +
-                                                     std::to_string(obs.lastTime_) + " s");
-  if (file) file->close();
-  if (gStopSignal) {
-    std::fprintf(
-        stderr, "simulate: stopped by %s at shear time %.6g s%s\n", signalName(gStopSignal),
-        obs.lastTime_,
-        file ? (std::string("; ") + out + " closed with every record so far").c_str() : "");
-    return 128 + gStopSignal;
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  if (!quiet) {
-    std::fprintf(stderr,
-                 "shear: %llu steps of %.4g s in %.3g s (%.3g particle-steps/s); mean mu_a over "
-                 "the second half %.4f; final porosity %.4f\n",
-                 static_cast<unsigned long long>(steps), world->timeStep(), shearWall,
-                 shearWall > 0 ? static_cast<double>(steps * world->grainCount()) / shearWall : 0.0,
-                 obs.muCount_ ? obs.muSum_ / static_cast<double>(obs.muCount_) : 0.0,
-                 obs.last_.porosity);
-    if (file) std::fprintf(stderr, "wrote %s\n", out.c_str());
-  }
-  if (wo.profile) {
-    printProfile(*world, wall);
-    if (fluid)
-      std::fprintf(stderr, "  fluid pressure solves short of their tolerance: %d\n",
-                   fluid->nonConvergedSolves());
-  }
-  return 0;
+  ShearSetup setup{scene, sceneText, *world, out, quiet, wo.profile, checkpointInterval, start};
+  return shearPhase(setup, nullptr, progress);
 }
 
 }  // namespace liqcrit::app

@@ -34,7 +34,7 @@ CompactionResult compact(World& world, const std::function<void(const World&, do
   return r;
 }
 
-std::uint64_t shear(World& world, ShearObserver& observer) {
+std::uint64_t shear(World& world, ShearObserver& observer, const ShearCursor* resume) {
   const SceneDef& scene = world.scene();
   world.setPhase(Phase::kShear);
   const double dt = world.timeStep();
@@ -42,12 +42,19 @@ std::uint64_t shear(World& world, ShearObserver& observer) {
   // Triggers by step number: record when the step count reaches the next multiple.
   const double seriesEvery = scene.output.series_interval / dt;
   const double frameEvery = scene.output.frame_interval / dt;
-  const double h0 = world.diagnostics().wallHeight;
-  world.takeWallForceAverage();  // start averaging at the shear start
-  if (frameEvery > 0.0) observer.frame(world, 0.0);
-  std::uint64_t nextSeries = 1, nextFrame = 1;
+  ShearCursor c;
+  if (resume) {
+    c = *resume;
+  } else {
+    c.h0 = world.diagnostics().wallHeight;
+    world.takeWallForceAverage();  // start averaging at the shear start
+    if (frameEvery > 0.0) observer.frame(world, 0.0);
+  }
+  const double h0 = c.h0;
+  std::uint64_t& nextSeries = c.nextSeries;
+  std::uint64_t& nextFrame = c.nextFrame;
   const double sigmaN = scene.shear.normal_stress;
-  for (std::uint64_t k = 1; k <= total; ++k) {
+  for (std::uint64_t k = c.step + 1; k <= total; ++k) {
     world.step();
     const double t = static_cast<double>(k) * dt;
     if (static_cast<double>(k) + 0.5 >= static_cast<double>(nextSeries) * seriesEvery) {
@@ -71,7 +78,8 @@ std::uint64_t shear(World& world, ShearObserver& observer) {
       ++nextFrame;
       observer.frame(world, t);
     }
-    if (k % 256 == 0 && !observer.progress(world, t)) return k;
+    c.step = k;
+    if (k % 256 == 0 && !observer.progress(world, t, c)) return k;
   }
   return total;
 }

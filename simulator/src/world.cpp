@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/sim/checkpoint.hpp"
 #include "world_state.hpp"
 
 namespace liqcrit::sim {
@@ -360,6 +362,51 @@ double World::totalMechanicalEnergy() const {
     e += 0.5 * s.top.mass * s.top.vz * s.top.vz +
          (s.scene.shear.normal_stress * s.lx + s.top.mass * gacc) * s.top.z;
   return e;
+}
+
+namespace {
+// The same list of members for saving and loading (Archive: CheckpointWriter or Reader).
+template <class Archive, class State>
+void archiveState(Archive& a, State& s) {
+  auto io = [&](const char* name, auto& v) {
+    if constexpr (std::is_same_v<Archive, CheckpointWriter>) {
+      a.put(name, v);
+    } else {
+      a.get(name, v);
+    }
+  };
+  io("phase", s.phase);
+  io("lx", s.lx);
+  io("bottom_z", s.bottomZ);
+  io("time", s.time);
+  io("steps", s.steps);
+  io("n_free", s.nFree);
+  io("n_bottom", s.nBottom);
+  io("n_top", s.nTop);
+  io("skin", s.skin);
+  io("max_radius", s.maxRadius);
+  io("free_max_displacement2", s.freeMaxDisplacement2);
+  auto& g = s.g;
+  io("x", g.x), io("z", g.z), io("vx", g.vx), io("vz", g.vz), io("spin", g.spin);
+  io("fx", g.fx), io("fz", g.fz), io("torque", g.torque), io("angle", g.angle);
+  io("radius", g.radius), io("mass", g.mass), io("inv_mass", g.invMass);
+  io("inv_inertia", g.invInertia), io("id", g.id), io("x0", g.x0), io("z0", g.z0);
+  auto& p = s.pairs;
+  io("pair_i", p.i), io("pair_j", p.j), io("pair_shift_x", p.shiftX);
+  io("pair_constants", p.constants), io("pair_state", p.state);
+  io("pair_fx", p.fx), io("pair_fz", p.fz), io("pair_ti", p.ti), io("pair_tj", p.tj);
+  io("pair_first_begin", p.firstBegin), io("pair_second_begin", p.secondBegin);
+  io("pair_second", p.secondPair);
+  io("top_wall", s.top);
+}
+}  // namespace
+
+void World::saveState(CheckpointWriter& out) const { archiveState(out, *s_); }
+
+void World::loadState(CheckpointReader& in) {
+  archiveState(in, *s_);
+  if (s_->g.id.size() != s_->g.x.size() || s_->pairs.state.size() != s_->pairs.i.size())
+    throw InputError("checkpoint " + in.path() + ": inconsistent grain or pair arrays");
 }
 
 std::uint64_t World::stateHash() const {

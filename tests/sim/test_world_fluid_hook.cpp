@@ -19,6 +19,8 @@ class PushUp : public FluidCoupling {
     c.topWallForceZ = wallForce_;
   }
   std::string describe() const override { return "push up"; }
+  void save(CheckpointWriter&) const override {}  // stateless
+  void load(CheckpointReader&) override {}
 
  private:
   double wallForce_;
@@ -46,6 +48,8 @@ class Drag : public FluidCoupling {
     for (std::size_t k = 0; k < c.grains.freeCount; ++k) c.grains.fx[k] += 1e-3;
   }
   std::string describe() const override { return "drag"; }
+  void save(CheckpointWriter&) const override {}  // stateless
+  void load(CheckpointReader&) override {}
 };
 
 TEST(FluidHook, GrainForcesAreIntegrated) {

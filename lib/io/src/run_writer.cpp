@@ -21,6 +21,8 @@ nc_type ncType(VarType t) {
       return NC_FLOAT;
     case VarType::kInt:
       return NC_INT;
+    case VarType::kString:
+      return NC_STRING;
     case VarType::kByte:
       return NC_BYTE;
   }
@@ -178,6 +180,14 @@ void RunWriter::writeRecord(const std::string& var, std::size_t record,
   check(nc_put_vara_double(ncid_, id, start.data(), count.data(), values.data()), "writing " + var);
 }
 
+void RunWriter::writeText(const std::string& var, std::size_t index, const std::string& text) {
+  defineMode(false);
+  const int id = varId(var);
+  const std::size_t start[1] = {index}, count[1] = {1};
+  const char* value = text.c_str();
+  check(nc_put_vara_string(ncid_, id, start, count, &value), "writing " + var);
+}
+
 void RunWriter::sync() {
   defineMode(false);
   check(nc_sync(ncid_), "sync");
@@ -189,6 +199,63 @@ void RunWriter::close() {
   const int status = nc_close(ncid_);
   ncid_ = -1;
   check(status, "close");
+}
+
+bool RunWriter::hasVariable(const std::string& var) const {
+  int id = -1;
+  return nc_inq_varid(ncid_, var.c_str(), &id) == NC_NOERR;
+}
+
+void copyRunData(const std::string& from, RunWriter& to, std::size_t seriesRecords,
+                 std::size_t frameRecords) {
+  int ncid = -1;
+  if (nc_open(from.c_str(), NC_NOWRITE, &ncid) != NC_NOERR)
+    throw InputError("run " + from + ": cannot open to continue it");
+  int nvars = 0;
+  nc_inq_nvars(ncid, &nvars);
+  try {
+    for (int id = 0; id < nvars; ++id) {
+      char name[NC_MAX_NAME + 1];
+      int ndims = 0, dims[NC_MAX_VAR_DIMS];
+      nc_type type = NC_NAT;
+      nc_inq_var(ncid, id, name, &type, &ndims, dims, nullptr);
+      if (type == NC_STRING || type == NC_CHAR || !to.hasVariable(name)) continue;
+      std::vector<std::size_t> len(static_cast<std::size_t>(ndims));
+      std::string first;
+      for (int d = 0; d < ndims; ++d) {
+        char dn[NC_MAX_NAME + 1];
+        nc_inq_dim(ncid, dims[d], dn, &len[static_cast<std::size_t>(d)]);
+        if (d == 0) first = dn;
+      }
+      std::size_t inner = 1;
+      for (int d = 1; d < ndims; ++d) inner *= len[static_cast<std::size_t>(d)];
+      const bool records = ndims > 0 && (first == "time" || first == "frame");
+      if (!records) {
+        std::vector<double> v(inner * (ndims ? len[0] : 1));
+        if (nc_get_var_double(ncid, id, v.data()) != NC_NOERR)
+          throw InputError("run " + from + ": cannot read " + name);
+        to.write(name, v);
+        continue;
+      }
+      const std::size_t want = first == "time" ? seriesRecords : frameRecords;
+      if (len[0] < want)
+        throw InputError("run " + from + ": " + name + " has " + std::to_string(len[0]) +
+                         " records, the checkpoint expects " + std::to_string(want));
+      std::vector<std::size_t> start(len.size(), 0), count = len;
+      count[0] = 1;
+      std::vector<double> v(inner);
+      for (std::size_t r = 0; r < want; ++r) {
+        start[0] = r;
+        if (nc_get_vara_double(ncid, id, start.data(), count.data(), v.data()) != NC_NOERR)
+          throw InputError("run " + from + ": cannot read " + name);
+        to.writeRecord(name, r, v);
+      }
+    }
+  } catch (...) {
+    nc_close(ncid);
+    throw;
+  }
+  nc_close(ncid);
 }
 
 }  // namespace liqcrit::io

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "liqcrit/error.hpp"
 #include "liqcrit/sim/fluid/permeability.hpp"
 #include "liqcrit/sim/fluid/solid_divergence.hpp"
 #include "liqcrit/sim/fluid/storage_porosity.hpp"
@@ -58,6 +59,56 @@ bool changedMoreThan(const std::vector<double>& a, const std::vector<double>& b,
 }
 
 }  // namespace
+
+// The state that carries from step to step; everything else (solid fields, stencils, source,
+// gradient) is recomputed by the next advance(), and the matrix, its factorisation and the
+// Jacobi setup are rebuilt from the saved coefficients exactly as the last refresh built them.
+void GridPressureModel::save(CheckpointWriter& out) const {
+  out.put("grid", grid_);
+  out.put("pressure", pressure_);
+  out.put("previous", previous_);
+  out.put("k", k_);
+  out.put("storage", storage_);
+  out.put("k_fresh", kFresh_);
+  out.put("storage_fresh", storageFresh_);
+  out.put("matrix_grid", matrixGrid_);
+  out.put("matrix_dt", matrixDt_);
+  out.put("matrix_valid", matrixValid_);
+  out.put("refreshes", refreshes_);
+  out.put("non_converged", nonConverged_);
+}
+
+void GridPressureModel::load(CheckpointReader& in) {
+  in.get("grid", grid_);
+  in.get("pressure", pressure_);
+  in.get("previous", previous_);
+  in.get("k", k_);
+  in.get("storage", storage_);
+  in.get("k_fresh", kFresh_);
+  in.get("storage_fresh", storageFresh_);
+  in.get("matrix_grid", matrixGrid_);
+  in.get("matrix_dt", matrixDt_);
+  in.get("matrix_valid", matrixValid_);
+  in.get("refreshes", refreshes_);
+  in.get("non_converged", nonConverged_);
+  const std::size_t n = grid_.cells();
+  if (pressure_.size() != n || (matrixValid_ && (k_.size() != n || storage_.size() != n)))
+    throw InputError("checkpoint " + in.path() + ": fluid arrays do not match the grid");
+  gx_.assign(n, 0.0);
+  gz_.assign(n, 0.0);
+  solid_.solidFraction.assign(n, 0.0);
+  if (!matrixValid_) return;
+  const WallPressures wp = wallPressures();
+  computeTransmissibilities(matrixGrid_, k_, options_.viscosity, wp.drainedBottom, wp.drainedTop,
+                            faces_);
+  if (banded_) {
+    const double area = matrixGrid_.cellArea();
+    diagonal_.resize(n);
+    for (std::size_t c = 0; c < n; ++c) diagonal_[c] = storage_[c] * area / matrixDt_;
+    iterate_ = jacobiSolver_.setup(matrixGrid_, diagonal_, faces_) <= kJacobiMaxRatio;
+    if (!iterate_) bandedSolver_.factorise(matrixGrid_, diagonal_, faces_);
+  }
+}
 
 void GridPressureModel::noteConvergence(bool converged) {
   if (converged) return;

@@ -83,7 +83,7 @@ int chooseSubsteps(const SceneDef& scene, const FluidOptions& o, const World& wo
 class WorldFluidStage final : public FluidCoupling {
  public:
   WorldFluidStage(const SceneDef& scene, const FluidOptions& options, World& world)
-      : options_(options) {
+      : options_(options), world_(world) {
     const FluidStepContext ctx = world.fluidContext();
     const WallsState walls{ctx.bottomZ, ctx.topZ, 0.0, ctx.topVz};
     const GrainView& g = ctx.grains;
@@ -112,6 +112,55 @@ class WorldFluidStage final : public FluidCoupling {
     return os.str();
   }
   int nonConvergedSolves() const override { return model_->nonConvergedSolves(); }
+
+  void save(CheckpointWriter& out) const override {
+    const int kind = static_cast<int>(model_->kind());
+    out.put("fluid_kind", kind);
+    out.put("fluid_ratio", choice_.ratio);
+    out.putText("fluid_reason", choice_.reason);
+    out.put("fluid_substeps", substeps_);
+    out.put("fluid_since_update", sinceUpdate_);
+    out.put("fluid_dt", dt_);
+    out.put("fluid_lx", lx_);
+    out.put("fluid_last_x", lastX_);
+    out.put("fluid_last_z", lastZ_);
+    out.put("fluid_force_x", forceX_);
+    out.put("fluid_force_z", forceZ_);
+    out.put("fluid_last_bottom_z", lastBottomZ_);
+    out.put("fluid_last_top_z", lastTopZ_);
+    out.put("fluid_top_force", topForce_);
+    model_->save(out);
+  }
+
+  void load(CheckpointReader& in) override {
+    int kind = 0;
+    in.get("fluid_kind", kind);
+    in.get("fluid_ratio", choice_.ratio);
+    choice_.reason = in.getText("fluid_reason");
+    choice_.model = static_cast<FluidModel>(kind);
+    if (choice_.model != model_->kind()) {
+      // The automatic choice at the restored state differs from the run's: build the run's.
+      FluidOptions o = options_;
+      o.model = choice_.model;
+      const FluidStepContext ctx = world_.fluidContext();
+      const WallsState walls{ctx.bottomZ, ctx.topZ, 0.0, ctx.topVz};
+      view(ctx.grains, walls, ctx.grains.vx, ctx.grains.vz);
+      model_ = makePorePressureModel(o, view_, walls, ctx.lx, ctx.dt);
+      grainForces_ = choice_.model == FluidModel::kGrid;
+    }
+    in.get("fluid_substeps", substeps_);
+    in.get("fluid_since_update", sinceUpdate_);
+    in.get("fluid_dt", dt_);
+    in.get("fluid_lx", lx_);
+    in.get("fluid_last_x", lastX_);
+    in.get("fluid_last_z", lastZ_);
+    in.get("fluid_force_x", forceX_);
+    in.get("fluid_force_z", forceZ_);
+    in.get("fluid_last_bottom_z", lastBottomZ_);
+    in.get("fluid_last_top_z", lastTopZ_);
+    in.get("fluid_top_force", topForce_);
+    model_->load(in);
+  }
   void addOutputs(RunFile& file, const World& world) override;
 
   void addForces(FluidStepContext& ctx) override {
@@ -226,6 +275,7 @@ class WorldFluidStage final : public FluidCoupling {
   }
 
   FluidOptions options_;
+  World& world_;
   double dt_ = 0.0, lx_ = 0.0;
   ModelChoice choice_;
   std::unique_ptr<PorePressureModel> model_;

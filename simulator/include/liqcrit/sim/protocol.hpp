@@ -37,6 +37,13 @@ struct SeriesRecord {
   double coordination_number = 0.0;
 };
 
+// Where the shear loop stands: enough to continue it from a checkpoint.
+struct ShearCursor {
+  std::uint64_t step = 0;  // shear steps done
+  std::uint64_t nextSeries = 1, nextFrame = 1;
+  double h0 = 0.0;  // wall height at the shear start (m)
+};
+
 class ShearObserver {
  public:
   virtual ~ShearObserver() = default;
@@ -44,11 +51,16 @@ class ShearObserver {
   // A snapshot is due at shear time `time` (s); frame 0 is the prepared packing.
   virtual void frame(World&, double /*time*/) {}
   // Called every few hundred steps, for progress displays. Return false to stop early.
-  virtual bool progress(const World&, double /*shearTime*/) { return true; }
+  // `cursor` is the loop's state after the current step (for checkpoints).
+  virtual bool progress(const World&, double /*shearTime*/, const ShearCursor& /*cursor*/) {
+    return true;
+  }
 };
 
 // Shears for shear.duration, with series records every output.series_interval and frames
 // every output.frame_interval (none when 0). Returns the number of steps taken.
-std::uint64_t shear(World& world, ShearObserver& observer);
+// With `resume` (a cursor saved with the World's state), continues that loop instead: no new
+// start, no frame 0.
+std::uint64_t shear(World& world, ShearObserver& observer, const ShearCursor* resume = nullptr);
 
 }  // namespace liqcrit::sim

@@ -34,6 +34,11 @@ class RunFile : public ShearObserver {
   void onFrame(Hook hook) { frameHooks_.push_back(std::move(hook)); }
   std::size_t seriesCount() const { return seriesCount_; }
   std::size_t frameCount() const { return frameCount_; }
+  // Continues after records copied from an earlier file (a resumed run).
+  void setCounts(std::size_t series, std::size_t frames) {
+    seriesCount_ = series;
+    frameCount_ = frames;
+  }
   void close() { writer_->close(); }
 
  private:

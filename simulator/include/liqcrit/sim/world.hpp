@@ -94,6 +94,8 @@ struct FluidStepContext {
 
 class RunFile;
 class World;
+class CheckpointWriter;
+class CheckpointReader;
 
 // The fluid stage's interface: the World calls addForces once per step; the app asks it what it
 // is (describe), how its solves went (nonConvergedSolves) and to declare its run-file outputs
@@ -109,6 +111,10 @@ class FluidCoupling {
   // Declares its variables in `file` and registers their writers at each series record and
   // frame (nothing by default).
   virtual void addOutputs(RunFile& /*file*/, const World& /*world*/) {}
+  // Its whole state, for checkpoints (checkpoint.hpp): load() after construction for the same
+  // scene and world restores it so that the run continues bit for bit.
+  virtual void save(CheckpointWriter& out) const = 0;
+  virtual void load(CheckpointReader& in) = 0;
 };
 
 enum class Phase {
@@ -178,6 +184,11 @@ class World {
   // Total energy terms for verification: kinetic (free grains) + elastic normal springs
   // (1/2 k_n delta^2 summed over contacts) + gravitational potential (J/m).
   double totalMechanicalEnergy() const;
+  // The whole engine state (grains in their current order, pair list with contact history,
+  // walls, time, phase) for checkpoints; loadState() after constructing a World for the same
+  // scene continues the run bit for bit (the fluid stage is saved separately).
+  void saveState(CheckpointWriter& out) const;
+  void loadState(CheckpointReader& in);
   // FNV-1a hash of positions, velocities and spins in id order (bit-exact determinism).
   std::uint64_t stateHash() const;
 

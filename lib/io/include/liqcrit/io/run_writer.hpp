@@ -26,7 +26,7 @@
 
 namespace liqcrit::io {
 
-enum class VarType { kDouble, kFloat, kInt, kByte };
+enum class VarType { kDouble, kFloat, kInt, kByte, kString };  // kString: NC_STRING
 
 struct VariableSpec {
   std::string name;
@@ -67,9 +67,12 @@ class RunWriter {
   // covers the remaining dimensions (row-major).
   void writeRecord(const std::string& var, std::size_t record, std::span<const double> values);
 
+  // Element `index` of a one-dimensional text (VarType::kString) variable.
+  void writeText(const std::string& var, std::size_t index, const std::string& text);
   void sync();   // flush to disk (nc_sync)
   void close();  // idempotent; marks the file complete (liqcrit_complete = "yes") first
   const std::string& path() const { return path_; }
+  bool hasVariable(const std::string& var) const;
 
  private:
   int varId(const std::string& var) const;
@@ -82,5 +85,11 @@ class RunWriter {
   int ncid_ = -1;
   bool defining_ = true;
 };
+
+// Copies into `to` the data of the run file `from` that both define: of the variables over the
+// record dimension `time` the first `seriesRecords` records, over `frame` the first
+// `frameRecords`, and every other variable whole (continuing a run from a checkpoint).
+void copyRunData(const std::string& from, RunWriter& to, std::size_t seriesRecords,
+                 std::size_t frameRecords);
 
 }  // namespace liqcrit::io

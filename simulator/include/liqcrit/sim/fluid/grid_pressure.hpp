@@ -66,6 +66,8 @@ class GridPressureModel final : public PorePressureModel {
   // Pressure solves that stopped short of their tolerance (an iterative solver at its iteration
   // limit). Past kMaxNonConvergedSolves the run stops (std::runtime_error, naming the time).
   int nonConvergedSolves() const override { return nonConverged_; }
+  void save(CheckpointWriter& out) const override;
+  void load(CheckpointReader& in) override;
   static constexpr int kMaxNonConvergedSolves = 100;
   WallPressures wallPressures() const;
   // Volume balance of the last step (m^2/s per metre): sum_c beta Phi_c A_c dP_c/dt + s_c A_c

@@ -38,6 +38,21 @@ class LumpedPressureModel final : public PorePressureModel {
   void pressureMap(std::vector<double>& out) const override;
   void porosityMap(const GrainsView& grains, std::vector<double>& out) const override;
 
+  void save(CheckpointWriter& out) const override {
+    out.put("lumped_grid", grid_);
+    out.put("lumped_phi3d", phi3D_);
+    out.put("lumped_phi3d_area", phi3DArea_);
+    out.put("lumped_solid_area", solidArea_);
+    out.put("lumped_pressure", pressure_);
+  }
+  void load(CheckpointReader& in) override {
+    in.get("lumped_grid", grid_);
+    in.get("lumped_phi3d", phi3D_);
+    in.get("lumped_phi3d_area", phi3DArea_);
+    in.get("lumped_solid_area", solidArea_);
+    in.get("lumped_pressure", pressure_);
+  }
+
   double pressure() const { return pressure_; }
   void setPressure(double p) { pressure_ = p; }
   double porosity2D() const { return 1.0 - solidArea_ / (grid_.lx * grid_.height()); }

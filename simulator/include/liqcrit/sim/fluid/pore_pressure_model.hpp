@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/fluid/fluid_grid.hpp"
 #include "liqcrit/sim/fluid/fluid_options.hpp"
 #include "liqcrit/sim/fluid/grains_view.hpp"
@@ -43,6 +44,10 @@ class PorePressureModel {
                                        std::size_t last, GrainForcesOut out) const = 0;
   // Pressure solves that stopped short of their tolerance (0 for a model without a solver).
   virtual int nonConvergedSolves() const { return 0; }
+  // The model's state for checkpoints (checkpoint.hpp); load() restores it into a model built
+  // with the same options, so the next advance() gives the same bits as without the stop.
+  virtual void save(CheckpointWriter& out) const = 0;
+  virtual void load(CheckpointReader& in) = 0;
   // Vertical fluid force on the top wall plate, N per metre, positive upwards (+z).
   virtual double topWallForce() const = 0;
 

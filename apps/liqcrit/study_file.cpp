@@ -1,0 +1,221 @@
+// Study files: parsing, range expansion, the product or zip of the axes, and validation of
+// every variant before the first one runs (study_file.hpp).
+#include "study_file.hpp"
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "command_line.hpp"
+#include "liqcrit/error.hpp"
+
+namespace liqcrit::app {
+
+namespace {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxVariants = 100000;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+bool parseInteger(const std::string& s, long long& v) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  v = std::strtoll(s.c_str(), &end, 10);
+  return errno == 0 && *end == '\0';
+}
+
+// "a, b, c" or an integer range "first:last" / "first:last:step" (inclusive).
+std::vector<std::string> parseValues(const std::string& key, const std::string& text,
+                                     std::vector<std::string>& problems) {
+  std::vector<std::string> out;
+  const std::string t = trim(text);
+  if (t.find(':') != std::string::npos && t.find(',') == std::string::npos) {
+    std::vector<std::string> parts;
+    std::stringstream ss(t);
+    for (std::string p; std::getline(ss, p, ':');) parts.push_back(trim(p));
+    long long a = 0, b = 0, step = 1;
+    if (parts.size() < 2 || parts.size() > 3 || !parseInteger(parts[0], a) ||
+        !parseInteger(parts[1], b) || (parts.size() == 3 && !parseInteger(parts[2], step)) ||
+        step <= 0 || b < a) {
+      problems.push_back("[vary] " + key + " = " + t +
+                         ": a range is FIRST:LAST or FIRST:LAST:STEP with integers, FIRST <= "
+                         "LAST and STEP > 0");
+      return out;
+    }
+    if (static_cast<unsigned long long>((b - a) / step) >= kMaxVariants) {
+      problems.push_back("[vary] " + key + " = " + t + ": more than " +
+                         std::to_string(kMaxVariants) + " values");
+      return out;
+    }
+    for (long long v = a; v <= b; v += step) out.push_back(std::to_string(v));
+    return out;
+  }
+  std::stringstream ss(t);
+  for (std::string p; std::getline(ss, p, ',');) {
+    p = trim(p);
+    if (p.empty()) {
+      problems.push_back("[vary] " + key + " = " + t + ": an empty value in the list");
+      return {};
+    }
+    out.push_back(p);
+  }
+  if (out.empty()) problems.push_back("[vary] " + key + ": no values");
+  return out;
+}
+
+}  // namespace
+
+std::string Variant::label() const {
+  std::string s;
+  for (const auto& [k, v] : params) s += (s.empty() ? "" : " ") + k + "=" + v;
+  return s.empty() ? "base" : s;
+}
+
+StudyDef parseStudy(const std::string& path) {
+  StudyDef st;
+  st.path = path;
+  const std::string text = readText(path, "study");
+  std::istringstream in(text);
+  po::parsed_options parsed(nullptr);
+  try {
+    parsed = po::parse_config_file(in, po::options_description(), true);
+  } catch (const po::error& e) {
+    throw InputError("study " + path + ": " + e.what());
+  }
+  const std::vector<std::string> keyList = sim::sceneKeys();
+  const std::set<std::string> sceneKeys(keyList.begin(), keyList.end());
+  std::vector<std::string> problems;
+  std::set<std::string> seen;
+  std::string scene, output, combine = "product";
+  const fs::path folder = fs::path(path).parent_path();
+  for (const po::option& o : parsed.options) {
+    const std::string& k = o.string_key;
+    const std::string v = o.value.empty() ? "" : trim(o.value.front());
+    if (!seen.insert(k).second) {
+      problems.push_back(k + ": given twice");
+      continue;
+    }
+    const auto dot = k.find('.');
+    const std::string section = dot == std::string::npos ? "" : k.substr(0, dot);
+    const std::string name = dot == std::string::npos ? k : k.substr(dot + 1);
+    if (section == "study") {
+      if (name == "scene") {
+        scene = v;
+      } else if (name == "output") {
+        output = v;
+      } else if (name == "combine") {
+        combine = v;
+      } else {
+        problems.push_back("[study] " + name + ": unknown key (expected scene, output, combine)");
+      }
+    } else if (section == "vary" || section == "set") {
+      if (!sceneKeys.count(name)) {
+        problems.push_back("[" + section + "] " + name +
+                           ": not a scene key (liqcrit simulate "
+                           "--help lists them)");
+      } else if (section == "set") {
+        st.sets.push_back(name + "=" + v);
+      } else {
+        StudyAxis a{name, parseValues(name, v, problems)};
+        if (!a.values.empty()) st.axes.push_back(std::move(a));
+      }
+    } else {
+      problems.push_back(k + ": unknown section (expected [study], [vary], [set])");
+    }
+  }
+  for (const std::string& s : st.sets) {
+    const std::string key = s.substr(0, s.find('='));
+    for (const StudyAxis& a : st.axes)
+      if (a.key == key) problems.push_back(key + ": both in [set] and in [vary]");
+  }
+  if (combine == "zip") {
+    st.zip = true;
+  } else if (combine != "product") {
+    problems.push_back("[study] combine = " + combine + ": expected product or zip");
+  }
+  if (st.zip) {
+    for (const StudyAxis& a : st.axes)
+      if (a.values.size() != st.axes.front().values.size())
+        problems.push_back("[vary] " + a.key + ": " + std::to_string(a.values.size()) +
+                           " values, but combine = zip needs as many as " + st.axes.front().key +
+                           " (" + std::to_string(st.axes.front().values.size()) + ")");
+  }
+  if (scene.empty()) {
+    problems.push_back("[study] scene: missing (the base scene file)");
+  } else {
+    st.scenePath = (fs::path(scene).is_absolute() ? fs::path(scene) : folder / scene).string();
+    try {
+      st.sceneText = readText(st.scenePath, "scene");
+    } catch (const InputError& e) {
+      problems.push_back(std::string("[study] scene: ") + e.what());
+    }
+  }
+  if (output.empty()) output = fs::path(path).stem().string();
+  st.output = (fs::path(output).is_absolute() ? fs::path(output) : folder / output).string();
+  if (!problems.empty()) {
+    std::string msg = "study " + path + ": " + problems.front();
+    for (std::size_t i = 1; i < problems.size(); ++i) msg += "; " + problems[i];
+    throw InputError(msg);
+  }
+  return st;
+}
+
+std::vector<Variant> expandStudy(const StudyDef& st) {
+  std::size_t n = 1;
+  if (st.zip) {
+    n = st.axes.empty() ? 1 : st.axes.front().values.size();
+  } else {
+    for (const StudyAxis& a : st.axes) {
+      if (n > kMaxVariants / a.values.size())
+        throw InputError("study " + st.path + ": more than " + std::to_string(kMaxVariants) +
+                         " variants");
+      n *= a.values.size();
+    }
+  }
+  std::vector<Variant> out(n);
+  std::vector<std::string> problems;
+  for (std::size_t v = 0; v < n; ++v) {
+    Variant& var = out[v];
+    var.index = v;
+    std::size_t rest = v;
+    std::vector<std::size_t> pick(st.axes.size());
+    for (std::size_t a = st.axes.size(); a-- > 0;) {  // the first axis outermost
+      const std::size_t len = st.axes[a].values.size();
+      pick[a] = st.zip ? v : rest % len;
+      rest = st.zip ? rest : rest / len;
+    }
+    var.overrides = st.sets;
+    for (std::size_t a = 0; a < st.axes.size(); ++a) {
+      var.params.emplace_back(st.axes[a].key, st.axes[a].values[pick[a]]);
+      var.overrides.push_back(st.axes[a].key + "=" + st.axes[a].values[pick[a]]);
+    }
+    try {
+      var.scene = sim::loadScene(st.sceneText, var.overrides, st.scenePath);
+      var.cost = sim::estimateCost(var.scene);
+    } catch (const InputError& e) {
+      problems.push_back("variant " + std::to_string(v) + " (" + var.label() + "): " + e.what());
+    }
+  }
+  if (!problems.empty()) {
+    std::string msg = "study " + st.path + ": " + std::to_string(problems.size()) + " of " +
+                      std::to_string(n) + " variants are invalid: " + problems.front();
+    for (std::size_t i = 1; i < problems.size() && i < 20; ++i) msg += "; " + problems[i];
+    if (problems.size() > 20) msg += "; ...";
+    throw InputError(msg);
+  }
+  return out;
+}
+
+}  // namespace liqcrit::app

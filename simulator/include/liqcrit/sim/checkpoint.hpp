@@ -1,0 +1,68 @@
+// Checkpoints: the whole state of a run in one binary file, written to NAME.partial and renamed,
+// so a checkpoint on disk is always complete. A checkpoint holds named blocks in a fixed order
+// (the World's grains, pair list and walls, the fluid stage, the shear loop's cursor and the
+// app's counters); the reader checks every name and size and names the file and block in its
+// one-line error. The format is this build's memory layout (little-endian doubles, the structs
+// as they are): a checkpoint is for continuing a run with the same liqcrit, not an archive.
+// There is no random generator to save: the run draws random numbers only when it generates
+// the packing, before the first checkpoint.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace liqcrit::sim {
+
+class CheckpointWriter {
+ public:
+  template <class T>
+  void put(const std::string& name, const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    block(name, &value, sizeof(T), 1);
+  }
+  template <class T>
+  void put(const std::string& name, const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    block(name, values.data(), sizeof(T), values.size());
+  }
+  void putText(const std::string& name, const std::string& text) {
+    block(name, text.data(), 1, text.size());
+  }
+  // Writes path.partial, then renames it to path (throws InputError naming the path).
+  void save(const std::string& path) const;
+
+ private:
+  void block(const std::string& name, const void* data, std::size_t size, std::size_t count);
+  std::string bytes_;
+};
+
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::string& path);  // throws InputError
+  template <class T>
+  void get(const std::string& name, T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::string& b = block(name, sizeof(T), false);
+    std::memcpy(&value, b.data(), sizeof(T));
+  }
+  template <class T>
+  void get(const std::string& name, std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::string& b = block(name, sizeof(T), true);
+    values.resize(b.size() / sizeof(T));
+    if (!values.empty()) std::memcpy(values.data(), b.data(), b.size());
+  }
+  std::string getText(const std::string& name) { return block(name, 1, true); }
+  const std::string& path() const { return path_; }
+
+ private:
+  // The next block, which must be `name` with elements of `size` bytes (one unless `array`).
+  const std::string& block(const std::string& name, std::size_t size, bool array);
+  std::string path_, bytes_, current_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace liqcrit::sim
