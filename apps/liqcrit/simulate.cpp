@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -113,8 +114,11 @@ class Observer : public sim::ShearObserver {
       checkpoint_();
       lastCheckpoint_ = Clock::now();
     }
-    return gStopSignal == 0;
+    if (t >= stopAt_) stopped_ = true;
+    return gStopSignal == 0 && !stopped_;
   }
+  double stopAt_ = std::numeric_limits<double>::infinity();
+  bool stopped_ = false;  // reached --stop-at
   // Writes a checkpoint of the current state (set by runSimulate when there is a run file).
   std::function<void()> checkpoint_;
   std::chrono::duration<double> checkpointEvery_{600.0};
@@ -162,6 +166,7 @@ struct ShearSetup {
   bool quiet, profile;
   double checkpointInterval;
   Clock::time_point start;
+  double stopAt = std::numeric_limits<double>::infinity();
 };
 
 // What a checkpoint holds besides the World and the fluid (checkpoint.hpp): the scene, where
@@ -218,6 +223,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   obs.muCount_ = before.muCount;
   obs.lastTime_ = before.lastTime;
   obs.cursor_ = cursorIn;
+  obs.stopAt_ = su.stopAt;
   auto counters = [&]() {
     RunCounters n;
     n.series = file->seriesCount();
@@ -240,6 +246,16 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   const std::uint64_t steps = sim::shear(world, obs, resumed ? &cursorIn : nullptr);
   const double shearWall = std::chrono::duration<double>(Clock::now() - shearStart).count();
   progress.done();
+  if (obs.stopped_ && file) {
+    obs.checkpoint_();
+    file->close();
+    if (!su.quiet)
+      std::fprintf(stderr,
+                   "simulate: stopped at shear time %.6g s (--stop-at); continue with: liqcrit "
+                   "simulate --resume %s\n",
+                   obs.lastTime_, su.out.c_str());
+    return 0;
+  }
   if (gStopSignal && file) {
     obs.checkpoint_();
     file->writer().setAttribute("stopped_early", std::string(signalName(gStopSignal)) +
@@ -284,7 +300,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
 }
 
 int resumeSimulate(const std::string& run, int threads, double checkpointInterval, bool quiet,
-                   bool profile) {
+                   bool profile, double stopAt) {
   const std::string checkpointPath = run + ".checkpoint";
   if (!std::filesystem::exists(checkpointPath))
     throw InputError("--resume " + run + ": no checkpoint " + checkpointPath +
@@ -315,7 +331,8 @@ int resumeSimulate(const std::string& run, int threads, double checkpointInterva
   if (!quiet)
     std::fprintf(stderr, "resuming %s at shear time %.6g s (%llu series records)\n", run.c_str(),
                  before.lastTime, static_cast<unsigned long long>(before.series));
-  ShearSetup setup{scene, sceneText, world, run, quiet, profile, checkpointInterval, Clock::now()};
+  ShearSetup setup{scene,   sceneText,          world,        run,   quiet,
+                   profile, checkpointInterval, Clock::now(), stopAt};
   return shearPhase(setup, &in, progress, recordsIn, before, cursor);
 }
 
@@ -331,6 +348,7 @@ int runSimulate(int argc, char** argv) {
   std::string out, packing, savePacking, scenePath, resume;
   int threads = 1;
   double checkpointInterval = 600.0;
+  double stopAt = std::numeric_limits<double>::infinity();
   opts.add_options()("help,h", "this help, then every scene key with its default")(
       "set", po::value(&sets)->composing(), "override a scene key: section.key=value (repeatable)")(
       "out,o", po::value(&out), "run file to write (netCDF-4); default: none, summary only")(
@@ -343,6 +361,8 @@ int runSimulate(int argc, char** argv) {
       "wall seconds between checkpoints (RUN.nc.checkpoint; also written on SIGINT/SIGTERM)")(
       "resume", po::value(&resume),
       "continue the stopped run RUN.nc from its checkpoint (the scene comes from it)")(
+      "stop-at", po::value(&stopAt),
+      "stop at this shear time (s) as on SIGTERM: last checkpoint, run file closed (exit 0)")(
       "quiet,q", "no progress display");
   const po::variables_map vm = parseCommandLine(argc, argv, opts, "scene", scenePath, "simulate");
   if (vm.count("help")) {
@@ -366,9 +386,13 @@ int runSimulate(int argc, char** argv) {
       throw InputError("--resume " + resume +
                        ": takes no scene, --set, --out or packing (they come from the checkpoint)");
     return resumeSimulate(resume, threads, checkpointInterval, vm.count("quiet") > 0,
-                          vm.count("profile") > 0);
+                          vm.count("profile") > 0, stopAt);
   }
   if (scenePath.empty()) throw InputError("simulate: no scene file given (see --help)");
+  if (!(stopAt > 0.0)) throw InputError("--stop-at: must be > 0 seconds of shear");
+  if (stopAt < std::numeric_limits<double>::infinity() && out.empty())
+    throw InputError("--stop-at: needs --out (the checkpoint goes beside the run file)");
+
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
   const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
@@ -427,7 +451,8 @@ int runSimulate(int argc, char** argv) {
                  signalName(gStopSignal));
     return 128 + gStopSignal;
   }
-  ShearSetup setup{scene, sceneText, *world, out, quiet, wo.profile, checkpointInterval, start};
+  ShearSetup setup{scene,      sceneText,          *world, out,   quiet,
+                   wo.profile, checkpointInterval, start,  stopAt};
   return shearPhase(setup, nullptr, progress);
 }
 

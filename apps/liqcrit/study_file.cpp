@@ -163,7 +163,7 @@ StudyDef parseStudy(const std::string& path) {
     }
   }
   if (output.empty()) output = fs::path(path).stem().string();
-  st.output = (fs::path(output).is_absolute() ? fs::path(output) : folder / output).string();
+  st.output = output;  // relative to the current folder, like --out
   if (!problems.empty()) {
     std::string msg = "study " + path + ": " + problems.front();
     for (std::size_t i = 1; i < problems.size(); ++i) msg += "; " + problems[i];

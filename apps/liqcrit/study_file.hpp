@@ -21,7 +21,7 @@ struct StudyDef {
   std::string path;       // the study file
   std::string scenePath;  // [study] scene, resolved against the study file's folder
   std::string sceneText;
-  std::string output;  // [study] output, resolved the same way (default: the file's stem)
+  std::string output;  // [study] output, relative to the current folder (default: the stem)
   bool zip = false;    // [study] combine = product | zip
   std::vector<std::string> sets;  // [set] key = value, as --set overrides
   std::vector<StudyAxis> axes;    // [vary], in file order

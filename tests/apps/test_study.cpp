@@ -1,0 +1,165 @@
+// Checkpoints, resume and studies, end to end: a stopped and resumed run equals the uninterrupted
+// one bit for bit (dry and with the grid fluid); a study with a failing variant completes the
+// others; the same study on a local pool and under mpirun -n 2 gives identical runs; every bad
+// study key gives one line; the index opens in xarray.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "run_command.hpp"
+
+namespace liqcrit::test {
+namespace {
+
+const std::string kExe = LIQCRIT_EXE;
+
+// A small, fast layer (20 x 6 grains), drained, with frames.
+void writeSmallScene(const std::filesystem::path& dir) {
+  std::ofstream(dir / "small.ini") << "seed = 3\n"
+                                      "[grains]\ncolumns = 20\nrows = 6\n"
+                                      "[shear]\nduration = 4e-3\ncompaction_window = 5e-4\n"
+                                      "compaction_max_time = 0.01\ncompaction_speed = 3\n"
+                                      "[fluid]\nmodel = grid\nboundary = drained\n"
+                                      "permeability = 1e-14\n"
+                                      "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
+}
+
+// The data of every variable, at full precision (ncdump without its first line, the file name).
+std::string dataOf(const std::filesystem::path& dir, const std::string& file) {
+  const CommandResult r = runShell("(ncdump -p 9,17 " + file + " | tail -n +2)", dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_GT(r.out.size(), 1000u) << file << ": " << r.err;
+  return r.out;
+}
+
+TEST(Checkpoint, StoppedAndResumedRunEqualsTheUninterruptedOne) {
+  const auto dir = scratchDir("checkpoint-resume");
+  writeSmallScene(dir);
+  for (const char* fluid : {"grid", "none"}) {
+    const std::string set = std::string(" --set fluid.model=") + fluid;
+    ASSERT_EQ(runShell(kExe + " simulate small.ini -q" + set + " -o a.nc", dir).exitCode, 0);
+    // Stopped twice (the second stop during a resumed run), then resumed to the end.
+    CommandResult r =
+        runShell(kExe + " simulate small.ini -q" + set + " -o b.nc --stop-at 1e-3", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_TRUE(std::filesystem::exists(dir / "b.nc.checkpoint"));
+    r = runShell(kExe + " simulate --resume b.nc -q --stop-at 2.5e-3", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = runShell(kExe + " simulate --resume b.nc -q", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "b.nc.checkpoint"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "b.nc.resume"));
+    const std::string a = dataOf(dir, "a.nc"), b = dataOf(dir, "b.nc");
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_TRUE(a == b) << fluid << ": the resumed run differs";
+    // Not vacuous: a run of another seed differs.
+    ASSERT_EQ(
+        runShell(kExe + " simulate small.ini -q --set seed=4" + set + " -o c.nc", dir).exitCode, 0);
+    EXPECT_NE(a, dataOf(dir, "c.nc"));
+  }
+}
+
+TEST(Checkpoint, BadResumeGivesOneLine) {
+  const auto dir = scratchDir("checkpoint-bad");
+  expectOneLineError(runShell(kExe + " simulate --resume none.nc", dir), "no checkpoint");
+  std::ofstream(dir / "x.nc.checkpoint") << "garbage";
+  std::ofstream(dir / "x.nc") << "x";
+  expectOneLineError(runShell(kExe + " simulate --resume x.nc", dir), "not a liqcrit checkpoint");
+  writeSmallScene(dir);
+  expectOneLineError(runShell(kExe + " simulate small.ini --resume x.nc", dir), "--resume");
+  expectOneLineError(runShell(kExe + " simulate small.ini --stop-at 1e-3", dir), "--stop-at");
+}
+
+void writeStudy(const std::filesystem::path& dir, const std::string& name,
+                const std::string& body) {
+  std::ofstream(dir / name) << body;
+}
+
+TEST(Study, BadStudyKeysGiveOneClearLine) {
+  const auto dir = scratchDir("study-bad");
+  writeSmallScene(dir);
+  const struct {
+    const char* body;
+    const char* needle;
+  } cases[] = {
+      {"[vary]\nseed = 1:2\n", "[study] scene: missing"},
+      {"[study]\nscene = nope.ini\n", "no such file"},
+      {"[study]\nscene = small.ini\nbogus = 1\n", "[study] bogus"},
+      {"[study]\nscene = small.ini\n[vary]\ngrains.colour = 1, 2\n",
+       "grains.colour: not a scene key"},
+      {"[study]\nscene = small.ini\n[vary]\nseed = 5:1\n", "seed = 5:1"},
+      {"[study]\nscene = small.ini\n[vary]\nseed = 1,,2\n", "empty value"},
+      {"[study]\nscene = small.ini\ncombine = zip\n[vary]\nseed = 1:3\ncontact.friction = 0.3, "
+       "0.4\n",
+       "combine = zip"},
+      {"[study]\nscene = small.ini\ncombine = mix\n", "combine = mix"},
+      {"[study]\nscene = small.ini\n[vary]\ncontact.friction = 0.3, -1\n",
+       "1 of 2 variants are invalid: variant 1 (contact.friction=-1)"},
+      {"[study]\nscene = small.ini\n[set]\nseed = 2\n[vary]\nseed = 1:2\n",
+       "both in [set] and in [vary]"},
+      {"[bogus]\nx = 1\n", "unknown section"},
+  };
+  for (const auto& c : cases) {
+    writeStudy(dir, "s.ini", c.body);
+    expectOneLineError(runShell(kExe + " study s.ini --dry-run", dir), c.needle);
+  }
+}
+
+TEST(Study, FailingVariantIsRecordedAndTheOthersComplete) {
+  const auto dir = scratchDir("study-failing");
+  writeSmallScene(dir);
+  // Variant 1 cannot write its packing (a missing folder): it fails at its start, the others run.
+  writeStudy(dir, "s.ini",
+             "[study]\nscene = small.ini\ncombine = zip\n[vary]\nseed = 1:3\n"
+             "output.packing = p1.pack, missing/p2.pack, p3.pack\n[set]\nshear.duration = 1e-3\n");
+  const CommandResult dry = runShell(kExe + " study s.ini --dry-run", dir);
+  ASSERT_EQ(dry.exitCode, 0) << dry.err;
+  EXPECT_NE(dry.out.find("3 variants"), std::string::npos) << dry.out;
+  const CommandResult r = runShell(kExe + " study s.ini --jobs 2 -q", dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("2 done, 1 failed, 0 pending"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "s" / "variant_0000.nc"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "s" / "variant_0002.nc"));
+  const std::string result = slurp(dir / "s" / "variant_0001.result");
+  EXPECT_NE(result.find("status failed"), std::string::npos) << result;
+  EXPECT_NE(result.find("output.packing"), std::string::npos) << result;
+  // A second start without --resume is refused; with it, nothing is left to run.
+  expectOneLineError(runShell(kExe + " study s.ini", dir), "already holds a study");
+  const CommandResult again = runShell(kExe + " study s.ini --resume", dir);
+  EXPECT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.err.find("0 to run"), std::string::npos) << again.err;
+  if (havePython("xarray, netCDF4")) {
+    const CommandResult py = runShell(
+        "/usr/bin/python3 -c \"import xarray as xr; d = xr.open_dataset('s/study.nc'); "
+        "print(list(d['status'].values), list(d['seed'].values), d['error'].values[1])\"",
+        dir);
+    EXPECT_EQ(py.exitCode, 0) << py.err;
+    EXPECT_NE(py.out.find("[1, 2, 1] [1.0, 2.0, 3.0]"), std::string::npos) << py.out;
+    EXPECT_NE(py.out.find("output.packing"), std::string::npos) << py.out;
+  }
+}
+
+TEST(Study, MpiRanksGiveTheSameRunsAsTheLocalPool) {
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const auto dir = scratchDir("study-mpi");
+  writeSmallScene(dir);
+  writeStudy(dir, "s.ini",
+             "[study]\nscene = small.ini\n[vary]\nseed = 1:2\nfluid.model = grid, none\n"
+             "[set]\nshear.duration = 1e-3\n");
+  ASSERT_EQ(runShell(kExe + " study s.ini --out local -q", dir).exitCode, 0);
+  const CommandResult r =
+      runShell("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 " +
+                   kExe + " study s.ini --out mpi",
+               dir);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("on 2 MPI ranks"), std::string::npos) << r.err;
+  for (int v = 0; v < 4; ++v) {
+    const std::string name = "variant_000" + std::to_string(v) + ".nc";
+    EXPECT_TRUE(dataOf(dir, "local/" + name) == dataOf(dir, "mpi/" + name)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace liqcrit::test
