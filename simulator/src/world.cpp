@@ -21,7 +21,7 @@ ContactScales deriveScales(const SceneDef& scene) {
   c.law.friction = k.friction;
   c.law.zeta = dampingRatioForRestitution(k.restitution);
   c.law.gammaTRatio = k.tangential_damping_ratio;
-  c.law.rollingFriction = k.rolling_friction;
+  c.rollingFriction = k.rolling_friction;
   const double rmin = 0.5 * scene.grains.diameter_min;
   c.massMin = scene.grains.density * M_PI * rmin * rmin;
   const double omega0 = std::sqrt(c.law.kn / (0.5 * c.massMin));
@@ -355,8 +355,11 @@ double World::totalMechanicalEnergy() const {
     const std::uint32_t a = s.pairs.i[k], b = s.pairs.j[k];
     const double dx = s.g.x[b] + s.pairs.shiftX[k] - s.g.x[a], dz = s.g.z[b] - s.g.z[a];
     const double delta = s.g.radius[a] + s.g.radius[b] - std::sqrt(dx * dx + dz * dz);
-    if (delta > 0.0)
-      e += s.scales.law.energy(s.pairs.state[k], delta, s.g.radius[a], s.g.radius[b]);
+    if (delta <= 0.0) continue;
+    e += s.scales.rollingFriction > 0.0
+             ? s.scales.rollingLaw().energy(s.pairs.rollingState[k], delta, s.g.radius[a],
+                                            s.g.radius[b])
+             : s.scales.law.energy(s.pairs.state[k], delta, s.g.radius[a], s.g.radius[b]);
   }
   if (s.top.mass > 0.0)
     e += 0.5 * s.top.mass * s.top.vz * s.top.vz +
@@ -394,6 +397,7 @@ void archiveState(Archive& a, State& s) {
   auto& p = s.pairs;
   io("pair_i", p.i), io("pair_j", p.j), io("pair_shift_x", p.shiftX);
   io("pair_constants", p.constants), io("pair_state", p.state);
+  io("pair_rolling_state", p.rollingState);
   io("pair_fx", p.fx), io("pair_fz", p.fz), io("pair_ti", p.ti), io("pair_tj", p.tj);
   io("pair_first_begin", p.firstBegin), io("pair_second_begin", p.secondBegin);
   io("pair_second", p.secondPair);
@@ -401,11 +405,16 @@ void archiveState(Archive& a, State& s) {
 }
 }  // namespace
 
-void World::saveState(CheckpointWriter& out) const { archiveState(out, *s_); }
+void World::saveState(CheckpointWriter& out) const {
+  archiveState(out, *s_);
+}
 
 void World::loadState(CheckpointReader& in) {
   archiveState(in, *s_);
-  if (s_->g.id.size() != s_->g.x.size() || s_->pairs.state.size() != s_->pairs.i.size())
+  const PairList& p = s_->pairs;
+  const std::size_t states =
+      s_->scales.rollingFriction > 0.0 ? p.rollingState.size() : p.state.size();
+  if (s_->g.id.size() != s_->g.x.size() || states != p.i.size())
     throw InputError("checkpoint " + in.path() + ": inconsistent grain or pair arrays");
 }
 

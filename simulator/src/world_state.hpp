@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -42,9 +43,19 @@ struct GrainArrays {
 struct PairList {
   std::vector<std::uint32_t> i, j;
   std::vector<double> shiftX;  // periodic image of j relative to i (0 or +-lx)
-  // The law's per-pair constants and its state (the contact history), opaque to the list.
-  std::vector<ContactLaw::PairConstants> constants;
-  std::vector<ContactLaw::PairState> state;
+  // The law's per-pair constants and its state (the contact history), opaque to the list: the
+  // plain law's, or with rolling resistance the rolling law's (the other stays empty).
+  std::vector<LinearSpringDashpot::PairConstants> constants;
+  std::vector<LinearSpringDashpot::PairState> state;
+  std::vector<RollingSpringDashpot::PairState> rollingState;
+  template <class Law>
+  std::vector<typename Law::PairState>& states() {
+    if constexpr (std::is_same_v<Law, RollingSpringDashpot>) {
+      return rollingState;
+    } else {
+      return state;
+    }
+  }
   std::vector<double> fx, fz, ti, tj;  // this step's force on i and torques on i, j
   // Gather index: pairs with first grain g are firstBegin[g] .. firstBegin[g+1]; pairs whose
   // second grain is g are secondPair[secondBegin[g] .. secondBegin[g+1]].

@@ -162,8 +162,7 @@ TEST(Neighbours, TangentialHistorySurvivesRebuildsAndSorting) {
       if (s.pairs.state[k].xi != 0.0) {
         std::uint32_t a = s.g.id[s.pairs.i[k]], b = s.g.id[s.pairs.j[k]];
         if (a > b) std::swap(a, b);
-        h.emplace_back((std::uint64_t(a) << 32) | b,
-                       std::make_pair(s.pairs.state[k].xi, s.pairs.state[k].rollingTorque));
+        h.emplace_back((std::uint64_t(a) << 32) | b, std::make_pair(s.pairs.state[k].xi, 0.0));
       }
     std::sort(h.begin(), h.end());
     return h;
@@ -173,6 +172,34 @@ TEST(Neighbours, TangentialHistorySurvivesRebuildsAndSorting) {
   const auto after = history();
   ASSERT_GT(before.size(), 10u);
   EXPECT_EQ(before, after);
+}
+
+// With rolling resistance the rolling law's state (xi and the rolling couple) is carried too.
+TEST(Neighbours, RollingStateSurvivesRebuildsAndSorting) {
+  SceneDef scene = test::smallLayerScene();
+  scene.contact.rolling_friction = 0.2;
+  World w(scene, generateLoosePacking(scene));
+  compact(w);
+  w.setPhase(Phase::kShear);
+  for (int m = 0; m < 200; ++m) w.step();
+  auto& s = w.state();
+  ASSERT_TRUE(s.pairs.state.empty());
+  auto history = [&]() {
+    std::vector<std::pair<std::uint64_t, std::pair<double, double>>> h;
+    for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+      const RollingSpringDashpot::PairState& st = s.pairs.rollingState[k];
+      if (st.rollingTorque == 0.0) continue;
+      std::uint32_t a = s.g.id[s.pairs.i[k]], b = s.g.id[s.pairs.j[k]];
+      if (a > b) std::swap(a, b);
+      h.emplace_back((std::uint64_t(a) << 32) | b, std::make_pair(st.base.xi, st.rollingTorque));
+    }
+    std::sort(h.begin(), h.end());
+    return h;
+  };
+  const auto before = history();
+  rebuildNeighbours(s);
+  ASSERT_GT(before.size(), 10u);
+  EXPECT_EQ(before, history());
 }
 
 TEST(Walls, ServoHoldsTheNormalStressOfACompactedLayer) {

@@ -42,7 +42,10 @@ inline GrainForceSum sumPairForces(const PairList& p, std::size_t g, std::size_t
 }  // namespace
 
 template <class Law>
-void computeContactsWith(World::State& s, const Law& law) {
+void computeContactsWith(World::State& s, const Law lawValue) {
+  // A local copy: the compiler can keep its parameters in registers across the stores below
+  // (through a reference it would reload them after every store through a double*).
+  const Law law = lawValue;
   PairList& p = s.pairs;
   const long np = static_cast<long>(p.size());
   if (np == 0) {  // no pair: no contact force on any grain
@@ -56,7 +59,7 @@ void computeContactsWith(World::State& s, const Law& law) {
   const std::uint32_t* pj = p.j.data();
   const double* sx = p.shiftX.data();
   const typename Law::PairConstants* pc = p.constants.data();
-  typename Law::PairState* st = p.state.data();
+  typename Law::PairState* st = p.states<Law>().data();
   double* fx = p.fx.data();
   double* fz = p.fz.data();
   double* ti = p.ti.data();
@@ -131,8 +134,11 @@ void computeContactsWith(World::State& s, const Law& law) {
 }
 
 void computeContacts(World::State& s) {
-  const ContactLaw law = s.scales.law;
-  computeContactsWith(s, law);
+  if (s.scales.rollingFriction > 0.0) {
+    computeContactsWith(s, s.scales.rollingLaw());
+  } else {
+    computeContactsWith(s, s.scales.law);
+  }
 }
 
 // The per-grain sums were made by computeContacts (scattered on one thread, gathered in list

@@ -27,18 +27,19 @@ double imageShift(double dx, double lx) {
   return 0.0;
 }
 
-// The contact history (the law's PairState) of new pair (a, b) (indices after the re-sort) in the
-// previous list: the old index of free grain a is order[a] (walls keep theirs); the pair was stored
-// under either grain as first, so both short per-grain ranges are scanned.
-ContactLaw::PairState previousHistory(const World::State& s, std::uint32_t a, std::uint32_t b) {
+// The index in the previous list of new pair (a, b) (indices after the re-sort), or kNoPair:
+// the old index of free grain a is order[a] (walls keep theirs); the pair was stored under
+// either grain as first, so both short per-grain ranges are scanned.
+constexpr std::uint32_t kNoPair = ~std::uint32_t{0};
+std::uint32_t previousPair(const World::State& s, std::uint32_t a, std::uint32_t b) {
   const PairList& old = s.oldPairs;
   const std::uint32_t oa = a < s.nFree ? s.order[a] : a;
   const std::uint32_t ob = b < s.nFree ? s.order[b] : b;
   for (std::uint32_t k = old.firstBegin[oa]; k < old.firstBegin[oa + 1]; ++k)
-    if (old.j[k] == ob) return old.state[k];
+    if (old.j[k] == ob) return k;
   for (std::uint32_t q = old.secondBegin[oa]; q < old.secondBegin[oa + 1]; ++q)
-    if (old.i[old.secondPair[q]] == ob) return old.state[old.secondPair[q]];
-  return {};
+    if (old.i[old.secondPair[q]] == ob) return old.secondPair[q];
+  return kNoPair;
 }
 
 }  // namespace
@@ -74,6 +75,7 @@ void rebuildNeighbours(World::State& s) {
   std::swap(old.i, p.i);
   std::swap(old.j, p.j);
   std::swap(old.state, p.state);
+  std::swap(old.rollingState, p.rollingState);
   std::swap(old.firstBegin, p.firstBegin);
   std::swap(old.secondBegin, p.secondBegin);
   std::swap(old.secondPair, p.secondPair);
@@ -165,8 +167,10 @@ void rebuildNeighbours(World::State& s) {
   for (std::size_t a = s.nFree; a <= n; ++a) p.firstBegin[a] = static_cast<std::uint32_t>(np);
 
   // 6. Per-pair damping, carried-over history, gather index.
+  const bool rolling = s.scales.rollingFriction > 0.0;
   p.constants.resize(np);
-  p.state.resize(np);
+  p.state.resize(rolling ? 0 : np);
+  p.rollingState.resize(rolling ? np : 0);
   p.fx.assign(np, 0.0);
   p.fz.assign(np, 0.0);
   p.ti.assign(np, 0.0);
@@ -177,7 +181,13 @@ void rebuildNeighbours(World::State& s) {
     const double ma = g.mass[a];
     const double reduced = b < s.nFree ? ma * g.mass[b] / (ma + g.mass[b]) : ma;
     p.constants[k] = s.scales.law.pairConstants(reduced);
-    p.state[k] = haveOld ? previousHistory(s, a, b) : ContactLaw::PairState{};
+    const std::uint32_t o = haveOld ? previousPair(s, a, b) : kNoPair;
+    if (rolling) {
+      p.rollingState[k] =
+          o != kNoPair ? s.oldPairs.rollingState[o] : RollingSpringDashpot::PairState{};
+    } else {
+      p.state[k] = o != kNoPair ? s.oldPairs.state[o] : LinearSpringDashpot::PairState{};
+    }
     p.secondBegin[b + 1] += 1;
   }
   for (std::size_t k = 0; k < n; ++k) p.secondBegin[k + 1] += p.secondBegin[k];

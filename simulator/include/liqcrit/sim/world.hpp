@@ -36,7 +36,9 @@ namespace liqcrit::sim {
 
 // Contact scales derived from a scene (all per unit depth).
 struct ContactScales {
-  ContactLaw law;
+  LinearSpringDashpot law;
+  double rollingFriction = 0.0;  // > 0: the pair loop runs RollingSpringDashpot
+  RollingSpringDashpot rollingLaw() const { return {law, rollingFriction}; }
   double massMin = 0.0;      // lightest free grain (kg/m)
   double contactTime = 0.0;  // t_c of a collision of two lightest grains (s)
   double timeStep = 0.0;     // dt used (s)
