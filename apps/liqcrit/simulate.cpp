@@ -118,7 +118,9 @@ class Observer : public sim::ShearObserver {
     return gStopSignal == 0 && !stopped_;
   }
   double stopAt_ = std::numeric_limits<double>::infinity();
-  bool stopped_ = false;  // reached --stop-at
+  bool stopped_ = false;            // reached --stop-at
+  double checkpointSeconds_ = 0.0;  // wall time spent writing checkpoints
+  std::size_t checkpointCount_ = 0;
   // Writes a checkpoint of the current state (set by runSimulate when there is a run file).
   std::function<void()> checkpoint_;
   std::chrono::duration<double> checkpointEvery_{600.0};
@@ -237,8 +239,11 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   if (file) {
     obs.checkpointEvery_ = std::chrono::duration<double>(su.checkpointInterval);
     obs.checkpoint_ = [&]() {
+      const Clock::time_point t0 = Clock::now();
       file->writer().sync();
       writeCheckpoint(checkpointPath, su.sceneText, target, counters(), obs.cursor_, world, fluid);
+      obs.checkpointSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+      ++obs.checkpointCount_;
     };
   }
   progress.reset(0);
@@ -295,6 +300,11 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
     if (fluid)
       std::fprintf(stderr, "  fluid pressure solves short of their tolerance: %d\n",
                    fluid->nonConvergedSolves());
+    if (obs.checkpointCount_)
+      std::fprintf(stderr, "  checkpoints: %zu in %.4g s (%.3g ms each, %.3g%% of the shear)\n",
+                   obs.checkpointCount_, obs.checkpointSeconds_,
+                   1e3 * obs.checkpointSeconds_ / static_cast<double>(obs.checkpointCount_),
+                   shearWall > 0 ? 100.0 * obs.checkpointSeconds_ / shearWall : 0.0);
   }
   return 0;
 }
