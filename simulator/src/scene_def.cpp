@@ -207,6 +207,8 @@ const std::vector<Key>& keys() {
       integer("fluid.substeps", [](SceneDef& s) -> int& { return s.fluid.substeps; }),
       real("fluid.coefficient_tolerance",
            [](SceneDef& s) -> double& { return s.fluid.coefficient_tolerance; }),
+      integer("criterion.interval", [](SceneDef& s) -> int& { return s.criterion.interval; }),
+      integer("criterion.slope", [](SceneDef& s) -> int& { return s.criterion.slope; }),
       real("output.series_interval",
            [](SceneDef& s) -> double& { return s.output.series_interval; }),
       real("output.frame_interval", [](SceneDef& s) -> double& { return s.output.frame_interval; }),
@@ -370,6 +372,10 @@ std::vector<std::string> validate(const SceneDef& s) {
          "must be 0 (drawn like the free grains) or in [grains.diameter_min, 10 "
          "grains.diameter_max] and at most a third of grains.columns * grains.diameter_mean");
   }
+  need(s.criterion.interval >= 0 && s.criterion.interval <= 1000000, "criterion.interval",
+       std::to_string(s.criterion.interval), "must be in [0, 1000000] (0: only at the records)");
+  need(s.criterion.slope >= 0 && s.criterion.slope <= 1000, "criterion.slope",
+       std::to_string(s.criterion.slope), "must be in [0, 1000]");
   need(s.limits.max_steps > 0.0, "limits.max_steps", r(s.limits.max_steps), "must be > 0");
   need(s.limits.max_memory >= 0.0, "limits.max_memory", r(s.limits.max_memory),
        "must be >= 0 (0: half of the physical memory)");

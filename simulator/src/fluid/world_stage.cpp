@@ -4,11 +4,14 @@
 #include "liqcrit/sim/fluid/world_stage.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <vector>
 
+#include "../output/in_run_criteria.hpp"
 #include "../world_state.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/fluid/grid_pressure.hpp"
@@ -83,7 +86,11 @@ int chooseSubsteps(const SceneDef& scene, const FluidOptions& o, const World& wo
 class WorldFluidStage final : public FluidCoupling {
  public:
   WorldFluidStage(const SceneDef& scene, const FluidOptions& options, World& world)
-      : options_(options), world_(world) {
+      : options_(options),
+        world_(world),
+        criterionInterval_(scene.criterion.interval),
+        criterionSlope_(scene.criterion.slope),
+        sigmaN_(scene.shear.normal_stress) {
     const FluidStepContext ctx = world.fluidContext();
     const WallsState walls{ctx.bottomZ, ctx.topZ, 0.0, ctx.topVz};
     const GrainView& g = ctx.grains;
@@ -129,6 +136,8 @@ class WorldFluidStage final : public FluidCoupling {
     out.put("fluid_last_bottom_z", lastBottomZ_);
     out.put("fluid_last_top_z", lastTopZ_);
     out.put("fluid_top_force", topForce_);
+    out.put("criterion_since", sinceCriterion_);
+    out.put("criterion_peaks", peak_);
     model_->save(out);
   }
 
@@ -159,6 +168,8 @@ class WorldFluidStage final : public FluidCoupling {
     in.get("fluid_last_bottom_z", lastBottomZ_);
     in.get("fluid_last_top_z", lastTopZ_);
     in.get("fluid_top_force", topForce_);
+    in.get("criterion_since", sinceCriterion_);
+    in.get("criterion_peaks", peak_);
     model_->load(in);
   }
   void addOutputs(RunFile& file, const World& world) override;
@@ -198,6 +209,7 @@ class WorldFluidStage final : public FluidCoupling {
       lastBottomZ_ = walls.zBottom;
       lastTopZ_ = walls.zTop;
       sinceUpdate_ = 0;
+      noteCriteria();
       return;
     }
     const WallsState walls{ctx.bottomZ, ctx.topZ, (ctx.bottomZ - lastBottomZ_) / interval,
@@ -256,6 +268,16 @@ class WorldFluidStage final : public FluidCoupling {
     lastBottomZ_ = walls.zBottom;
     lastTopZ_ = walls.zTop;
     sinceUpdate_ = 0;
+    noteCriteria();
+  }
+
+  // The in-run criteria every criterion.interval fluid steps: their peaks since the last record.
+  void noteCriteria() {
+    if (!criteria_ || criterionInterval_ == 0 || ++sinceCriterion_ < criterionInterval_) return;
+    sinceCriterion_ = 0;
+    model_->pressureMap(criterionMap_);
+    const auto best = criteria_->evaluate(criterionMap_, sigmaN_);
+    for (std::size_t k = 0; k < best.size(); ++k) peak_[k] = std::max(peak_[k], best[k]);
   }
 
   void remember(const GrainView& g, const WallsState& walls) {
@@ -276,6 +298,17 @@ class WorldFluidStage final : public FluidCoupling {
 
   FluidOptions options_;
   World& world_;
+  // In-run criteria (created with the run file's outputs).
+  std::unique_ptr<InRunCriteria> criteria_;
+  int criterionInterval_ = 0, criterionSlope_ = 1, sinceCriterion_ = 0;
+  double sigmaN_ = 0.0;
+  std::array<double, InRunCriteria::kCount> peak_ = lowestPeaks();
+  std::vector<double> criterionMap_;
+  static std::array<double, InRunCriteria::kCount> lowestPeaks() {
+    std::array<double, InRunCriteria::kCount> a;
+    a.fill(-std::numeric_limits<double>::infinity());
+    return a;
+  }
   double dt_ = 0.0, lx_ = 0.0;
   ModelChoice choice_;
   std::unique_ptr<PorePressureModel> model_;
@@ -366,6 +399,30 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
   file.onSeries([s](io::RunWriter& wr, std::size_t k, const World&) {
     wr.writeRecord("p_mean", k, {{s->model().meanPressure()}});
     wr.writeRecord("p_max", k, {{s->model().maxPressure()}});
+  });
+  // The criteria at every record, and their peaks over the evaluations since the last one.
+  criteria_ = std::make_unique<InRunCriteria>(static_cast<std::size_t>(g0.nz),
+                                              static_cast<std::size_t>(g0.nx), g0.dz(), g0.dx(),
+                                              criterionSlope_);
+  for (const char* name : InRunCriteria::kNames) {
+    const std::string n = name;
+    w.addVariable(var("criterion_" + n, {"time"}, "Pa",
+                      "best " + n + " of the pressure map at the record (liqcrit criterion)"));
+    w.addVariable(
+        var("criterion_" + n + "_peak", {"time"}, "Pa",
+            "maximum of criterion_" + n + " over the evaluations since the previous record"));
+  }
+  w.setAttribute("criterion_interval", static_cast<long long>(criterionInterval_));
+  w.setAttribute("criterion_slope", static_cast<long long>(criterionSlope_));
+  file.onSeries([s](io::RunWriter& wr, std::size_t k, const World&) {
+    s->model().pressureMap(s->criterionMap_);
+    const auto now = s->criteria_->evaluate(s->criterionMap_, s->sigmaN_);
+    for (std::size_t c = 0; c < now.size(); ++c) {
+      const std::string n = InRunCriteria::kNames[c];
+      wr.writeRecord("criterion_" + n, k, {{now[c]}});
+      wr.writeRecord("criterion_" + n + "_peak", k, {{std::max(now[c], s->peak_[c])}});
+    }
+    s->peak_ = lowestPeaks();
   });
   file.onFrame([s](io::RunWriter& wr, std::size_t k, const World&) {
     std::vector<double> map;

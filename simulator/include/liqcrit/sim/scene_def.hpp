@@ -142,6 +142,17 @@ struct FluidDef {
   double coefficient_tolerance = 1e-3;
 };
 
+// The liquefaction criteria evaluated inside the run, on the fluid's pressure map (only with a
+// fluid): the layer mean, the maximum, the best plane and the best surface of slope K, written
+// to the time series at every record and as their maximum over the evaluations since the last
+// record, so that no episode between records is lost (docs/simulator.md "Run file").
+struct CriterionDef {
+  /// criterion.interval: evaluate every this many fluid steps (0: only at the records).
+  int interval = 10;
+  /// criterion.slope: K of the best surface (rows per column), as `analyze --slope`.
+  int slope = 1;
+};
+
 struct OutputDef {
   /// output.series_interval (s): time between time-series records.
   double series_interval = 1e-4;
@@ -172,6 +183,7 @@ struct SceneDef {
   WallsDef walls;
   ShearDef shear;
   FluidDef fluid;
+  CriterionDef criterion;
   OutputDef output;
   LimitsDef limits;
 };

@@ -1,0 +1,32 @@
+// The liquefaction criteria inside a run (scene section [criterion], scene_def.hpp): the
+// library's layer mean, maximum, best plane and best surface (slope K) evaluated on the fluid's
+// pressure map (row-major [z][x], x periodic), with the same code `liqcrit analyze` runs on the
+// run file's frames. The fluid stage calls evaluate() every criterion.interval fluid steps and at
+// every series record, and keeps the peaks (the maxima since the last record).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "liqcrit/criterion.hpp"
+#include "liqcrit/field.hpp"
+
+namespace liqcrit::sim {
+
+class InRunCriteria {
+ public:
+  static constexpr std::size_t kCount = 4;
+  static constexpr std::array<const char*, kCount> kNames = {"p_mean", "p_max", "planar",
+                                                             "surface"};
+
+  InRunCriteria(std::size_t nz, std::size_t nx, double dz, double dx, int slope);
+  // The four best values (Pa) of `map`.
+  std::array<double, kCount> evaluate(const std::vector<double>& map, double sigmaN);
+
+ private:
+  Grid grid_;
+  std::vector<std::unique_ptr<Criterion>> criteria_;
+};
+
+}  // namespace liqcrit::sim

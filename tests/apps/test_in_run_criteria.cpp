@@ -1,0 +1,53 @@
+// The criteria inside the simulator: at every frame time the run file's criterion_* values equal
+// what `liqcrit analyze` finds on that frame, and the peaks are never below the record values
+// (they are maxima over the evaluations since the previous record, the record's own included).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "run_command.hpp"
+
+namespace liqcrit::test {
+namespace {
+
+const std::string kExe = LIQCRIT_EXE;
+
+TEST(InRunCriteria, EqualAnalyzeAtFrameTimesAndPeaksBoundThem) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("in-run-criteria");
+  std::ofstream(dir / "small.ini") << "seed = 3\n[grains]\ncolumns = 20\nrows = 6\n"
+                                      "[shear]\nduration = 4e-3\ncompaction_window = 5e-4\n"
+                                      "compaction_max_time = 0.01\ncompaction_speed = 3\n"
+                                      "[fluid]\nmodel = grid\nboundary = drained\n"
+                                      "permeability = 1e-14\n[criterion]\ninterval = 3\n"
+                                      "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
+  ASSERT_EQ(runShell(kExe + " simulate small.ini -q -o r.nc", dir).exitCode, 0);
+  ASSERT_EQ(
+      runShell(kExe + " analyze r.nc --criteria p_mean,p_max,planar,surface --json a.json", dir)
+          .exitCode,
+      0);
+  std::ofstream(dir / "check.py")
+      << "import json, netCDF4, numpy as np\n"
+         "r = netCDF4.Dataset('r.nc'); a = json.load(open('a.json'))\n"
+         "t = r['time'][:]; ft = r['frame_time'][:]\n"
+         "matched = 0\n"
+         "for f in a['frames']:\n"
+         "    k = np.nonzero(t == ft[f['index']])[0]\n"
+         "    if len(k) == 0: continue\n"
+         "    k = k[0]; matched += 1\n"
+         "    for c in ['p_mean', 'p_max', 'planar', 'surface']:\n"
+         "        v = float(r['criterion_' + c][k]); w = f[c]['best_average']\n"
+         "        assert abs(v - w) <= 1e-9 * max(1.0, abs(w)), (c, k, v, w)\n"
+         "for c in ['p_mean', 'p_max', 'planar', 'surface']:\n"
+         "    assert np.all(r['criterion_' + c + '_peak'][:] >= r['criterion_' + c][:]), c\n"
+         "assert np.any(r['criterion_planar_peak'][:] > r['criterion_planar'][:])\n"
+         "assert np.all(r['criterion_surface'][:] >= r['criterion_planar'][:] - 1e-6)\n"
+         "print('matched', matched)\n";
+  const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
+  EXPECT_EQ(py.exitCode, 0) << py.out << py.err;
+  EXPECT_NE(py.out.find("matched 4"), std::string::npos) << py.out << py.err;
+}
+
+}  // namespace
+}  // namespace liqcrit::test
