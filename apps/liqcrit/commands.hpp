@@ -7,5 +7,6 @@ namespace liqcrit::app {
 int runAnalyze(int argc, char** argv);
 int runSimulate(int argc, char** argv);
 int runStudy(int argc, char** argv);
+int runValidate(int argc, char** argv);
 
 }  // namespace liqcrit::app

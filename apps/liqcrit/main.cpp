@@ -17,6 +17,7 @@ void printUsage(std::ostream& os) {
         "  liqcrit analyze INPUT [options]      search pressure maps for separating surfaces\n"
         "  liqcrit simulate SCENE.ini [options] run the reference grain + pore-fluid simulator\n"
         "  liqcrit study STUDY.ini [options]    many runs from one study file (--jobs N, MPI)\n"
+        "  liqcrit validate RUN.nc... [options] score the in-run criteria against friction drops\n"
         "  liqcrit COMMAND --help               options of a command\n"
         "  liqcrit --version\n";
 }
@@ -40,9 +41,10 @@ int main(int argc, char** argv) {
     if (command == "simulate") return liqcrit::app::runSimulate(argc - 1, argv + 1);
 #ifdef LIQCRIT_HAVE_SIMULATOR
     if (command == "study") return liqcrit::app::runStudy(argc - 1, argv + 1);
+    if (command == "validate") return liqcrit::app::runValidate(argc - 1, argv + 1);
 #endif
     std::cerr << "liqcrit: unknown command '" << command
-              << "' (expected analyze, simulate or study)\n";
+              << "' (expected analyze, simulate, study or validate)\n";
     return 2;
   } catch (const liqcrit::InputError& e) {
     std::cerr << "liqcrit: " << e.what() << "\n";

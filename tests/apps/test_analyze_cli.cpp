@@ -192,40 +192,5 @@ TEST(AnalyzeCli, AllMissingFrameIsAnError) {
   expectOneLineError(analyze((d / "m.nc").string(), d), "frame 1");
 }
 
-// scripts/criterion_events.py on a synthetic run: two friction events, the first preceded (within
-// the lag) by a frame whose best surface, not its best plane, reaches sigma_n; the second by
-// nothing.
-TEST(CriterionEventsScript, MatchesFrictionEventsWithCriterionFrames) {
-  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
-  auto d = scratchDir("events");
-  const std::string py =
-      "import json, netCDF4, numpy as np\n"
-      "t = np.arange(1, 101) * 1e-4\n"
-      "mu = np.full(t.size, 0.3); mu[30:32] = 0.005; mu[70] = 0.002\n"
-      "ds = netCDF4.Dataset('run.nc', 'w'); ds.createDimension('time', t.size)\n"
-      "ds.createVariable('time', 'f8', ('time',))[:] = t\n"
-      "ds.createVariable('mu_a', 'f8', ('time',))[:] = mu\n"
-      "ds.close()\n"
-      "frames = []\n"
-      "for k in range(21):\n"
-      "    ft = k * 5e-4\n"
-      "    s = 2.5 if abs(ft - 2.5e-3) < 1e-9 else 1.0\n"
-      "    frames.append({'time': ft, 'sigma_n': 2.0, 'planar': {'best_average': 1.0},\n"
-      "                   'surface': {'best_average': s}})\n"
-      "json.dump({'frames': frames}, open('a.json', 'w'))\n";
-  std::ofstream(d / "make.py") << py;
-  ASSERT_EQ(runShell("/usr/bin/python3 " + (d / "make.py").string(), d).exitCode, 0);
-  auto r =
-      runShell("/usr/bin/python3 " + sourceDir() + "/scripts/criterion_events.py run.nc a.json", d);
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("frames with a plane >= sigma_n: 0, with a surface >= sigma_n: 1"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("mu_a < 0.01: 2 events"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("preceded by a plane >= sigma_n: 0, by a surface: 1"), std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("min mu_a in the 0.001 s after 0.0050"), std::string::npos) << r.out;
-}
-
 }  // namespace
 }  // namespace liqcrit::test

@@ -1,0 +1,123 @@
+// liqcrit validate on a synthetic run with known events and episodes, against the values worked
+// out by hand and against an independent implementation of the definitions in Python (netCDF4
+// only); bad input gives one line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "run_command.hpp"
+
+namespace liqcrit::test {
+namespace {
+
+const std::string kExe = LIQCRIT_EXE;
+
+// 2000 records of 1e-4 s. Events (mu_a < 0.01) at records [300, 302), [700, 701), [1500, 1505).
+// planar liquefied at [295, 297) (explains the first event: it ends 3 records before it, inside
+// the 10-record window) and [1000, 1003) (a false alarm); surface: the same plus [695, 700)
+// (explains the second, lead 5e-4 s); p_max always; p_mean never.
+const char* kMakeRun =
+    "import netCDF4, numpy as np\n"
+    "n = 2000; t = np.arange(1, n + 1) * 1e-4; s = 2.4e6\n"
+    "mu = np.full(n, 0.3); mu[300:302] = 0.005; mu[700] = -0.01; mu[1500:1505] = 0.002\n"
+    "ke = np.full(n, 1.0); ke[1500] = 50.0\n"
+    "def peak(ranges, always=False):\n"
+    "    p = np.full(n, s if always else 0.5 * s)\n"
+    "    for a, b in ranges: p[a:b] = 0.99 * s\n"
+    "    return p\n"
+    "crit = {'p_mean': peak([]), 'p_max': peak([], True),\n"
+    "        'planar': peak([(295, 297), (1000, 1003)]),\n"
+    "        'surface': peak([(295, 297), (1000, 1003), (695, 700)])}\n"
+    "d = netCDF4.Dataset('run.nc', 'w'); d.createDimension('time', None)\n"
+    "d.setncattr('sigma_n', s); d.setncattr('liqcrit_schema', 'run')\n"
+    "for name, v in [('time', t), ('mu_a', mu), ('kinetic_energy', ke)] + \\\n"
+    "        [('criterion_' + c + '_peak', v) for c, v in crit.items()]:\n"
+    "    d.createVariable(name, 'f8', ('time',))[:] = v\n"
+    "d.close()\n";
+
+// The definitions of docs/validation.md, written again without looking at validate.cpp.
+const char* kCheck =
+    "import json, netCDF4, numpy as np\n"
+    "d = netCDF4.Dataset('run.nc'); v = json.load(open('v.json'))\n"
+    "mu = d['mu_a'][:]; s = d.getncattr('sigma_n'); n = len(mu); dt = 1e-4; w = 10\n"
+    "def runs(on):\n"
+    "    out = []; k = 0\n"
+    "    while k < n:\n"
+    "        if on[k]:\n"
+    "            b = k\n"
+    "            while k < n and on[k]: k += 1\n"
+    "            out.append((b, k))\n"
+    "        else: k += 1\n"
+    "    return out\n"
+    "events = runs(mu < 0.01)\n"
+    "assert len(events) == 3 and len(v['events']) == 3\n"
+    "got = {c['name']: c for c in v['criteria']}\n"
+    "for c in ['p_mean', 'p_max', 'planar', 'surface']:\n"
+    "    on = s - d['criterion_' + c + '_peak'][:] <= 0.04 * s\n"
+    "    eps = runs(on)\n"
+    "    expl = [any(a <= e0 < b + w for a, b in eps) for e0, _ in events]\n"
+    "    true = [any(a <= e0 < b + w for e0, _ in events) for a, b in eps]\n"
+    "    cover = np.zeros(n, bool)\n"
+    "    for a, b in eps: cover[a:min(n, b + w)] = True\n"
+    "    recall = sum(expl) / 3; base = cover.mean()\n"
+    "    g = got[c]\n"
+    "    assert g['episodes'] == len(eps), (c, g['episodes'], len(eps))\n"
+    "    assert abs(g['recall']['value'] - recall) < 1e-12, (c, g['recall'], recall)\n"
+    "    if eps:\n"
+    "        assert abs(g['precision']['value'] - sum(true) / len(eps)) < 1e-12, c\n"
+    "        assert abs(g['false_alarms_per_second']['value'] - (len(eps) - sum(true)) / (n * dt)) "
+    "< 1e-9, c\n"
+    "        assert abs(g['base_rate'] - base) < 1e-12, (c, g['base_rate'], base)\n"
+    "        assert abs(g['lift']['value'] - recall / base) < 1e-9, c\n"
+    "        assert g['recall']['lo'] <= recall <= g['recall']['hi'], c\n"
+    "print('by hand:', got['planar']['recall']['value'], got['surface']['recall']['value'],\n"
+    "      got['planar']['precision']['value'], got['surface']['median_lead'],\n"
+    "      [e['inertial'] for e in v['events']])\n";
+
+TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-synthetic");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", dir).exitCode, 0);
+  const CommandResult r = runShell(kExe + " validate run.nc --json v.json --out v.nc", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ofstream(dir / "check.py") << kCheck;
+  const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
+  ASSERT_EQ(py.exitCode, 0) << py.out << py.err;
+  // Planar explains 1 of 3, surface 2 of 3; planar precision 1/2; the surface's leads are both
+  // 5e-4 s (episodes starting at 295 and 695 before onsets at 300 and 700); the third event is
+  // inertial (kinetic energy 50x the median).
+  EXPECT_NE(py.out.find("by hand: 0.3333333333333333 0.6666666666666666 0.5 0.0005 "
+                        "[False, False, True]"),
+            std::string::npos)
+      << py.out;
+  // The null model (episodes shifted in time) explains less than the aligned surface.
+  const CommandResult nc = runShell(
+      "/usr/bin/python3 -c \"import netCDF4; d = netCDF4.Dataset('v.nc'); "
+      "print(float(d['skill'][3]) > 0.3, float(d['null_recall'][3]) < 0.3)\"",
+      dir);
+  EXPECT_EQ(nc.out, "True True\n") << nc.err;
+}
+
+TEST(Validate, BadInputGivesOneLine) {
+  const auto dir = scratchDir("validate-bad");
+  expectOneLineError(runShell(kExe + " validate", dir), "no run files");
+  expectOneLineError(runShell(kExe + " validate nope.nc", dir), "nope.nc");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  if (havePython("netCDF4, numpy")) {
+    ASSERT_EQ(runShell("/usr/bin/python3 make.py", dir).exitCode, 0);
+    expectOneLineError(runShell(kExe + " validate run.nc --null bogus", dir), "--null bogus");
+    expectOneLineError(runShell(kExe + " validate run.nc --mu-threshold 2", dir), "--mu-threshold");
+    // A run without in-run criteria (a dry run, or one of an older liqcrit).
+    ASSERT_EQ(runShell("/usr/bin/python3 -c \"import netCDF4; d = netCDF4.Dataset('run.nc', 'a'); "
+                       "d.renameVariable('criterion_planar_peak', 'x'); d.close()\"",
+                       dir)
+                  .exitCode,
+              0);
+    expectOneLineError(runShell(kExe + " validate run.nc", dir), "criterion_planar_peak");
+  }
+}
+
+}  // namespace
+}  // namespace liqcrit::test
