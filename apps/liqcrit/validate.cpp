@@ -14,8 +14,12 @@
 // seconds of every run (resampled with replacement, --boot replicates). Null model
 // --null time-shift: each run's episode series shifted circularly by a random offset (at least
 // --block) against its events, --null-draws times; skill = recall - the null's mean recall.
-// Per event: the kinetic energy at onset over the run's median, flagged inertial above
-// --inertial-ratio (default 10).
+// Per event: the largest kinetic energy in the window before the onset over the run's median,
+// flagged inertial above --inertial-ratio (default 10).
+// --shuffle-rows M: on every pressure frame, the best surface of the map against the best
+// surface of M maps with each row shifted circularly at random (the null of the search's
+// freedom: row means, hence the best plane, are unchanged, while the vertical structure that a
+// connected surface could follow is destroyed).
 #include <netcdf.h>
 
 #include <algorithm>
@@ -35,10 +39,13 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "json_writer.hpp"
+#include "liqcrit/criteria_core.hpp"
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/frames.hpp"
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/rng.hpp"
+#include "liqcrit/surface.hpp"
 #include "output_file.hpp"
 #include "output_paths.hpp"
 
@@ -258,7 +265,7 @@ int runValidate(int argc, char** argv) {
       "under a null model (docs/validation.md). Options");
   double muThreshold = 0.01, window = 1e-3, block = 0.05, tolerance = kDefaultTolerance;
   double inertialRatio = 10.0;
-  int boot = 1000, nullDraws = 200;
+  int boot = 1000, nullDraws = 200, shuffleRows = 0;
   std::string null = "time-shift", json, out;
   std::uint64_t seed = 1;
   std::vector<std::string> runs;
@@ -276,6 +283,8 @@ int runValidate(int argc, char** argv) {
       "inertial-ratio", po::value(&inertialRatio)->default_value(10.0),
       "flag an event inertial when the kinetic energy at onset exceeds this x the run's median")(
       "seed", po::value(&seed)->default_value(1), "seed of the bootstrap and null draws")(
+      "shuffle-rows", po::value(&shuffleRows)->default_value(0),
+      "also compare every frame's best surface with M row-shuffled maps (0: off)")(
       "json", po::value(&json), "write the scores and events as JSON (FILE or -)")(
       "out,o", po::value(&out), "write the scores and events as CF netCDF")("quiet,q", "no table");
   po::options_description hidden;
@@ -326,7 +335,12 @@ int runValidate(int argc, char** argv) {
       ev.run = r;
       ev.onset = rs[r].t[e.begin];
       ev.duration = static_cast<double>(e.end - e.begin) * rs[r].dt;
-      ev.keRatio = median > 0 ? rs[r].ke[e.begin] / median : kNaN;
+      // The largest kinetic energy in the window before the onset (bursts precede the drops).
+      const std::size_t w = static_cast<std::size_t>(std::llround(window / rs[r].dt));
+      double keMax = rs[r].ke[e.begin];
+      for (std::size_t k = e.begin > w ? e.begin - w : 0; k <= e.begin; ++k)
+        keMax = std::max(keMax, rs[r].ke[k]);
+      ev.keRatio = median > 0 ? keMax / median : kNaN;
       ev.inertial = ev.keRatio > inertialRatio;
       ev.explained.assign(kCriteria.size(), 0);
       ev.lead.assign(kCriteria.size(), kNaN);
@@ -417,6 +431,51 @@ int runValidate(int argc, char** argv) {
   std::size_t inertial = 0;
   for (const EventInfo& e : info) inertial += e.inertial;
 
+  // Row-shuffle null on the frames.
+  struct FrameNull {
+    double frames = 0, realExcess = 0, nullExcess = 0, realLiquefied = 0, nullLiquefied = 0,
+           planeLiquefied = 0;
+  } fn;
+  if (shuffleRows > 0) {
+    if (shuffleRows > 10000) throw InputError("--shuffle-rows: expected 0 to 10000");
+    Rng srng(seed, 0x73687566);  // "shuf"
+    for (const Run& r : rs) {
+      io::ReadOptions ro;
+      ro.variable = "pore_pressure";
+      std::unique_ptr<io::FrameSource> src = io::openFrames(r.path, ro);
+      const Grid& g = src->grid();
+      if (g.rank() != 2) throw InputError("run " + r.path + ": pore_pressure is not 2D");
+      std::unique_ptr<Criterion> planar = makePlanarCriterion();
+      std::unique_ptr<Criterion> surface = makeSurfaceCriterion2D(SurfaceOptions{}, false);
+      const CriterionContext ctx{r.sigmaN, tolerance};
+      std::vector<double> shuffled;
+      for (std::size_t f = 1; f < src->frameCount(); ++f) {  // frame 0: the prepared packing
+        const Frame fr = src->read(f);
+        const double p = planar->evaluate(fr.view(g), ctx).best;
+        const double s = surface->evaluate(fr.view(g), ctx).best;
+        double nullS = 0, nullL = 0;
+        const std::size_t nz = g.nz(), nx = g.nx();
+        shuffled.resize(fr.values.size());
+        for (int m = 0; m < shuffleRows; ++m) {
+          for (std::size_t k = 0; k < nz; ++k) {
+            const std::size_t shift = srng.below(nx);
+            for (std::size_t i = 0; i < nx; ++i)
+              shuffled[k * nx + (i + shift) % nx] = fr.values[k * nx + i];
+          }
+          const double ns = surface->evaluate(FieldView{&g, shuffled.data()}, ctx).best;
+          nullS += ns;
+          nullL += r.sigmaN - ns <= tolerance * r.sigmaN;
+        }
+        fn.frames += 1;
+        fn.realExcess += (s - p) / r.sigmaN;
+        fn.nullExcess += (nullS / shuffleRows - p) / r.sigmaN;
+        fn.realLiquefied += r.sigmaN - s <= tolerance * r.sigmaN;
+        fn.nullLiquefied += nullL / shuffleRows;
+        fn.planeLiquefied += r.sigmaN - p <= tolerance * r.sigmaN;
+      }
+    }
+  }
+
   if (!quiet) {
     std::printf(
         "%zu runs, %.4g s of shear, %zu events (mu_a < %g), %zu inertial (KE > %g x "
@@ -432,6 +491,14 @@ int runValidate(int argc, char** argv) {
                   r.episodes, band(r.recall).c_str(), band(r.precision).c_str(),
                   band(r.falseAlarms).c_str(), fmt(r.baseRate).c_str(), fmt(r.medianLead).c_str(),
                   band(r.lift).c_str(), band(r.nullRecall).c_str(), fmt(r.skill).c_str());
+    if (fn.frames > 0)
+      std::printf(
+          "frames: %.0f; best surface over the best plane (mean, / sigma_n): real %.4g, "
+          "row-shuffled %.4g (%d shuffles a frame); frames liquefied: plane %.4g, "
+          "surface %.4g, row-shuffled surface %.4g\n",
+          fn.frames, fn.realExcess / fn.frames, fn.nullExcess / fn.frames, shuffleRows,
+          fn.planeLiquefied / fn.frames, fn.realLiquefied / fn.frames,
+          fn.nullLiquefied / fn.frames);
   }
   if (!json.empty()) {
     std::optional<OutputFile> file;
@@ -476,6 +543,17 @@ int runValidate(int argc, char** argv) {
       js.endObject();
     }
     js.endArray();
+    if (fn.frames > 0) {
+      js.key("shuffle_rows").beginObject();
+      js.key("frames").value(fn.frames);
+      js.key("shuffles_per_frame").value(shuffleRows);
+      js.key("surface_excess_real").value(fn.realExcess / fn.frames);
+      js.key("surface_excess_shuffled").value(fn.nullExcess / fn.frames);
+      js.key("plane_liquefied_share").value(fn.planeLiquefied / fn.frames);
+      js.key("surface_liquefied_share").value(fn.realLiquefied / fn.frames);
+      js.key("shuffled_surface_liquefied_share").value(fn.nullLiquefied / fn.frames);
+      js.endObject();
+    }
     js.key("events").beginArray();
     for (const EventInfo& e : info) {
       js.beginObject();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "run_command.hpp"
@@ -98,6 +99,57 @@ TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
       "print(float(d['skill'][3]) > 0.3, float(d['null_recall'][3]) < 0.3)\"",
       dir);
   EXPECT_EQ(nc.out, "True True\n") << nc.err;
+}
+
+// The row-shuffle null on maps: rows that are constant along x are unchanged by any shift, so
+// the shuffled surfaces equal the real ones; a high band along a diagonal (which a connected
+// surface of slope 1 can follow, but no plane) is broken up by the shifts.
+TEST(Validate, RowShuffleNullKeepsConstantRowsAndBreaksADiagonalBand) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-shuffle");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  std::ofstream(dir / "maps.py")
+      << "import sys, netCDF4, numpy as np\n"
+         "d = netCDF4.Dataset('run.nc', 'a'); nz, nx = 6, 6; s = 2.4e6\n"
+         "d.createDimension('frame', None); d.createDimension('z', nz); d.createDimension('x', "
+         "nx)\n"
+         "x = d.createVariable('x', 'f8', ('x',)); x[:] = (np.arange(nx) + 0.5) * 1e-3\n"
+         "x.axis = 'X'\n"
+         "z = d.createVariable('z', 'f8', ('z',)); z[:] = (np.arange(nz) + 0.5) * 1e-3\n"
+         "z.axis = 'Z'; z.positive = 'up'\n"
+         "d.createVariable('frame_time', 'f8', ('frame',))[:] = [0.0, 0.1, 0.2]\n"
+         "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', 'x')); p.units = 'Pa'\n"
+         "m = np.zeros((3, nz, nx))\n"
+         "if sys.argv[1] == 'rows':\n"
+         "    m[:] = (np.arange(nz) * 0.1 * s)[None, :, None]\n"
+         "else:\n"
+         "    for i in range(nx): m[:, i, i] = 2.0 * s\n"
+         "p[:] = m; d.close()\n";
+  for (const char* kind : {"rows", "diagonal"}) {
+    ASSERT_EQ(
+        runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py " + std::string(kind), dir)
+            .exitCode,
+        0);
+    const CommandResult r =
+        runShell(kExe + " validate run.nc --shuffle-rows 10 --json v.json -q", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const CommandResult py = runShell(
+        "/usr/bin/python3 -c \"import json; s = json.load(open('v.json'))['shuffle_rows']; "
+        "print(s['frames'], s['surface_excess_real'] - s['surface_excess_shuffled'])\"",
+        dir);
+    ASSERT_EQ(py.exitCode, 0) << py.err;
+    std::istringstream is(py.out);
+    double frames = 0, gap = 0;
+    is >> frames >> gap;
+    EXPECT_EQ(frames, 2.0) << py.out;  // frames 1 and 2 (frame 0 is the prepared packing)
+    if (std::string(kind) == "rows") {
+      EXPECT_EQ(gap, 0.0) << py.out;
+    } else {
+      // The real surface follows the band (2 sigma_n); on shuffled rows it still meets some of
+      // the high cells by chance (measured gap 0.4 sigma_n).
+      EXPECT_GT(gap, 0.2) << py.out;
+    }
+  }
 }
 
 TEST(Validate, BadInputGivesOneLine) {
