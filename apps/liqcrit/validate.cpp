@@ -3,7 +3,8 @@
 //
 // Per run, from the time series (records every output.series_interval):
 //   events    maximal intervals of records with mu_a < --mu-threshold; onset = first record
-//   episodes  per criterion, maximal intervals where criterion_<c>_peak >= (1 - tol) sigma_n
+//   episodes  per criterion, maximal intervals where its peak series (p_mean_peak, p_max_peak,
+//             planar_best_peak, surface_best_peak) >= (1 - tol) sigma_n
 //             (the peak: the maximum over the in-run evaluations since the previous record)
 //   explained an event whose onset t has an episode overlapping [t - window, t]; its lead time
 //             is t - the start of the latest such episode
@@ -56,6 +57,10 @@ namespace {
 namespace po = boost::program_options;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::vector<std::string> kCriteria = {"p_mean", "p_max", "planar", "surface"};
+// Their peak series in the run file (the maximum of the in-run evaluations since the previous
+// record).
+const std::vector<std::string> kPeaks = {"p_mean_peak", "p_max_peak", "planar_best_peak",
+                                         "surface_best_peak"};
 
 struct Interval {
   std::size_t begin = 0, end = 0;  // records [begin, end)
@@ -74,7 +79,7 @@ std::vector<double> readVar(int ncid, const std::string& path, const std::string
   if (nc_inq_varid(ncid, name.c_str(), &id) != NC_NOERR) {
     if (required)
       throw InputError("run " + path + ": no variable " + name +
-                       (name.rfind("criterion_", 0) == 0
+                       (name.size() > 5 && name.compare(name.size() - 5, 5, "_peak") == 0
                             ? " (a run without in-run criteria: simulate it with a fluid and a "
                               "run file)"
                             : ""));
@@ -104,12 +109,11 @@ Run readRun(const std::string& path, double tolerance) {
     r.ke = readVar(ncid, path, "kinetic_energy", false);
     if (nc_get_att_double(ncid, NC_GLOBAL, "sigma_n", &r.sigmaN) != NC_NOERR || !(r.sigmaN > 0))
       throw InputError("run " + path + ": no positive sigma_n attribute");
-    for (const std::string& c : kCriteria) {
-      const std::vector<double> peak = readVar(ncid, path, "criterion_" + c + "_peak", true);
+    for (const std::string& c : kPeaks) {
+      const std::vector<double> peak = readVar(ncid, path, c, true);
       if (peak.size() != r.t.size())
-        throw InputError("run " + path + ": criterion_" + c + "_peak has " +
-                         std::to_string(peak.size()) + " records, time has " +
-                         std::to_string(r.t.size()));
+        throw InputError("run " + path + ": " + c + " has " + std::to_string(peak.size()) +
+                         " records, time has " + std::to_string(r.t.size()));
       std::vector<char> l(peak.size());
       for (std::size_t k = 0; k < peak.size(); ++k)
         l[k] = std::isfinite(peak[k]) && r.sigmaN - peak[k] <= tolerance * r.sigmaN;
@@ -259,7 +263,7 @@ std::string band(const Band& b) {
 int runValidate(int argc, char** argv) {
   po::options_description opts(
       "usage: liqcrit validate RUN.nc... [--mu-threshold 0.01] [--window T] [--null time-shift]\n\n"
-      "Scores the criteria computed inside simulator runs (criterion_*_peak) against the friction\n"
+      "Scores the criteria computed inside simulator runs (*_peak series) against the friction\n"
       "drops (intervals of mu_a below the threshold): recall, precision, false alarms per second,\n"
       "lead times, lift over the base rate, 95% block-bootstrap intervals, and the same scores\n"
       "under a null model (docs/validation.md). Options");

@@ -1,5 +1,5 @@
-// The criteria inside the simulator: at every frame time the run file's criterion_* values equal
-// what `liqcrit analyze` finds on that frame, and the peaks are never below the record values
+// The criteria inside the simulator: at every frame time the run file's in-run criterion series
+// equal what `liqcrit analyze` finds on that frame, and the peaks are never below the record values
 // (they are maxima over the evaluations since the previous record, the record's own included).
 #include <gtest/gtest.h>
 
@@ -36,13 +36,16 @@ TEST(InRunCriteria, EqualAnalyzeAtFrameTimesAndPeaksBoundThem) {
          "    k = np.nonzero(t == ft[f['index']])[0]\n"
          "    if len(k) == 0: continue\n"
          "    k = k[0]; matched += 1\n"
-         "    for c in ['p_mean', 'p_max', 'planar', 'surface']:\n"
-         "        v = float(r['criterion_' + c][k]); w = f[c]['best_average']\n"
+         "    for c, n in [('p_mean', 'p_mean'), ('p_max', 'p_max'), ('planar', 'planar_best'),\n"
+         "                 ('surface', 'surface_best')]:\n"
+         "        v = float(r[n][k]); w = f[c]['best_average']\n"
          "        assert abs(v - w) <= 1e-9 * max(1.0, abs(w)), (c, k, v, w)\n"
-         "for c in ['p_mean', 'p_max', 'planar', 'surface']:\n"
-         "    assert np.all(r['criterion_' + c + '_peak'][:] >= r['criterion_' + c][:]), c\n"
-         "assert np.any(r['criterion_planar_peak'][:] > r['criterion_planar'][:])\n"
-         "assert np.all(r['criterion_surface'][:] >= r['criterion_planar'][:] - 1e-6)\n"
+         "for n in ['planar_best', 'surface_best']:\n"
+         "    assert np.all(r[n + '_peak'][:] >= r[n][:]), n\n"
+         "for n in ['p_mean', 'p_max']:\n"
+         "    assert np.all(r[n + '_peak'][:] >= r[n][:] - 1e-9 * np.abs(r[n][:])), n\n"
+         "assert np.any(r['planar_best_peak'][:] > r['planar_best'][:])\n"
+         "assert np.all(r['surface_best'][:] >= r['planar_best'][:] - 1e-6)\n"
          "print('matched', matched)\n";
   const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
   EXPECT_EQ(py.exitCode, 0) << py.out << py.err;

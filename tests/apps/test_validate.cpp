@@ -30,10 +30,12 @@ const char* kMakeRun =
     "crit = {'p_mean': peak([]), 'p_max': peak([], True),\n"
     "        'planar': peak([(295, 297), (1000, 1003)]),\n"
     "        'surface': peak([(295, 297), (1000, 1003), (695, 700)])}\n"
+    "names = {'p_mean': 'p_mean', 'p_max': 'p_max', 'planar': 'planar_best',\n"
+    "         'surface': 'surface_best'}\n"
     "d = netCDF4.Dataset('run.nc', 'w'); d.createDimension('time', None)\n"
     "d.setncattr('sigma_n', s); d.setncattr('liqcrit_schema', 'run')\n"
     "for name, v in [('time', t), ('mu_a', mu), ('kinetic_energy', ke)] + \\\n"
-    "        [('criterion_' + c + '_peak', v) for c, v in crit.items()]:\n"
+    "        [(names[c] + '_peak', v) for c, v in crit.items()]:\n"
     "    d.createVariable(name, 'f8', ('time',))[:] = v\n"
     "d.close()\n";
 
@@ -55,7 +57,8 @@ const char* kCheck =
     "assert len(events) == 3 and len(v['events']) == 3\n"
     "got = {c['name']: c for c in v['criteria']}\n"
     "for c in ['p_mean', 'p_max', 'planar', 'surface']:\n"
-    "    on = s - d['criterion_' + c + '_peak'][:] <= 0.04 * s\n"
+    "    n_ = {'planar': 'planar_best', 'surface': 'surface_best'}.get(c, c)\n"
+    "    on = s - d[n_ + '_peak'][:] <= 0.04 * s\n"
     "    eps = runs(on)\n"
     "    expl = [any(a <= e0 < b + w for a, b in eps) for e0, _ in events]\n"
     "    true = [any(a <= e0 < b + w for e0, _ in events) for a, b in eps]\n"
@@ -163,11 +166,11 @@ TEST(Validate, BadInputGivesOneLine) {
     expectOneLineError(runShell(kExe + " validate run.nc --mu-threshold 2", dir), "--mu-threshold");
     // A run without in-run criteria (a dry run, or one of an older liqcrit).
     ASSERT_EQ(runShell("/usr/bin/python3 -c \"import netCDF4; d = netCDF4.Dataset('run.nc', 'a'); "
-                       "d.renameVariable('criterion_planar_peak', 'x'); d.close()\"",
+                       "d.renameVariable('planar_best_peak', 'x'); d.close()\"",
                        dir)
                   .exitCode,
               0);
-    expectOneLineError(runShell(kExe + " validate run.nc", dir), "criterion_planar_peak");
+    expectOneLineError(runShell(kExe + " validate run.nc", dir), "planar_best_peak");
   }
 }
 

@@ -404,13 +404,15 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
   criteria_ = std::make_unique<InRunCriteria>(static_cast<std::size_t>(g0.nz),
                                               static_cast<std::size_t>(g0.nx), g0.dz(), g0.dx(),
                                               criterionSlope_);
-  for (const char* name : InRunCriteria::kNames) {
-    const std::string n = name;
-    w.addVariable(var("criterion_" + n, {"time"}, "Pa",
-                      "best " + n + " of the pressure map at the record (liqcrit criterion)"));
+  for (std::size_t c = 0; c < InRunCriteria::kCount; ++c) {
+    const std::string n = InRunCriteria::kSeries[c];
+    if (c >= 2)
+      w.addVariable(var(n, {"time"}, "Pa",
+                        std::string("best ") + InRunCriteria::kNames[c] +
+                            " average of the pressure map at the record (liqcrit criterion)"));
     w.addVariable(
-        var("criterion_" + n + "_peak", {"time"}, "Pa",
-            "maximum of criterion_" + n + " over the evaluations since the previous record"));
+        var(n + "_peak", {"time"}, "Pa",
+            "maximum of " + n + " over the in-run evaluations since the previous record"));
   }
   w.setAttribute("criterion_interval", static_cast<long long>(criterionInterval_));
   w.setAttribute("criterion_slope", static_cast<long long>(criterionSlope_));
@@ -418,9 +420,9 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
     s->model().pressureMap(s->criterionMap_);
     const auto now = s->criteria_->evaluate(s->criterionMap_, s->sigmaN_);
     for (std::size_t c = 0; c < now.size(); ++c) {
-      const std::string n = InRunCriteria::kNames[c];
-      wr.writeRecord("criterion_" + n, k, {{now[c]}});
-      wr.writeRecord("criterion_" + n + "_peak", k, {{std::max(now[c], s->peak_[c])}});
+      const std::string n = InRunCriteria::kSeries[c];
+      if (c >= 2) wr.writeRecord(n, k, {{now[c]}});
+      wr.writeRecord(n + "_peak", k, {{std::max(now[c], s->peak_[c])}});
     }
     s->peak_ = lowestPeaks();
   });

@@ -19,6 +19,10 @@ class InRunCriteria {
   static constexpr std::size_t kCount = 4;
   static constexpr std::array<const char*, kCount> kNames = {"p_mean", "p_max", "planar",
                                                              "surface"};
+  // Their names in the run file's series: the value at each record (p_mean and p_max are the
+  // fluid's own series), and NAME_peak, the maximum since the previous record.
+  static constexpr std::array<const char*, kCount> kSeries = {"p_mean", "p_max", "planar_best",
+                                                              "surface_best"};
 
   InRunCriteria(std::size_t nz, std::size_t nx, double dz, double dx, int slope);
   // The four best values (Pa) of `map`.
