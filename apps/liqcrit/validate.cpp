@@ -17,10 +17,10 @@
 // --block) against its events, --null-draws times; skill = recall - the null's mean recall.
 // Per event: the largest kinetic energy in the window before the onset over the run's median,
 // flagged inertial above --inertial-ratio (default 10).
-// --shuffle-rows M: on every pressure frame, the best surface of the map against the best
-// surface of M maps with each row shifted circularly at random (the null of the search's
-// freedom: row means, hence the best plane, are unchanged, while the vertical structure that a
-// connected surface could follow is destroyed).
+// --null shuffle-rows: on every pressure frame, the best surface of the map against the best
+// surface of --shuffle-draws maps with each row shifted circularly at random (the null of the
+// search's freedom: row means, hence the best plane, are unchanged, while the vertical structure
+// that a connected surface could follow is destroyed).
 #include <netcdf.h>
 
 #include <algorithm>
@@ -269,7 +269,7 @@ int runValidate(int argc, char** argv) {
       "under a null model (docs/validation.md). Options");
   double muThreshold = 0.01, window = 1e-3, block = 0.05, tolerance = kDefaultTolerance;
   double inertialRatio = 10.0;
-  int boot = 1000, nullDraws = 200, shuffleRows = 0;
+  int boot = 1000, nullDraws = 200, shuffleDraws = 20, shuffleRows = 0;
   std::string null = "time-shift", json, out;
   std::uint64_t seed = 1;
   std::vector<std::string> runs;
@@ -279,7 +279,9 @@ int runValidate(int argc, char** argv) {
       "s: an episode explains an event when it overlaps this window "
       "before the onset")("tolerance", po::value(&tolerance)->default_value(kDefaultTolerance),
                           "liquefied: sigma_n - best <= tolerance * sigma_n (as analyze)")(
-      "null", po::value(&null)->default_value("time-shift"), "null model: time-shift or none")(
+      "null", po::value(&null)->default_value("time-shift"),
+      "null models, a comma list: time-shift (episodes against shifted events), shuffle-rows "
+      "(every frame's best surface against row-shuffled maps), none")(
       "null-draws", po::value(&nullDraws)->default_value(200), "draws of the null model")(
       "block", po::value(&block)->default_value(0.05),
       "s: bootstrap block length (and the null's smallest shift)")(
@@ -287,8 +289,8 @@ int runValidate(int argc, char** argv) {
       "inertial-ratio", po::value(&inertialRatio)->default_value(10.0),
       "flag an event inertial when the kinetic energy at onset exceeds this x the run's median")(
       "seed", po::value(&seed)->default_value(1), "seed of the bootstrap and null draws")(
-      "shuffle-rows", po::value(&shuffleRows)->default_value(0),
-      "also compare every frame's best surface with M row-shuffled maps (0: off)")(
+      "shuffle-draws", po::value(&shuffleDraws)->default_value(20),
+      "row-shuffled maps per frame (--null shuffle-rows)")(
       "json", po::value(&json), "write the scores and events as JSON (FILE or -)")(
       "out,o", po::value(&out), "write the scores and events as CF netCDF")("quiet,q", "no table");
   po::options_description hidden;
@@ -315,8 +317,21 @@ int runValidate(int argc, char** argv) {
   if (!(tolerance >= 0 && tolerance < 1)) throw InputError("--tolerance: must be in [0, 1)");
   if (boot < 10 || boot > 1000000) throw InputError("--boot: expected 10 to 1000000");
   if (nullDraws < 1 || nullDraws > 100000) throw InputError("--null-draws: expected 1 to 100000");
-  if (null != "time-shift" && null != "none")
-    throw InputError("--null " + null + ": expected time-shift or none");
+  bool timeShift = false;
+  {
+    std::stringstream ss(null);
+    for (std::string m; std::getline(ss, m, ',');) {
+      if (m == "time-shift") {
+        timeShift = true;
+      } else if (m == "shuffle-rows") {
+        shuffleRows = shuffleDraws;
+      } else if (m != "none") {
+        throw InputError("--null " + null + ": expected time-shift, shuffle-rows or none");
+      }
+    }
+  }
+  if (shuffleDraws < 1 || shuffleDraws > 10000)
+    throw InputError("--shuffle-draws: expected 1 to 10000");
   if (!out.empty()) checkOutputPath("--out", out);
   if (!json.empty()) checkOutputPath("--json", json);
   const bool quiet = vm.count("quiet") > 0 || json == "-";
@@ -400,7 +415,7 @@ int runValidate(int argc, char** argv) {
     res.falseAlarms = bandOf(s.falseAlarmsPerSecond, fa);
     res.lift = bandOf(s.lift, lift);
     // Null: the episode series shifted circularly against the events.
-    if (null == "time-shift") {
+    if (timeShift) {
       std::vector<double> nr, nl;
       for (int d = 0; d < nullDraws; ++d) {
         Counts sum;
@@ -441,7 +456,6 @@ int runValidate(int argc, char** argv) {
            planeLiquefied = 0;
   } fn;
   if (shuffleRows > 0) {
-    if (shuffleRows > 10000) throw InputError("--shuffle-rows: expected 0 to 10000");
     Rng srng(seed, 0x73687566);  // "shuf"
     for (const Run& r : rs) {
       io::ReadOptions ro;

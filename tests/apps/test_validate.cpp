@@ -133,8 +133,8 @@ TEST(Validate, RowShuffleNullKeepsConstantRowsAndBreaksADiagonalBand) {
         runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py " + std::string(kind), dir)
             .exitCode,
         0);
-    const CommandResult r =
-        runShell(kExe + " validate run.nc --shuffle-rows 10 --json v.json -q", dir);
+    const CommandResult r = runShell(
+        kExe + " validate run.nc --null shuffle-rows --shuffle-draws 10 --json v.json -q", dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const CommandResult py = runShell(
         "/usr/bin/python3 -c \"import json; s = json.load(open('v.json'))['shuffle_rows']; "
