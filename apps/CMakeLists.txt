@@ -2,7 +2,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 file(GLOB LIQCRIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/liqcrit/*.cpp)
 if(NOT TARGET liqcrit_sim)
   # Built without the simulator (-DLIQCRIT_BUILD_SIMULATOR=OFF): `simulate` says so.
-  list(FILTER LIQCRIT_APP_SOURCES EXCLUDE REGEX "/(simulate|study|study_file|study_results|validate)\\.cpp$")
+  list(FILTER LIQCRIT_APP_SOURCES EXCLUDE REGEX "/(simulate|study|study_file|study_results|validate|validation_figure)\\.cpp$")
   list(APPEND LIQCRIT_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/without_simulator/simulate.cpp)
 endif()
 add_executable(liqcrit ${LIQCRIT_APP_SOURCES})

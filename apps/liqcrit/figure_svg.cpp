@@ -13,6 +13,55 @@
 
 namespace liqcrit::app {
 
+namespace svg {
+
+// "Nice" tick positions covering [lo, hi] (about n ticks).
+std::vector<double> niceTicks(double lo, double hi, int n) {
+  if (!(hi > lo)) return {lo};
+  const double raw = (hi - lo) / n;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  }
+  std::vector<double> t;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+    t.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  return t;
+}
+
+std::string num(double v, int precision) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << v;
+  return os.str();
+}
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&')
+      o += "&amp;";
+    else if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
+  }
+  return o;
+}
+
+}  // namespace svg
+
+using svg::escape;
+using svg::niceTicks;
+using svg::num;
+
 namespace {
 
 // Viridis, sampled at 9 points (perceptually uniform, readable in grey and by most colour-blind
@@ -40,46 +89,6 @@ std::string colour(double t) {
   return buf;
 }
 
-// "Nice" tick positions covering [lo, hi] (about n ticks).
-std::vector<double> niceTicks(double lo, double hi, int n = 5) {
-  if (!(hi > lo)) return {lo};
-  const double raw = (hi - lo) / n;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (m * mag >= raw) {
-      step = m * mag;
-      break;
-    }
-  }
-  std::vector<double> t;
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
-    t.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
-  return t;
-}
-
-std::string num(double v, int precision = 4) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << v;
-  return os.str();
-}
-
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&')
-      o += "&amp;";
-    else if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
 
 // What the figure draws, taken from the frame's criterion records.
 struct Scene {

@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "frame_report.hpp"
 #include "liqcrit/field.hpp"
@@ -18,6 +19,13 @@ struct FigureInput {
   std::string source;    // file name, for the title
   std::string variable;  // variable name, for the title
 };
+
+// Helpers shared by the SVG figures.
+namespace svg {
+std::vector<double> niceTicks(double lo, double hi, int n = 5);  // "nice" ticks over [lo, hi]
+std::string num(double v, int precision = 4);
+std::string escape(const std::string& s);  // for XML text and attributes
+}  // namespace svg
 
 // Writes the SVG document to `out` (the caller checks the stream).
 void writeFigureSvg(std::ostream& out, const FigureInput& in);

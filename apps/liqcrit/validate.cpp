@@ -39,7 +39,10 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "figure_svg.hpp"
+#include "frame_report.hpp"
 #include "json_writer.hpp"
+#include "liqcrit/criteria.hpp"
 #include "liqcrit/criteria_core.hpp"
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/error.hpp"
@@ -49,6 +52,7 @@
 #include "liqcrit/surface.hpp"
 #include "output_file.hpp"
 #include "output_paths.hpp"
+#include "validation_figure.hpp"
 
 namespace liqcrit::app {
 
@@ -68,7 +72,7 @@ struct Interval {
 
 struct Run {
   std::string path;
-  std::vector<double> t, mu, ke;
+  std::vector<double> t, mu, ke, pMean, pMax;
   double sigmaN = 0.0, dt = 0.0;             // series interval (s)
   std::vector<std::vector<char>> liquefied;  // per criterion, per record
 };
@@ -107,6 +111,8 @@ Run readRun(const std::string& path, double tolerance) {
     r.t = readVar(ncid, path, "time", true);
     r.mu = readVar(ncid, path, "mu_a", true);
     r.ke = readVar(ncid, path, "kinetic_energy", false);
+    r.pMean = readVar(ncid, path, "p_mean", false);
+    r.pMax = readVar(ncid, path, "p_max", false);
     if (nc_get_att_double(ncid, NC_GLOBAL, "sigma_n", &r.sigmaN) != NC_NOERR || !(r.sigmaN > 0))
       throw InputError("run " + path + ": no positive sigma_n attribute");
     for (const std::string& c : kPeaks) {
@@ -254,6 +260,12 @@ std::string fmt(double v, int digits = 3) {
   return b;
 }
 
+std::string fmtPlain(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 std::string band(const Band& b) {
   return fmt(b.value) + " [" + fmt(b.lo) + ", " + fmt(b.hi) + "]";
 }
@@ -270,7 +282,9 @@ int runValidate(int argc, char** argv) {
   double muThreshold = 0.01, window = 1e-3, block = 0.05, tolerance = kDefaultTolerance;
   double inertialRatio = 10.0;
   int boot = 1000, nullDraws = 200, shuffleDraws = 20, shuffleRows = 0;
-  std::string null = "time-shift", json, out;
+  std::string null = "time-shift", json, out, figure;
+  std::size_t figureRun = 0;
+  long figureEvent = -1;
   std::uint64_t seed = 1;
   std::vector<std::string> runs;
   opts.add_options()("help,h", "this help")(
@@ -292,7 +306,14 @@ int runValidate(int argc, char** argv) {
       "shuffle-draws", po::value(&shuffleDraws)->default_value(20),
       "row-shuffled maps per frame (--null shuffle-rows)")(
       "json", po::value(&json), "write the scores and events as JSON (FILE or -)")(
-      "out,o", po::value(&out), "write the scores and events as CF netCDF")("quiet,q", "no table");
+      "out,o", po::value(&out), "write the scores and events as CF netCDF")(
+      "figure", po::value(&figure),
+      "draw one run's history (mean and max P, liquefied rows, mu_a with the events) and the map "
+      "at an event to FILE.svg")("figure-run", po::value(&figureRun)->default_value(0),
+                                 "the run to draw (its position on the command line, from 0)")(
+      "figure-event", po::value(&figureEvent)->default_value(-1),
+      "the event whose map is drawn (from 0 in that run; default: the first that only a surface "
+      "explains, else the first)")("quiet,q", "no table");
   po::options_description hidden;
   hidden.add_options()("runs", po::value(&runs)->composing());
   po::options_description all;
@@ -333,6 +354,11 @@ int runValidate(int argc, char** argv) {
   if (shuffleDraws < 1 || shuffleDraws > 10000)
     throw InputError("--shuffle-draws: expected 1 to 10000");
   if (!out.empty()) checkOutputPath("--out", out);
+  if (!figure.empty()) checkOutputPath("--figure", figure);
+  if (!figure.empty() && figureRun >= runs.size())
+    throw InputError("--figure-run " + std::to_string(figureRun) + ": there are " +
+                     std::to_string(runs.size()) + " runs (0 to " +
+                     std::to_string(runs.size() - 1) + ")");
   if (!json.empty()) checkOutputPath("--json", json);
   const bool quiet = vm.count("quiet") > 0 || json == "-";
 
@@ -590,6 +616,86 @@ int runValidate(int argc, char** argv) {
     js.endObject();
     *os << "\n";
     if (file) file->commit();
+  }
+  if (!figure.empty()) {
+    const Run& r = rs[figureRun];
+    ValidationFigureData fd;
+    fd.title = r.path + ": validation (tolerance " + fmtPlain(tolerance) + ", window " +
+               fmtPlain(window) + " s)";
+    fd.sigmaN = r.sigmaN;
+    fd.t = r.t;
+    fd.mu = r.mu;
+    fd.pMean = r.pMean;
+    fd.pMax = r.pMax;
+    fd.surfaceLiquefied = r.liquefied[3];
+    fd.muThreshold = muThreshold;
+    std::vector<const EventInfo*> mine;
+    for (const EventInfo& e : info)
+      if (e.run == figureRun) {
+        mine.push_back(&e);
+        fd.events.push_back({e.onset, e.explained[2] != 0, e.explained[3] != 0});
+      }
+    if (figureEvent >= static_cast<long>(mine.size()))
+      throw InputError("--figure-event " + std::to_string(figureEvent) + ": run " + r.path +
+                       " has " + std::to_string(mine.size()) + " events");
+    long pick = figureEvent;
+    for (std::size_t k = 0; pick < 0 && k < mine.size(); ++k)
+      if (mine[k]->explained[3] && !mine[k]->explained[2]) pick = static_cast<long>(k);
+    if (pick < 0 && !mine.empty()) pick = 0;
+    int probe = -1, pid = -1;
+    bool maps = false;
+    if (nc_open(r.path.c_str(), NC_NOWRITE, &probe) == NC_NOERR) {
+      maps = nc_inq_varid(probe, "pore_pressure", &pid) == NC_NOERR;
+      nc_close(probe);
+    }
+    if (maps) {
+      io::ReadOptions ro;
+      ro.variable = "pore_pressure";
+      std::unique_ptr<io::FrameSource> src = io::openFrames(r.path, ro);
+      const Grid& g = src->grid();
+      const std::size_t nz = g.nz(), nx = g.nx();
+      std::size_t eventFrame = 0;
+      const double onset = pick >= 0 ? mine[static_cast<std::size_t>(pick)]->onset : -1.0;
+      for (std::size_t f = 0; f < src->frameCount(); ++f) {
+        const Frame fr = src->read(f);
+        const double ft = fr.time.value_or(static_cast<double>(f));
+        fd.frameTimes.push_back(ft);
+        std::vector<char> rows(nz);
+        for (std::size_t k = 0; k < nz; ++k) {
+          double sum = 0, n = 0;
+          for (std::size_t i = 0; i < nx; ++i)
+            if (std::isfinite(fr.values[k * nx + i])) sum += fr.values[k * nx + i], n += 1;
+          rows[k] = n > 0 && r.sigmaN - sum / n <= tolerance * r.sigmaN;
+        }
+        fd.rowsLiquefied.push_back(rows);
+        if (ft <= onset + 1e-12) eventFrame = f;
+      }
+      if (pick >= 0) {
+        CriteriaOptions co;
+        std::vector<std::unique_ptr<Criterion>> owned =
+            makeCriteria(selectCriteria("planar,surface", 2), g, co);
+        FrameReport rep;
+        const Frame fr = src->read(eventFrame);
+        rep.index = eventFrame;
+        rep.time = fr.time;
+        rep.sigmaN = r.sigmaN;
+        rep.tolerance = tolerance;
+        for (const auto& c : owned) rep.criteria.push_back(c.get());
+        rep.records = evaluateCriteria(owned, fr.view(g), CriterionContext{r.sigmaN, tolerance});
+        std::ostringstream svgOut;
+        writeFigureSvg(svgOut, FigureInput{&g, fr.view(g), &rep, r.path, "pore_pressure"});
+        fd.eventMap = svgOut.str();
+        const EventInfo& e = *mine[static_cast<std::size_t>(pick)];
+        fd.eventMapCaption = "event " + std::to_string(pick) + " at t = " + fmtPlain(e.onset) +
+                             " s (" + (e.explained[2] ? "a plane explains it" : "planes miss it") +
+                             (e.explained[3] ? ", a surface explains it" : "") + "): frame " +
+                             std::to_string(eventFrame) +
+                             " at t = " + fmtPlain(fr.time.value_or(0.0)) + " s";
+      }
+    }
+    OutputFile file("--figure", figure);
+    writeValidationFigure(file.stream(), fd);
+    file.commit();
   }
   if (!out.empty()) {
     const std::string tmp = out + ".partial";

@@ -155,6 +155,46 @@ TEST(Validate, RowShuffleNullKeepsConstantRowsAndBreaksADiagonalBand) {
   }
 }
 
+// The figure: well-formed SVG with the four time panels, an arrow per event, and the map of the
+// chosen event (the synthetic run with maps: the first event only a surface explains is the
+// second, at 0.07 s; the frame before it is the one at 0.0 s).
+TEST(Validate, FigureHasThePanelsTheEventsAndTheEventMap) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-figure");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  std::ofstream(dir / "maps.py") << "import netCDF4, numpy as np\n"
+                                    "d = netCDF4.Dataset('run.nc', 'a'); nz, nx = 6, 6\n"
+                                    "d.createDimension('frame', None); d.createDimension('z', nz)\n"
+                                    "d.createDimension('x', nx)\n"
+                                    "x = d.createVariable('x', 'f8', ('x',)); x.axis = 'X'\n"
+                                    "x[:] = (np.arange(nx) + 0.5) * 1e-3\n"
+                                    "z = d.createVariable('z', 'f8', ('z',)); z.axis = 'Z'\n"
+                                    "z.positive = 'up'; z[:] = (np.arange(nz) + 0.5) * 1e-3\n"
+                                    "d.createVariable('frame_time', 'f8', ('frame',))[:] = "
+                                    "[0.0, 0.1, 0.2]\n"
+                                    "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', "
+                                    "'x'))\n"
+                                    "p.units = 'Pa'; p[:] = np.full((3, nz, nx), 2.5e6)\n"
+                                    "for v in ['p_mean', 'p_max']:\n"
+                                    "    d.createVariable(v, 'f8', ('time',))[:] = "
+                                    "np.full(len(d['time']), 1e6)\n"
+                                    "d.close()\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py", dir).exitCode, 0);
+  const CommandResult r = runShell(kExe + " validate run.nc --figure f.svg -q", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const CommandResult py = runShell(
+      "/usr/bin/python3 -c \"import xml.etree.ElementTree as E; t = E.parse('f.svg'); "
+      "ns = '{http://www.w3.org/2000/svg}'; ids = {e.get('id') for e in t.iter()}; "
+      "print(sorted(i for i in ids if i and i.startswith('panel-')), "
+      "len(t.find('.//' + ns + \\\"g[@id='events']\\\").findall(ns + 'path')), "
+      "'map-clip' in ids)\"",
+      dir);
+  ASSERT_EQ(py.exitCode, 0) << py.err;
+  EXPECT_EQ(py.out, "['panel-a', 'panel-b', 'panel-c', 'panel-d', 'panel-f'] 3 True\n") << py.out;
+  expectOneLineError(runShell(kExe + " validate run.nc --figure g.svg --figure-run 1", dir),
+                     "--figure-run 1");
+}
+
 TEST(Validate, BadInputGivesOneLine) {
   const auto dir = scratchDir("validate-bad");
   expectOneLineError(runShell(kExe + " validate", dir), "no run files");
