@@ -75,6 +75,7 @@ struct Run {
   std::vector<double> t, mu, ke, pMean, pMax;
   double sigmaN = 0.0, dt = 0.0;             // series interval (s)
   std::vector<std::vector<char>> liquefied;  // per criterion, per record
+  bool dry = false;                          // no fluid: P = 0
 };
 
 std::vector<double> readVar(int ncid, const std::string& path, const std::string& name,
@@ -115,7 +116,14 @@ Run readRun(const std::string& path, double tolerance) {
     r.pMax = readVar(ncid, path, "p_max", false);
     if (nc_get_att_double(ncid, NC_GLOBAL, "sigma_n", &r.sigmaN) != NC_NOERR || !(r.sigmaN > 0))
       throw InputError("run " + path + ": no positive sigma_n attribute");
+    // A run without a fluid (no p_mean series) has P = 0: no criterion is ever met, and its
+    // events count as unexplained (the dry control).
+    r.dry = r.pMean.empty();
     for (const std::string& c : kPeaks) {
+      if (r.dry) {
+        r.liquefied.emplace_back(r.t.size(), 0);
+        continue;
+      }
       const std::vector<double> peak = readVar(ncid, path, c, true);
       if (peak.size() != r.t.size())
         throw InputError("run " + path + ": " + c + " has " + std::to_string(peak.size()) +
@@ -394,6 +402,58 @@ int runValidate(int argc, char** argv) {
   }
 
   Rng rng(seed, 0x76616c);  // "val"
+  // The layer's statements (per run block: seconds, events, records with max P >= sigma_n,
+  // records): events per second and the share of time with max P >= sigma_n, with intervals.
+  struct LayerUnit {
+    double seconds = 0, events = 0, maxAbove = 0, records = 0;
+  };
+  std::vector<LayerUnit> layerUnits;
+  double maxMean = -std::numeric_limits<double>::infinity(), meanAbove = 0, fluidRecords = 0;
+  for (std::size_t r = 0; r < rs.size(); ++r) {
+    const std::size_t blockRecords =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(block / rs[r].dt)));
+    const std::size_t n = rs[r].t.size();
+    const std::size_t first = layerUnits.size();
+    for (std::size_t b = 0; b * blockRecords < n; ++b) layerUnits.emplace_back();
+    for (std::size_t k = 0; k < n; ++k) {
+      LayerUnit& u = layerUnits[first + k / blockRecords];
+      u.seconds += rs[r].dt;
+      if (rs[r].pMax.size() == n) {
+        u.records += 1;
+        u.maxAbove += rs[r].pMax[k] >= rs[r].sigmaN;
+      }
+      if (rs[r].pMean.size() == n) {
+        maxMean = std::max(maxMean, rs[r].pMean[k] / rs[r].sigmaN);
+        meanAbove += rs[r].pMean[k] >= rs[r].sigmaN;
+        fluidRecords += 1;
+      }
+    }
+    for (const Interval& e : events[r]) layerUnits[first + e.begin / blockRecords].events += 1;
+  }
+  auto layerScores = [](const std::vector<LayerUnit>& us, const std::vector<std::size_t>* pick) {
+    LayerUnit sum;
+    const std::size_t n = pick ? pick->size() : us.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const LayerUnit& u = us[pick ? (*pick)[k] : k];
+      sum.seconds += u.seconds, sum.events += u.events, sum.maxAbove += u.maxAbove;
+      sum.records += u.records;
+    }
+    return std::make_pair(sum.seconds > 0 ? sum.events / sum.seconds : kNaN,
+                          sum.records > 0 ? sum.maxAbove / sum.records : kNaN);
+  };
+  Band eventsPerSecond, maxAboveShare;
+  {
+    const auto point = layerScores(layerUnits, nullptr);
+    std::vector<double> a, b;
+    std::vector<std::size_t> pick(layerUnits.size());
+    for (int k = 0; k < boot; ++k) {
+      for (std::size_t& p : pick) p = rng.below(layerUnits.size());
+      const auto s = layerScores(layerUnits, &pick);
+      a.push_back(s.first), b.push_back(s.second);
+    }
+    eventsPerSecond = {point.first, quantileOf(a, 0.025), quantileOf(a, 0.975)};
+    maxAboveShare = {point.second, quantileOf(b, 0.025), quantileOf(b, 0.975)};
+  }
   std::vector<CriterionResult> results;
   for (std::size_t c = 0; c < kCriteria.size(); ++c) {
     CriterionResult res;
@@ -484,6 +544,7 @@ int runValidate(int argc, char** argv) {
   if (shuffleRows > 0) {
     Rng srng(seed, 0x73687566);  // "shuf"
     for (const Run& r : rs) {
+      if (r.dry) continue;  // no maps
       io::ReadOptions ro;
       ro.variable = "pore_pressure";
       std::unique_ptr<io::FrameSource> src = io::openFrames(r.path, ro);
@@ -527,6 +588,11 @@ int runValidate(int argc, char** argv) {
         "replicates (blocks of %g s); null: %s (%d draws)\n",
         rs.size(), totalSeconds, info.size(), muThreshold, inertial, inertialRatio, window,
         tolerance, boot, block, null.c_str(), nullDraws);
+    std::printf(
+        "layer: events per second %s; share of time with max P >= sigma_n %s; largest "
+        "<P> / sigma_n %s, share of time with <P> >= sigma_n %s\n",
+        band(eventsPerSecond).c_str(), band(maxAboveShare).c_str(), fmt(maxMean, 4).c_str(),
+        fmt(fluidRecords > 0 ? meanAbove / fluidRecords : kNaN).c_str());
     std::printf("%-8s %8s %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", "criterion", "episodes",
                 "recall", "precision", "false alarms / s", "base rate", "lead (s)", "lift",
                 "null recall", "skill");
@@ -563,6 +629,19 @@ int runValidate(int argc, char** argv) {
     js.key("tolerance").value(tolerance);
     js.key("null").value(null);
     js.key("seconds").value(totalSeconds);
+    js.key("events_per_second").beginObject();
+    js.key("value").value(eventsPerSecond.value);
+    js.key("lo").value(eventsPerSecond.lo);
+    js.key("hi").value(eventsPerSecond.hi);
+    js.endObject();
+    js.key("share_max_p_above_sigma_n").beginObject();
+    js.key("value").value(maxAboveShare.value);
+    js.key("lo").value(maxAboveShare.lo);
+    js.key("hi").value(maxAboveShare.hi);
+    js.endObject();
+    js.key("largest_mean_p_over_sigma_n").value(maxMean);
+    js.key("share_mean_p_above_sigma_n").value(fluidRecords > 0 ? meanAbove / fluidRecords : kNaN);
+    js.key("inertial_events").value(static_cast<long long>(inertial));
     js.key("criteria").beginArray();
     auto bandJson = [&](const char* k, const Band& b) {
       js.key(k).beginObject();
