@@ -1,6 +1,6 @@
 // liqcrit validate on a synthetic run with known events and episodes, against the values worked
 // out by hand and against an independent implementation of the definitions in Python (netCDF4
-// only); bad input gives one line.
+// only); a run without a fluid is the dry control; bad input gives one line.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -34,7 +34,8 @@ const char* kMakeRun =
     "         'surface': 'surface_best'}\n"
     "d = netCDF4.Dataset('run.nc', 'w'); d.createDimension('time', None)\n"
     "d.setncattr('sigma_n', s); d.setncattr('liqcrit_schema', 'run')\n"
-    "for name, v in [('time', t), ('mu_a', mu), ('kinetic_energy', ke)] + \\\n"
+    "for name, v in [('time', t), ('mu_a', mu), ('kinetic_energy', ke),\n"
+    "                ('p_mean', np.full(n, 0.2 * s)), ('p_max', np.full(n, 1.1 * s))] + \\\n"
     "        [(names[c] + '_peak', v) for c, v in crit.items()]:\n"
     "    d.createVariable(name, 'f8', ('time',))[:] = v\n"
     "d.close()\n";
@@ -175,9 +176,7 @@ TEST(Validate, FigureHasThePanelsTheEventsAndTheEventMap) {
                                     "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', "
                                     "'x'))\n"
                                     "p.units = 'Pa'; p[:] = np.full((3, nz, nx), 2.5e6)\n"
-                                    "for v in ['p_mean', 'p_max']:\n"
-                                    "    d.createVariable(v, 'f8', ('time',))[:] = "
-                                    "np.full(len(d['time']), 1e6)\n"
+
                                     "d.close()\n";
   ASSERT_EQ(runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py", dir).exitCode, 0);
   const CommandResult r = runShell(kExe + " validate run.nc --figure f.svg -q", dir);
@@ -193,6 +192,26 @@ TEST(Validate, FigureHasThePanelsTheEventsAndTheEventMap) {
   EXPECT_EQ(py.out, "['panel-a', 'panel-b', 'panel-c', 'panel-d', 'panel-f'] 3 True\n") << py.out;
   expectOneLineError(runShell(kExe + " validate run.nc --figure g.svg --figure-run 1", dir),
                      "--figure-run 1");
+}
+
+// A run without a fluid (no p_mean): every event is unexplained, no criterion has an episode.
+TEST(Validate, DryRunCountsEventsAsUnexplained) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-dry");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py && /usr/bin/python3 -c \"import netCDF4; "
+                     "d = netCDF4.Dataset('run.nc', 'a'); d.renameVariable('p_mean', 'q'); "
+                     "d.close()\" && " +
+                         kExe + " validate run.nc --json v.json -q",
+                     dir)
+                .exitCode,
+            0);
+  const CommandResult py = runShell(
+      "/usr/bin/python3 -c \"import json; v = json.load(open('v.json')); "
+      "print(len(v['events']), [c['episodes'] for c in v['criteria']], "
+      "[c['recall']['value'] for c in v['criteria']])\"",
+      dir);
+  EXPECT_EQ(py.out, "3 [0, 0, 0, 0] [0, 0, 0, 0]\n") << py.out << py.err;
 }
 
 TEST(Validate, BadInputGivesOneLine) {
