@@ -14,3 +14,42 @@ for block in k dry walls grid storage; do
   "$exe" study "$root/datasets/studies/validation_$block.ini" --jobs "$jobs" --out "$out/$block" \
     --resume -q
 done
+
+# The undrained run (the paper's Figure 1) with its in-run criteria.
+[[ -f $out/undrained.nc ]] || "$exe" simulate "$root/datasets/scenes/undrained.ini" \
+  --out "$out/undrained.nc" -q
+/usr/bin/python3 "$root/scripts/undrained_check.py" "$out/undrained.nc" > "$out/undrained.txt"
+"$exe" validate "$out/undrained.nc" --figure "$out/figure1.svg" -q
+
+# Scores: one validate per block and value of its varied key (the finished runs only).
+/usr/bin/python3 - "$out" "$exe" <<'PY'
+import glob, os, subprocess, sys
+import netCDF4
+out, exe = sys.argv[1], sys.argv[2]
+for block in ["k", "dry", "walls", "grid", "storage"]:
+    index = os.path.join(out, block, "study.nc")
+    if not os.path.exists(index):
+        continue
+    d = netCDF4.Dataset(index)
+    keys = [v for v in d.variables if v not in ("variant", "seed", "overrides", "run_file", "status",
+            "error", "wall_seconds", "estimated_steps") and not v.startswith(("mean_", "event_",
+            "time_", "planar_", "surface_"))]
+    key = keys[0] if keys else None
+    groups = {}
+    for i in range(len(d["status"])):
+        if d["status"][i] != 1:
+            continue
+        value = str(d[key][i]) if key else "all"
+        groups.setdefault(value, []).append(os.path.join(out, block, str(d["run_file"][i])))
+    for value, runs in sorted(groups.items()):
+        tag = f"{block}_{value}".replace("/", "_")
+        cmd = [exe, "validate", *runs, "--null", "time-shift,shuffle-rows",
+               "--json", os.path.join(out, f"score_{tag}.json")]
+        if block == "k" and value == "1e-14":
+            cmd += ["--figure", os.path.join(out, "figure2.svg")]
+        with open(os.path.join(out, f"score_{tag}.txt"), "w") as f:
+            f.write(f"{key} = {value}: {len(runs)} runs\n")
+            f.flush()
+            subprocess.run(cmd, stdout=f, check=True)
+        print(f"score_{tag}: {len(runs)} runs")
+PY
