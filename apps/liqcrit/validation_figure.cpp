@@ -163,17 +163,22 @@ void writeValidationFigure(std::ostream& out, const ValidationFigureData& d) {
     if (decl != std::string::npos) embedded = embedded.substr(decl + 2);
     const std::string root = "<svg xmlns=\"http://www.w3.org/2000/svg\"";
     const auto at = embedded.find(root);
-    if (at != std::string::npos) {
+    // Its size, scaled down to the figure's width (the viewBox keeps the proportions).
+    double w = 800, h = 400;
+    const auto wAt = embedded.find("width=\""), hAt = embedded.find("height=\"");
+    if (wAt != std::string::npos) w = std::stod(embedded.substr(wAt + 7));
+    if (hAt != std::string::npos) h = std::stod(embedded.substr(hAt + 8));
+    const double scale = std::min(1.0, (kWidth - 20.0) / w);
+    const auto rootEnd = at == std::string::npos ? at : embedded.find(" viewBox=", at);
+    if (rootEnd != std::string::npos) {
       std::ostringstream pos;
-      pos << std::fixed << std::setprecision(2) << "<svg x=\"" << kLeft - 60 << "\" y=\"" << y + 10
-          << "\"";
-      embedded.replace(at, root.size(), pos.str());
+      pos << std::fixed << std::setprecision(2) << "<svg x=\"10\" y=\"" << y + 10 << "\" width=\""
+          << w * scale << "\" height=\"" << h * scale << "\"";
+      embedded.replace(at, rootEnd - at, pos.str());
     }
     o << "<text x=\"" << kLeft << "\" y=\"" << y << "\" font-weight=\"bold\">(f) "
       << svg::escape(d.eventMapCaption) << "</text>\n<g id=\"panel-f\">" << embedded << "</g>\n";
-    // The nested drawing's height.
-    const auto h = d.eventMap.find("height=\"");
-    height += 20 + (h != std::string::npos ? std::stod(d.eventMap.substr(h + 8)) : 400.0);
+    height += 20 + h * scale;
   }
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\""
