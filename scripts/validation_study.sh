@@ -3,6 +3,11 @@
 # --resume: an interrupted run of this script continues where it stopped. Then scores every
 # block with `liqcrit validate`.
 # Usage: scripts/validation_study.sh [OUTDIR] [JOBS]     (default build/validation-study, 2)
+# LIQCRIT_VALIDATION_BLOCKS="k dry" runs only those blocks (default: k dry walls grid storage);
+# LIQCRIT_EXE names the liqcrit to run (default: build/release/apps/liqcrit).
+# Outputs in OUTDIR: the study folders, undrained.nc, undrained.txt, figure1.svg, figure2.svg,
+# score_BLOCK_VALUE.{txt,json}; scripts/validation_tables.py OUTDIR prints the tables of
+# docs/validation.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/build/validation-study}
@@ -10,7 +15,7 @@ jobs=${2:-2}
 exe=${LIQCRIT_EXE:-$root/build/release/apps/liqcrit}
 [[ -x $exe ]] || { echo "validation_study.sh: build first (scripts/setup.sh release)" >&2; exit 2; }
 mkdir -p "$out"
-for block in k dry walls grid storage; do
+for block in ${LIQCRIT_VALIDATION_BLOCKS:-k dry walls grid storage}; do
   "$exe" study "$root/datasets/studies/validation_$block.ini" --jobs "$jobs" --out "$out/$block" \
     --resume -q
 done
@@ -41,12 +46,18 @@ for block in ["k", "dry", "walls", "grid", "storage"]:
             continue
         value = str(d[key][i]) if key else "all"
         groups.setdefault(value, []).append(os.path.join(out, block, str(d["run_file"][i])))
+    # The variant order of the index, so that the figure's run is the first seed.
     for value, runs in sorted(groups.items()):
         tag = f"{block}_{value}".replace("/", "_")
         cmd = [exe, "validate", *runs, "--null", "time-shift,shuffle-rows",
                "--json", os.path.join(out, f"score_{tag}.json")]
         if block == "k" and value == "1e-14":
             cmd += ["--figure", os.path.join(out, "figure2.svg")]
+            with open(os.path.join(out, f"score_{tag}_strict.txt"), "w") as f:
+                subprocess.run([exe, "validate", *runs, "--tolerance", "0", "--null",
+                                "time-shift,shuffle-rows", "--json",
+                                os.path.join(out, f"score_{tag}_strict.json")], stdout=f,
+                               check=True)
         with open(os.path.join(out, f"score_{tag}.txt"), "w") as f:
             f.write(f"{key} = {value}: {len(runs)} runs\n")
             f.flush()
