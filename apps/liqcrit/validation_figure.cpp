@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include "figure_svg.hpp"
 
@@ -68,18 +69,12 @@ void hline(std::ostringstream& o, const Axis& ax, const Panel& p, double v, cons
     << "</text>\n";
 }
 
-double maxOf(const std::vector<double>& v, double scale, double floor) {
-  double m = floor;
+// The panel's value range: [min(lo, min v), max(hi, max v)] of the scaled finite values.
+std::pair<double, double> rangeOf(const std::vector<double>& v, double scale, double lo,
+                                  double hi) {
   for (double x : v)
-    if (std::isfinite(x)) m = std::max(m, x * scale);
-  return m;
-}
-
-double minOf(const std::vector<double>& v, double scale, double ceil) {
-  double m = ceil;
-  for (double x : v)
-    if (std::isfinite(x)) m = std::min(m, x * scale);
-  return m;
+    if (std::isfinite(x)) lo = std::min(lo, x * scale), hi = std::max(hi, x * scale);
+  return {lo, hi};
 }
 
 }  // namespace
@@ -92,14 +87,16 @@ void writeValidationFigure(std::ostream& out, const ValidationFigureData& d) {
   const double s = d.sigmaN > 0 ? 1.0 / d.sigmaN : 1.0;
   double y = 50;
   if (!d.pMean.empty()) {
-    const Panel p{y, std::min(0.0, minOf(d.pMean, s, 0.0)), maxOf(d.pMean, s, 1.2)};
+    const auto [lo, hi] = rangeOf(d.pMean, s, 0.0, 1.2);
+    const Panel p{y, lo, hi};
     frame(o, ax, p, "panel-a", "(a) mean P / sigma_n", false);
     hline(o, ax, p, 1.0, "#c0392b", "sigma_n");
     line(o, ax, p, d.t, d.pMean, s, "#1f4e9c", "mean-p");
     y += kPanelH + kGap;
   }
   if (!d.pMax.empty()) {
-    const Panel p{y, std::min(0.0, minOf(d.pMax, s, 0.0)), maxOf(d.pMax, s, 1.2)};
+    const auto [lo, hi] = rangeOf(d.pMax, s, 0.0, 1.2);
+    const Panel p{y, lo, hi};
     frame(o, ax, p, "panel-b", "(b) max P / sigma_n", false);
     hline(o, ax, p, 1.0, "#c0392b", "sigma_n");
     line(o, ax, p, d.t, d.pMax, s, "#1f4e9c", "max-p");
@@ -131,7 +128,8 @@ void writeValidationFigure(std::ostream& out, const ValidationFigureData& d) {
     y += kPanelH + kGap;
   }
   {
-    const Panel p{y, std::min(-0.05, minOf(d.mu, 1.0, 0.0)), maxOf(d.mu, 1.0, 0.3) * 1.15};
+    const auto [lo, hi] = rangeOf(d.mu, 1.0, -0.05, 0.3);
+    const Panel p{y, lo, hi * 1.15};
     frame(o, ax, p, "panel-d",
           "(d) mu_a; arrows: events (mu_a < " + svg::num(d.muThreshold) +
               "): dark = explained by a plane, light = missed by planes, orange dot = only a "

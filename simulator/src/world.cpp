@@ -371,13 +371,7 @@ namespace {
 // The same list of members for saving and loading (Archive: CheckpointWriter or Reader).
 template <class Archive, class State>
 void archiveState(Archive& a, State& s) {
-  auto io = [&](const char* name, auto& v) {
-    if constexpr (std::is_same_v<Archive, CheckpointWriter>) {
-      a.put(name, v);
-    } else {
-      a.get(name, v);
-    }
-  };
+  auto io = [&](const char* name, auto& v) { a.io(name, v); };
   io("phase", s.phase);
   io("lx", s.lx);
   io("bottom_z", s.bottomZ);

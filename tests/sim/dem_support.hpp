@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "liqcrit/error.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 
@@ -48,6 +49,16 @@ inline SceneDef smallLayerScene() {
   s.output.series_interval = 1e-4;
   s.output.frame_interval = 1e-3;
   return s;
+}
+
+// The message of loadScene's InputError for the override `set` ("" when the scene is valid).
+inline std::string refusal(const std::string& set) {
+  try {
+    loadScene("", {set}, "t.ini");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 inline std::string sourcePath(const std::string& rel) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dem_support.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/scene_def.hpp"
@@ -17,15 +18,7 @@
 namespace liqcrit::sim {
 namespace {
 
-// The message of loadScene's InputError for the override `set` ("" when the scene is valid).
-std::string refusal(const std::string& set) {
-  try {
-    loadScene("", {set}, "t.ini");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::refusal;
 
 TEST(SceneLimits, NeverEndingOrOverflowingScenesAreRefusedWithTheReason) {
   const struct {

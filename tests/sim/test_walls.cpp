@@ -16,14 +16,7 @@
 namespace liqcrit::sim {
 namespace {
 
-std::string refusal(const std::string& set) {
-  try {
-    loadScene("", {set}, "t.ini");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::refusal;
 
 TEST(Walls, GrainDiameterIsValidatedWithTheScene) {
   EXPECT_EQ(refusal("walls.grain_diameter=0"), "");

@@ -125,19 +125,7 @@ class WorldFluidStage final : public FluidCoupling {
     out.put("fluid_kind", kind);
     out.put("fluid_ratio", choice_.ratio);
     out.putText("fluid_reason", choice_.reason);
-    out.put("fluid_substeps", substeps_);
-    out.put("fluid_since_update", sinceUpdate_);
-    out.put("fluid_dt", dt_);
-    out.put("fluid_lx", lx_);
-    out.put("fluid_last_x", lastX_);
-    out.put("fluid_last_z", lastZ_);
-    out.put("fluid_force_x", forceX_);
-    out.put("fluid_force_z", forceZ_);
-    out.put("fluid_last_bottom_z", lastBottomZ_);
-    out.put("fluid_last_top_z", lastTopZ_);
-    out.put("fluid_top_force", topForce_);
-    out.put("criterion_since", sinceCriterion_);
-    out.put("criterion_peaks", peak_);
+    archiveCounters(out, *this);
     model_->save(out);
   }
 
@@ -157,22 +145,28 @@ class WorldFluidStage final : public FluidCoupling {
       model_ = makePorePressureModel(o, view_, walls, ctx.lx, ctx.dt);
       grainForces_ = choice_.model == FluidModel::kGrid;
     }
-    in.get("fluid_substeps", substeps_);
-    in.get("fluid_since_update", sinceUpdate_);
-    in.get("fluid_dt", dt_);
-    in.get("fluid_lx", lx_);
-    in.get("fluid_last_x", lastX_);
-    in.get("fluid_last_z", lastZ_);
-    in.get("fluid_force_x", forceX_);
-    in.get("fluid_force_z", forceZ_);
-    in.get("fluid_last_bottom_z", lastBottomZ_);
-    in.get("fluid_last_top_z", lastTopZ_);
-    in.get("fluid_top_force", topForce_);
-    in.get("criterion_since", sinceCriterion_);
-    in.get("criterion_peaks", peak_);
+    archiveCounters(in, *this);
     model_->load(in);
   }
   void addOutputs(RunFile& file, const World& world) override;
+
+  // The stage's own state, one list for saving and loading (Self: const or not).
+  template <class Archive, class Self>
+  static void archiveCounters(Archive& a, Self& s) {
+    a.io("fluid_substeps", s.substeps_);
+    a.io("fluid_since_update", s.sinceUpdate_);
+    a.io("fluid_dt", s.dt_);
+    a.io("fluid_lx", s.lx_);
+    a.io("fluid_last_x", s.lastX_);
+    a.io("fluid_last_z", s.lastZ_);
+    a.io("fluid_force_x", s.forceX_);
+    a.io("fluid_force_z", s.forceZ_);
+    a.io("fluid_last_bottom_z", s.lastBottomZ_);
+    a.io("fluid_last_top_z", s.lastTopZ_);
+    a.io("fluid_top_force", s.topForce_);
+    a.io("criterion_since", s.sinceCriterion_);
+    a.io("criterion_peaks", s.peak_);
+  }
 
   void addForces(FluidStepContext& ctx) override {
     const GrainView& g = ctx.grains;

@@ -28,6 +28,11 @@ class CheckpointWriter {
     static_assert(std::is_trivially_copyable_v<T>);
     block(name, values.data(), sizeof(T), values.size());
   }
+  // The same call as CheckpointReader::io, so that one member list serves both directions.
+  template <class T>
+  void io(const std::string& name, const T& value) {
+    put(name, value);
+  }
   void putText(const std::string& name, const std::string& text) {
     block(name, text.data(), 1, text.size());
   }
@@ -54,6 +59,10 @@ class CheckpointReader {
     const std::string& b = block(name, sizeof(T), true);
     values.resize(b.size() / sizeof(T));
     if (!values.empty()) std::memcpy(values.data(), b.data(), b.size());
+  }
+  template <class T>
+  void io(const std::string& name, T& value) {
+    get(name, value);
   }
   std::string getText(const std::string& name) { return block(name, 1, true); }
   const std::string& path() const { return path_; }
