@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <type_traits>
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/checkpoint.hpp"
