@@ -69,6 +69,8 @@ RunSummary summariseRun(const std::string& runPath) {
   const std::vector<double> pmax = readSeries(ncid, "p_max");
   double sigmaN = kNaN;
   nc_get_att_double(ncid, NC_GLOBAL, "sigma_n", &sigmaN);
+  int pid = -1;
+  const bool hasMaps = nc_inq_varid(ncid, "pore_pressure", &pid) == NC_NOERR;
   nc_close(ncid);
   double sum = 0.0;
   bool below = false;
@@ -88,10 +90,6 @@ RunSummary summariseRun(const std::string& runPath) {
   }
   for (int q = 0; q < 3; ++q) s.planar[q] = s.surface[q] = kNaN;
   // The best plane and surface of every pressure frame (a dry run has none).
-  int probe = -1, pid = -1;
-  nc_open(runPath.c_str(), NC_NOWRITE, &probe);
-  const bool hasMaps = nc_inq_varid(probe, "pore_pressure", &pid) == NC_NOERR;
-  nc_close(probe);
   if (!hasMaps) return s;
   io::ReadOptions ro;
   ro.variable = "pore_pressure";

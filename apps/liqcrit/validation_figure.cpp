@@ -86,20 +86,19 @@ void writeValidationFigure(std::ostream& out, const ValidationFigureData& d) {
   const Axis ax{t0, t1 > t0 ? t1 : t0 + 1.0, kLeft, kWidth - kRight};
   const double s = d.sigmaN > 0 ? 1.0 / d.sigmaN : 1.0;
   double y = 50;
-  if (!d.pMean.empty()) {
-    const auto [lo, hi] = rangeOf(d.pMean, s, 0.0, 1.2);
+  // (a) and (b): the same panel for the mean and the maximum.
+  const struct {
+    const std::vector<double>& v;
+    const char *id, *label, *line;
+  } pressurePanels[] = {{d.pMean, "panel-a", "(a) mean P / sigma_n", "mean-p"},
+                        {d.pMax, "panel-b", "(b) max P / sigma_n", "max-p"}};
+  for (const auto& pp : pressurePanels) {
+    if (pp.v.empty()) continue;
+    const auto [lo, hi] = rangeOf(pp.v, s, 0.0, 1.2);
     const Panel p{y, lo, hi};
-    frame(o, ax, p, "panel-a", "(a) mean P / sigma_n", false);
+    frame(o, ax, p, pp.id, pp.label, false);
     hline(o, ax, p, 1.0, "#c0392b", "sigma_n");
-    line(o, ax, p, d.t, d.pMean, s, "#1f4e9c", "mean-p");
-    y += kPanelH + kGap;
-  }
-  if (!d.pMax.empty()) {
-    const auto [lo, hi] = rangeOf(d.pMax, s, 0.0, 1.2);
-    const Panel p{y, lo, hi};
-    frame(o, ax, p, "panel-b", "(b) max P / sigma_n", false);
-    hline(o, ax, p, 1.0, "#c0392b", "sigma_n");
-    line(o, ax, p, d.t, d.pMax, s, "#1f4e9c", "max-p");
+    line(o, ax, p, d.t, pp.v, s, "#1f4e9c", pp.line);
     y += kPanelH + kGap;
   }
   if (!d.rowsLiquefied.empty()) {

@@ -113,21 +113,29 @@ TEST(ContactLawCollision, ElasticCollisionConservesEnergy) {
   EXPECT_TRUE(relClose(c.restitution, 1.0, 1e-6));
 }
 
+// A disc of radius r on a flat support (a wall grain of radius 10 m), pressed by its weight,
+// moving at v0 and spinning at `spin`.
+Packing discOnSupport(const SceneDef& scene, double r, double v0, double spin) {
+  const double big = 10.0;
+  const double m = scene.grains.density * M_PI * r * r;
+  const double overlap = m * scene.grains.gravity / deriveScales(scene).law.kn;
+  Packing p;
+  p.lx = 100.0;
+  PackedGrain disc = test::grain(50.0, r - overlap, v0, 0.0, r);
+  disc.spin = spin;
+  p.grains.push_back(disc);
+  p.grains.push_back(test::grain(50.0, -big, 0.0, 0.0, big, GrainKind::kBottom));
+  return p;
+}
+
 // A disc sliding on a flat support under gravity: friction mu g decelerates it and spins it up
 // until it rolls. For a disc (I = m r^2 / 2): rolling starts at t* = v0 / (3 mu g) with
 // v = 2 v0 / 3, after which it keeps rolling at that speed.
 TEST(ContactLawCoulomb, SlidingDiscStartsRollingAtAnalyticTimeAndSpeed) {
   SceneDef scene = test::unitScene(0.5, 0.4, 20.0);
   scene.grains.gravity = 9.81;
-  const double r = 0.5e-3, big = 10.0, v0 = 0.1;
-  const ContactScales sc = deriveScales(scene);
-  const double m = scene.grains.density * M_PI * r * r;
-  const double overlap = m * scene.grains.gravity / sc.law.kn;
-  Packing p;
-  p.lx = 100.0;
-  p.grains.push_back(test::grain(50.0, r - overlap, v0, 0.0, r));
-  p.grains.push_back(test::grain(50.0, -big, 0.0, 0.0, big, GrainKind::kBottom));
-  World w(scene, p);
+  const double r = 0.5e-3, v0 = 0.1;
+  World w(scene, discOnSupport(scene, r, v0, 0.0));
   const double mu = scene.contact.friction, g = scene.grains.gravity;
   const double tStar = v0 / (3.0 * mu * g);
   double tRoll = -1.0;
@@ -154,16 +162,7 @@ TEST(ContactLawRolling, RollingDiscDeceleratesAsTheAnalyticLawSays) {
   scene.grains.gravity = 9.81;
   scene.contact.rolling_friction = 0.1;
   const double r = 0.5e-3, big = 10.0, v0 = 0.05;
-  const ContactScales sc = deriveScales(scene);
-  const double m = scene.grains.density * M_PI * r * r;
-  const double overlap = m * scene.grains.gravity / sc.law.kn;
-  Packing p;
-  p.lx = 100.0;
-  PackedGrain disc = test::grain(50.0, r - overlap, v0, 0.0, r);
-  disc.spin = -v0 / r;  // rolling towards +x
-  p.grains.push_back(disc);
-  p.grains.push_back(test::grain(50.0, -big, 0.0, 0.0, big, GrainKind::kBottom));
-  World w(scene, p);
+  World w(scene, discOnSupport(scene, r, v0, -v0 / r));  // rolling towards +x
   const double g = scene.grains.gravity, rr = r * big / (r + big);
   const double a = 2.0 / 3.0 * scene.contact.rolling_friction * g * rr / r;
   const double tStop = v0 / a;
@@ -189,16 +188,8 @@ TEST(ContactLawRolling, RollingDiscDeceleratesAsTheAnalyticLawSays) {
 TEST(ContactLawRolling, WithoutRollingFrictionTheDiscKeepsRolling) {
   SceneDef scene = test::unitScene(0.5, 0.4, 20.0);
   scene.grains.gravity = 9.81;
-  const double r = 0.5e-3, big = 10.0, v0 = 0.05;
-  const ContactScales sc = deriveScales(scene);
-  const double m = scene.grains.density * M_PI * r * r;
-  Packing p;
-  p.lx = 100.0;
-  PackedGrain disc = test::grain(50.0, r - m * scene.grains.gravity / sc.law.kn, v0, 0.0, r);
-  disc.spin = -v0 / r;
-  p.grains.push_back(disc);
-  p.grains.push_back(test::grain(50.0, -big, 0.0, 0.0, big, GrainKind::kBottom));
-  World w(scene, p);
+  const double r = 0.5e-3, v0 = 0.05;
+  World w(scene, discOnSupport(scene, r, v0, -v0 / r));
   for (int k = 0; k < 20000; ++k) w.step();
   EXPECT_TRUE(relClose(w.snapshot().vx[0], v0, 1e-4)) << w.snapshot().vx[0];
 }
