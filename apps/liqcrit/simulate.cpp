@@ -184,7 +184,9 @@ void writeCheckpoint(const std::string& path, const std::string& sceneText,
                      const sim::FluidCoupling* fluid) {
   sim::CheckpointWriter w;
   w.putText("scene", sceneText);
-  w.putText("records_in", recordsIn);
+  // The records' file name only: it sits beside the checkpoint (RUN.nc or RUN.nc.resume), so
+  // that a run folder can be moved, or resumed from another working directory.
+  w.putText("records_in", std::filesystem::path(recordsIn).filename().string());
   w.put("counters", n);
   w.put("cursor", cursor);
   w.put("has_fluid", fluid != nullptr);
@@ -209,7 +211,10 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   // A resumed run writes the other of RUN.nc and RUN.nc.resume than the one holding its
   // records, so that a stop during it leaves the checkpoint's records intact.
   const std::string resumePath = su.out + ".resume";
-  const std::string target = resumed && recordsFrom == su.out ? resumePath : su.out;
+  const std::string target = resumed && std::filesystem::path(recordsFrom).filename() ==
+                                            std::filesystem::path(su.out).filename()
+                                 ? resumePath
+                                 : su.out;
   const std::string checkpointPath = su.out + ".checkpoint";
   std::unique_ptr<sim::RunFile> file;
   if (!su.out.empty()) file = std::make_unique<sim::RunFile>(target, world, su.sceneText);
@@ -317,7 +322,9 @@ int resumeSimulate(const std::string& run, int threads, double checkpointInterva
                      " (the run finished, or was started without --out)");
   sim::CheckpointReader in(checkpointPath);
   const std::string sceneText = in.getText("scene");
-  const std::string recordsIn = in.getText("records_in");
+  const std::string recordsIn = (std::filesystem::path(checkpointPath).parent_path() /
+                                 std::filesystem::path(in.getText("records_in")).filename())
+                                    .string();
   RunCounters before;
   sim::ShearCursor cursor;
   bool hasFluid = false;

@@ -454,8 +454,14 @@ int runStudy(int argc, char** argv) {
       throw InputError("--out " + opt.out +
                        ": already holds a study (study.nc); use --resume, or another --out");
   }
-  std::signal(SIGINT, onStudySignal);
-  std::signal(SIGTERM, onStudySignal);
+  // Without SA_RESTART, so that a signal interrupts waitpid() and is forwarded to the running
+  // variants at once (a signal to the study alone, not to its process group, must stop them too).
+  struct sigaction stop {};
+  stop.sa_handler = onStudySignal;
+  sigemptyset(&stop.sa_mask);
+  stop.sa_flags = 0;
+  sigaction(SIGINT, &stop, nullptr);
+  sigaction(SIGTERM, &stop, nullptr);
   Study s(std::move(study), std::move(variants), opt);
   const Clock::time_point start = Clock::now();
   if (rank == 0) {

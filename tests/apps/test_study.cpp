@@ -40,18 +40,23 @@ TEST(Checkpoint, StoppedAndResumedRunEqualsTheUninterruptedOne) {
   for (const char* fluid : {"grid", "none"}) {
     const std::string set = std::string(" --set fluid.model=") + fluid;
     ASSERT_EQ(runShell(kExe + " simulate small.ini -q" + set + " -o a.nc", dir).exitCode, 0);
-    // Stopped twice (the second stop during a resumed run), then resumed to the end.
+    // Stopped twice (the second stop during a resumed run), then resumed to the end; the run's
+    // folder is moved after the first stop, and the last resume runs from inside it.
+    std::filesystem::remove_all(dir / "run");
+    std::filesystem::remove_all(dir / "moved");
+    std::filesystem::create_directory(dir / "run");
     CommandResult r =
-        runShell(kExe + " simulate small.ini -q" + set + " -o b.nc --stop-at 1e-3", dir);
+        runShell(kExe + " simulate small.ini -q" + set + " -o run/b.nc --stop-at 1e-3", dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    ASSERT_TRUE(std::filesystem::exists(dir / "b.nc.checkpoint"));
-    r = runShell(kExe + " simulate --resume b.nc -q --stop-at 2.5e-3", dir);
+    ASSERT_TRUE(std::filesystem::exists(dir / "run/b.nc.checkpoint"));
+    std::filesystem::rename(dir / "run", dir / "moved");
+    r = runShell(kExe + " simulate --resume moved/b.nc -q --stop-at 2.5e-3", dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    r = runShell(kExe + " simulate --resume b.nc -q", dir);
+    r = runShell(kExe + " simulate --resume b.nc -q", dir / "moved");
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(dir / "b.nc.checkpoint"));
-    EXPECT_FALSE(std::filesystem::exists(dir / "b.nc.resume"));
-    const std::string a = dataOf(dir, "a.nc"), b = dataOf(dir, "b.nc");
+    EXPECT_FALSE(std::filesystem::exists(dir / "moved/b.nc.checkpoint"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "moved/b.nc.resume"));
+    const std::string a = dataOf(dir, "a.nc"), b = dataOf(dir / "moved", "b.nc");
     EXPECT_GT(a.size(), 1000u);
     EXPECT_TRUE(a == b) << fluid << ": the resumed run differs";
     // Not vacuous: a run of another seed differs.
@@ -139,6 +144,29 @@ TEST(Study, FailingVariantIsRecordedAndTheOthersComplete) {
     EXPECT_NE(py.out.find("[1, 2, 1] [1.0, 2.0, 3.0]"), std::string::npos) << py.out;
     EXPECT_NE(py.out.find("output.packing"), std::string::npos) << py.out;
   }
+}
+
+// A signal to the study alone (not to its process group, as `kill PID` sends it) reaches the
+// running variant at once: it writes a checkpoint and stops, and so does the study.
+TEST(Study, SignalToTheStudyStopsItsRunningVariant) {
+  const auto dir = scratchDir("study-signal");
+  writeSmallScene(dir);
+  // One variant that would run for minutes.
+  writeStudy(dir, "s.ini",
+             "[study]\nscene = small.ini\n[vary]\nseed = 1\n[set]\n"
+             "shear.duration = 10\n");
+  const CommandResult r = runShell(
+      "(" + kExe +
+          " study s.ini -q & pid=$!; "
+          "for i in $(seq 300); do [ -e s/variant_0000.log ] && break; sleep 0.1; done; "
+          "sleep 1; kill -TERM $pid; "
+          "for i in $(seq 300); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done; "
+          "if kill -0 $pid 2>/dev/null; then echo STILL RUNNING; pkill -KILL -f 'variant_0000'; "
+          "kill -KILL $pid; fi; wait $pid; echo exit=$?)",
+      dir);
+  EXPECT_EQ(r.out.find("STILL RUNNING"), std::string::npos) << r.out << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "s" / "variant_0000.nc.checkpoint")) << r.err;
+  EXPECT_NE(r.err.find("continue with --resume"), std::string::npos) << r.err;
 }
 
 TEST(Study, MpiRanksGiveTheSameRunsAsTheLocalPool) {
