@@ -243,6 +243,21 @@ GrainView World::grains() {
   return v;
 }
 
+ContactForcesView World::contactForces() const {
+  const State& s = *s_;
+  ContactForcesView v;
+  v.pairs = s.pairs.size();
+  v.grains = s.g.size();
+  v.i = s.pairs.i.data();
+  v.j = s.pairs.j.data();
+  v.shiftX = s.pairs.shiftX.data();
+  v.fx = s.pairs.fx.data();
+  v.fz = s.pairs.fz.data();
+  v.x = s.g.x.data();
+  v.z = s.g.z.data();
+  return v;
+}
+
 LayerDiagnostics World::diagnostics() const {
   const State& s = *s_;
   LayerDiagnostics d;

@@ -1,6 +1,8 @@
 // The criteria inside the simulator: at every frame time the run file's in-run criterion series
 // equal what `liqcrit analyze` finds on that frame, and the peaks are never below the record values
-// (they are maxima over the evaluations since the previous record, the record's own included).
+// (they are maxima over the evaluations since the previous record, the record's own included);
+// each frame's best plane and surface rows are analyze's, and the tractions across them are those
+// of a compressed, sheared layer.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -46,6 +48,24 @@ TEST(InRunCriteria, EqualAnalyzeAtFrameTimesAndPeaksBoundThem) {
          "    assert np.all(r[n + '_peak'][:] >= r[n][:] - 1e-9 * np.abs(r[n][:])), n\n"
          "assert np.any(r['planar_best_peak'][:] > r['planar_best'][:])\n"
          "assert np.all(r['surface_best'][:] >= r['planar_best'][:] - 1e-6)\n"
+         "# The frame's best plane and surface are analyze's; the grains across them are in\n"
+         "# compression and resist the shear (t_n + <P>_plane is the normal stress only in\n"
+         "# equilibrium, which this short run is not: test_surface_traction checks the balance).\n"
+         "sn = r['pore_pressure'].sigma_n; P = r['pore_pressure'][:]; ratios = []\n"
+         "for f in a['frames']:\n"
+         "    i = f['index']; row = int(r['planar_frame_row'][i])\n"
+         "    assert row == f['planar']['best_row'], (i, row, f['planar']['best_row'])\n"
+         "    assert list(r['surface_frame_rows'][i]) == f['surface']['rows'], i\n"
+         "    if i == 0: continue\n"
+         "    k = np.argmin(abs(t - ft[i])); ns = float(r['normal_stress'][k])\n"
+         "    ratios.append((float(r['planar_contact_normal'][i]) * sn + P[i, row].mean()) / ns)\n"
+         "    for n in ['planar_contact_normal', 'planar_contact_shear', "
+         "'surface_contact_normal',\n"
+         "              'surface_contact_shear']:\n"
+         "        assert 0 < float(r[n][i]) < 2, (n, i, float(r[n][i]))\n"
+         "    assert np.isfinite(float(r['surface_form_drag'][i]))\n"
+         "print('balance', np.mean(ratios))\n"
+         "assert 0.5 < np.mean(ratios) < 2, ratios\n"
          "print('matched', matched)\n";
   const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
   EXPECT_EQ(py.exitCode, 0) << py.out << py.err;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../output/in_run_criteria.hpp"
+#include "../output/surface_traction.hpp"
 #include "../world_state.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/fluid/grid_pressure.hpp"
@@ -265,6 +266,45 @@ class WorldFluidStage final : public FluidCoupling {
     noteCriteria();
   }
 
+  // The frame's best plane and surface on `map`, and what crosses them (surface_traction.hpp).
+  void writeTractions(io::RunWriter& wr, std::size_t k, const World& world,
+                      const std::vector<double>& map) {
+    const FluidGrid g = model_->grid();
+    criteria_->evaluate(map, sigmaN_);
+    const ContactForcesView contacts = world.contactForces();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const auto nx = static_cast<std::size_t>(g.nx);
+    const int row = criteria_->planeRow();
+    ContactTraction plane{nan, nan, 0};
+    if (row >= 0) {
+      const SurfaceLine line{g.dx(), std::vector<double>(nx, g.zCentre(row)), true};
+      plane = contactTraction(line, contacts);
+    }
+    wr.writeRecord("planar_frame_row", k, {{row >= 0 ? static_cast<double>(row) : -1.0}});
+    wr.writeRecord("planar_contact_normal", k, {{plane.normal / sigmaN_}});
+    wr.writeRecord("planar_contact_shear", k, {{plane.shear / sigmaN_}});
+    bool periodic = false;
+    const std::vector<int> rows = criteria_->surfaceRows(&periodic);
+    std::vector<double> rowValues(nx, -1.0);
+    ContactTraction surface{nan, nan, 0};
+    double drag = nan;
+    if (rows.size() == nx) {
+      SurfaceLine line{g.dx(), std::vector<double>(nx), periodic};
+      std::vector<double> along(nx);
+      for (std::size_t c = 0; c < nx; ++c) {
+        rowValues[c] = rows[c];
+        line.h[c] = g.zCentre(rows[c]);
+        along[c] = map[g.index(rows[c], static_cast<int>(c))];
+      }
+      surface = contactTraction(line, contacts);
+      drag = formDrag(line, along);
+    }
+    wr.writeRecord("surface_frame_rows", k, rowValues);
+    wr.writeRecord("surface_contact_normal", k, {{surface.normal / sigmaN_}});
+    wr.writeRecord("surface_contact_shear", k, {{surface.shear / sigmaN_}});
+    wr.writeRecord("surface_form_drag", k, {{drag / sigmaN_}});
+  }
+
   // The in-run criteria every criterion.interval fluid steps: their peaks since the last record.
   void noteCriteria() {
     if (!criteria_ || criterionInterval_ == 0 || ++sinceCriterion_ < criterionInterval_) return;
@@ -420,10 +460,33 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
     }
     s->peak_ = lowestPeaks();
   });
-  file.onFrame([s](io::RunWriter& wr, std::size_t k, const World&) {
+  // Per frame, what crosses the best plane and the best surface (surface_traction.hpp).
+  const auto rowVar = [&](const std::string& n, std::vector<std::string> dims,
+                          const std::string& what) {
+    io::VariableSpec v = var(n, std::move(dims), "1", what);
+    v.type = io::VarType::kInt;
+    v.integerFill = -1;
+    v.attributes = {{"coordinates", "frame_time"}};
+    w.addVariable(v);
+  };
+  const auto ratioVar = [&](const std::string& n, const std::string& what) {
+    io::VariableSpec v = var(n, {"frame"}, "1", what + " over sigma_n");
+    v.attributes = {{"coordinates", "frame_time"}};
+    w.addVariable(v);
+  };
+  rowVar("planar_frame_row", {"frame"}, "pressure row of the best plane of the frame's map");
+  rowVar("surface_frame_rows", {"frame", "x"},
+         "pressure row of the best surface (slope criterion_slope) of the frame's map, by column");
+  ratioVar("planar_contact_normal", "contact-force normal traction across the best plane");
+  ratioVar("planar_contact_shear", "contact-force shear traction across the best plane");
+  ratioVar("surface_contact_normal", "contact-force normal traction across the best surface");
+  ratioVar("surface_contact_shear", "contact-force shear traction across the best surface");
+  ratioVar("surface_form_drag", "pressure form drag (1/L) integral of P dz along the best surface");
+  file.onFrame([s](io::RunWriter& wr, std::size_t k, const World& now) {
     std::vector<double> map;
     s->model().pressureMap(map);
     wr.writeRecord("pore_pressure", k, map);
+    s->writeTractions(wr, k, now, map);
     s->model().porosityMap(s->grains(), map);
     wr.writeRecord("porosity_map", k, map);
     wr.writeRecord("fluid_layer_height", k, {{s->model().grid().height()}});

@@ -1,6 +1,8 @@
 // In-run criteria (in_run_criteria.hpp): the core's criteria on one pressure map.
 #include "in_run_criteria.hpp"
 
+#include <cmath>
+
 #include "liqcrit/criteria_core.hpp"
 #include "liqcrit/surface.hpp"
 
@@ -21,8 +23,38 @@ std::array<double, InRunCriteria::kCount> InRunCriteria::evaluate(const std::vec
   std::array<double, kCount> best{};
   const FieldView f{&grid_, map.data()};
   const CriterionContext c{sigmaN};
-  for (std::size_t k = 0; k < kCount; ++k) best[k] = criteria_[k]->evaluate(f, c).best;
+  for (std::size_t k = 0; k < kCount; ++k) {
+    records_[k] = criteria_[k]->evaluate(f, c);
+    best[k] = records_[k].best;
+  }
   return best;
+}
+
+namespace {
+// The integer-valued field `name` of criterion k's last record (NaN: missing).
+const std::vector<double>& fieldOf(const Criterion& c, const CriterionRecord& r,
+                                   const std::string& name) {
+  static const std::vector<double> none;
+  const std::vector<double>* v = r.field(c.fields(), name);
+  return v ? *v : none;
+}
+}  // namespace
+
+int InRunCriteria::planeRow() const {
+  const std::vector<double>& v = fieldOf(*criteria_[2], records_[2], "best_row");
+  return v.empty() || std::isnan(v[0]) ? -1 : static_cast<int>(v[0]);
+}
+
+std::vector<int> InRunCriteria::surfaceRows(bool* periodic) const {
+  const std::vector<double>& rows = fieldOf(*criteria_[3], records_[3], "rows");
+  const std::vector<double>& closed = fieldOf(*criteria_[3], records_[3], "periodic");
+  std::vector<int> out;
+  for (double r : rows) {
+    if (std::isnan(r)) return {};
+    out.push_back(static_cast<int>(r));
+  }
+  if (periodic) *periodic = !closed.empty() && closed[0] == 1.0;
+  return out;
 }
 
 }  // namespace liqcrit::sim

@@ -28,9 +28,15 @@ class InRunCriteria {
   // The four best values (Pa) of `map`.
   std::array<double, kCount> evaluate(const std::vector<double>& map, double sigmaN);
 
+  // Where the last evaluate() found them: the best plane's row, and the best surface's row in
+  // each column (empty when no surface was admissible) and whether it closes across x = 0.
+  int planeRow() const;
+  std::vector<int> surfaceRows(bool* periodic) const;
+
  private:
   Grid grid_;
   std::vector<std::unique_ptr<Criterion>> criteria_;
+  std::array<CriterionRecord, kCount> records_;
 };
 
 }  // namespace liqcrit::sim

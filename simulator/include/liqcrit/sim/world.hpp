@@ -94,6 +94,21 @@ struct FluidStepContext {
   double topWallForceZ = 0.0;  // out: vertical fluid force on the top wall (N/m), +z up
 };
 
+// The contact forces of the last step: pair k pushes grain i[k] with (fx[k], fz[k]) (N/m) and
+// grain j[k] with the opposite; grain j sits at x[j] + shiftX[k] in grain i's periodic image.
+// Grains in their current order, as in GrainView (x not wrapped). Pairs of the neighbour list
+// that do not touch carry zero force.
+struct ContactForcesView {
+  std::size_t pairs = 0, grains = 0;
+  const std::uint32_t* i = nullptr;
+  const std::uint32_t* j = nullptr;
+  const double* shiftX = nullptr;
+  const double* fx = nullptr;
+  const double* fz = nullptr;
+  const double* x = nullptr;  // m
+  const double* z = nullptr;
+};
+
 class RunFile;
 class World;
 class CheckpointWriter;
@@ -180,6 +195,7 @@ class World {
   GrainSnapshot snapshot() const;
   Packing packing() const;
   GrainView grains();
+  ContactForcesView contactForces() const;
   // The fluid stage's view of the current state (what step() passes to addForces).
   FluidStepContext fluidContext();
   const StepProfile& profile() const;
