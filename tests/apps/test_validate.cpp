@@ -17,9 +17,12 @@ const std::string kExe = LIQCRIT_EXE;
 // 2000 records of 1e-4 s. Events (mu_a < 0.01) at records [300, 302), [700, 701), [1500, 1505).
 // planar liquefied at [295, 297) (explains the first event: it ends 3 records before it, inside
 // the 10-record window) and [1000, 1003) (a false alarm); surface: the same plus [695, 700)
-// (explains the second, lead 5e-4 s); p_max always; p_mean never.
+// (explains the second, lead 5e-4 s); p_max always; p_mean never. Frames every 0.01 s carry
+// tractions coded by frame, so that each event's frame can be read off.
 const char* kMakeRun =
     "import netCDF4, numpy as np\n"
+    "TRACTIONS = ['planar_contact_normal', 'planar_contact_shear', 'surface_contact_normal',\n"
+    "             'surface_contact_shear', 'surface_form_drag']\n"
     "n = 2000; t = np.arange(1, n + 1) * 1e-4; s = 2.4e6\n"
     "mu = np.full(n, 0.3); mu[300:302] = 0.005; mu[700] = -0.01; mu[1500:1505] = 0.002\n"
     "ke = np.full(n, 1.0); ke[1500] = 50.0\n"
@@ -38,6 +41,14 @@ const char* kMakeRun =
     "                ('p_mean', np.full(n, 0.2 * s)), ('p_max', np.full(n, 1.1 * s))] + \\\n"
     "        [(names[c] + '_peak', v) for c, v in crit.items()]:\n"
     "    d.createVariable(name, 'f8', ('time',))[:] = v\n"
+    "# With the argument `tractions`: frames every 0.01 s with tractions coded by name q and\n"
+    "# frame f: q + f / 100.\n"
+    "import sys\n"
+    "if sys.argv[1:] == ['tractions']:\n"
+    "    d.createDimension('frame', None)\n"
+    "    d.createVariable('frame_time', 'f8', ('frame',))[:] = np.arange(20) * 0.01\n"
+    "    for q, name in enumerate(TRACTIONS):\n"
+    "        d.createVariable(name, 'f8', ('frame',))[:] = q + np.arange(20) / 100\n"
     "d.close()\n";
 
 // The definitions of docs/validation.md, written again without looking at validate.cpp.
@@ -76,6 +87,21 @@ const char* kCheck =
     "        assert abs(g['base_rate'] - base) < 1e-12, (c, g['base_rate'], base)\n"
     "        assert abs(g['lift']['value'] - recall / base) < 1e-9, c\n"
     "        assert g['recall']['lo'] <= recall <= g['recall']['hi'], c\n"
+    "# Tractions: each event's are those of the last frame at or before its onset (frame 0 is\n"
+    "# the prepared packing and never used).\n"
+    "names = ['planar_contact_normal', 'planar_contact_shear', 'surface_contact_normal',\n"
+    "         'surface_contact_shear', 'surface_form_drag']\n"
+    "ft = d['frame_time'][:]; frames = []\n"
+    "for e, (e0, _) in zip(v['events'], events):\n"
+    "    f = max(k for k in range(1, len(ft)) if ft[k] <= (e0 + 1) * dt + 1e-12)\n"
+    "    frames.append(f)\n"
+    "    assert abs(e['tractions']['frame_time'] - ft[f]) < 1e-12, e\n"
+    "    for q, name in enumerate(names):\n"
+    "        assert abs(e['tractions'][name] - (q + f / 100)) < 1e-12, (name, e)\n"
+    "for q, name in enumerate(names):\n"
+    "    a = v['tractions'][name]['all_frames']\n"
+    "    assert a['n'] == 19 and abs(a['median'] - (q + 0.10)) < 1e-12, (name, a)\n"
+    "print('frames:', frames)\n"
     "print('by hand:', got['planar']['recall']['value'], got['surface']['recall']['value'],\n"
     "      got['planar']['precision']['value'], got['surface']['median_lead'],\n"
     "      [e['inertial'] for e in v['events']])\n";
@@ -84,7 +110,7 @@ TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
   if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   const auto dir = scratchDir("validate-synthetic");
   std::ofstream(dir / "make.py") << kMakeRun;
-  ASSERT_EQ(runShell("/usr/bin/python3 make.py", dir).exitCode, 0);
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py tractions", dir).exitCode, 0);
   const CommandResult r = runShell(kExe + " validate run.nc --json v.json --out v.nc", dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ofstream(dir / "check.py") << kCheck;
@@ -97,6 +123,7 @@ TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
                         "[False, False, True]"),
             std::string::npos)
       << py.out;
+  EXPECT_NE(py.out.find("frames: [3, 7, 15]"), std::string::npos) << py.out;
   // The null model (episodes shifted in time) explains less than the aligned surface.
   const CommandResult nc = runShell(
       "/usr/bin/python3 -c \"import netCDF4; d = netCDF4.Dataset('v.nc'); "
@@ -230,6 +257,16 @@ TEST(Validate, BadInputGivesOneLine) {
                   .exitCode,
               0);
     expectOneLineError(runShell(kExe + " validate run.nc", dir), "planar_best_peak");
+    // Tractions over a different number of frames than frame_time.
+    ASSERT_EQ(runShell("/usr/bin/python3 make.py tractions && /usr/bin/python3 -c \"import "
+                       "netCDF4; d = netCDF4.Dataset('run.nc', 'a'); d.createDimension('f5', 5); "
+                       "d.renameVariable('surface_form_drag', 'old'); "
+                       "d.createVariable('surface_form_drag', 'f8', ('f5',))[:] = 0; "
+                       "d.close()\"",
+                       dir)
+                  .exitCode,
+              0);
+    expectOneLineError(runShell(kExe + " validate run.nc", dir), "surface_form_drag");
   }
 }
 

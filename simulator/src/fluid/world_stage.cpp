@@ -280,6 +280,11 @@ class WorldFluidStage final : public FluidCoupling {
       const SurfaceLine line{g.dx(), std::vector<double>(nx, g.zCentre(row)), true};
       plane = contactTraction(line, contacts);
     }
+    // The control: the plane through the middle row, wherever the pressure is.
+    const SurfaceLine middle{g.dx(), std::vector<double>(nx, g.zCentre(g.nz / 2)), true};
+    const ContactTraction control = contactTraction(middle, contacts);
+    wr.writeRecord("middle_contact_normal", k, {{control.normal / sigmaN_}});
+    wr.writeRecord("middle_contact_shear", k, {{control.shear / sigmaN_}});
     wr.writeRecord("planar_frame_row", k, {{row >= 0 ? static_cast<double>(row) : -1.0}});
     wr.writeRecord("planar_contact_normal", k, {{plane.normal / sigmaN_}});
     wr.writeRecord("planar_contact_shear", k, {{plane.shear / sigmaN_}});
@@ -481,6 +486,10 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
   ratioVar("planar_contact_shear", "contact-force shear traction across the best plane");
   ratioVar("surface_contact_normal", "contact-force normal traction across the best surface");
   ratioVar("surface_contact_shear", "contact-force shear traction across the best surface");
+  ratioVar("middle_contact_normal",
+           "contact-force normal traction across the plane through the middle pressure row");
+  ratioVar("middle_contact_shear",
+           "contact-force shear traction across the plane through the middle pressure row");
   ratioVar("surface_form_drag", "pressure form drag (1/L) integral of P dz along the best surface");
   file.onFrame([s](io::RunWriter& wr, std::size_t k, const World& now) {
     std::vector<double> map;

@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""What the grains carry across the criterion's best plane and best surface, per frame.
+
+Reads run files written by `liqcrit simulate` with a grid fluid (the frame variables
+planar_frame_row, surface_frame_rows, *_contact_normal, *_contact_shear, surface_form_drag and
+pore_pressure) and prints, over all frames but the prepared packing (frame 0):
+
+- balance: (t_n + <P>) / normal stress, where t_n is the contact normal traction across the
+  best plane (surface), <P> its average pressure (the surface's projected average) and the
+  normal stress the top wall's at the frame time. In equilibrium it is 1 for any surface
+  (docs/validation.md "Tractions"); above 1, the criterion's pressure is not all felt by the
+  grains. The control is the plane through the middle pressure row (middle_contact_normal),
+  which no search chose.
+- the contact shear traction t_s / sigma_n and mu_a at the frame time, and their correlation;
+- at the frames whose best surface is liquefied (sigma_n - <P> <= TOL sigma_n) against all
+  frames: t_n and t_s across it.
+
+Values are medians with 95% intervals from a bootstrap over runs (2000 replicates, seed 1).
+Usage: scripts/traction_balance.py [--tolerance 0.04] RUN.nc...
+"""
+import argparse
+import sys
+
+import netCDF4
+import numpy as np
+
+
+def per_run(path, tol):
+    d = netCDF4.Dataset(path)
+    need = ["planar_frame_row", "surface_frame_rows", "planar_contact_normal",
+            "surface_contact_normal", "planar_contact_shear", "surface_contact_shear",
+            "surface_form_drag", "middle_contact_normal", "pore_pressure"]
+    missing = [n for n in need if n not in d.variables]
+    if missing:
+        sys.exit(f"{path}: no variable {missing[0]} (a run without tractions: simulate it with "
+                 "a grid fluid and a liqcrit that writes them)")
+    sn = float(d["pore_pressure"].sigma_n)
+    t, ft = d["time"][:], d["frame_time"][:]
+    ns, mu = d["normal_stress"][:], d["mu_a"][:]
+    rows, srows = d["planar_frame_row"][:], d["surface_frame_rows"][:]
+    out = {k: [] for k in ["middle_balance", "plane_balance", "surface_balance", "plane_ts", "surface_ts",
+                           "mu", "liq_tn", "liq_ts", "drag", "liq"]}
+    for f in range(1, len(ft)):
+        k = int(np.argmin(np.abs(t - ft[f])))
+        p = d["pore_pressure"][f]
+        if rows[f] < 0 or np.any(srows[f] < 0):
+            continue
+        pp = float(p[int(rows[f])].mean())
+        ps = float(np.mean([p[int(srows[f][c]), c] for c in range(p.shape[1])]))
+        pm = float(p[p.shape[0] // 2].mean())
+        out["middle_balance"].append((float(d["middle_contact_normal"][f]) * sn + pm) / ns[k])
+        out["plane_balance"].append((float(d["planar_contact_normal"][f]) * sn + pp) / ns[k])
+        out["surface_balance"].append((float(d["surface_contact_normal"][f]) * sn + ps) / ns[k])
+        out["plane_ts"].append(float(d["planar_contact_shear"][f]))
+        out["surface_ts"].append(float(d["surface_contact_shear"][f]))
+        out["drag"].append(float(d["surface_form_drag"][f]))
+        out["mu"].append(float(mu[k]))
+        liq = sn - ps <= tol * sn
+        out["liq"].append(liq)
+        if liq:
+            out["liq_tn"].append(float(d["surface_contact_normal"][f]))
+            out["liq_ts"].append(float(d["surface_contact_shear"][f]))
+    return {k: np.asarray(v, float) for k, v in out.items()}
+
+
+def boot(runs, stat, rng, n=2000):
+    point = stat(runs)
+    reps = []
+    for _ in range(n):
+        pick = [runs[i] for i in rng.integers(0, len(runs), len(runs))]
+        v = stat(pick)
+        if np.isfinite(v):
+            reps.append(v)
+    lo, hi = (np.percentile(reps, [2.5, 97.5]) if reps else (np.nan, np.nan))
+    return f"{point:.3g} [{lo:.3g}, {hi:.3g}]"
+
+
+def pooled(key, fn=np.median):
+    def stat(runs):
+        v = np.concatenate([r[key] for r in runs])
+        return fn(v) if len(v) else np.nan
+    return stat
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--tolerance", type=float, default=0.04)
+    a = ap.parse_args()
+    runs = [per_run(p, a.tolerance) for p in a.runs]
+    rng = np.random.default_rng(1)
+    frames = sum(len(r["mu"]) for r in runs)
+    liq = sum(len(r["liq_tn"]) for r in runs)
+    print(f"{len(runs)} runs, {frames} frames ({liq} with the best surface liquefied, "
+          f"tolerance {a.tolerance}); medians, 95% intervals over runs")
+    print("| quantity | middle plane (control) | best plane | best surface |")
+    print("|---|---|---|---|")
+    print(f"| (t_n + <P>) / normal stress | {boot(runs, pooled('middle_balance'), rng)} | "
+          f"{boot(runs, pooled('plane_balance'), rng)} | "
+          f"{boot(runs, pooled('surface_balance'), rng)} |")
+    print(f"| t_s / sigma_n | - | {boot(runs, pooled('plane_ts'), rng)} | "
+          f"{boot(runs, pooled('surface_ts'), rng)} |")
+
+    def corr(key):
+        def stat(rs):
+            x = np.concatenate([r[key] for r in rs])
+            y = np.concatenate([r["mu"] for r in rs])
+            return np.corrcoef(x, y)[0, 1] if len(x) > 2 else np.nan
+        return stat
+    print(f"| correlation of t_s / sigma_n with mu_a | - | {boot(runs, corr('plane_ts'), rng)} | "
+          f"{boot(runs, corr('surface_ts'), rng)} |")
+    print(f"| surface form drag / sigma_n | - | - | {boot(runs, pooled('drag'), rng)} |")
+    print(f"| t_n / sigma_n, frames with the best surface liquefied | - | - | {boot(runs, pooled('liq_tn'), rng)} |")
+    print(f"| t_s / sigma_n, frames with the best surface liquefied | - | - | {boot(runs, pooled('liq_ts'), rng)} |")
+
+
+if __name__ == "__main__":
+    main()
