@@ -66,6 +66,12 @@ const std::vector<std::string> kCriteria = {"p_mean", "p_max", "planar", "surfac
 const std::vector<std::string> kPeaks = {"p_mean_peak", "p_max_peak", "planar_best_peak",
                                          "surface_best_peak"};
 
+// Per frame, what crosses the frame's best plane and best surface (over sigma_n; simulate writes
+// them with a grid fluid: simulator/src/output/surface_traction.hpp). Optional.
+const std::vector<std::string> kTractions = {"planar_contact_normal", "planar_contact_shear",
+                                             "surface_contact_normal", "surface_contact_shear",
+                                             "surface_form_drag"};
+
 struct Interval {
   std::size_t begin = 0, end = 0;  // records [begin, end)
 };
@@ -73,9 +79,11 @@ struct Interval {
 struct Run {
   std::string path;
   std::vector<double> t, mu, ke, pMean, pMax;
-  double sigmaN = 0.0, dt = 0.0;             // series interval (s)
-  std::vector<std::vector<char>> liquefied;  // per criterion, per record
-  bool dry = false;                          // no fluid: P = 0
+  double sigmaN = 0.0, dt = 0.0;               // series interval (s)
+  std::vector<std::vector<char>> liquefied;    // per criterion, per record
+  bool dry = false;                            // no fluid: P = 0
+  std::vector<double> frameTime;               // s (empty without tractions)
+  std::vector<std::vector<double>> tractions;  // per kTractions name, per frame
 };
 
 std::vector<double> readVar(int ncid, const std::string& path, const std::string& name,
@@ -119,6 +127,16 @@ Run readRun(const std::string& path, double tolerance) {
     // A run without a fluid (no p_mean series) has P = 0: no criterion is ever met, and its
     // events count as unexplained (the dry control).
     r.dry = r.pMean.empty();
+    for (const std::string& n : kTractions) {
+      std::vector<double> v = readVar(ncid, path, n, false);
+      if (v.empty()) break;
+      if (r.frameTime.empty()) r.frameTime = readVar(ncid, path, "frame_time", true);
+      if (v.size() != r.frameTime.size())
+        throw InputError("run " + path + ": " + n + " has " + std::to_string(v.size()) +
+                         " frames, frame_time has " + std::to_string(r.frameTime.size()));
+      r.tractions.push_back(std::move(v));
+    }
+    if (r.tractions.size() != kTractions.size()) r.tractions.clear(), r.frameTime.clear();
     for (const std::string& c : kPeaks) {
       if (r.dry) {
         r.liquefied.emplace_back(r.t.size(), 0);
@@ -192,6 +210,10 @@ struct EventInfo {
   bool inertial = false;
   std::vector<char> explained;  // per criterion
   std::vector<double> lead;     // per criterion (NaN: not explained)
+  // At the last frame at or before the onset (not the prepared packing, frame 0): its time and
+  // the kTractions values (NaN: none).
+  double tractionTime = kNaN;
+  std::vector<double> tractions = std::vector<double>(kTractions.size(), kNaN);
 };
 
 // Scores one criterion's indicator `on` (possibly shifted) against the run's events, cut into
@@ -397,6 +419,11 @@ int runValidate(int argc, char** argv) {
       ev.inertial = ev.keRatio > inertialRatio;
       ev.explained.assign(kCriteria.size(), 0);
       ev.lead.assign(kCriteria.size(), kNaN);
+      const std::vector<double>& ft = rs[r].frameTime;
+      for (std::size_t f = 1; f < ft.size() && ft[f] <= ev.onset + 1e-12; ++f) {
+        ev.tractionTime = ft[f];
+        for (std::size_t q = 0; q < kTractions.size(); ++q) ev.tractions[q] = rs[r].tractions[q][f];
+      }
       info.push_back(ev);
     }
   }
@@ -535,6 +562,30 @@ int runValidate(int argc, char** argv) {
   }
   std::size_t inertial = 0;
   for (const EventInfo& e : info) inertial += e.inertial;
+  // The tractions' quartiles at the events and over every frame (frame 0 excluded).
+  struct Quartiles {
+    double n = 0, q25 = kNaN, median = kNaN, q75 = kNaN;
+  };
+  auto quartiles = [](std::vector<double> v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }),
+            v.end());
+    Quartiles q;
+    q.n = static_cast<double>(v.size());
+    if (!v.empty())
+      q.q25 = quantileOf(v, 0.25), q.median = quantileOf(v, 0.5), q.q75 = quantileOf(v, 0.75);
+    return q;
+  };
+  std::vector<Quartiles> tractionAtEvents, tractionAllFrames;
+  for (std::size_t q = 0; q < kTractions.size(); ++q) {
+    std::vector<double> atEvents, everyFrame;
+    for (const EventInfo& e : info) atEvents.push_back(e.tractions[q]);
+    for (const Run& r : rs)
+      if (!r.tractions.empty())
+        everyFrame.insert(everyFrame.end(), r.tractions[q].begin() + 1, r.tractions[q].end());
+    tractionAtEvents.push_back(quartiles(atEvents));
+    tractionAllFrames.push_back(quartiles(everyFrame));
+  }
+  const bool haveTractions = tractionAllFrames[0].n > 0;
 
   // Row-shuffle null on the frames.
   struct FrameNull {
@@ -610,6 +661,19 @@ int runValidate(int argc, char** argv) {
           fn.planeLiquefied / fn.frames, fn.realLiquefied / fn.frames,
           fn.nullLiquefied / fn.frames);
   }
+  if (!quiet && haveTractions) {
+    std::printf(
+        "tractions over sigma_n across the frame's best plane and surface, median [25%%, "
+        "75%%]: at the last frame before each event (%.0f events) | over every frame "
+        "(%.0f frames)\n",
+        tractionAtEvents[0].n, tractionAllFrames[0].n);
+    for (std::size_t q = 0; q < kTractions.size(); ++q) {
+      const Quartiles &a = tractionAtEvents[q], &b = tractionAllFrames[q];
+      std::printf("  %-24s %s [%s, %s] | %s [%s, %s]\n", kTractions[q].c_str(),
+                  fmt(a.median).c_str(), fmt(a.q25).c_str(), fmt(a.q75).c_str(),
+                  fmt(b.median).c_str(), fmt(b.q25).c_str(), fmt(b.q75).c_str());
+    }
+  }
   if (!json.empty()) {
     std::optional<OutputFile> file;
     std::ostream* os = &std::cout;
@@ -677,6 +741,23 @@ int runValidate(int argc, char** argv) {
       js.key("shuffled_surface_liquefied_share").value(fn.nullLiquefied / fn.frames);
       js.endObject();
     }
+    if (haveTractions) {
+      js.key("tractions").beginObject();
+      for (std::size_t q = 0; q < kTractions.size(); ++q) {
+        js.key(kTractions[q]).beginObject();
+        for (const auto& [k, qs] : {std::make_pair("at_events", tractionAtEvents[q]),
+                                    std::make_pair("all_frames", tractionAllFrames[q])}) {
+          js.key(k).beginObject();
+          js.key("n").value(qs.n);
+          js.key("q25").value(qs.q25);
+          js.key("median").value(qs.median);
+          js.key("q75").value(qs.q75);
+          js.endObject();
+        }
+        js.endObject();
+      }
+      js.endObject();
+    }
     js.key("events").beginArray();
     for (const EventInfo& e : info) {
       js.beginObject();
@@ -685,6 +766,13 @@ int runValidate(int argc, char** argv) {
       js.key("duration").value(e.duration);
       js.key("kinetic_energy_ratio").value(e.keRatio);
       js.key("inertial").value(e.inertial);
+      if (std::isfinite(e.tractionTime)) {
+        js.key("tractions").beginObject();
+        js.key("frame_time").value(e.tractionTime);
+        for (std::size_t q = 0; q < kTractions.size(); ++q)
+          js.key(kTractions[q]).value(e.tractions[q]);
+        js.endObject();
+      }
       js.key("explained_by").beginArray();
       for (std::size_t c = 0; c < kCriteria.size(); ++c)
         if (e.explained[c]) js.value(kCriteria[c]);
@@ -822,6 +910,11 @@ int runValidate(int argc, char** argv) {
       for (const std::string& c : kCriteria)
         w.addVariable(
             spec("event_explained_" + c, "event", io::VarType::kByte, "", "1: explained by " + c));
+      w.addVariable(spec("event_traction_time", "event", io::VarType::kDouble, "s",
+                         "time of the last frame before the onset (tractions)"));
+      for (const std::string& n : kTractions)
+        w.addVariable(spec("event_" + n, "event", io::VarType::kDouble, "1",
+                           n + " over sigma_n at the last frame before the onset"));
       w.setAttribute("runs", [&] {
         std::string s;
         for (const Run& r : rs) s += (s.empty() ? "" : " ") + r.path;
@@ -867,6 +960,9 @@ int runValidate(int argc, char** argv) {
       for (std::size_t c = 0; c < kCriteria.size(); ++c)
         ecol("event_explained_" + kCriteria[c],
              [c](const EventInfo& e) { return e.explained[c] ? 1.0 : 0.0; });
+      ecol("event_traction_time", [](const EventInfo& e) { return e.tractionTime; });
+      for (std::size_t q = 0; q < kTractions.size(); ++q)
+        ecol("event_" + kTractions[q], [q](const EventInfo& e) { return e.tractions[q]; });
       w.close();
     }
     std::error_code ec;
