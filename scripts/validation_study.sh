@@ -6,7 +6,8 @@
 # LIQCRIT_VALIDATION_BLOCKS="k dry" runs only those blocks (default: k dry walls grid storage);
 # LIQCRIT_EXE names the liqcrit to run (default: build/release/apps/liqcrit).
 # Outputs in OUTDIR: the study folders, undrained.nc, undrained.txt, figure1.svg, figure2.svg,
-# score_BLOCK_VALUE.{txt,json}; scripts/validation_tables.py OUTDIR prints the tables of
+# score_BLOCK_VALUE.{txt,json}, tractions_BLOCK_VALUE.txt (scripts/traction_balance.py on the
+# runs that record tractions); scripts/validation_tables.py OUTDIR prints the tables of
 # docs/validation.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,10 +28,10 @@ done
 "$exe" validate "$out/undrained.nc" --figure "$out/figure1.svg" -q
 
 # Scores: one validate per block and value of its varied key (the finished runs only).
-/usr/bin/python3 - "$out" "$exe" <<'PY'
+/usr/bin/python3 - "$out" "$exe" "$root" <<'PY'
 import glob, os, subprocess, sys
 import netCDF4
-out, exe = sys.argv[1], sys.argv[2]
+out, exe, root = sys.argv[1], sys.argv[2], sys.argv[3]
 for block in ["k", "dry", "walls", "grid", "storage"]:
     index = os.path.join(out, block, "study.nc")
     if not os.path.exists(index):
@@ -46,6 +47,13 @@ for block in ["k", "dry", "walls", "grid", "storage"]:
             continue
         value = str(d[key][i]) if key else "all"
         groups.setdefault(value, []).append(os.path.join(out, block, str(d["run_file"][i])))
+    # The grid's 2 mm cells are the k block's runs at k = 1e-14 for the grid block's seeds.
+    if block == "grid" and os.path.exists(os.path.join(out, "k", "study.nc")):
+        seeds = {int(d["seed"][i]) for i in range(len(d["status"]))}
+        k = netCDF4.Dataset(os.path.join(out, "k", "study.nc"))
+        groups["0.002"] = [os.path.join(out, "k", str(k["run_file"][i]))
+                           for i in range(len(k["status"])) if k["status"][i] == 1 and
+                           int(k["seed"][i]) in seeds and float(k["fluid.permeability"][i]) == 1e-14]
     # The variant order of the index, so that the figure's run is the first seed.
     for value, runs in sorted(groups.items()):
         tag = f"{block}_{value}".replace("/", "_")
@@ -63,4 +71,15 @@ for block in ["k", "dry", "walls", "grid", "storage"]:
             f.flush()
             subprocess.run(cmd, stdout=f, check=True)
         print(f"score_{tag}: {len(runs)} runs")
+        # What the grains carry across the best plane and surface (runs that record it).
+        traced = []
+        for run in runs:
+            with netCDF4.Dataset(run) as r:
+                if "middle_contact_normal" in r.variables:
+                    traced.append(run)
+        if traced:
+            with open(os.path.join(out, f"tractions_{tag}.txt"), "w") as f:
+                subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts",
+                                "traction_balance.py"), *traced], stdout=f, check=True)
+            print(f"tractions_{tag}: {len(traced)} runs")
 PY
