@@ -5,11 +5,10 @@ Reads run files written by `liqcrit simulate` with a grid fluid (the frame varia
 planar_frame_row, surface_frame_rows, *_contact_normal, *_contact_shear, surface_form_drag and
 pore_pressure) and prints, over all frames but the prepared packing (frame 0):
 
-- balance: (t_n + <P>) / normal stress, where t_n is the contact normal traction across the
-  best plane (surface), <P> its average pressure (the surface's projected average) and the
-  normal stress the top wall's at the frame time. In equilibrium it is 1 for any surface
-  (docs/validation.md "Tractions"); above 1, the criterion's pressure is not all felt by the
-  grains. The control is the plane through the middle pressure row (middle_contact_normal),
+- balance: (t_n + <P>) / sigma_n, where t_n is the contact normal traction across the best
+  plane (surface) and <P> its average pressure (the surface's projected average). In
+  equilibrium it is 1 for any surface (docs/validation.md "Tractions"); above 1, the grains do
+  not feel all of the pressure the criterion reports. The control is the plane through the middle pressure row (middle_contact_normal),
   which no search chose.
 - the contact shear traction t_s / sigma_n and mu_a at the frame time, and their correlation;
 - at the frames whose best surface is liquefied (sigma_n - <P> <= TOL sigma_n) against all
@@ -36,7 +35,7 @@ def per_run(path, tol):
                  "a grid fluid and a liqcrit that writes them)")
     sn = float(d["pore_pressure"].sigma_n)
     t, ft = d["time"][:], d["frame_time"][:]
-    ns, mu = d["normal_stress"][:], d["mu_a"][:]
+    mu = d["mu_a"][:]
     rows, srows = d["planar_frame_row"][:], d["surface_frame_rows"][:]
     out = {k: [] for k in ["middle_balance", "plane_balance", "surface_balance", "plane_ts", "surface_ts",
                            "mu", "liq_tn", "liq_ts", "drag", "liq"]}
@@ -48,9 +47,9 @@ def per_run(path, tol):
         pp = float(p[int(rows[f])].mean())
         ps = float(np.mean([p[int(srows[f][c]), c] for c in range(p.shape[1])]))
         pm = float(p[p.shape[0] // 2].mean())
-        out["middle_balance"].append((float(d["middle_contact_normal"][f]) * sn + pm) / ns[k])
-        out["plane_balance"].append((float(d["planar_contact_normal"][f]) * sn + pp) / ns[k])
-        out["surface_balance"].append((float(d["surface_contact_normal"][f]) * sn + ps) / ns[k])
+        out["middle_balance"].append(float(d["middle_contact_normal"][f]) + pm / sn)
+        out["plane_balance"].append(float(d["planar_contact_normal"][f]) + pp / sn)
+        out["surface_balance"].append(float(d["surface_contact_normal"][f]) + ps / sn)
         out["plane_ts"].append(float(d["planar_contact_shear"][f]))
         out["surface_ts"].append(float(d["surface_contact_shear"][f]))
         out["drag"].append(float(d["surface_form_drag"][f]))
@@ -95,7 +94,7 @@ def main():
           f"tolerance {a.tolerance}); medians, 95% intervals over runs")
     print("| quantity | middle plane (control) | best plane | best surface |")
     print("|---|---|---|---|")
-    print(f"| (t_n + <P>) / normal stress | {boot(runs, pooled('middle_balance'), rng)} | "
+    print(f"| (t_n + <P>) / sigma_n | {boot(runs, pooled('middle_balance'), rng)} | "
           f"{boot(runs, pooled('plane_balance'), rng)} | "
           f"{boot(runs, pooled('surface_balance'), rng)} |")
     print(f"| t_s / sigma_n | - | {boot(runs, pooled('plane_ts'), rng)} | "
