@@ -8,11 +8,13 @@ pore_pressure) and prints, over all frames but the prepared packing (frame 0):
 - balance: (t_n + <P>) / sigma_n, where t_n is the contact normal traction across the best
   plane (surface) and <P> its average pressure (the surface's projected average). In
   equilibrium it is 1 for any surface (docs/validation.md "Tractions"); above 1, the grains do
-  not feel all of the pressure the criterion reports. The control is the plane through the middle pressure row (middle_contact_normal),
+  not feel all of the pressure the criterion reports. The same with the map smoothed by 1-2-1
+  weights in z and x (zero beyond the walls) tests whether the grains feel the pressure over
+  about three cells, as the fluid force's interpolation implies. The control is the plane through the middle pressure row (middle_contact_normal),
   which no search chose.
 - the contact shear traction t_s / sigma_n and mu_a at the frame time, and their correlation;
-- at the frames whose best surface is liquefied (sigma_n - <P> <= TOL sigma_n) against all
-  frames: t_n and t_s across it.
+- at the frames whose best plane (surface) is liquefied (sigma_n - <P> <= TOL sigma_n): t_n and
+  t_s across it.
 
 Values are medians with 95% intervals from a bootstrap over runs (2000 replicates, seed 1).
 Usage: scripts/traction_balance.py [--tolerance 0.04] RUN.nc...
@@ -37,8 +39,8 @@ def per_run(path, tol):
     t, ft = d["time"][:], d["frame_time"][:]
     mu = d["mu_a"][:]
     rows, srows = d["planar_frame_row"][:], d["surface_frame_rows"][:]
-    out = {k: [] for k in ["middle_balance", "plane_balance", "surface_balance", "plane_ts", "surface_ts",
-                           "mu", "liq_tn", "liq_ts", "drag", "liq"]}
+    out = {k: [] for k in ["plane_smooth", "surface_smooth", "middle_balance", "plane_balance", "surface_balance", "plane_ts", "surface_ts",
+                           "mu", "liq_tn", "liq_ts", "drag", "liq", "pliq_tn", "pliq_ts"]}
     for f in range(1, len(ft)):
         k = int(np.argmin(np.abs(t - ft[f])))
         p = d["pore_pressure"][f]
@@ -47,6 +49,12 @@ def per_run(path, tol):
         pp = float(p[int(rows[f])].mean())
         ps = float(np.mean([p[int(srows[f][c]), c] for c in range(p.shape[1])]))
         pm = float(p[p.shape[0] // 2].mean())
+        sm = smooth121(np.asarray(p, float))
+        out["plane_smooth"].append(float(d["planar_contact_normal"][f]) +
+                                   float(sm[int(rows[f])].mean()) / sn)
+        out["surface_smooth"].append(
+            float(d["surface_contact_normal"][f]) +
+            float(np.mean([sm[int(srows[f][c]), c] for c in range(p.shape[1])])) / sn)
         out["middle_balance"].append(float(d["middle_contact_normal"][f]) + pm / sn)
         out["plane_balance"].append(float(d["planar_contact_normal"][f]) + pp / sn)
         out["surface_balance"].append(float(d["surface_contact_normal"][f]) + ps / sn)
@@ -54,12 +62,22 @@ def per_run(path, tol):
         out["surface_ts"].append(float(d["surface_contact_shear"][f]))
         out["drag"].append(float(d["surface_form_drag"][f]))
         out["mu"].append(float(mu[k]))
+        if sn - pp <= tol * sn:
+            out["pliq_tn"].append(float(d["planar_contact_normal"][f]))
+            out["pliq_ts"].append(float(d["planar_contact_shear"][f]))
         liq = sn - ps <= tol * sn
         out["liq"].append(liq)
         if liq:
             out["liq_tn"].append(float(d["surface_contact_normal"][f]))
             out["liq_ts"].append(float(d["surface_contact_shear"][f]))
     return {k: np.asarray(v, float) for k, v in out.items()}
+
+
+def smooth121(p):
+    """The map smoothed by 1-2-1 weights along z (zero outside the walls) and x (periodic)."""
+    z = np.pad(p, ((1, 1), (0, 0)))
+    q = 0.25 * z[:-2] + 0.5 * z[1:-1] + 0.25 * z[2:]
+    return 0.25 * np.roll(q, 1, axis=1) + 0.5 * q + 0.25 * np.roll(q, -1, axis=1)
 
 
 def boot(runs, stat, rng, n=2000):
@@ -90,13 +108,17 @@ def main():
     rng = np.random.default_rng(1)
     frames = sum(len(r["mu"]) for r in runs)
     liq = sum(len(r["liq_tn"]) for r in runs)
-    print(f"{len(runs)} runs, {frames} frames ({liq} with the best surface liquefied, "
+    pliq = sum(len(r["pliq_tn"]) for r in runs)
+    print(f"{len(runs)} runs, {frames} frames ({pliq} with the best plane liquefied, {liq} with "
+          f"the best surface, "
           f"tolerance {a.tolerance}); medians, 95% intervals over runs")
     print("| quantity | middle plane (control) | best plane | best surface |")
     print("|---|---|---|---|")
     print(f"| (t_n + <P>) / sigma_n | {boot(runs, pooled('middle_balance'), rng)} | "
           f"{boot(runs, pooled('plane_balance'), rng)} | "
           f"{boot(runs, pooled('surface_balance'), rng)} |")
+    print(f"| (t_n + <P smoothed 1-2-1>) / sigma_n | - | {boot(runs, pooled('plane_smooth'), rng)} | "
+          f"{boot(runs, pooled('surface_smooth'), rng)} |")
     print(f"| t_s / sigma_n | - | {boot(runs, pooled('plane_ts'), rng)} | "
           f"{boot(runs, pooled('surface_ts'), rng)} |")
 
@@ -109,8 +131,10 @@ def main():
     print(f"| correlation of t_s / sigma_n with mu_a | - | {boot(runs, corr('plane_ts'), rng)} | "
           f"{boot(runs, corr('surface_ts'), rng)} |")
     print(f"| surface form drag / sigma_n | - | - | {boot(runs, pooled('drag'), rng)} |")
-    print(f"| t_n / sigma_n, frames with the best surface liquefied | - | - | {boot(runs, pooled('liq_tn'), rng)} |")
-    print(f"| t_s / sigma_n, frames with the best surface liquefied | - | - | {boot(runs, pooled('liq_ts'), rng)} |")
+    print(f"| t_n / sigma_n, frames where it is liquefied | - | "
+          f"{boot(runs, pooled('pliq_tn'), rng)} | {boot(runs, pooled('liq_tn'), rng)} |")
+    print(f"| t_s / sigma_n, frames where it is liquefied | - | "
+          f"{boot(runs, pooled('pliq_ts'), rng)} | {boot(runs, pooled('liq_ts'), rng)} |")
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
 
 Reads OUTDIR/score_*.json (liqcrit validate --json) and prints, per block and value:
 the layer's statements (events per second, share of time with max P >= sigma_n, the largest
-<P> / sigma_n), the criteria's scores with intervals and nulls, and the row-shuffle null.
+<P> / sigma_n), the criteria's scores with intervals and nulls, the row-shuffle null, and the
+tractions across the best plane and surface at the events.
 
 Usage: scripts/validation_tables.py OUTDIR
 """
@@ -78,6 +79,18 @@ def main():
         frac = lambda es: f"{sum(e['inertial'] for e in es)}/{len(es)}"
         print(f"| {tag} | {len(ev)} | {len(plane)} | {len(surf)} | {len(only)} | {frac(only)} | "
               f"{frac(rest)} |")
+    # Tractions across the frame's best plane and surface (runs that record them).
+    rows = [(tag, d) for tag, d in data if d.get("tractions")]
+    if rows:
+        print()
+        print("| block | traction / sigma_n | at the last frame before events: n, median "
+              "[25%, 75%] | every frame |")
+        print("|---|---|---|---|")
+        q = lambda x: "-" if x["median"] is None else (
+            f"{x['n']:.0f}: {x['median']:.3g} [{x['q25']:.3g}, {x['q75']:.3g}]")
+        for tag, d in rows:
+            for name, t in d["tractions"].items():
+                print(f"| {tag} | {name} | {q(t['at_events'])} | {q(t['all_frames'])} |")
 
 
 if __name__ == "__main__":
