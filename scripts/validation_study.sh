@@ -27,9 +27,10 @@ done
 /usr/bin/python3 "$root/scripts/undrained_check.py" "$out/undrained.nc" > "$out/undrained.txt"
 "$exe" validate "$out/undrained.nc" --figure "$out/figure1.svg" -q
 
-# Scores: one validate per block and value of its varied key (the finished runs only).
+# Scores: one validate per block and value of its varied key (the finished runs only); a value
+# whose runs have not changed since its scores were written is not scored again.
 /usr/bin/python3 - "$out" "$exe" "$root" <<'PY'
-import glob, os, subprocess, sys
+import glob, json, os, subprocess, sys
 import netCDF4
 out, exe, root = sys.argv[1], sys.argv[2], sys.argv[3]
 for block in ["k", "dry", "walls", "grid", "storage"]:
@@ -57,6 +58,14 @@ for block in ["k", "dry", "walls", "grid", "storage"]:
     # The variant order of the index, so that the figure's run is the first seed.
     for value, runs in sorted(groups.items()):
         tag = f"{block}_{value}".replace("/", "_")
+        # Scores already made from exactly these runs, after their last change, are kept.
+        done = os.path.join(out, f"score_{tag}.json")
+        if os.path.exists(done) and os.path.exists(os.path.join(out, f"score_{tag}.txt")):
+            with open(done) as f:
+                same = json.load(f).get("runs") == runs
+            if same and all(os.path.getmtime(r) < os.path.getmtime(done) for r in runs):
+                print(f"score_{tag}: {len(runs)} runs (unchanged)")
+                continue
         cmd = [exe, "validate", *runs, "--null", "time-shift,shuffle-rows",
                "--json", os.path.join(out, f"score_{tag}.json")]
         if block == "k" and value == "1e-14":
