@@ -20,6 +20,7 @@ InRunCriteria::InRunCriteria(std::size_t nz, std::size_t nx, double dz, double d
 
 std::array<double, InRunCriteria::kCount> InRunCriteria::evaluate(const std::vector<double>& map,
                                                                   double sigmaN) {
+  if (!lastMap_.empty() && sigmaN == lastSigmaN_ && map == lastMap_) return lastBest_;
   std::array<double, kCount> best{};
   const FieldView f{&grid_, map.data()};
   const CriterionContext c{sigmaN};
@@ -27,6 +28,9 @@ std::array<double, InRunCriteria::kCount> InRunCriteria::evaluate(const std::vec
     records_[k] = criteria_[k]->evaluate(f, c);
     best[k] = records_[k].best;
   }
+  lastMap_ = map;
+  lastSigmaN_ = sigmaN;
+  lastBest_ = best;
   return best;
 }
 

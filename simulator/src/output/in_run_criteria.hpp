@@ -37,6 +37,11 @@ class InRunCriteria {
   Grid grid_;
   std::vector<std::unique_ptr<Criterion>> criteria_;
   std::array<CriterionRecord, kCount> records_;
+  // The map and sigma_n of the last evaluate(): a frame and a series record at the same step
+  // ask for the same map, which is then not searched again.
+  std::vector<double> lastMap_;
+  double lastSigmaN_ = 0.0;
+  std::array<double, kCount> lastBest_{};
 };
 
 }  // namespace liqcrit::sim
