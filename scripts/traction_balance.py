@@ -39,37 +39,39 @@ def per_run(path, tol):
     t, ft = d["time"][:], d["frame_time"][:]
     mu = d["mu_a"][:]
     rows, srows = d["planar_frame_row"][:], d["surface_frame_rows"][:]
-    out = {k: [] for k in ["plane_smooth", "surface_smooth", "middle_balance", "plane_balance", "surface_balance", "plane_ts", "surface_ts",
-                           "mu", "liq_tn", "liq_ts", "drag", "liq", "pliq_tn", "pliq_ts"]}
+    maps = np.asarray(d["pore_pressure"][:], float)
+    # Every variable read once, whole.
+    tn, ts = d["planar_contact_normal"][:], d["planar_contact_shear"][:]
+    stn, sts = d["surface_contact_normal"][:], d["surface_contact_shear"][:]
+    mid, drag = d["middle_contact_normal"][:], d["surface_form_drag"][:]
+    out = {k: [] for k in ["plane_smooth", "surface_smooth", "middle_balance", "plane_balance",
+                           "surface_balance", "plane_ts", "surface_ts", "mu", "liq_tn", "liq_ts",
+                           "drag", "liq", "pliq_tn", "pliq_ts"]}
+    cols = np.arange(maps.shape[2])
     for f in range(1, len(ft)):
-        k = int(np.argmin(np.abs(t - ft[f])))
-        p = d["pore_pressure"][f]
         if rows[f] < 0 or np.any(srows[f] < 0):
             continue
-        pp = float(p[int(rows[f])].mean())
-        ps = float(np.mean([p[int(srows[f][c]), c] for c in range(p.shape[1])]))
-        pm = float(p[p.shape[0] // 2].mean())
-        sm = smooth121(np.asarray(p, float))
-        out["plane_smooth"].append(float(d["planar_contact_normal"][f]) +
-                                   float(sm[int(rows[f])].mean()) / sn)
-        out["surface_smooth"].append(
-            float(d["surface_contact_normal"][f]) +
-            float(np.mean([sm[int(srows[f][c]), c] for c in range(p.shape[1])])) / sn)
-        out["middle_balance"].append(float(d["middle_contact_normal"][f]) + pm / sn)
-        out["plane_balance"].append(float(d["planar_contact_normal"][f]) + pp / sn)
-        out["surface_balance"].append(float(d["surface_contact_normal"][f]) + ps / sn)
-        out["plane_ts"].append(float(d["planar_contact_shear"][f]))
-        out["surface_ts"].append(float(d["surface_contact_shear"][f]))
-        out["drag"].append(float(d["surface_form_drag"][f]))
+        k = int(np.argmin(np.abs(t - ft[f])))
+        p, row, srow = maps[f], int(rows[f]), np.asarray(srows[f], int)
+        sm = smooth121(p)
+        pp, ps = float(p[row].mean()), float(p[srow, cols].mean())
+        out["plane_smooth"].append(float(tn[f]) + float(sm[row].mean()) / sn)
+        out["surface_smooth"].append(float(stn[f]) + float(sm[srow, cols].mean()) / sn)
+        out["middle_balance"].append(float(mid[f]) + float(p[p.shape[0] // 2].mean()) / sn)
+        out["plane_balance"].append(float(tn[f]) + pp / sn)
+        out["surface_balance"].append(float(stn[f]) + ps / sn)
+        out["plane_ts"].append(float(ts[f]))
+        out["surface_ts"].append(float(sts[f]))
+        out["drag"].append(float(drag[f]))
         out["mu"].append(float(mu[k]))
         if sn - pp <= tol * sn:
-            out["pliq_tn"].append(float(d["planar_contact_normal"][f]))
-            out["pliq_ts"].append(float(d["planar_contact_shear"][f]))
+            out["pliq_tn"].append(float(tn[f]))
+            out["pliq_ts"].append(float(ts[f]))
         liq = sn - ps <= tol * sn
         out["liq"].append(liq)
         if liq:
-            out["liq_tn"].append(float(d["surface_contact_normal"][f]))
-            out["liq_ts"].append(float(d["surface_contact_shear"][f]))
+            out["liq_tn"].append(float(stn[f]))
+            out["liq_ts"].append(float(sts[f]))
     return {k: np.asarray(v, float) for k, v in out.items()}
 
 
