@@ -17,3 +17,13 @@ add_subdirectory(io)
 add_subdirectory(surface3d)
 # liqcrit::criteria: the list of criteria every output is written from (core + surface3d).
 add_subdirectory(criteria)
+# liqcrit::figures: the SVG drawings (analyze's map, validate's history). Depends on core.
+add_library(liqcrit_figures figures/src/map_figure.cpp figures/src/validation_figure.cpp)
+add_library(liqcrit::figures ALIAS liqcrit_figures)
+target_include_directories(liqcrit_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/figures/include)
+target_link_libraries(liqcrit_figures PUBLIC liqcrit::core)
+liqcrit_setup_target(liqcrit_figures)
+# liqcrit::validation: the in-run criteria scored against friction drops (criteria, io, figures).
+add_subdirectory(validation)
+# liqcrit::analysis: `analyze` as a library (criteria, io, figures).
+add_subdirectory(analysis)

@@ -1,5 +1,6 @@
-// liqcrit: one executable, subcommands `analyze` and `simulate` (README.md; docs/analyze.md,
-// docs/simulator.md).
+// liqcrit: one executable, subcommands `analyze`, `simulate`, `study` and `validate` (README.md;
+// docs/analyze.md, docs/simulator.md, docs/studies.md, docs/validation.md). Each is parsing plus
+// one library call; main turns an InputError into one line and exit code 2.
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -39,9 +40,9 @@ int main(int argc, char** argv) {
     }
     if (command == "analyze") return liqcrit::app::runAnalyze(argc - 1, argv + 1);
     if (command == "simulate") return liqcrit::app::runSimulate(argc - 1, argv + 1);
+    if (command == "validate") return liqcrit::app::runValidate(argc - 1, argv + 1);
 #ifdef LIQCRIT_HAVE_SIMULATOR
     if (command == "study") return liqcrit::app::runStudy(argc - 1, argv + 1);
-    if (command == "validate") return liqcrit::app::runValidate(argc - 1, argv + 1);
 #endif
     std::cerr << "liqcrit: unknown command '" << command
               << "' (expected analyze, simulate, study or validate)\n";

@@ -19,6 +19,8 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/output_file.hpp"
+#include "liqcrit/io/output_paths.hpp"
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/fluid/world_stage.hpp"
@@ -28,8 +30,6 @@
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
-#include "output_file.hpp"
-#include "output_paths.hpp"
 
 namespace liqcrit::app {
 
@@ -413,11 +413,11 @@ int runSimulate(int argc, char** argv) {
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
   const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
-  refuseOverwritingInput("--out", out, scenePath);
-  if (!scene.grains.packing.empty()) refuseOverwritingInput("--out", out, scene.grains.packing);
+  io::refuseOverwritingInput("--out", out, scenePath);
+  if (!scene.grains.packing.empty()) io::refuseOverwritingInput("--out", out, scene.grains.packing);
   // Output paths before any work: a run must not fail at its end because it cannot write.
-  if (!out.empty()) checkOutputPath("--out", out);
-  if (!scene.output.packing.empty()) checkOutputPath("output.packing", scene.output.packing);
+  if (!out.empty()) io::checkOutputPath("--out", out);
+  if (!scene.output.packing.empty()) io::checkOutputPath("output.packing", scene.output.packing);
   const std::string sceneText = sim::formatScene(scene);
   const bool quiet = vm.count("quiet") > 0;
   sim::WorldOptions wo;

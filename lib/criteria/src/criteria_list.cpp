@@ -29,20 +29,35 @@ const std::vector<CriterionEntry>& criterionList() {
   // clang-format off
   static const std::vector<CriterionEntry> list{
     {"p_mean", "layer mean <P> (always)", 0, true, true,
-     [](const Grid&, const CriteriaOptions&) { return makeMeanCriterion(); }},
+     [](const Grid&, const CriteriaOptions&) { return makeMeanCriterion(); }, "p_mean"},
     {"p_max", "maximum P and its cell (always)", 0, true, true,
-     [](const Grid&, const CriteriaOptions&) { return makeMaxCriterion(); }},
+     [](const Grid&, const CriteriaOptions&) { return makeMaxCriterion(); }, "p_max"},
     {"planar", "best horizontal plane <P>_h(z), profile and intervals (always)", 0, true, true,
-     [](const Grid&, const CriteriaOptions&) { return makePlanarCriterion(); }},
+     [](const Grid&, const CriteriaOptions&) { return makePlanarCriterion(); }, "planar_best"},
     {"surface", "exact best surface within the slope bound (3D: minimum cut)", 0, false, true,
-     makeSurface},
+     makeSurface, "surface_best"},
     {"arc", "arc-length-weighted best surface (2D diagnostic)", 2, false, false,
-     [](const Grid&, const CriteriaOptions& o) { return makeArcCriterion(o.surface); }},
+     [](const Grid&, const CriteriaOptions& o) { return makeArcCriterion(o.surface); }, ""},
     {"percolation", "percolation level of the set P >= t", 0, false, true,
-     [](const Grid&, const CriteriaOptions&) { return makePercolationCriterion(); }},
+     [](const Grid&, const CriteriaOptions&) { return makePercolationCriterion(); }, ""},
   };
   // clang-format on
   return list;
+}
+
+const CriterionEntry& criterionEntry(const std::string& name) {
+  const auto& all = criterionList();
+  const auto it =
+      std::find_if(all.begin(), all.end(), [&](const CriterionEntry& e) { return e.name == name; });
+  if (it == all.end()) throw InputError("unknown criterion '" + name + "'");
+  return *it;
+}
+
+std::vector<std::string> inRunCriteria() {
+  std::vector<std::string> names;
+  for (const CriterionEntry& e : criterionList())
+    if (!e.runSeries.empty()) names.push_back(e.name);
+  return names;
 }
 
 std::vector<std::string> selectCriteria(const std::string& list, int rank) {
@@ -83,13 +98,7 @@ std::vector<std::unique_ptr<Criterion>> makeCriteria(const std::vector<std::stri
                                                      const Grid& grid,
                                                      const CriteriaOptions& options) {
   std::vector<std::unique_ptr<Criterion>> out;
-  for (const std::string& n : names) {
-    const auto& all = criterionList();
-    const auto it =
-        std::find_if(all.begin(), all.end(), [&](const CriterionEntry& e) { return e.name == n; });
-    if (it == all.end()) throw InputError("unknown criterion '" + n + "'");
-    out.push_back(it->make(grid, options));
-  }
+  for (const std::string& n : names) out.push_back(criterionEntry(n).make(grid, options));
   return out;
 }
 

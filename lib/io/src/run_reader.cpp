@@ -3,7 +3,7 @@
 #include <netcdf.h>
 
 #include "liqcrit/error.hpp"
-#include "reader_common.hpp"
+#include "liqcrit/io/frames.hpp"
 
 namespace liqcrit::io {
 
@@ -75,13 +75,11 @@ std::optional<std::string> RunReader::schema() const {
 }
 
 std::optional<double> RunReader::sigmaN() const {
-  std::optional<std::vector<double>> numbers;
-  if (auto v = numberAttribute("sigma_n")) numbers = std::vector<double>{*v};
-  const std::optional<std::vector<double>> value = detail::sigmaNFromAttribute(
-      numbers, numbers ? std::nullopt : textAttribute("sigma_n"),
-      textAttribute("sigma_n_units").value_or(""), 1, path_ + ": global attribute 'sigma_n'");
-  if (!value || value->empty()) return std::nullopt;
-  return value->front();
+  const std::optional<double> number = numberAttribute("sigma_n");
+  const std::optional<std::string> text = number ? std::nullopt : textAttribute("sigma_n");
+  if (!number && !text) return std::nullopt;
+  return sigmaNFromAttributes(number, text, textAttribute("sigma_n_units").value_or(""),
+                              path_ + ": global attribute 'sigma_n'");
 }
 
 }  // namespace liqcrit::io

@@ -1,5 +1,8 @@
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "liqcrit/error.hpp"
@@ -32,6 +35,60 @@ double pressureUnitFactor(const std::string& units, const std::string& where) {
 
 double parsePressure(const std::string& text, const std::string& where) {
   return detail::parsePressureText(text, where);
+}
+
+}  // namespace liqcrit::io
+
+namespace liqcrit::io {
+
+namespace {
+std::string numberText(double v) {
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
+}  // namespace
+
+double frameSigmaN(const std::optional<double>& given, const FrameSource& src, std::size_t k) {
+  double s = kMissing;
+  std::string from;
+  if (given) {
+    s = *given;
+    from = "--sigma-n";
+  } else if (src.sigmaN().size() == 1) {
+    s = src.sigmaN()[0];
+    from = src.path() + ": sigma_n";
+  } else if (src.sigmaN().size() == src.frameCount() && !src.sigmaN().empty()) {
+    s = src.sigmaN()[k];
+    from = src.path() + ": sigma_n[" + std::to_string(k) + "]";
+  } else {
+    throw InputError(src.path() +
+                     ": no sigma_n in the file (attribute or variable); give --sigma-n PA");
+  }
+  if (!(s > 0.0) || !std::isfinite(s))
+    throw InputError(from + " = " + (std::isnan(s) ? std::string("nan") : numberText(s)) +
+                     " Pa: sigma_n must be a positive number of pascals");
+  return s;
+}
+
+double sigmaNFromAttributes(const std::optional<double>& number,
+                            const std::optional<std::string>& text, const std::string& units,
+                            const std::string& where) {
+  std::optional<std::vector<double>> numbers;
+  if (number) numbers = std::vector<double>{*number};
+  const std::optional<std::vector<double>> v =
+      detail::sigmaNFromAttribute(numbers, number ? std::nullopt : text, units, 1, where);
+  if (!v || v->empty()) throw InputError(where + ": no sigma_n");
+  return v->front();
+}
+
+std::vector<double> sigmaNFromAttributes(const std::optional<std::vector<double>>& numbers,
+                                         const std::optional<std::string>& text,
+                                         const std::string& units, std::size_t frameCount,
+                                         const std::string& where) {
+  return detail::sigmaNFromAttribute(numbers, numbers ? std::nullopt : text, units, frameCount,
+                                     where)
+      .value_or(std::vector<double>{});
 }
 
 }  // namespace liqcrit::io

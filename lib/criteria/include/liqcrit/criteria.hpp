@@ -25,9 +25,19 @@ struct CriterionEntry {
   bool always = false;  // computed whatever the selection (cheap, and the table's anchors)
   bool byDefault = false;
   std::function<std::unique_ptr<Criterion>(const Grid&, const CriteriaOptions&)> make;
+  // In simulator runs: the series of its best average at each record ("" when runs do not
+  // compute it). `runSeries + "_peak"` is the largest of the in-run evaluations since the
+  // previous record, the series that validate scores.
+  std::string runSeries = {};
 };
 
 const std::vector<CriterionEntry>& criterionList();
+
+// The entry named `name`; throws InputError for an unknown name.
+const CriterionEntry& criterionEntry(const std::string& name);
+
+// The criteria that simulator runs evaluate in-run (those with a runSeries), in list order.
+std::vector<std::string> inRunCriteria();
 
 // Parses a comma list of names ("all": every criterion defined for `rank`; empty: the default
 // set) into the names to compute, in list order, the `always` ones included. Throws InputError

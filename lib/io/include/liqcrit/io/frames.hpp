@@ -65,6 +65,23 @@ void prepareLibraries(bool readsOnlyFinishedFiles = true);
 // Opens a file by content (netCDF/HDF5 signature; otherwise CSV if it parses as a numeric grid).
 std::unique_ptr<FrameSource> openFrames(const std::string& path, const ReadOptions& options = {});
 
+// sigma_n (Pa) of frame `k`: `given` (a command-line or keyword value) wins, then the file (one
+// value, or one per frame). The one place every path resolves sigma_n: analyze, Python and the
+// run reader (run_reader.hpp) go through it or through sigmaNFromAttributes below. Throws
+// InputError naming the source when there is none, or when it is not a positive finite number.
+double frameSigmaN(const std::optional<double>& given, const FrameSource& source, std::size_t k);
+
+// sigma_n (Pa) from the attributes `sigma_n` (a number, or a text such as "2.4 MPa") and
+// `sigma_n_units` (empty: Pa), as every reader reads them. `where` names the attribute.
+double sigmaNFromAttributes(const std::optional<double>& number,
+                            const std::optional<std::string>& text, const std::string& units,
+                            const std::string& where);
+// The same for one value or one per frame (`frameCount`); empty when neither form is present.
+std::vector<double> sigmaNFromAttributes(const std::optional<std::vector<double>>& numbers,
+                                         const std::optional<std::string>& text,
+                                         const std::string& units, std::size_t frameCount,
+                                         const std::string& where);
+
 // Converts a pressure value in `units` to Pa; throws InputError for units it cannot convert.
 // Empty units are taken as Pa.
 double pressureUnitFactor(const std::string& units, const std::string& where);

@@ -1,4 +1,4 @@
-#include "output_file.hpp"
+#include "liqcrit/io/output_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -9,7 +9,7 @@
 
 #include "liqcrit/error.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::io {
 
 namespace {
 std::string reason() {
@@ -75,4 +75,4 @@ void refuseOverwritingInput(const std::string& option, const std::string& output
     throw InputError(option + " " + output + ": is the input file; choose another name");
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::io

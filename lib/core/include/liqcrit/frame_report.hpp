@@ -1,5 +1,5 @@
-// Everything `analyze` computes for one frame: the records of the criteria list, in its order.
-// The table, JSON, netCDF and the figure all read these records.
+// Everything the criteria compute for one frame: their records, in the criteria's order.
+// analyze's table, JSON, netCDF and figure, and validate's event map, all read these records.
 #pragma once
 
 #include <cstddef>
@@ -10,7 +10,7 @@
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/field.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit {
 
 struct FrameReport {
   std::size_t index = 0;
@@ -50,4 +50,4 @@ struct FrameReport {
   }
 };
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit

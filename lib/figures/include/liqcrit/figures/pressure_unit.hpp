@@ -1,7 +1,7 @@
 // The unit a pressure of this magnitude is shown in (tables and figures): MPa, kPa or Pa.
 #pragma once
 
-namespace liqcrit::app {
+namespace liqcrit::figures {
 
 struct PressureUnit {
   double scale;      // multiply Pa by this
@@ -14,4 +14,4 @@ inline PressureUnit pressureUnit(double magnitude) {
   return {1.0, "Pa"};
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::figures

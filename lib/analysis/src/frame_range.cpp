@@ -1,10 +1,10 @@
-#include "frame_selection.hpp"
+#include "liqcrit/analysis/frame_range.hpp"
 
 #include <charconv>
 
 #include "liqcrit/error.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::analysis {
 
 namespace {
 
@@ -46,4 +46,4 @@ FrameRange parseFrameRange(const std::string& text, std::size_t count) {
   return {static_cast<std::size_t>(b), static_cast<std::size_t>(e)};
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::analysis

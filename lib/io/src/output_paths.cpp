@@ -1,4 +1,4 @@
-#include "output_paths.hpp"
+#include "liqcrit/io/output_paths.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 
 #include "liqcrit/error.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::io {
 
 void checkOutputPath(const std::string& option, const std::string& path) {
   namespace fs = std::filesystem;
@@ -32,4 +32,4 @@ void checkOutputPath(const std::string& option, const std::string& path) {
   }
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::io

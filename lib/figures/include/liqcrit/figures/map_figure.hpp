@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "frame_report.hpp"
 #include "liqcrit/field.hpp"
+#include "liqcrit/frame_report.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::figures {
 
 struct FigureInput {
   const Grid* grid = nullptr;
@@ -30,4 +30,4 @@ std::string escape(const std::string& s);  // for XML text and attributes
 // Writes the SVG document to `out` (the caller checks the stream).
 void writeFigureSvg(std::ostream& out, const FigureInput& in);
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::figures

@@ -1,10 +1,10 @@
-#include "json_writer.hpp"
+#include "liqcrit/io/json_writer.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-namespace liqcrit::app {
+namespace liqcrit::io {
 
 void JsonWriter::newline() {
   if (inline_) return;
@@ -153,4 +153,4 @@ JsonWriter& JsonWriter::array(const std::vector<int>& v) {
   return *this;
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::io

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-namespace liqcrit::app {
+namespace liqcrit::io {
 
 class OutputFile {
  public:
@@ -40,4 +40,4 @@ void checkStdout();
 void refuseOverwritingInput(const std::string& option, const std::string& output,
                             const std::string& input);
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::io

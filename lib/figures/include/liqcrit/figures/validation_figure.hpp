@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace liqcrit::app {
+namespace liqcrit::figures {
 
 struct ValidationFigureData {
   std::string title;
@@ -38,4 +38,4 @@ struct ValidationFigureData {
 
 void writeValidationFigure(std::ostream& out, const ValidationFigureData& d);
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::figures

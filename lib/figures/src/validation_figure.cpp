@@ -1,6 +1,6 @@
 // The validation figure (validation_figure.hpp): plain SVG 1.1, one panel below the other on a
 // shared time axis.
-#include "validation_figure.hpp"
+#include "liqcrit/figures/validation_figure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <sstream>
 #include <utility>
 
-#include "figure_svg.hpp"
+#include "liqcrit/figures/map_figure.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::figures {
 
 namespace {
 
@@ -186,4 +186,4 @@ void writeValidationFigure(std::ostream& out, const ValidationFigureData& d) {
       << o.str() << "</svg>\n";
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::figures

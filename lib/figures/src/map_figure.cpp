@@ -1,4 +1,4 @@
-#include "figure_svg.hpp"
+#include "liqcrit/figures/map_figure.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "liqcrit/error.hpp"
-#include "pressure_unit.hpp"
+#include "liqcrit/figures/pressure_unit.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::figures {
 
 namespace svg {
 
@@ -88,7 +88,6 @@ std::string colour(double t) {
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c(0), c(1), c(2));
   return buf;
 }
-
 
 // What the figure draws, taken from the frame's criterion records.
 struct Scene {
@@ -542,4 +541,4 @@ void writeFigureSvg(std::ostream& out, const FigureInput& in) {
   out << o.str();
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::figures

@@ -1,13 +1,13 @@
-// A small streaming JSON writer for `analyze --json`: objects, arrays, numbers, strings, bools.
-// Non-finite numbers (NaN, inf) are written as null, since JSON has no such values. Numbers use
-// the shortest representation that reads back to the same double (std::to_chars).
+// A small streaming JSON writer (analyze and validate --json): objects, arrays, numbers, strings,
+// bools. Non-finite numbers (NaN, inf) are written as null, since JSON has no such values. Numbers
+// use the shortest representation that reads back to the same double (std::to_chars).
 #pragma once
 
 #include <ostream>
 #include <string_view>
 #include <vector>
 
-namespace liqcrit::app {
+namespace liqcrit::io {
 
 class JsonWriter {
  public:
@@ -46,4 +46,4 @@ class JsonWriter {
   bool inline_ = false;
 };
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::io

@@ -5,9 +5,9 @@
 
 #include <string>
 
-namespace liqcrit::app {
+namespace liqcrit::io {
 
 // `option` names the flag in messages ("--out"). "-" (stdout) always passes.
 void checkOutputPath(const std::string& option, const std::string& path);
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::io

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-namespace liqcrit::app {
+namespace liqcrit::analysis {
 
 struct FrameRange {
   std::size_t begin = 0, end = 0;  // [begin, end)
@@ -17,4 +17,4 @@ struct FrameRange {
 // Throws InputError naming `text` when it is not a valid selection for `count` frames.
 FrameRange parseFrameRange(const std::string& text, std::size_t count);
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::analysis

@@ -1,0 +1,28 @@
+// validate's outputs: the table (stdout), JSON (liqcrit_schema "validation") and CF netCDF.
+#pragma once
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "liqcrit/validation/validation.hpp"
+
+namespace liqcrit::validation {
+
+// One variable of the netCDF output, over `criterion` or `event`: the columns that the netCDF
+// writer and Python's liqcrit.validate() both take.
+struct Column {
+  std::string name, longName, units;
+  enum class Type { kDouble, kInt, kFlag } type = Type::kDouble;
+  std::vector<double> values;
+};
+std::vector<Column> criterionColumns(const ValidationResult& r);  // one value per criterion
+std::vector<Column> eventColumns(const ValidationResult& r);      // one value per event
+
+void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o);
+void writeJson(std::ostream& out, const ValidationResult& r, const ValidationOptions& o);
+// Writes PATH.partial, then renames it onto `path` (a killed run leaves no damaged PATH).
+void writeNetcdf(const std::string& path, const ValidationResult& r, const ValidationOptions& o);
+
+}  // namespace liqcrit::validation

@@ -1,0 +1,87 @@
+// Validation of the in-run criteria against the friction drops of simulator runs
+// (docs/validation.md): events, per-criterion scores with block-bootstrap intervals, the
+// time-shift and row-shuffle nulls, the layer's statements and the tractions at the events.
+// `liqcrit validate` is this function plus its outputs (report.hpp, figure.hpp).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "liqcrit/criterion.hpp"
+#include "liqcrit/validation/run_series.hpp"
+#include "liqcrit/validation/statistics.hpp"
+
+namespace liqcrit::validation {
+
+struct ValidationOptions {
+  double muThreshold = 0.01;  // an event: mu_a below this
+  double window = 1e-3;       // s: an episode explains an event it overlaps within this window
+  double block = 0.05;        // s: bootstrap block (and the time-shift null's smallest shift)
+  double tolerance = kDefaultTolerance;  // liquefied: sigma_n - best <= tolerance sigma_n
+  double inertialRatio = 10.0;      // an event is inertial when its KE exceeds this x the median
+  int boot = 1000;                  // bootstrap replicates
+  int nullDraws = 200;              // draws of the time-shift null
+  int shuffleDraws = 20;            // row-shuffled maps per frame
+  std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, none
+  std::uint64_t seed = 1;           // of the bootstrap and the nulls
+
+  // Throws one InputError naming the option(s) when a value is out of range.
+  void validate() const;
+  bool timeShift() const;    // `null` lists time-shift
+  bool shuffleRows() const;  // `null` lists shuffle-rows
+};
+
+struct EventInfo {
+  std::size_t run = 0;
+  double onset = 0, duration = 0, keRatio = kNaN;
+  bool inertial = false;
+  std::vector<char> explained;  // per scored criterion
+  std::vector<double> lead;     // per scored criterion (NaN: not explained)
+  // At the last frame at or before the onset (not the prepared packing, frame 0): its time and
+  // the tractionNames() values (NaN: none).
+  double tractionTime = kNaN;
+  std::vector<double> tractions;
+};
+
+struct CriterionResult {
+  std::string name;
+  double episodes = 0;
+  Band recall, precision, falseAlarms, lift;
+  double baseRate = kNaN, medianLead = kNaN;
+  Band nullRecall, nullLift;  // value: the null's mean; lo, hi: its 2.5 and 97.5 percentiles
+  double skill = kNaN;        // recall - null mean recall
+};
+
+// The row-shuffle null over every pressure frame but the first (the prepared packing): the
+// means over frames of the best surface's excess over the best plane (/ sigma_n) and of the
+// liquefied shares, for the real and the row-shuffled maps.
+struct RowShuffleResult {
+  double frames = 0;
+  int shufflesPerFrame = 0;
+  double realExcess = 0, nullExcess = 0, realLiquefied = 0, nullLiquefied = 0, planeLiquefied = 0;
+};
+
+struct ValidationResult {
+  std::vector<std::string> runs;
+  double seconds = 0;                   // of shear, over all runs
+  Band eventsPerSecond, maxAboveShare;  // the share of time with max P >= sigma_n
+  double largestMeanOverSigmaN = kNaN, shareMeanAbove = kNaN;
+  std::vector<CriterionResult> criteria;  // per scoredCriteria()
+  std::vector<EventInfo> events;
+  std::size_t inertialEvents = 0;
+  RowShuffleResult rowShuffle;  // frames = 0: not computed
+  // Per tractionNames() entry: quartiles at the events and over every frame (frame 0 excluded).
+  std::vector<Quartiles> tractionAtEvents, tractionAllFrames;
+  bool haveTractions() const { return !tractionAllFrames.empty() && tractionAllFrames[0].n > 0; }
+};
+
+// Scores `runs` (read with readRunSeries at options.tolerance). Deterministic for a seed.
+ValidationResult validateRuns(const std::vector<RunSeries>& runs, const ValidationOptions& options);
+
+// The row-shuffle null over the pore_pressure frames of `runs` (dry runs have none).
+RowShuffleResult rowShuffleNull(const std::vector<RunSeries>& runs,
+                                const ValidationOptions& options);
+
+}  // namespace liqcrit::validation

@@ -1,0 +1,309 @@
+#include "liqcrit/validation/report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "liqcrit/error.hpp"
+#include "liqcrit/io/json_writer.hpp"
+#include "liqcrit/io/run_writer.hpp"
+
+namespace liqcrit::validation {
+
+namespace {
+
+std::string fmt(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+std::string band(const Band& b) {
+  return fmt(b.value) + " [" + fmt(b.lo) + ", " + fmt(b.hi) + "]";
+}
+
+void bandJson(io::JsonWriter& js, const char* k, const Band& b) {
+  js.key(k).beginObject();
+  js.key("value").value(b.value);
+  js.key("lo").value(b.lo);
+  js.key("hi").value(b.hi);
+  js.endObject();
+}
+
+void criterionJson(io::JsonWriter& js, const CriterionResult& r) {
+  js.beginObject();
+  js.key("name").value(r.name);
+  js.key("episodes").value(r.episodes);
+  bandJson(js, "recall", r.recall);
+  bandJson(js, "precision", r.precision);
+  bandJson(js, "false_alarms_per_second", r.falseAlarms);
+  bandJson(js, "lift", r.lift);
+  js.key("base_rate").value(r.baseRate);
+  js.key("median_lead").value(r.medianLead);
+  bandJson(js, "null_recall", r.nullRecall);
+  bandJson(js, "null_lift", r.nullLift);
+  js.key("skill").value(r.skill);
+  js.endObject();
+}
+
+void tractionsJson(io::JsonWriter& js, const ValidationResult& r) {
+  js.key("tractions").beginObject();
+  for (std::size_t q = 0; q < tractionNames().size(); ++q) {
+    js.key(tractionNames()[q]).beginObject();
+    for (const auto& [k, qs] : {std::make_pair("at_events", r.tractionAtEvents[q]),
+                                std::make_pair("all_frames", r.tractionAllFrames[q])}) {
+      js.key(k).beginObject();
+      js.key("n").value(qs.n);
+      js.key("q25").value(qs.q25);
+      js.key("median").value(qs.median);
+      js.key("q75").value(qs.q75);
+      js.endObject();
+    }
+    js.endObject();
+  }
+  js.endObject();
+}
+
+void eventJson(io::JsonWriter& js, const EventInfo& e) {
+  js.beginObject();
+  js.key("run").value(static_cast<long long>(e.run));
+  js.key("onset").value(e.onset);
+  js.key("duration").value(e.duration);
+  js.key("kinetic_energy_ratio").value(e.keRatio);
+  js.key("inertial").value(e.inertial);
+  if (std::isfinite(e.tractionTime)) {
+    js.key("tractions").beginObject();
+    js.key("frame_time").value(e.tractionTime);
+    for (std::size_t q = 0; q < tractionNames().size(); ++q)
+      js.key(tractionNames()[q]).value(e.tractions[q]);
+    js.endObject();
+  }
+  js.key("explained_by").beginArray();
+  for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
+    if (e.explained[c]) js.value(scoredCriteria()[c]);
+  js.endArray();
+  js.endObject();
+}
+
+}  // namespace
+
+void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o) {
+  std::fprintf(out,
+               "%zu runs, %.4g s of shear, %zu events (mu_a < %g), %zu inertial (KE > %g x "
+               "median); window %g s; tolerance %g; 95%% intervals from %d block-bootstrap "
+               "replicates (blocks of %g s); null: %s (%d draws)\n",
+               r.runs.size(), r.seconds, r.events.size(), o.muThreshold, r.inertialEvents,
+               o.inertialRatio, o.window, o.tolerance, o.boot, o.block, o.null.c_str(),
+               o.nullDraws);
+  std::fprintf(out,
+               "layer: events per second %s; share of time with max P >= sigma_n %s; largest "
+               "<P> / sigma_n %s, share of time with <P> >= sigma_n %s\n",
+               band(r.eventsPerSecond).c_str(), band(r.maxAboveShare).c_str(),
+               fmt(r.largestMeanOverSigmaN, 4).c_str(), fmt(r.shareMeanAbove).c_str());
+  std::fprintf(out, "%-8s %8s %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", "criterion", "episodes",
+               "recall", "precision", "false alarms / s", "base rate", "lead (s)", "lift",
+               "null recall", "skill");
+  for (const CriterionResult& c : r.criteria)
+    std::fprintf(out, "%-8s %8.0f %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", c.name.c_str(),
+                 c.episodes, band(c.recall).c_str(), band(c.precision).c_str(),
+                 band(c.falseAlarms).c_str(), fmt(c.baseRate).c_str(), fmt(c.medianLead).c_str(),
+                 band(c.lift).c_str(), band(c.nullRecall).c_str(), fmt(c.skill).c_str());
+  const RowShuffleResult& fn = r.rowShuffle;
+  if (fn.frames > 0)
+    std::fprintf(out,
+                 "frames: %.0f; best surface over the best plane (mean, / sigma_n): real %.4g, "
+                 "row-shuffled %.4g (%d shuffles a frame); frames liquefied: plane %.4g, "
+                 "surface %.4g, row-shuffled surface %.4g\n",
+                 fn.frames, fn.realExcess, fn.nullExcess, fn.shufflesPerFrame, fn.planeLiquefied,
+                 fn.realLiquefied, fn.nullLiquefied);
+  if (!r.haveTractions()) return;
+  std::fprintf(out,
+               "tractions over sigma_n across the frame's best plane and surface, median [25%%, "
+               "75%%]: at the last frame before each event (%.0f events) | over every frame "
+               "(%.0f frames)\n",
+               r.tractionAtEvents[0].n, r.tractionAllFrames[0].n);
+  for (std::size_t q = 0; q < tractionNames().size(); ++q) {
+    const Quartiles &a = r.tractionAtEvents[q], &b = r.tractionAllFrames[q];
+    std::fprintf(out, "  %-24s %s [%s, %s] | %s [%s, %s]\n", tractionNames()[q].c_str(),
+                 fmt(a.median).c_str(), fmt(a.q25).c_str(), fmt(a.q75).c_str(),
+                 fmt(b.median).c_str(), fmt(b.q25).c_str(), fmt(b.q75).c_str());
+  }
+}
+
+void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOptions& o) {
+  io::JsonWriter js(os);
+  js.beginObject();
+  js.key("liqcrit_schema").value("validation");
+  js.key("liqcrit_schema_version").value(1);
+  js.key("runs").beginArray();
+  for (const std::string& p : r.runs) js.value(p);
+  js.endArray();
+  js.key("mu_threshold").value(o.muThreshold);
+  js.key("window").value(o.window);
+  js.key("tolerance").value(o.tolerance);
+  js.key("null").value(o.null);
+  js.key("seconds").value(r.seconds);
+  bandJson(js, "events_per_second", r.eventsPerSecond);
+  bandJson(js, "share_max_p_above_sigma_n", r.maxAboveShare);
+  js.key("largest_mean_p_over_sigma_n").value(r.largestMeanOverSigmaN);
+  js.key("share_mean_p_above_sigma_n").value(r.shareMeanAbove);
+  js.key("inertial_events").value(static_cast<long long>(r.inertialEvents));
+  js.key("criteria").beginArray();
+  for (const CriterionResult& c : r.criteria) criterionJson(js, c);
+  js.endArray();
+  const RowShuffleResult& fn = r.rowShuffle;
+  if (fn.frames > 0) {
+    js.key("shuffle_rows").beginObject();
+    js.key("frames").value(fn.frames);
+    js.key("shuffles_per_frame").value(fn.shufflesPerFrame);
+    js.key("surface_excess_real").value(fn.realExcess);
+    js.key("surface_excess_shuffled").value(fn.nullExcess);
+    js.key("plane_liquefied_share").value(fn.planeLiquefied);
+    js.key("surface_liquefied_share").value(fn.realLiquefied);
+    js.key("shuffled_surface_liquefied_share").value(fn.nullLiquefied);
+    js.endObject();
+  }
+  if (r.haveTractions()) tractionsJson(js, r);
+  js.key("events").beginArray();
+  for (const EventInfo& e : r.events) eventJson(js, e);
+  js.endArray();
+  js.endObject();
+  os << "\n";
+}
+
+namespace {
+
+io::VariableSpec spec(const std::string& name, const std::string& dim, io::VarType type,
+                      const std::string& units, const std::string& longName) {
+  io::VariableSpec v;
+  v.name = name;
+  v.dims = {dim};
+  v.type = type;
+  v.units = units;
+  v.longName = longName;
+  return v;
+}
+
+// The per-criterion variables: name, long name and the value of one criterion's result.
+struct CriterionGetter {
+  const char* name;
+  const char* longName;
+  double (*get)(const CriterionResult&);
+};
+const std::vector<CriterionGetter>& criterionGetters() {
+  // clang-format off
+  static const std::vector<CriterionGetter> cols = {
+    {"episodes", "episodes", [](const CriterionResult& r) { return r.episodes; }},
+    {"recall", "recall", [](const CriterionResult& r) { return r.recall.value; }},
+    {"recall_lo", "recall, 2.5%", [](const CriterionResult& r) { return r.recall.lo; }},
+    {"recall_hi", "recall, 97.5%", [](const CriterionResult& r) { return r.recall.hi; }},
+    {"precision", "precision", [](const CriterionResult& r) { return r.precision.value; }},
+    {"precision_lo", "precision, 2.5%", [](const CriterionResult& r) { return r.precision.lo; }},
+    {"precision_hi", "precision, 97.5%", [](const CriterionResult& r) { return r.precision.hi; }},
+    {"false_alarms_per_second", "false alarms / s",
+     [](const CriterionResult& r) { return r.falseAlarms.value; }},
+    {"lift", "recall / base rate", [](const CriterionResult& r) { return r.lift.value; }},
+    {"lift_lo", "lift, 2.5%", [](const CriterionResult& r) { return r.lift.lo; }},
+    {"lift_hi", "lift, 97.5%", [](const CriterionResult& r) { return r.lift.hi; }},
+    {"base_rate", "share of time in an alarm window",
+     [](const CriterionResult& r) { return r.baseRate; }},
+    {"median_lead", "median lead time (s)", [](const CriterionResult& r) { return r.medianLead; }},
+    {"null_recall", "mean recall of the null model",
+     [](const CriterionResult& r) { return r.nullRecall.value; }},
+    {"null_recall_lo", "null recall, 2.5%", [](const CriterionResult& r) { return r.nullRecall.lo; }},
+    {"null_recall_hi", "null recall, 97.5%",
+     [](const CriterionResult& r) { return r.nullRecall.hi; }},
+    {"skill", "recall - null recall", [](const CriterionResult& r) { return r.skill; }},
+  };
+  // clang-format on
+  return cols;
+}
+
+template <class Get>
+Column eventColumn(const ValidationResult& r, std::string name, std::string units,
+                   std::string longName, Column::Type type, Get get) {
+  Column c{std::move(name), std::move(longName), std::move(units), type, {}};
+  for (const EventInfo& e : r.events) c.values.push_back(get(e));
+  return c;
+}
+
+io::VarType varType(Column::Type t) {
+  if (t == Column::Type::kInt) return io::VarType::kInt;
+  if (t == Column::Type::kFlag) return io::VarType::kByte;
+  return io::VarType::kDouble;
+}
+
+}  // namespace
+
+std::vector<Column> criterionColumns(const ValidationResult& r) {
+  std::vector<Column> out;
+  for (const CriterionGetter& g : criterionGetters()) {
+    Column c{g.name, g.longName, "1", Column::Type::kDouble, {}};
+    for (const CriterionResult& cr : r.criteria) c.values.push_back(g.get(cr));
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<Column> eventColumns(const ValidationResult& r) {
+  using T = Column::Type;
+  std::vector<Column> out;
+  out.push_back(eventColumn(r, "event_run", "", "index of the run", T::kInt,
+                            [](const EventInfo& e) { return static_cast<double>(e.run); }));
+  out.push_back(eventColumn(r, "event_onset", "s", "onset (shear time)", T::kDouble,
+                            [](const EventInfo& e) { return e.onset; }));
+  out.push_back(eventColumn(r, "event_duration", "s", "duration", T::kDouble,
+                            [](const EventInfo& e) { return e.duration; }));
+  out.push_back(eventColumn(r, "event_kinetic_energy_ratio", "1",
+                            "kinetic energy at onset / the run's median", T::kDouble,
+                            [](const EventInfo& e) { return e.keRatio; }));
+  out.push_back(eventColumn(r, "event_inertial", "", "1: inertial", T::kFlag,
+                            [](const EventInfo& e) { return e.inertial ? 1.0 : 0.0; }));
+  for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
+    out.push_back(eventColumn(r, "event_explained_" + scoredCriteria()[c], "",
+                              "1: explained by " + scoredCriteria()[c], T::kFlag,
+                              [c](const EventInfo& e) { return e.explained[c] ? 1.0 : 0.0; }));
+  out.push_back(eventColumn(r, "event_traction_time", "s",
+                            "time of the last frame before the onset (tractions)", T::kDouble,
+                            [](const EventInfo& e) { return e.tractionTime; }));
+  for (std::size_t q = 0; q < tractionNames().size(); ++q)
+    out.push_back(eventColumn(r, "event_" + tractionNames()[q], "1",
+                              tractionNames()[q] + " over sigma_n at the last frame before the onset",
+                              T::kDouble, [q](const EventInfo& e) { return e.tractions[q]; }));
+  return out;
+}
+
+void writeNetcdf(const std::string& path, const ValidationResult& r, const ValidationOptions& o) {
+  const std::string tmp = path + ".partial";
+  {
+    io::RunWriter w(tmp, "validation");
+    w.addDimension("criterion", scoredCriteria().size());
+    w.addDimension("event", std::max<std::size_t>(1, r.events.size()));
+    w.addVariable(spec("criterion", "criterion", io::VarType::kString, "", "criterion name"));
+    const std::vector<Column> perCriterion = criterionColumns(r), perEvent = eventColumns(r);
+    for (const Column& c : perCriterion)
+      w.addVariable(spec(c.name, "criterion", varType(c.type), c.units, c.longName));
+    for (const Column& c : perEvent)
+      w.addVariable(spec(c.name, "event", varType(c.type), c.units, c.longName));
+    std::string runs;
+    for (const std::string& p : r.runs) runs += (runs.empty() ? "" : " ") + p;
+    w.setAttribute("runs", runs);
+    w.setAttribute("mu_threshold", o.muThreshold);
+    w.setAttribute("window", o.window);
+    w.setAttribute("null", o.null);
+    for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
+      w.writeText("criterion", c, scoredCriteria()[c]);
+    for (const Column& c : perCriterion) w.write(c.name, c.values);
+    // A run without events still has an event dimension of length 1 (netCDF-4 needs no empty
+    // fixed dimension): one missing value.
+    for (const Column& c : perEvent)
+      w.write(c.name, c.values.empty() ? std::vector<double>{kNaN} : c.values);
+    w.close();
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError("--out " + path + ": cannot replace (" + ec.message() + ")");
+}
+
+}  // namespace liqcrit::validation

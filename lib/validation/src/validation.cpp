@@ -1,0 +1,261 @@
+#include "liqcrit/validation/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "liqcrit/error.hpp"
+#include "liqcrit/rng.hpp"
+#include "liqcrit/validation/events.hpp"
+#include "liqcrit/validation/scores.hpp"
+
+namespace liqcrit::validation {
+
+namespace {
+
+std::vector<std::string> nullModels(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  for (std::string m; std::getline(ss, m, ',');) out.push_back(m);
+  return out;
+}
+
+std::size_t recordsOf(double seconds, double dt) {
+  return static_cast<std::size_t>(std::llround(seconds / dt));
+}
+std::size_t blockRecordsOf(double block, double dt) {
+  return std::max<std::size_t>(1, recordsOf(block, dt));
+}
+
+// Every event of every run, with its kinetic-energy ratio and the tractions of the last frame
+// before its onset; the criteria fill `explained` and `lead` later.
+std::vector<EventInfo> describeEvents(const std::vector<RunSeries>& rs,
+                                      const std::vector<std::vector<Interval>>& events,
+                                      const ValidationOptions& o) {
+  std::vector<EventInfo> info;
+  const std::size_t nc = scoredCriteria().size(), nq = tractionNames().size();
+  for (std::size_t r = 0; r < rs.size(); ++r) {
+    const double median = quantileOf(rs[r].ke, 0.5);
+    for (const Interval& e : events[r]) {
+      EventInfo ev;
+      ev.run = r;
+      ev.onset = rs[r].t[e.begin];
+      ev.duration = static_cast<double>(e.end - e.begin) * rs[r].dt;
+      // The largest kinetic energy in the window before the onset (bursts precede the drops).
+      const std::size_t w = recordsOf(o.window, rs[r].dt);
+      double keMax = rs[r].ke[e.begin];
+      for (std::size_t k = e.begin > w ? e.begin - w : 0; k <= e.begin; ++k)
+        keMax = std::max(keMax, rs[r].ke[k]);
+      ev.keRatio = median > 0 ? keMax / median : kNaN;
+      ev.inertial = ev.keRatio > o.inertialRatio;
+      ev.explained.assign(nc, 0);
+      ev.lead.assign(nc, kNaN);
+      ev.tractions.assign(nq, kNaN);
+      const std::vector<double>& ft = rs[r].frameTime;
+      for (std::size_t f = 1; f < ft.size() && ft[f] <= ev.onset + 1e-12; ++f) {
+        ev.tractionTime = ft[f];
+        for (std::size_t q = 0; q < nq; ++q) ev.tractions[q] = rs[r].tractions[q][f];
+      }
+      info.push_back(std::move(ev));
+    }
+  }
+  return info;
+}
+
+// The layer's statements with block-bootstrap intervals: events per second and the share of
+// time with max P >= sigma_n; the largest <P> / sigma_n and the share of time <P> >= sigma_n.
+void layerStatements(const std::vector<RunSeries>& rs,
+                     const std::vector<std::vector<Interval>>& events, const ValidationOptions& o,
+                     Rng& rng, ValidationResult& out) {
+  struct Unit {
+    double seconds = 0, events = 0, maxAbove = 0, records = 0;
+  };
+  std::vector<Unit> units;
+  double maxMean = -std::numeric_limits<double>::infinity(), meanAbove = 0, fluidRecords = 0;
+  for (std::size_t r = 0; r < rs.size(); ++r) {
+    const std::size_t blockRecords = blockRecordsOf(o.block, rs[r].dt);
+    const std::size_t n = rs[r].records();
+    const std::size_t first = units.size();
+    for (std::size_t b = 0; b * blockRecords < n; ++b) units.emplace_back();
+    for (std::size_t k = 0; k < n; ++k) {
+      Unit& u = units[first + k / blockRecords];
+      u.seconds += rs[r].dt;
+      if (rs[r].pMax.size() == n) {
+        u.records += 1;
+        u.maxAbove += rs[r].pMax[k] >= rs[r].sigmaN;
+      }
+      if (rs[r].pMean.size() == n) {
+        maxMean = std::max(maxMean, rs[r].pMean[k] / rs[r].sigmaN);
+        meanAbove += rs[r].pMean[k] >= rs[r].sigmaN;
+        fluidRecords += 1;
+      }
+    }
+    for (const Interval& e : events[r]) units[first + e.begin / blockRecords].events += 1;
+  }
+  auto scores = [&](const std::vector<std::size_t>* pick) {
+    Unit sum;
+    const std::size_t n = pick ? pick->size() : units.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Unit& u = units[pick ? (*pick)[k] : k];
+      sum.seconds += u.seconds, sum.events += u.events, sum.maxAbove += u.maxAbove;
+      sum.records += u.records;
+    }
+    return std::make_pair(sum.seconds > 0 ? sum.events / sum.seconds : kNaN,
+                          sum.records > 0 ? sum.maxAbove / sum.records : kNaN);
+  };
+  const auto point = scores(nullptr);
+  std::vector<double> a, b;
+  std::vector<std::size_t> pick(units.size());
+  for (int k = 0; k < o.boot; ++k) {
+    for (std::size_t& p : pick) p = rng.below(units.size());
+    const auto s = scores(&pick);
+    a.push_back(s.first), b.push_back(s.second);
+  }
+  out.eventsPerSecond = bandOf(point.first, a);
+  out.maxAboveShare = bandOf(point.second, b);
+  out.largestMeanOverSigmaN = maxMean;
+  out.shareMeanAbove = fluidRecords > 0 ? meanAbove / fluidRecords : kNaN;
+}
+
+// The time-shift null of criterion c: each run's episode series shifted circularly by a random
+// offset of at least one block against its events.
+void timeShiftNull(const std::vector<RunSeries>& rs,
+                   const std::vector<std::vector<Interval>>& events, std::size_t c,
+                   const ValidationOptions& o, Rng& rng, CriterionResult& res) {
+  std::vector<double> nr, nl;
+  for (int d = 0; d < o.nullDraws; ++d) {
+    Counts sum;
+    for (std::size_t r = 0; r < rs.size(); ++r) {
+      const std::size_t n = rs[r].records();
+      const std::size_t minShift = blockRecordsOf(o.block, rs[r].dt);
+      const std::size_t span = n > 2 * minShift ? n - 2 * minShift : 1;
+      const std::size_t shift = (minShift + rng.below(span)) % n;
+      std::vector<char> on(n);
+      for (std::size_t k = 0; k < n; ++k) on[(k + shift) % n] = rs[r].liquefied[c][k];
+      for (const Counts& u : scoreRun(rs[r].dt, events[r], on, recordsOf(o.window, rs[r].dt), n))
+        sum.add(u);
+    }
+    const Scores ns = scoresOf(sum);
+    nr.push_back(ns.recall), nl.push_back(ns.lift);
+  }
+  auto meanOf = [](const std::vector<double>& v) {
+    double m = 0, count = 0;
+    for (double x : v)
+      if (std::isfinite(x)) m += x, count += 1;
+    return count ? m / count : kNaN;
+  };
+  res.nullRecall = {meanOf(nr), quantileOf(nr, 0.025), quantileOf(nr, 0.975)};
+  res.nullLift = {meanOf(nl), quantileOf(nl, 0.025), quantileOf(nl, 0.975)};
+  res.skill = res.recall.value - res.nullRecall.value;
+}
+
+// Criterion c's scores over every run, with block-bootstrap intervals; fills the events'
+// explained flags and lead times.
+CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
+                               const std::vector<std::vector<Interval>>& events, std::size_t c,
+                               const ValidationOptions& o, Rng& rng, std::vector<EventInfo>& info) {
+  CriterionResult res;
+  res.name = scoredCriteria()[c];
+  std::vector<Counts> units;
+  std::vector<double> leads;
+  std::size_t eventBase = 0;
+  for (std::size_t r = 0; r < rs.size(); ++r) {
+    std::vector<char> explained(events[r].size());
+    std::vector<double> lead(events[r].size());
+    const std::vector<Counts> blocks =
+        scoreRun(rs[r].dt, events[r], rs[r].liquefied[c], recordsOf(o.window, rs[r].dt),
+                 blockRecordsOf(o.block, rs[r].dt), &explained, &lead);
+    for (std::size_t v = 0; v < events[r].size(); ++v) {
+      info[eventBase + v].explained[c] = explained[v];
+      info[eventBase + v].lead[c] = lead[v];
+      leads.push_back(lead[v]);
+    }
+    eventBase += events[r].size();
+    units.insert(units.end(), blocks.begin(), blocks.end());
+  }
+  Counts total;
+  for (const Counts& u : units) total.add(u);
+  const Scores s = scoresOf(total);
+  res.episodes = total.episodes;
+  res.baseRate = s.baseRate;
+  res.medianLead = quantileOf(leads, 0.5);
+  std::vector<double> rec, pre, fa, lift;
+  for (int b = 0; b < o.boot; ++b) {
+    Counts sum;
+    for (std::size_t u = 0; u < units.size(); ++u) sum.add(units[rng.below(units.size())]);
+    const Scores bs = scoresOf(sum);
+    rec.push_back(bs.recall), pre.push_back(bs.precision);
+    fa.push_back(bs.falseAlarmsPerSecond), lift.push_back(bs.lift);
+  }
+  res.recall = bandOf(s.recall, rec);
+  res.precision = bandOf(s.precision, pre);
+  res.falseAlarms = bandOf(s.falseAlarmsPerSecond, fa);
+  res.lift = bandOf(s.lift, lift);
+  if (o.timeShift()) timeShiftNull(rs, events, c, o, rng, res);
+  return res;
+}
+
+}  // namespace
+
+void ValidationOptions::validate() const {
+  std::vector<std::string> problems;
+  if (!(muThreshold > 0 && muThreshold < 1))
+    problems.push_back("--mu-threshold: must be in (0, 1)");
+  if (!(window >= 0)) problems.push_back("--window: must be >= 0 seconds");
+  if (!(block > 0)) problems.push_back("--block: must be > 0 seconds");
+  if (!(tolerance >= 0 && tolerance < 1)) problems.push_back("--tolerance: must be in [0, 1)");
+  if (boot < 10 || boot > 1000000) problems.push_back("--boot: expected 10 to 1000000");
+  if (nullDraws < 1 || nullDraws > 100000) problems.push_back("--null-draws: expected 1 to 100000");
+  for (const std::string& m : nullModels(null))
+    if (m != "time-shift" && m != "shuffle-rows" && m != "none") {
+      problems.push_back("--null " + null + ": expected time-shift, shuffle-rows or none");
+      break;
+    }
+  if (shuffleDraws < 1 || shuffleDraws > 10000)
+    problems.push_back("--shuffle-draws: expected 1 to 10000");
+  if (problems.empty()) return;
+  std::string all = problems[0];
+  for (std::size_t k = 1; k < problems.size(); ++k) all += "; " + problems[k];
+  throw InputError(all);
+}
+
+bool ValidationOptions::timeShift() const {
+  const std::vector<std::string> m = nullModels(null);
+  return std::find(m.begin(), m.end(), "time-shift") != m.end();
+}
+
+bool ValidationOptions::shuffleRows() const {
+  const std::vector<std::string> m = nullModels(null);
+  return std::find(m.begin(), m.end(), "shuffle-rows") != m.end();
+}
+
+ValidationResult validateRuns(const std::vector<RunSeries>& rs, const ValidationOptions& o) {
+  o.validate();
+  ValidationResult out;
+  std::vector<std::vector<Interval>> events(rs.size());
+  for (std::size_t r = 0; r < rs.size(); ++r) {
+    out.runs.push_back(rs[r].path);
+    events[r] = eventsOf(rs[r].mu, o.muThreshold);
+    out.seconds += static_cast<double>(rs[r].records()) * rs[r].dt;
+  }
+  out.events = describeEvents(rs, events, o);
+  Rng rng(o.seed, 0x76616c);  // "val"
+  layerStatements(rs, events, o, rng, out);
+  for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
+    out.criteria.push_back(scoreCriterion(rs, events, c, o, rng, out.events));
+  for (const EventInfo& e : out.events) out.inertialEvents += e.inertial;
+  // The tractions' quartiles at the events and over every frame (frame 0 excluded).
+  for (std::size_t q = 0; q < tractionNames().size(); ++q) {
+    std::vector<double> atEvents, everyFrame;
+    for (const EventInfo& e : out.events) atEvents.push_back(e.tractions[q]);
+    for (const RunSeries& r : rs)
+      if (!r.tractions.empty())
+        everyFrame.insert(everyFrame.end(), r.tractions[q].begin() + 1, r.tractions[q].end());
+    out.tractionAtEvents.push_back(quartilesOf(atEvents));
+    out.tractionAllFrames.push_back(quartilesOf(everyFrame));
+  }
+  if (o.shuffleRows()) out.rowShuffle = rowShuffleNull(rs, o);
+  return out;
+}
+
+}  // namespace liqcrit::validation

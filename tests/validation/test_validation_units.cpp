@@ -1,0 +1,267 @@
+// The units of liqcrit::validation: intervals and events, quantiles and bands, the scores of one
+// run against hand values and against a brute-force implementation of the definitions, the
+// bootstrap's determinism, and the run reader (sigma_n_units, dry runs, refusals).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "io_test_util.hpp"
+#include "liqcrit/error.hpp"
+#include "liqcrit/io/run_writer.hpp"
+#include "liqcrit/rng.hpp"
+#include "liqcrit/validation/events.hpp"
+#include "liqcrit/validation/run_series.hpp"
+#include "liqcrit/validation/scores.hpp"
+#include "liqcrit/validation/statistics.hpp"
+#include "liqcrit/validation/validation.hpp"
+#include "tolerances.hpp"
+
+namespace liqcrit::validation {
+namespace {
+
+TEST(Intervals, MaximalRunsInOrder) {
+  const std::vector<Interval> iv = intervalsOf({0, 1, 1, 0, 1, 0, 0, 1});
+  ASSERT_EQ(iv.size(), 3u);
+  EXPECT_EQ(iv[0].begin, 1u);
+  EXPECT_EQ(iv[0].end, 3u);
+  EXPECT_EQ(iv[1].begin, 4u);
+  EXPECT_EQ(iv[1].end, 5u);
+  EXPECT_EQ(iv[2].begin, 7u);
+  EXPECT_EQ(iv[2].end, 8u);
+  EXPECT_TRUE(intervalsOf({}).empty());
+  EXPECT_TRUE(intervalsOf({0, 0}).empty());
+}
+
+TEST(Events, BelowTheThresholdOnly) {
+  // 0.01 itself is not below 0.01; a negative mu_a is.
+  const std::vector<Interval> ev = eventsOf({0.3, 0.005, 0.01, -0.2, -0.1, 0.3}, 0.01);
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[0].begin, 1u);
+  EXPECT_EQ(ev[0].end, 2u);
+  EXPECT_EQ(ev[1].begin, 3u);
+  EXPECT_EQ(ev[1].end, 5u);
+}
+
+TEST(Statistics, QuantilesInterpolateAndDropNonFinite) {
+  EXPECT_DOUBLE_EQ(quantileOf({3, 1, 2, NAN, INFINITY}, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(quantileOf({1, 2, 3, 4}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantileOf({1, 2, 3, 4}, 0.25), 1.75);
+  EXPECT_TRUE(std::isnan(quantileOf({NAN}, 0.5)));
+  const Quartiles q = quartilesOf({4, 1, 3, 2, 5, NAN});
+  EXPECT_EQ(q.n, 5.0);
+  EXPECT_DOUBLE_EQ(q.q25, 2.0);
+  EXPECT_DOUBLE_EQ(q.median, 3.0);
+  EXPECT_DOUBLE_EQ(q.q75, 4.0);
+  const Band b = bandOf(0.5, {0.0, 1.0});
+  EXPECT_DOUBLE_EQ(b.value, 0.5);
+  EXPECT_DOUBLE_EQ(b.lo, 0.025);
+  EXPECT_DOUBLE_EQ(b.hi, 0.975);
+}
+
+// 40 records of 0.1 s, window 3 records. Events at [10, 12) and [30, 31). Episodes at [6, 8)
+// (ends 2 records before the first onset: explains it with a lead of 0.4 s) and [20, 22) (no
+// onset in [20, 25): a false alarm). Covered: [6, 11) and [20, 25), 10 records = 1 s.
+TEST(Scores, HandValues) {
+  std::vector<char> on(40, 0);
+  on[6] = on[7] = on[20] = on[21] = 1;
+  std::vector<double> mu(40, 0.3);
+  mu[10] = mu[11] = mu[30] = 0.0;
+  const std::vector<Interval> events = eventsOf(mu, 0.01);
+  std::vector<char> explained(events.size());
+  std::vector<double> lead(events.size());
+  const std::vector<Counts> blocks = scoreRun(0.1, events, on, 3, 40, &explained, &lead);
+  ASSERT_EQ(blocks.size(), 1u);
+  const Counts& c = blocks[0];
+  EXPECT_EQ(c.events, 2.0);
+  EXPECT_EQ(c.explained, 1.0);
+  EXPECT_EQ(c.episodes, 2.0);
+  EXPECT_EQ(c.trueEpisodes, 1.0);
+  EXPECT_NEAR(c.seconds, 4.0, test::kExactRel * 4.0);
+  EXPECT_NEAR(c.covered, 1.0, test::kExactRel);
+  EXPECT_EQ(explained[0], 1);
+  EXPECT_EQ(explained[1], 0);
+  EXPECT_NEAR(lead[0], 0.4, test::kExactRel);
+  EXPECT_TRUE(std::isnan(lead[1]));
+  const Scores s = scoresOf(c);
+  EXPECT_DOUBLE_EQ(s.recall, 0.5);
+  EXPECT_DOUBLE_EQ(s.precision, 0.5);
+  EXPECT_NEAR(s.falseAlarmsPerSecond, 0.25, test::kExactRel);
+  EXPECT_NEAR(s.baseRate, 0.25, test::kExactRel);
+  EXPECT_NEAR(s.lift, 2.0, test::kExactRel);
+  // In blocks of 10 records: the events fall in blocks 1 and 3, the episodes in 0 and 2.
+  const std::vector<Counts> b10 = scoreRun(0.1, events, on, 3, 10);
+  ASSERT_EQ(b10.size(), 4u);
+  EXPECT_EQ(b10[0].episodes, 1.0);
+  EXPECT_EQ(b10[1].events, 1.0);
+  EXPECT_EQ(b10[1].explained, 1.0);
+  EXPECT_EQ(b10[2].episodes, 1.0);
+  EXPECT_EQ(b10[3].events, 1.0);
+}
+
+// The definitions written again record by record (docs/validation.md), on seeded random runs.
+TEST(Scores, AgainstBruteForce) {
+  Rng rng(7, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 20 + rng.below(200), w = rng.below(8);
+    std::vector<char> on(n), drop(n);
+    for (std::size_t k = 0; k < n; ++k) on[k] = rng.uniform() < 0.15, drop[k] = rng.uniform() < 0.1;
+    std::vector<double> mu(n);
+    for (std::size_t k = 0; k < n; ++k) mu[k] = drop[k] ? 0.0 : 0.3;
+    const std::vector<Interval> events = eventsOf(mu, 0.01);
+    Counts sum;
+    for (const Counts& c : scoreRun(1.0, events, on, w, 1 + rng.below(50))) sum.add(c);
+    double explained = 0, trueEpisodes = 0, episodes = 0, covered = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool onset = drop[k] && (k == 0 || !drop[k - 1]);
+      const bool start = on[k] && (k == 0 || !on[k - 1]);
+      // An episode overlaps [onset - w, onset] exactly when one of its records lies there.
+      if (onset) {
+        bool hit = false;
+        for (std::size_t j = (k >= w ? k - w : 0); j <= k; ++j) hit = hit || on[j];
+        explained += hit;
+      }
+      if (start) {
+        episodes += 1;
+        std::size_t end = k;
+        while (end < n && on[end]) ++end;
+        bool hit = false;
+        for (std::size_t j = k; j < std::min(n, end + w); ++j)
+          if (drop[j] && (j == 0 || !drop[j - 1])) hit = true;
+        trueEpisodes += hit;
+      }
+      // Covered: within [start, end + w) of an episode, i.e. an episode record in [k - w, k].
+      bool cov = false;
+      for (std::size_t j = (k >= w ? k - w : 0); j <= k; ++j) cov = cov || on[j];
+      covered += cov;
+    }
+    ASSERT_EQ(sum.events, static_cast<double>(events.size())) << trial;
+    ASSERT_EQ(sum.explained, explained) << trial;
+    ASSERT_EQ(sum.episodes, episodes) << trial;
+    ASSERT_EQ(sum.trueEpisodes, trueEpisodes) << trial;
+    ASSERT_EQ(sum.covered, covered) << trial;
+    ASSERT_EQ(sum.seconds, static_cast<double>(n)) << trial;
+  }
+}
+
+// A run file: `n` records of 1e-3 s, mu_a dropping at records 20-21 and 60, the surface peak
+// liquefied at 15-18, sigma_n given as a number in `units`.
+std::string writeRun(const test::TempDir& dir, const std::string& units, bool fluid,
+                     std::size_t n = 100) {
+  const std::string path = dir.file("run_" + units + (fluid ? "" : "_dry") + ".nc");
+  io::RunWriter w(path, "run");
+  w.addDimension("time", 0);
+  auto add = [&](const std::string& name) {
+    io::VariableSpec v;
+    v.name = name;
+    v.dims = {"time"};
+    w.addVariable(v);
+  };
+  // The series are in Pa; sigma_n = 2.4 MPa is written in `units`.
+  const double sigma = 2.4e6;
+  w.setAttribute("sigma_n", units == "MPa" ? sigma * 1e-6 : sigma);
+  if (!units.empty()) w.setAttribute("sigma_n_units", units);
+  std::vector<std::string> names = {"time", "mu_a"};
+  if (fluid)
+    for (const char* s :
+         {"p_mean", "p_max", "p_mean_peak", "p_max_peak", "planar_best_peak", "surface_best_peak"})
+      names.push_back(s);
+  for (const std::string& s : names) add(s);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k + 1) * 1e-3;
+    const double mu = (k == 20 || k == 21 || k == 60) ? 0.0 : 0.3;
+    const double surf = (k >= 15 && k < 19) ? sigma : 0.5 * sigma;
+    for (const std::string& s : names) {
+      double v = 0.5 * sigma;
+      if (s == "time") v = t;
+      if (s == "mu_a") v = mu;
+      if (s == "surface_best_peak") v = surf;
+      w.writeRecord(s, k, std::vector<double>{v});
+    }
+  }
+  w.close();
+  return path;
+}
+
+TEST(RunSeries, SigmaNUnitsAreApplied) {
+  test::TempDir dir;
+  const RunSeries pa = readRunSeries(writeRun(dir, "Pa", true), 0.04);
+  const RunSeries mpa = readRunSeries(writeRun(dir, "MPa", true), 0.04);
+  EXPECT_DOUBLE_EQ(pa.sigmaN, 2.4e6);
+  EXPECT_DOUBLE_EQ(mpa.sigmaN, 2.4e6);
+  EXPECT_EQ(pa.liquefied, mpa.liquefied);
+  ASSERT_EQ(pa.liquefied.size(), scoredCriteria().size());
+  EXPECT_FALSE(pa.dry);
+  EXPECT_NEAR(pa.dt, 1e-3, test::kExactRel * 1e-3);
+  // The surface (the last scored criterion) is liquefied at records 15-18 only.
+  const std::vector<char>& surf = pa.liquefied.back();
+  for (std::size_t k = 0; k < surf.size(); ++k) EXPECT_EQ(surf[k], k >= 15 && k < 19) << k;
+  // Without kinetic energy, it is missing (NaN), not zero.
+  EXPECT_TRUE(std::isnan(pa.ke[0]));
+}
+
+TEST(RunSeries, DryRunHasNoCriterionMet) {
+  test::TempDir dir;
+  const RunSeries r = readRunSeries(writeRun(dir, "Pa", false), 0.04);
+  EXPECT_TRUE(r.dry);
+  for (const auto& l : r.liquefied)
+    for (char c : l) EXPECT_EQ(c, 0);
+}
+
+TEST(RunSeries, RefusesShortRunsAndMissingFiles) {
+  test::TempDir dir;
+  EXPECT_THROW(readRunSeries(writeRun(dir, "Pa", true, 5), 0.04), InputError);
+  try {
+    readRunSeries(dir.file("none.nc"), 0.04);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("none.nc: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+// One run, scored: the surface explains the first drop (episode 15-18, window 3 records);
+// nothing explains the second; the same seed gives the same intervals.
+TEST(Validation, ScoresARunAndIsDeterministic) {
+  test::TempDir dir;
+  const std::vector<RunSeries> runs = {readRunSeries(writeRun(dir, "Pa", true), 0.04)};
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 200;
+  o.nullDraws = 50;
+  const ValidationResult a = validateRuns(runs, o), b = validateRuns(runs, o);
+  ASSERT_EQ(a.events.size(), 2u);
+  const CriterionResult& surface = a.criteria.back();
+  EXPECT_EQ(surface.name, "surface");
+  EXPECT_DOUBLE_EQ(surface.recall.value, 0.5);
+  EXPECT_DOUBLE_EQ(surface.precision.value, 1.0);
+  EXPECT_NEAR(surface.medianLead, 5e-3, test::kExactRel);
+  EXPECT_EQ(a.events[0].explained.back(), 1);
+  EXPECT_EQ(a.events[1].explained.back(), 0);
+  EXPECT_EQ(surface.recall.lo, b.criteria.back().recall.lo);
+  EXPECT_EQ(surface.nullRecall.value, b.criteria.back().nullRecall.value);
+  EXPECT_LE(surface.recall.lo, surface.recall.value);
+  EXPECT_GE(surface.recall.hi, surface.recall.value);
+}
+
+TEST(ValidationOptions, EveryProblemInOneLine) {
+  ValidationOptions o;
+  o.muThreshold = 2;
+  o.boot = 1;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--mu-threshold: must be in (0, 1); --boot: expected 10 to 1000000");
+  }
+  o = ValidationOptions{};
+  o.null = "time-shift,rows";
+  EXPECT_THROW(o.validate(), InputError);
+  o.null = "shuffle-rows,time-shift";
+  EXPECT_NO_THROW(o.validate());
+  EXPECT_TRUE(o.timeShift());
+  EXPECT_TRUE(o.shuffleRows());
+}
+
+}  // namespace
+}  // namespace liqcrit::validation
