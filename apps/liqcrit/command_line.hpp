@@ -13,8 +13,4 @@ boost::program_options::variables_map parseCommandLine(
     int argc, char** argv, const boost::program_options::options_description& visible,
     const char* positionalName, std::string& positionalValue, const std::string& command);
 
-// A scene, study or packing file: a regular, non-empty file of at most 64 MiB (a device such as
-// /dev/zero would be read forever). `what` names it in messages ("scene", "study").
-std::string readText(const std::string& path, const char* what);
-
 }  // namespace liqcrit::app

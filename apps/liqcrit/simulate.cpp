@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/run_writer.hpp"
+#include "liqcrit/io/text_file.hpp"
 #include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/fluid/world_stage.hpp"
 #include "liqcrit/sim/fluid_stage.hpp"
@@ -412,7 +413,7 @@ int runSimulate(int argc, char** argv) {
 
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
-  const sim::SceneDef scene = sim::loadScene(readText(scenePath, "scene"), sets, scenePath);
+  const sim::SceneDef scene = sim::loadScene(io::readTextFile(scenePath, "scene"), sets, scenePath);
   refuseOverwritingInput("--out", out, scenePath);
   if (!scene.grains.packing.empty()) refuseOverwritingInput("--out", out, scene.grains.packing);
   // Output paths before any work: a run must not fail at its end because it cannot write.
@@ -431,7 +432,7 @@ int runSimulate(int argc, char** argv) {
   std::unique_ptr<sim::World> world;
   if (!scene.grains.packing.empty()) {
     const sim::Packing p =
-        sim::parsePacking(readText(scene.grains.packing, "packing"), scene.grains.packing);
+        sim::parsePacking(io::readTextFile(scene.grains.packing, "packing"), scene.grains.packing);
     std::size_t nFree = 0;
     for (const sim::PackedGrain& g : p.grains) nFree += g.kind == sim::GrainKind::kFree;
     const std::size_t want = static_cast<std::size_t>(scene.grains.columns) *

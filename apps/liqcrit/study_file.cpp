@@ -10,8 +10,8 @@
 #include <set>
 #include <sstream>
 
-#include "command_line.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/text_file.hpp"
 
 namespace liqcrit::app {
 
@@ -86,7 +86,7 @@ std::string Variant::label() const {
 StudyDef parseStudy(const std::string& path) {
   StudyDef st;
   st.path = path;
-  const std::string text = readText(path, "study");
+  const std::string text = io::readTextFile(path, "study");
   std::istringstream in(text);
   po::parsed_options parsed(nullptr);
   try {
@@ -157,7 +157,7 @@ StudyDef parseStudy(const std::string& path) {
   } else {
     st.scenePath = (fs::path(scene).is_absolute() ? fs::path(scene) : folder / scene).string();
     try {
-      st.sceneText = readText(st.scenePath, "scene");
+      st.sceneText = io::readTextFile(st.scenePath, "scene");
     } catch (const InputError& e) {
       problems.push_back(std::string("[study] scene: ") + e.what());
     }
