@@ -10,7 +10,7 @@
 
 #include "liqcrit/sim/scene_def.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::study {
 
 struct StudyAxis {
   std::string key;                  // a scene key ("seed", "fluid.permeability")
@@ -43,4 +43,4 @@ StudyDef parseStudy(const std::string& path);
 // and validated; throws one InputError listing every invalid variant with its problems.
 std::vector<Variant> expandStudy(const StudyDef& study);
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::study

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "study_file.hpp"
+#include "liqcrit/study/study_file.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::study {
 
 enum class VariantStatus : std::uint8_t { kPending = 0, kDone = 1, kFailed = 2 };
 
@@ -47,4 +47,4 @@ void writeStudyIndex(const std::string& dir, const StudyDef& study,
                      const std::vector<Variant>& variants,
                      const std::vector<VariantResult>& results);
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::study

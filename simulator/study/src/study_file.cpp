@@ -1,6 +1,6 @@
 // Study files: parsing, range expansion, the product or zip of the axes, and validation of
 // every variant before the first one runs (study_file.hpp).
-#include "study_file.hpp"
+#include "liqcrit/study/study_file.hpp"
 
 #include <algorithm>
 #include <boost/program_options.hpp>
@@ -13,7 +13,7 @@
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/text_file.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::study {
 
 namespace {
 
@@ -218,4 +218,4 @@ std::vector<Variant> expandStudy(const StudyDef& st) {
   return out;
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::study

@@ -1,0 +1,302 @@
+// The study's scheduler (scheduler.hpp): every variant runs as its own `liqcrit simulate`
+// process (a crash or a refusal fails that variant only); its result is recorded when it ends.
+#include "scheduler.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "liqcrit/error.hpp"
+
+#ifdef LIQCRIT_HAVE_MPI
+#include <mpi.h>
+#endif
+
+extern char** environ;
+
+namespace liqcrit::study::detail {
+
+volatile std::sig_atomic_t gStudyStop = 0;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The last non-empty line of a file (a failed run's one-line error).
+std::string lastLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+std::string selfExecutable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw InputError("study: cannot find the liqcrit executable (/proc/self/exe)");
+  return p.string();
+}
+
+#ifdef LIQCRIT_HAVE_MPI
+constexpr int kTagReport = 1, kTagAssign = 2;
+#endif
+
+}  // namespace
+
+VariantRunner::VariantRunner(const StudyDef& study, const std::vector<Variant>& variants,
+                             const StudyOptions& opt)
+    : study_(study),
+      variants_(variants),
+      opt_(opt),
+      exe_(opt.executable.empty() ? selfExecutable() : opt.executable) {}
+
+Running VariantRunner::start(std::size_t v) const {
+  const std::string stem = variantStem(opt_.out, v);
+  const std::string run = stem + ".nc", checkpoint = run + ".checkpoint";
+  std::vector<std::string> args = {exe_, "simulate"};
+  if (fs::exists(checkpoint)) {  // a killed run: continue it
+    args.insert(args.end(), {"--resume", run});
+  } else {
+    args.push_back(study_.scenePath);
+    for (const std::string& s : variants_[v].overrides) args.insert(args.end(), {"--set", s});
+    args.insert(args.end(), {"--out", run});
+  }
+  char interval[32];
+  std::snprintf(interval, sizeof interval, "%g", opt_.checkpointInterval);
+  args.insert(args.end(), {"--checkpoint-interval", interval, "-q"});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string log = stem + ".log";
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawn_file_actions_addclose(&fa, 0);
+  Running r;
+  r.variant = v;
+  r.start = Clock::now();
+  const int rc = posix_spawn(&r.pid, exe_.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw InputError("study: cannot start " + exe_ + " (" + std::strerror(rc) + ")");
+  return r;
+}
+
+VariantResult VariantRunner::finish(const Running& r, int status) const {
+  VariantResult res;
+  res.wallSeconds = std::chrono::duration<double>(Clock::now() - r.start).count();
+  const std::string stem = variantStem(opt_.out, r.variant);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    try {
+      res.summary = summariseRun(stem + ".nc");
+      res.status = VariantStatus::kDone;
+    } catch (const std::exception& e) {
+      res.status = VariantStatus::kFailed;
+      res.error = std::string("summary: ") + e.what();
+    }
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) > 128) {
+    res.status = VariantStatus::kPending;  // stopped by a signal: resumable
+    res.error = lastLine(stem + ".log");
+  } else {
+    res.status = VariantStatus::kFailed;
+    res.error = lastLine(stem + ".log");
+    if (WIFSIGNALED(status))
+      res.error = "killed by signal " + std::to_string(WTERMSIG(status)) +
+                  (res.error.empty() ? "" : ": " + res.error);
+    if (res.error.empty()) res.error = "failed without a message";
+  }
+  return res;
+}
+
+Scheduler::Scheduler(StudyDef study, std::vector<Variant> variants, StudyOptions opt,
+                     std::ostream* progress)
+    : study_(std::move(study)),
+      variants_(std::move(variants)),
+      opt_(std::move(opt)),
+      progress_(progress),
+      results_(variants_.size()),
+      runner_(study_, variants_, opt_) {}
+
+void Scheduler::loadResults() {
+  for (std::size_t v = 0; v < variants_.size(); ++v) {
+    std::ifstream in(variantStem(opt_.out, v) + ".result");
+    if (!in) continue;
+    std::ostringstream os;
+    os << in.rdbuf();
+    VariantResult r;
+    if (parseResult(os.str(), r)) results_[v] = r;
+  }
+}
+
+std::vector<std::size_t> Scheduler::queue() const {
+  std::vector<std::size_t> q;
+  for (std::size_t v = 0; v < variants_.size(); ++v)
+    if (results_[v].status == VariantStatus::kPending) q.push_back(v);
+  std::stable_sort(q.begin(), q.end(), [&](std::size_t a, std::size_t b) {
+    return estimatedSeconds(variants_[a]) > estimatedSeconds(variants_[b]);
+  });
+  return q;
+}
+
+void Scheduler::record(std::size_t v, const VariantResult& r) {
+  results_[v] = r;
+  sessionSeconds_ += r.wallSeconds;
+  writeResult(variantStem(opt_.out, v) + ".result", r);
+  writeIndex();
+  if (opt_.quiet) return;
+  const char* what = r.status == VariantStatus::kDone     ? "done"
+                     : r.status == VariantStatus::kFailed ? "FAILED"
+                                                          : "stopped";
+  report(progress_,
+         formatLine("study: variant %zu (%s) %s in %.1f s%s%s [%zu/%zu finished]\n", v,
+                    variants_[v].label().c_str(), what, r.wallSeconds, r.error.empty() ? "" : ": ",
+                    r.error.c_str(), finished(), variants_.size()));
+}
+
+void Scheduler::writeIndex() const {
+  writeStudyIndex(opt_.out, study_, variants_, results_);
+}
+
+std::size_t Scheduler::finished() const {
+  std::size_t n = 0;
+  for (const VariantResult& r : results_) n += r.status != VariantStatus::kPending;
+  return n;
+}
+
+std::size_t Scheduler::failed() const {
+  std::size_t n = 0;
+  for (const VariantResult& r : results_) n += r.status == VariantStatus::kFailed;
+  return n;
+}
+
+void Scheduler::runLocal() {
+  std::vector<std::size_t> q = queue();
+  std::reverse(q.begin(), q.end());  // pop from the back
+  std::map<pid_t, Running> running;
+  bool forwarded = false;
+  while (!q.empty() || !running.empty()) {
+    while (!gStudyStop && !q.empty() && running.size() < static_cast<std::size_t>(opt_.jobs)) {
+      const Running r = runner_.start(q.back());
+      q.pop_back();
+      running[r.pid] = r;
+    }
+    if (gStudyStop && !forwarded) {
+      for (auto& [pid, r] : running) kill(pid, SIGTERM);
+      forwarded = true;
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(std::string("study: waitpid failed (") + std::strerror(errno) + ")");
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Running r = it->second;
+    running.erase(it);
+    record(r.variant, runner_.finish(r, status));
+  }
+}
+
+#ifdef LIQCRIT_HAVE_MPI
+void Scheduler::runMpiRoot(int ranks) {
+  std::vector<std::size_t> q = queue();
+  std::reverse(q.begin(), q.end());
+  int workers = ranks - 1;
+  std::optional<Running> own;
+  bool forwarded = false;
+  auto next = [&]() -> long {
+    if (gStudyStop || q.empty()) return -1;
+    const long v = static_cast<long>(q.back());
+    q.pop_back();
+    return v;
+  };
+  while (workers > 0 || own) {
+    // A worker reports (its last result, or none) and asks for more.
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagReport, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      int len = 0;
+      MPI_Get_count(&st, MPI_CHAR, &len);
+      std::string msg(static_cast<std::size_t>(len), '\0');
+      MPI_Recv(msg.data(), len, MPI_CHAR, st.MPI_SOURCE, kTagReport, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
+      const auto nl = msg.find('\n');
+      const long done = std::strtol(msg.substr(0, nl).c_str(), nullptr, 10);
+      VariantResult r;
+      if (done >= 0 && nl != std::string::npos && parseResult(msg.substr(nl + 1), r))
+        record(static_cast<std::size_t>(done), r);
+      long v = next();
+      MPI_Send(&v, 1, MPI_LONG, st.MPI_SOURCE, kTagAssign, MPI_COMM_WORLD);
+      if (v < 0) --workers;
+      continue;
+    }
+    if (gStudyStop && own && !forwarded) {
+      kill(own->pid, SIGTERM);
+      forwarded = true;
+    }
+    if (own) {
+      int status = 0;
+      const pid_t pid = waitpid(own->pid, &status, WNOHANG);
+      if (pid == own->pid) {
+        record(own->variant, runner_.finish(*own, status));
+        own.reset();
+      }
+    }
+    if (!own) {
+      const long v = next();
+      if (v >= 0) {
+        own = runner_.start(static_cast<std::size_t>(v));
+        continue;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+// A SIGTERM reaches the child through the process group (mpirun and srun signal every rank).
+void Scheduler::runMpiWorker() {
+  std::string message = "-1\n";
+  for (;;) {
+    MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kTagReport,
+             MPI_COMM_WORLD);
+    long v = -1;
+    MPI_Recv(&v, 1, MPI_LONG, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (v < 0) return;
+    const Running r = runner_.start(static_cast<std::size_t>(v));
+    int status = 0;
+    bool forwarded = false;
+    for (;;) {
+      const pid_t pid = waitpid(r.pid, &status, WNOHANG);
+      if (pid == r.pid) break;
+      if (gStudyStop && !forwarded) {
+        kill(r.pid, SIGTERM);
+        forwarded = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const VariantResult res = runner_.finish(r, status);
+    message = std::to_string(v) + "\n" + formatResult(res);
+  }
+}
+#endif
+
+}  // namespace liqcrit::study::detail
