@@ -26,7 +26,7 @@ struct StudyOptions {
   bool quiet = false;     // no progress lines (the summary still comes when something failed)
   double checkpointInterval = 300.0;  // wall seconds between checkpoints of each run
   // The liqcrit executable started per variant (`EXE simulate ...`); empty: this process's own
-  // (/proc/self/exe), as the command line runs it.
+  // (/proc/self/exe), which is right only inside `liqcrit` itself.
   std::string executable;
 
   // Throws one InputError naming every problem ("--jobs 0: expected 1 to 8; ...").
