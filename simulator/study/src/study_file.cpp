@@ -1,6 +1,6 @@
 // Study files: parsing, range expansion, the product or zip of the axes, and validation of
 // every variant before the first one runs (study_file.hpp).
-#include "study_file.hpp"
+#include "liqcrit/study/study_file.hpp"
 
 #include <algorithm>
 #include <boost/program_options.hpp>
@@ -10,10 +10,10 @@
 #include <set>
 #include <sstream>
 
-#include "command_line.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/text_file.hpp"
 
-namespace liqcrit::app {
+namespace liqcrit::study {
 
 namespace {
 
@@ -86,7 +86,7 @@ std::string Variant::label() const {
 StudyDef parseStudy(const std::string& path) {
   StudyDef st;
   st.path = path;
-  const std::string text = readText(path, "study");
+  const std::string text = io::readTextFile(path, "study");
   std::istringstream in(text);
   po::parsed_options parsed(nullptr);
   try {
@@ -157,7 +157,7 @@ StudyDef parseStudy(const std::string& path) {
   } else {
     st.scenePath = (fs::path(scene).is_absolute() ? fs::path(scene) : folder / scene).string();
     try {
-      st.sceneText = readText(st.scenePath, "scene");
+      st.sceneText = io::readTextFile(st.scenePath, "scene");
     } catch (const InputError& e) {
       problems.push_back(std::string("[study] scene: ") + e.what());
     }
@@ -218,4 +218,4 @@ std::vector<Variant> expandStudy(const StudyDef& st) {
   return out;
 }
 
-}  // namespace liqcrit::app
+}  // namespace liqcrit::study
