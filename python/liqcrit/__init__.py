@@ -23,23 +23,10 @@ import numpy as np
 
 from . import _liqcrit
 
-__all__ = ["analyze", "planar", "surface", "open_run", "simulate", "criteria", "DEFAULT_TOLERANCE"]
+__all__ = ["analyze", "planar", "surface", "open_run", "simulate", "validate", "criteria",
+           "DEFAULT_TOLERANCE"]
 
 DEFAULT_TOLERANCE = _liqcrit.default_tolerance
-
-# Dimension names read as each role, as the file readers do (docs/io.md "Frames and axes").
-_ROLE_NAMES = {
-    "time": {"time", "t", "times", "frame", "frames", "record", "rec", "nt", "step", "steps",
-             "snapshot", "snapshots", "frame_time"},
-    "z": {"z", "zc", "z_c", "nz", "height", "depth", "level", "lev", "row", "rows", "layer",
-          "z_centre", "z_center", "zdim", "z_dim"},
-    "y": {"y", "yc", "y_c", "ny", "y_centre", "y_center", "ydim", "y_dim"},
-    "x": {"x", "xc", "x_c", "nx", "col", "cols", "column", "columns", "x_centre", "x_center",
-          "xdim", "x_dim"},
-}
-_LENGTH = {"": 1.0, "m": 1.0, "meter": 1.0, "meters": 1.0, "metre": 1.0, "metres": 1.0,
-           "mm": 1e-3, "cm": 1e-2, "km": 1e3, "um": 1e-6, "micron": 1e-6}
-
 
 def criteria():
     """The criteria liqcrit knows: a list of dicts (name, summary, rank, always, default)."""
@@ -47,40 +34,27 @@ def criteria():
 
 
 def _role(name, coord):
-    if coord is not None:
-        axis = str(coord.attrs.get("axis", "")).lower()
-        if axis in ("x", "y", "z"):
-            return axis
-        if axis == "t":
-            return "time"
-        sn = str(coord.attrs.get("standard_name", "")).lower()
-        if sn == "time":
-            return "time"
-        if sn in ("height", "depth", "altitude") or sn.startswith(("height_above", "depth_below")):
-            return "z"
-    n = str(name).strip().lower()
-    for role, names in _ROLE_NAMES.items():
-        if n in names:
-            return role
-    return None
+    """The dimension's role as the file readers decide it (C++: io::dimensionRole)."""
+    attrs = coord.attrs if coord is not None else {}
+    return _liqcrit._dimension_role(str(name), str(attrs.get("axis", "")),
+                                    str(attrs.get("standard_name", "")), "positive" in attrs,
+                                    str(attrs.get("units", "")))
 
 
 def _length_factor(units, where):
-    u = str(units).strip()
-    if u in _LENGTH:
-        return _LENGTH[u]
-    raise ValueError(f"{where}: units '{u[:40]}' are not a length unit liqcrit converts "
-                     "(m, mm, cm, km, um)")
+    return _liqcrit._length_factor(str(units), where)
 
 
-def _sigma_from_attrs(attrs, where):
+def _sigma_from_attrs(attrs, where, frame_count):
+    """sigma_n in Pa from `sigma_n` and `sigma_n_units`, as the file readers take them."""
     if "sigma_n" not in attrs:
         return None
     v = attrs["sigma_n"]
-    if isinstance(v, str):
-        return _liqcrit._parse_pressure(v)
-    factor = _liqcrit._pressure_factor(str(attrs.get("sigma_n_units", "")))
-    return np.asarray(v, dtype=float) * factor
+    text = v if isinstance(v, str) else None
+    numbers = None if text is not None else [float(x) for x in np.atleast_1d(v)]
+    s = _liqcrit._sigma_n_from_attrs(numbers, text, str(attrs.get("sigma_n_units", "")),
+                                     frame_count, f"{where}: attribute 'sigma_n'")
+    return np.asarray(s, dtype=float)
 
 
 def _from_dataarray(da, dims, units, periodic):
@@ -166,7 +140,7 @@ def _from_dataarray(da, dims, units, periodic):
     if "sigma_n" in da.coords:
         sig = np.broadcast_to(np.asarray(da.coords["sigma_n"].values, dtype=float), (nt,))
     else:
-        s = _sigma_from_attrs(da.attrs, where)
+        s = _sigma_from_attrs(da.attrs, where, nt)
         if s is not None:
             sig = np.broadcast_to(np.asarray(s, dtype=float), (nt,))
     px = periodic if periodic is not None else bool(da.attrs.get("periodic", True))
@@ -220,7 +194,8 @@ def _frames(obj, *, spacing=None, dims=None, variable=None, units=None, periodic
             variable = names[0]
         da = obj[variable]
         if "sigma_n" not in da.attrs and "sigma_n" in obj.attrs:
-            da = da.assign_attrs(sigma_n=obj.attrs["sigma_n"])
+            da = da.assign_attrs({k: obj.attrs[k] for k in ("sigma_n", "sigma_n_units")
+                                  if k in obj.attrs})
         obj = da
     if xr is not None and isinstance(obj, xr.DataArray):
         r = _from_dataarray(obj, dims, units, periodic)
@@ -508,3 +483,44 @@ def simulate(scene, overrides=None, out=None, *, quiet=True):
         msg = lines[-1] if lines else p.stderr.strip()
         raise ValueError(msg.removeprefix("liqcrit: "))
     return open_run(out) if out is not None else None
+
+
+def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None,
+             inertial_ratio=10.0, boot=1000, null="time-shift", null_draws=200,
+             shuffle_draws=20, seed=1):
+    """The in-run criteria of simulator runs scored against their friction drops, as
+    ``liqcrit validate`` scores them (the same C++ library), as an ``xarray.Dataset``.
+
+    runs: a run file path or a list of them. The Dataset has the variables of
+    ``liqcrit validate --out`` over ``criterion`` (recall, precision, lift, ... with their 95%
+    intervals) and ``event`` (onset, duration, the criteria that explain it), and the layer's
+    statements as attributes.
+    """
+    import xarray as xr
+    if isinstance(runs, (str, os.PathLike)):
+        runs = [runs]
+    r = _liqcrit._validate([os.fspath(p) for p in runs], float(mu_threshold), float(window),
+                           float(block),
+                           DEFAULT_TOLERANCE if tolerance is None else float(tolerance),
+                           float(inertial_ratio), int(boot), int(null_draws), int(shuffle_draws),
+                           str(null), int(seed))
+    data = {}
+    for dim, key in (("criterion", "criterion_columns"), ("event", "event_columns")):
+        for c in r[key]:
+            attrs = {"long_name": c["long_name"]}
+            if c["units"]:
+                attrs["units"] = c["units"]
+            data[c["name"]] = (dim, np.asarray(c["values"], dtype=float), attrs)
+    ds = xr.Dataset(data, coords={"criterion": ("criterion", list(r["criteria"]))})
+    ds.attrs.update({
+        "liqcrit_schema": "validation", "runs": " ".join(r["runs"]), "seconds": r["seconds"],
+        "mu_threshold": float(mu_threshold), "window": float(window), "null": str(null),
+        "events_per_second": r["events_per_second"][0],
+        "events_per_second_interval": list(r["events_per_second"][1:]),
+        "share_max_p_above_sigma_n": r["share_max_p_above_sigma_n"][0],
+        "share_max_p_above_sigma_n_interval": list(r["share_max_p_above_sigma_n"][1:]),
+        "largest_mean_p_over_sigma_n": r["largest_mean_p_over_sigma_n"],
+        "share_mean_p_above_sigma_n": r["share_mean_p_above_sigma_n"],
+        "inertial_events": int(r["inertial_events"]),
+    })
+    return ds

@@ -24,9 +24,12 @@
 
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/axes.hpp"
 #include "liqcrit/io/frames.hpp"
 #include "liqcrit/io/results_writer.hpp"
 #include "liqcrit/io/schema.hpp"
+#include "liqcrit/validation/report.hpp"
+#include "liqcrit/validation/validation.hpp"
 
 namespace py = pybind11;
 using namespace liqcrit;
@@ -121,6 +124,36 @@ SurfaceOptions surfaceOptions(int slope, std::optional<int> slopeY, std::optiona
   }
   so.validate();
   return so;
+}
+
+// The results schema (the one `analyze --out` writes), for the xarray Dataset.
+py::list resultsSchema(const Grid& grid, const std::vector<std::unique_ptr<Criterion>>& criteria,
+                       const std::vector<std::string>& names) {
+  std::vector<const Criterion*> pointers;
+  for (const auto& c : criteria) pointers.push_back(c.get());
+  py::list variables;
+  static const char* kParts[] = {"best_average", "margin", "effective_stress", "liquefied"};
+  for (const io::ResultsVariable& v : io::resultsVariables(grid, pointers)) {
+    py::dict d;
+    d["name"] = v.spec.name;
+    d["dims"] = v.spec.dims;
+    d["units"] = v.spec.units;
+    d["long_name"] = v.spec.longName;
+    py::dict attrs;
+    for (const auto& [k, value] : v.spec.attributes) attrs[py::str(k)] = value;
+    d["attributes"] = attrs;
+    d["flag_values"] = v.flagValues;
+    d["criterion"] = names[v.criterion];
+    d["part"] = v.field >= 0
+                    ? criteria[v.criterion]->fields()[static_cast<std::size_t>(v.field)].name
+                    : std::string(kParts[-v.field - 1]);
+    d["is_field"] = v.field >= 0;
+    d["type"] = v.spec.type == io::VarType::kInt    ? "int32"
+                : v.spec.type == io::VarType::kByte ? "int8"
+                                                    : "float64";
+    variables.append(d);
+  }
+  return variables;
 }
 
 py::dict analyze(py::object valuesObj, Array z, std::optional<Array> y, Array x, bool periodicX,
@@ -231,31 +264,7 @@ py::dict analyze(py::object valuesObj, Array z, std::optional<Array> y, Array x,
     rec["fields"] = fields;
     records[py::str(names[c])] = rec;
   }
-  // The results schema (the one `analyze --out` writes), for the xarray Dataset.
-  std::vector<const Criterion*> pointers;
-  for (const auto& c : criteria) pointers.push_back(c.get());
-  py::list variables;
-  static const char* kParts[] = {"best_average", "margin", "effective_stress", "liquefied"};
-  for (const io::ResultsVariable& v : io::resultsVariables(grid, pointers)) {
-    py::dict d;
-    d["name"] = v.spec.name;
-    d["dims"] = v.spec.dims;
-    d["units"] = v.spec.units;
-    d["long_name"] = v.spec.longName;
-    py::dict attrs;
-    for (const auto& [k, value] : v.spec.attributes) attrs[py::str(k)] = value;
-    d["attributes"] = attrs;
-    d["flag_values"] = v.flagValues;
-    d["criterion"] = names[v.criterion];
-    d["part"] = v.field >= 0
-                    ? criteria[v.criterion]->fields()[static_cast<std::size_t>(v.field)].name
-                    : std::string(kParts[-v.field - 1]);
-    d["is_field"] = v.field >= 0;
-    d["type"] = v.spec.type == io::VarType::kInt    ? "int32"
-                : v.spec.type == io::VarType::kByte ? "int8"
-                                                    : "float64";
-    variables.append(d);
-  }
+  const py::list variables = resultsSchema(grid, criteria, names);
   py::dict result;
   result["variables"] = variables;
   result["names"] = names;
@@ -475,6 +484,46 @@ py::list criteriaTable() {
   return out;
 }
 
+// liqcrit.validate(): the validation library's result as plain containers (the package builds
+// the xarray Dataset), with the netCDF output's columns.
+py::dict validateRuns(const std::vector<std::string>& runs,
+                      const validation::ValidationOptions& o) {
+  o.validate();
+  if (runs.empty()) throw InputError("validate: no run files given");
+  std::vector<validation::RunSeries> series;
+  for (const std::string& p : runs) series.push_back(validation::readRunSeries(p, o.tolerance));
+  const validation::ValidationResult r = validation::validateRuns(series, o);
+  auto columns = [](const std::vector<validation::Column>& cols) {
+    py::list out;
+    for (const validation::Column& c : cols) {
+      py::dict d;
+      d["name"] = c.name;
+      d["long_name"] = c.longName;
+      d["units"] = c.units;
+      d["type"] = c.type == validation::Column::Type::kDouble ? "float64"
+                  : c.type == validation::Column::Type::kInt  ? "int32"
+                                                              : "int8";
+      d["values"] = py::array_t<double>(static_cast<py::ssize_t>(c.values.size()), c.values.data());
+      out.append(d);
+    }
+    return out;
+  };
+  py::dict d;
+  d["criteria"] = validation::scoredCriteria();
+  d["criterion_columns"] = columns(validation::criterionColumns(r));
+  d["event_columns"] = columns(validation::eventColumns(r));
+  d["runs"] = r.runs;
+  d["seconds"] = r.seconds;
+  d["events_per_second"] =
+      std::vector<double>{r.eventsPerSecond.value, r.eventsPerSecond.lo, r.eventsPerSecond.hi};
+  d["share_max_p_above_sigma_n"] =
+      std::vector<double>{r.maxAboveShare.value, r.maxAboveShare.lo, r.maxAboveShare.hi};
+  d["largest_mean_p_over_sigma_n"] = r.largestMeanOverSigmaN;
+  d["share_mean_p_above_sigma_n"] = r.shareMeanAbove;
+  d["inertial_events"] = r.inertialEvents;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_liqcrit, m) {
@@ -496,6 +545,31 @@ PYBIND11_MODULE(_liqcrit, m) {
         [](const std::string& units) { return io::pressureUnitFactor(units, "units"); });
   m.def("_parse_pressure",
         [](const std::string& text) { return io::parsePressure(text, "sigma_n"); });
+  m.def("_dimension_role", &io::dimensionRole, py::arg("name"), py::arg("axis"),
+        py::arg("standard_name"), py::arg("has_positive"), py::arg("units"));
+  m.def("_length_factor", &io::lengthFactor, py::arg("units"), py::arg("where"));
+  m.def(
+      "_sigma_n_from_attrs",
+      [](std::optional<std::vector<double>> numbers, std::optional<std::string> text,
+         const std::string& units, std::size_t frameCount, const std::string& where) {
+        return io::sigmaNFromAttributes(numbers, text, units, frameCount, where);
+      },
+      py::arg("numbers"), py::arg("text"), py::arg("units"), py::arg("frame_count"),
+      py::arg("where"));
+  m.def(
+      "_validate",
+      [](const std::vector<std::string>& runs, double muThreshold, double window, double block,
+         double tolerance, double inertialRatio, int boot, int nullDraws, int shuffleDraws,
+         const std::string& null, std::uint64_t seed) {
+        validation::ValidationOptions o;
+        o.muThreshold = muThreshold, o.window = window, o.block = block;
+        o.tolerance = tolerance, o.inertialRatio = inertialRatio, o.boot = boot;
+        o.nullDraws = nullDraws, o.shuffleDraws = shuffleDraws, o.null = null, o.seed = seed;
+        return validateRuns(runs, o);
+      },
+      py::arg("runs"), py::arg("mu_threshold"), py::arg("window"), py::arg("block"),
+      py::arg("tolerance"), py::arg("inertial_ratio"), py::arg("boot"), py::arg("null_draws"),
+      py::arg("shuffle_draws"), py::arg("null"), py::arg("seed"));
   m.attr("default_tolerance") = kDefaultTolerance;
   m.attr("results_schema_version") = io::kResultsSchemaVersion;
 }

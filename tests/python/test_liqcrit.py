@@ -180,3 +180,35 @@ def test_dask_local_cluster_equals_the_serial_call():
         b = np.asarray(serial[name].values, dtype=float)
         assert a.shape == b.shape, name
         assert np.array_equal(np.nan_to_num(a, nan=-7.0), np.nan_to_num(b, nan=-7.0)), name
+
+
+def test_validate_equals_the_command_line(tmp_path):
+    """liqcrit.validate() is the validation library behind `liqcrit validate`: the same
+    per-criterion and per-event variables as its --out file, at the same options."""
+    (tmp_path / "small.ini").write_text(
+        "seed = 3\n[grains]\ncolumns = 20\nrows = 6\n[shear]\nduration = 0.01\n"
+        "compaction_window = 5e-4\ncompaction_max_time = 0.01\ncompaction_speed = 3\n"
+        "[fluid]\nmodel = grid\nboundary = drained\npermeability = 1e-14\n"
+        "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n")
+    assert cli("simulate", "small.ini", "-q", "-o", "run.nc", cwd=tmp_path).returncode == 0
+    run = str(tmp_path / "run.nc")
+    opts = ["--mu-threshold", "0.2", "--boot", "100", "--null-draws", "20", "--seed", "3"]
+    p = cli("validate", run, *opts, "-q", "--out", tmp_path / "v.nc", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    ref = xr.open_dataset(tmp_path / "v.nc")
+    ds = liqcrit.validate(run, mu_threshold=0.2, boot=100, null_draws=20, seed=3)
+    assert ds.sizes["event"] > 0
+    assert list(ds.criterion.values) == [str(c) for c in ref.criterion.values]
+    assert ds.attrs["liqcrit_schema"] == "validation"
+    for name in ref.data_vars:
+        if name == "criterion":
+            continue
+        a = np.asarray(ds[name].values, dtype=float)
+        b = np.asarray(ref[name].values, dtype=float)
+        if ref[name].dims == ("event",) and ds.sizes["event"] == 0:
+            assert b.size == 1 and np.isnan(b[0]), name  # the file's placeholder record
+            continue
+        both_nan = np.isnan(a) & np.isnan(b)
+        assert np.array_equal(a[~both_nan], b[~both_nan]), name
+    with pytest.raises(ValueError, match="--boot: expected 10 to 1000000"):
+        liqcrit.validate(run, boot=1)

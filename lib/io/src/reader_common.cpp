@@ -240,6 +240,78 @@ void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAt
   }
 }
 
+namespace {
+
+// A small or corrupt file can declare absurd sizes; refuse before allocating. A frame costs
+// about 32 bytes a cell (the stored values, the decoded frame, the criteria's workspaces), so
+// the limit is a 32nd of the physical memory, and never above 2^31 cells.
+void refuseHugeFrames(const std::vector<std::size_t>& lengths, int timeDim,
+                      const std::string& where) {
+  const std::size_t rank = lengths.size();
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+  const double memory =
+      pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize) : 8e9;
+  const std::size_t maxCells =
+      static_cast<std::size_t>(std::min(static_cast<double>(std::size_t{1} << 31), memory / 32.0));
+  std::size_t cells = 1;
+  for (std::size_t d = 0; d < rank; ++d) {
+    if (static_cast<int>(d) == timeDim) continue;
+    if (lengths[d] > maxCells / cells) {
+      std::string shape;
+      for (std::size_t e = 0; e < rank; ++e)
+        if (static_cast<int>(e) != timeDim)
+          shape += (shape.empty() ? "" : " x ") + std::to_string(lengths[e]);
+      throw InputError(where + ": one frame of " + shape + " cells is larger than this machine " +
+                       "can analyse (at most " + std::to_string(maxCells) +
+                       " cells; a damaged header?)");
+    }
+    cells *= lengths[d];
+  }
+}
+
+// The axis of `role` (dimension index `d`, -1: absent): its coordinates checked (same length,
+// finite, strictly monotone), a decreasing one flipped (reversed[d] set), periodicity from the
+// option, else the file, else `defaultPeriodic` (z is never periodic).
+Axis layoutAxis(const std::vector<DimSpec>& dims, int d, Role role, bool defaultPeriodic,
+                const ReadOptions& options, const std::string& where, std::vector<bool>& reversed) {
+  Axis a;
+  if (d < 0) return a;
+  const DimSpec& spec = dims[static_cast<std::size_t>(d)];
+  a.name = spec.name;
+  if (spec.coords) {
+    const std::vector<double>& c = *spec.coords;
+    if (c.size() != spec.length)
+      throw InputError(where + ": coordinate '" + spec.name + "' has " + std::to_string(c.size()) +
+                       " values for a dimension of length " + std::to_string(spec.length));
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (!std::isfinite(c[i]))
+        throw InputError(where + ": coordinate '" + spec.name + "' has a missing value at index " +
+                         std::to_string(i));
+    }
+    const bool decreasing = c.size() > 1 && c[1] < c[0];
+    for (std::size_t i = 1; i < c.size(); ++i) {
+      if (decreasing ? !(c[i] < c[i - 1]) : !(c[i] > c[i - 1]))
+        throw InputError(where + ": coordinate '" + spec.name +
+                         "' is not strictly monotone (index " + std::to_string(i - 1) + ": " +
+                         std::to_string(c[i - 1]) + ", index " + std::to_string(i) + ": " +
+                         std::to_string(c[i]) + ")");
+    }
+    a.centres = c;
+    if (decreasing) {
+      std::reverse(a.centres.begin(), a.centres.end());
+      reversed[static_cast<std::size_t>(d)] = true;
+    }
+  } else {
+    a.centres = Axis::uniform(spec.name, spec.length, 1.0).centres;
+  }
+  if (role != Role::kZ) {
+    a.periodic = options.periodic.value_or(spec.periodic.value_or(defaultPeriodic));
+  }
+  return a;
+}
+
+}  // namespace
+
 FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& options,
                          const std::string& where) {
   const std::size_t rank = dims.size();
@@ -278,68 +350,13 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
                        (roles[d] == Role::kTime ? "no frames" : "empty grid") + ")");
   }
 
-  // A small or corrupt file can declare absurd sizes; refuse before allocating. A frame costs
-  // about 32 bytes a cell (the stored values, the decoded frame, the criteria's workspaces), so
-  // the limit is a 32nd of the physical memory, and never above 2^31 cells.
-  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
-  const double memory =
-      pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize) : 8e9;
-  const std::size_t maxCells =
-      static_cast<std::size_t>(std::min(static_cast<double>(std::size_t{1} << 31), memory / 32.0));
-  std::size_t cells = 1;
-  for (std::size_t d = 0; d < rank; ++d) {
-    if (static_cast<int>(d) == timeDim_) continue;
-    if (lengths_[d] > maxCells / cells) {
-      std::string shape;
-      for (std::size_t e = 0; e < rank; ++e)
-        if (static_cast<int>(e) != timeDim_)
-          shape += (shape.empty() ? "" : " x ") + std::to_string(lengths_[e]);
-      throw InputError(where + ": one frame of " + shape + " cells is larger than this machine " +
-                       "can analyse (at most " + std::to_string(maxCells) +
-                       " cells; a damaged header?)");
-    }
-    cells *= lengths_[d];
-  }
+  refuseHugeFrames(lengths_, timeDim_, where);
 
   // Axes: coordinates checked, decreasing ones flipped.
   std::vector<bool> reversed(rank, false);
   auto makeAxis = [&](Role role, bool defaultPeriodic) {
-    Axis a;
-    const int d = pos[static_cast<int>(role)];
-    if (d < 0) return a;
-    const DimSpec& spec = dims[static_cast<std::size_t>(d)];
-    a.name = spec.name;
-    if (spec.coords) {
-      const std::vector<double>& c = *spec.coords;
-      if (c.size() != spec.length)
-        throw InputError(where + ": coordinate '" + spec.name + "' has " +
-                         std::to_string(c.size()) + " values for a dimension of length " +
-                         std::to_string(spec.length));
-      for (std::size_t i = 0; i < c.size(); ++i) {
-        if (!std::isfinite(c[i]))
-          throw InputError(where + ": coordinate '" + spec.name +
-                           "' has a missing value at index " + std::to_string(i));
-      }
-      const bool decreasing = c.size() > 1 && c[1] < c[0];
-      for (std::size_t i = 1; i < c.size(); ++i) {
-        if (decreasing ? !(c[i] < c[i - 1]) : !(c[i] > c[i - 1]))
-          throw InputError(where + ": coordinate '" + spec.name +
-                           "' is not strictly monotone (index " + std::to_string(i - 1) + ": " +
-                           std::to_string(c[i - 1]) + ", index " + std::to_string(i) + ": " +
-                           std::to_string(c[i]) + ")");
-      }
-      a.centres = c;
-      if (decreasing) {
-        std::reverse(a.centres.begin(), a.centres.end());
-        reversed[static_cast<std::size_t>(d)] = true;
-      }
-    } else {
-      a.centres = Axis::uniform(spec.name, spec.length, 1.0).centres;
-    }
-    if (role != Role::kZ) {
-      a.periodic = options.periodic.value_or(spec.periodic.value_or(defaultPeriodic));
-    }
-    return a;
+    return layoutAxis(dims, pos[static_cast<int>(role)], role, defaultPeriodic, options, where,
+                      reversed);
   };
   grid_.z = makeAxis(Role::kZ, false);
   grid_.y = makeAxis(Role::kY, true);

@@ -44,7 +44,7 @@ std::size_t liquefiedRows(io::FrameSource& src, const RunSeries& r, double toler
       double sum = 0, n = 0;
       for (std::size_t i = 0; i < nx; ++i)
         if (std::isfinite(fr.values[k * nx + i])) sum += fr.values[k * nx + i], n += 1;
-      rows[k] = n > 0 && r.sigmaN - sum / n <= tolerance * r.sigmaN;
+      rows[k] = n > 0 && verdict(sum / n, r.sigmaN, tolerance).liquefied;
     }
     fd.rowsLiquefied.push_back(rows);
     if (ft <= onset + 1e-12) eventFrame = f;

@@ -268,9 +268,10 @@ std::vector<Column> eventColumns(const ValidationResult& r) {
                             "time of the last frame before the onset (tractions)", T::kDouble,
                             [](const EventInfo& e) { return e.tractionTime; }));
   for (std::size_t q = 0; q < tractionNames().size(); ++q)
-    out.push_back(eventColumn(r, "event_" + tractionNames()[q], "1",
-                              tractionNames()[q] + " over sigma_n at the last frame before the onset",
-                              T::kDouble, [q](const EventInfo& e) { return e.tractions[q]; }));
+    out.push_back(
+        eventColumn(r, "event_" + tractionNames()[q], "1",
+                    tractionNames()[q] + " over sigma_n at the last frame before the onset",
+                    T::kDouble, [q](const EventInfo& e) { return e.tractions[q]; }));
   return out;
 }
 

@@ -27,7 +27,9 @@ RowShuffleResult rowShuffleNull(const std::vector<RunSeries>& runs, const Valida
     std::unique_ptr<Criterion> planar = makePlanarCriterion();
     std::unique_ptr<Criterion> surface = makeSurfaceCriterion2D(SurfaceOptions{}, false);
     const CriterionContext ctx{r.sigmaN, o.tolerance};
-    const double tol = o.tolerance * r.sigmaN;
+    const auto liquefied = [&](double best) {
+      return verdict(best, r.sigmaN, o.tolerance).liquefied;
+    };
     std::vector<double> shuffled;
     for (std::size_t f = 1; f < src->frameCount(); ++f) {  // frame 0: the prepared packing
       const Frame fr = src->read(f);
@@ -44,14 +46,14 @@ RowShuffleResult rowShuffleNull(const std::vector<RunSeries>& runs, const Valida
         }
         const double ns = surface->evaluate(FieldView{&g, shuffled.data()}, ctx).best;
         nullS += ns;
-        nullL += r.sigmaN - ns <= tol;
+        nullL += liquefied(ns);
       }
       fn.frames += 1;
       fn.realExcess += (s - p) / r.sigmaN;
       fn.nullExcess += (nullS / o.shuffleDraws - p) / r.sigmaN;
-      fn.realLiquefied += r.sigmaN - s <= tol;
+      fn.realLiquefied += liquefied(s);
       fn.nullLiquefied += nullL / o.shuffleDraws;
-      fn.planeLiquefied += r.sigmaN - p <= tol;
+      fn.planeLiquefied += liquefied(p);
     }
   }
   // Sums over frames -> means.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "liqcrit/criteria.hpp"
+#include "liqcrit/criterion.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/run_reader.hpp"
 #include "liqcrit/validation/statistics.hpp"
@@ -81,7 +82,7 @@ RunSeries readRunSeries(const std::string& path, double tolerance) {
                        " records, time has " + std::to_string(r.t.size()));
     std::vector<char> l(peak.size());
     for (std::size_t k = 0; k < peak.size(); ++k)
-      l[k] = std::isfinite(peak[k]) && r.sigmaN - peak[k] <= tolerance * r.sigmaN;
+      l[k] = std::isfinite(peak[k]) && verdict(peak[k], r.sigmaN, tolerance).liquefied;
     r.liquefied.push_back(std::move(l));
   }
   if (r.mu.size() != r.t.size())
