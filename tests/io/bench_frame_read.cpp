@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "liqcrit/io/frames.hpp"
-#include "liqcrit/io/map_writer.hpp"
+#include "map_writer.hpp"
 
 int main(int argc, char** argv) {
   using namespace liqcrit;
@@ -17,9 +17,9 @@ int main(int argc, char** argv) {
   const Grid g = Grid::uniform2D(128, 128, 1e-3, 1e-3);
   const std::size_t n = 2000;
   {
-    io::MapWriteOptions o;
+    test::MapWriteOptions o;
     o.deflateLevel = 1;
-    io::MapSeriesWriter w(path, g, o);
+    test::MapSeriesWriter w(path, g, o);
     std::vector<double> v(g.cells());
     for (std::size_t t = 0; t < n; ++t) {
       for (std::size_t c = 0; c < v.size(); ++c)

@@ -8,8 +8,8 @@
 
 #include "io_test_util.hpp"
 #include "liqcrit/io/frames.hpp"
-#include "liqcrit/io/map_writer.hpp"
 #include "liqcrit/rng.hpp"
+#include "map_writer.hpp"
 
 namespace liqcrit::test {
 namespace {
@@ -30,7 +30,7 @@ class BadInput : public ::testing::Test {
     std::vector<Frame> frames(6);
     for (auto& f : frames) f.values.assign(g.cells(), 1.5e6);
     const std::string path = dir.file(name);
-    io::writeMapSeriesNetcdf(path, g, frames);
+    test::writeMapSeriesNetcdf(path, g, frames);
     return path;
   }
   static void cutInHalf(const std::string& path) {
@@ -254,7 +254,7 @@ TEST_F(BadInput, FrameOutOfRangeAndAllMissingFrame) {
   std::vector<Frame> frames(1);
   frames[0].values.assign(g.cells(), kMissing);
   const std::string allMissing = dir.file("nan.nc");
-  io::writeMapSeriesNetcdf(allMissing, g, frames);
+  test::writeMapSeriesNetcdf(allMissing, g, frames);
   EXPECT_EQ(countValid(io::openFrames(allMissing)->read(0).view(g)), 0u);
 }
 

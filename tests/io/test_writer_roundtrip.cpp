@@ -6,15 +6,15 @@
 
 #include "io_test_util.hpp"
 #include "liqcrit/io/frames.hpp"
-#include "liqcrit/io/map_writer.hpp"
+#include "map_writer.hpp"
 #include "random.hpp"
 #include "tolerances.hpp"
 
 namespace liqcrit::test {
 namespace {
 
-using io::MapStorage;
-using io::MapWriteOptions;
+using test::MapStorage;
+using test::MapWriteOptions;
 
 // A 2D grid with uneven z spacing (cells refined near the bottom), x non-periodic.
 Grid unevenGrid2D(std::size_t nz, std::size_t nx) {
@@ -65,7 +65,7 @@ TEST(WriterRoundTrip, TwoDimensionalFloat64IsExact) {
   const std::string path = dir.file("a.nc");
   MapWriteOptions o;
   o.title = "round trip";
-  io::writeMapSeriesNetcdf(path, g, frames, o);
+  test::writeMapSeriesNetcdf(path, g, frames, o);
 
   auto src = io::openFrames(path);
   EXPECT_EQ(src->format(), "netcdf");
@@ -98,7 +98,7 @@ TEST(WriterRoundTrip, ThreeDimensionalFloat32WithinFloatRounding) {
   o.storage = MapStorage::kFloat32;
   o.sigmaN = 1.5e6;
   o.deflateLevel = 4;
-  io::writeMapSeriesNetcdf(path, g, frames, o);
+  test::writeMapSeriesNetcdf(path, g, frames, o);
 
   auto src = io::openFrames(path);
   ASSERT_EQ(src->grid().rank(), 3);
@@ -122,7 +122,7 @@ TEST(WriterRoundTrip, Int16PackingWithinHalfAStep) {
   MapWriteOptions o;
   o.storage = MapStorage::kInt16;
   o.units = "kPa";
-  io::writeMapSeriesNetcdf(path, g, frames, o);
+  test::writeMapSeriesNetcdf(path, g, frames, o);
   double lo = 1e300, hi = -1e300;
   for (const auto& f : frames)
     for (double v : f.values)
@@ -142,7 +142,7 @@ TEST(WriterRoundTrip, WrittenUnitsAreConvertedBackToPascal) {
   const std::string path = dir.file("d.nc");
   MapWriteOptions o;
   o.units = "MPa";
-  io::writeMapSeriesNetcdf(path, g, frames, o);
+  test::writeMapSeriesNetcdf(path, g, frames, o);
   auto src = io::openFrames(path);
   // Dividing by 1e6 then multiplying back: a couple of roundings.
   expectValues(frames[0].values, src->read(0).values, kExactRel);
@@ -154,7 +154,7 @@ TEST(WriterRoundTrip, PeriodicityOverrideAndFramesWithoutTime) {
   std::vector<Frame> frames = randomFrames(g, 2, 3, 0.0);
   for (auto& f : frames) f.time.reset();
   const std::string path = dir.file("e.nc");
-  io::writeMapSeriesNetcdf(path, g, frames);
+  test::writeMapSeriesNetcdf(path, g, frames);
   auto src = io::openFrames(path);
   EXPECT_TRUE(src->grid().x.periodic);
   EXPECT_TRUE(src->times().empty());
@@ -175,7 +175,7 @@ TEST(WriterRoundTrip, StreamingWriterAndLongSeriesLastFrame) {
   {
     MapWriteOptions o;
     o.deflateLevel = 1;
-    io::MapSeriesWriter w(path, g, o);
+    test::MapSeriesWriter w(path, g, o);
     std::vector<double> v(g.cells());
     for (std::size_t t = 0; t < n; ++t) {
       for (std::size_t c = 0; c < v.size(); ++c) v[c] = static_cast<double>(t * 100 + c);
@@ -200,7 +200,7 @@ TEST(WriterRoundTrip, AllMissingFrameIsReturnedNotRejected) {
   frames[0].values.assign(g.cells(), 1.0);
   frames[1].values.assign(g.cells(), kMissing);
   const std::string path = dir.file("m.nc");
-  io::writeMapSeriesNetcdf(path, g, frames);
+  test::writeMapSeriesNetcdf(path, g, frames);
   auto src = io::openFrames(path);
   EXPECT_EQ(countValid(src->read(1).view(src->grid())), 0u);
   EXPECT_EQ(countValid(src->read(0).view(src->grid())), g.cells());
@@ -216,14 +216,15 @@ TEST(WriterRoundTrip, InvalidOptionsAreAllReported) {
   const auto problems = o.validate();
   EXPECT_EQ(problems.size(), 4u);
   const std::string path = dir.file("bad.nc");
-  const std::string msg =
-      inputErrorOf([&] { io::writeMapSeriesNetcdf(path, Grid::uniform2D(2, 2, 1.0, 1.0), {}, o); });
+  const std::string msg = inputErrorOf(
+      [&] { test::writeMapSeriesNetcdf(path, Grid::uniform2D(2, 2, 1.0, 1.0), {}, o); });
   expectMessage(msg, path, {"variable name is empty", "m/s", "deflateLevel 12", "sigmaN"});
   std::vector<Frame> wrong(1);
   wrong[0].values.assign(3, 0.0);
-  expectMessage(
-      inputErrorOf([&] { io::writeMapSeriesNetcdf(path, Grid::uniform2D(2, 2, 1.0, 1.0), wrong); }),
-      path, {"3 values", "4"});
+  expectMessage(inputErrorOf([&] {
+                  test::writeMapSeriesNetcdf(path, Grid::uniform2D(2, 2, 1.0, 1.0), wrong);
+                }),
+                path, {"3 values", "4"});
 }
 
 }  // namespace

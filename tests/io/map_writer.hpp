@@ -1,4 +1,5 @@
-// Writing pressure-map series as CF netCDF-4, the project's exchange format.
+// Test support: writing pressure-map series as CF netCDF-4 (the tests and the frame-read
+// benchmark make their inputs with it; users write maps with their own tools, docs/io.md).
 //
 // Layout (what openFrames, xarray, h5py and ParaView read back):
 //   dimensions  time (unlimited), z, (y,) x
@@ -22,7 +23,7 @@
 
 #include "liqcrit/field.hpp"
 
-namespace liqcrit::io {
+namespace liqcrit::test {
 
 enum class MapStorage {
   kFloat64,  // exact
@@ -85,4 +86,4 @@ class MapSeriesWriter {
 void writeMapSeriesNetcdf(const std::string& path, const Grid& grid,
                           const std::vector<Frame>& frames, const MapWriteOptions& options = {});
 
-}  // namespace liqcrit::io
+}  // namespace liqcrit::test

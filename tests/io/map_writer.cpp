@@ -1,5 +1,5 @@
 // CF netCDF-4 writer for pressure-map series (layout documented in map_writer.hpp).
-#include "liqcrit/io/map_writer.hpp"
+#include "map_writer.hpp"
 
 #include <netcdf.h>
 
@@ -10,7 +10,7 @@
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
 
-namespace liqcrit::io {
+namespace liqcrit::test {
 namespace {
 
 constexpr short kShortFill = NC_FILL_SHORT;  // -32767; packed values use -32766..32767
@@ -59,7 +59,7 @@ std::vector<std::string> MapWriteOptions::validate() const {
   if (timeName == variable || timeName == "x" || timeName == "y" || timeName == "z")
     p.push_back("time dimension name '" + timeName + "' clashes with another name");
   try {
-    pressureUnitFactor(units, "units");
+    io::pressureUnitFactor(units, "units");
   } catch (const InputError& e) {
     p.push_back(e.what());
   }
@@ -84,7 +84,7 @@ MapSeriesWriter::MapSeriesWriter(std::string path, const Grid& grid, MapWriteOpt
     for (std::size_t i = 0; i < problems.size(); ++i) m += (i ? "; " : " ") + problems[i];
     throw InputError(m);
   }
-  unitFactor_ = pressureUnitFactor(options_.units, "units");
+  unitFactor_ = io::pressureUnitFactor(options_.units, "units");
   if (options_.storage == MapStorage::kInt16) {
     // Pack in written units: v = stored * scale + offset covers the range with 65533 levels.
     const double lo = options_.packRange->first / unitFactor_;
@@ -294,4 +294,4 @@ void writeMapSeriesNetcdf(const std::string& path, const Grid& grid,
   w.close();
 }
 
-}  // namespace liqcrit::io
+}  // namespace liqcrit::test
