@@ -1,4 +1,6 @@
 // Scene keys: parsing (Boost.Program_options config syntax), formatting and validation.
+// Validation is the description layer's: it reads only the description types and the checks the
+// physics modules hand it (contact_scales.hpp, fluid/scene_fluid.hpp), never the engine.
 #include "liqcrit/sim/scene_def.hpp"
 
 #include <unistd.h>
@@ -13,9 +15,8 @@
 #include <sstream>
 
 #include "liqcrit/error.hpp"
-#include "liqcrit/sim/contact_law.hpp"
-#include "liqcrit/sim/fluid/world_stage.hpp"
-#include "liqcrit/sim/world.hpp"
+#include "liqcrit/sim/contact_scales.hpp"
+#include "liqcrit/sim/fluid/scene_fluid.hpp"
 
 namespace liqcrit::sim {
 
@@ -291,150 +292,190 @@ std::string formatScene(const SceneDef& scene) {
   return os.str();
 }
 
-std::vector<std::string> validate(const SceneDef& s) {
+namespace {
+
+// The problems found so far, and the one way to add one: "key = value: why".
+struct SceneProblems {
   std::vector<std::string> bad;
-  auto need = [&](bool ok, const std::string& key, const std::string& value, const char* why) {
+  void need(bool ok, const std::string& key, const std::string& value, const char* why) {
     if (!ok) bad.push_back(key + " = " + value + ": " + why);
-  };
-  // Messages show values to 6 significant digits (formatScene keeps every digit).
-  auto r = [](double v) {
-    std::ostringstream os;
-    os << std::setprecision(6) << v;
-    return os.str();
-  };
-  const GrainsDef& g = s.grains;
-  need(g.columns >= 3, "grains.columns", std::to_string(g.columns), "must be >= 3");
-  need(g.rows >= 1, "grains.rows", std::to_string(g.rows), "must be >= 1");
-  need(g.diameter_min > 0.0, "grains.diameter_min", r(g.diameter_min), "must be > 0");
-  need(g.diameter_max >= g.diameter_min, "grains.diameter_max", r(g.diameter_max),
-       "must be >= grains.diameter_min");
-  need(g.diameter_mean >= g.diameter_min && g.diameter_mean <= g.diameter_max,
-       "grains.diameter_mean", r(g.diameter_mean),
-       "must lie in [grains.diameter_min, grains.diameter_max]");
-  need(g.diameter_sd >= 0.0, "grains.diameter_sd", r(g.diameter_sd), "must be >= 0");
-  need(g.density > 0.0, "grains.density", r(g.density), "must be > 0");
-  need(g.gravity >= 0.0, "grains.gravity", r(g.gravity), "must be >= 0 (it acts towards -z)");
-  need(g.initial_spacing >= 1.0, "grains.initial_spacing", r(g.initial_spacing), "must be >= 1");
-  need(g.initial_speed >= 0.0, "grains.initial_speed", r(g.initial_speed), "must be >= 0");
-  const ContactDef& c = s.contact;
-  need(c.stiffness_number > 0.0, "contact.stiffness_number", r(c.stiffness_number), "must be > 0");
-  need(c.stiffness_ratio > 0.0, "contact.stiffness_ratio", r(c.stiffness_ratio), "must be > 0");
-  need(c.friction >= 0.0, "contact.friction", r(c.friction), "must be >= 0");
-  need(c.rolling_friction >= 0.0 && c.rolling_friction <= 0.4, "contact.rolling_friction",
-       r(c.rolling_friction),
-       "must be in [0, 0.4] (the rolling spring's stiffness grows as mu_r^2)");
+  }
+};
+
+// Messages show values to 6 significant digits (formatScene keeps every digit).
+std::string sig6(double v) {
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
+
+void checkGrains(const GrainsDef& g, SceneProblems& p) {
+  p.need(g.columns >= 3, "grains.columns", std::to_string(g.columns), "must be >= 3");
+  p.need(g.rows >= 1, "grains.rows", std::to_string(g.rows), "must be >= 1");
+  p.need(g.diameter_min > 0.0, "grains.diameter_min", sig6(g.diameter_min), "must be > 0");
+  p.need(g.diameter_max >= g.diameter_min, "grains.diameter_max", sig6(g.diameter_max),
+         "must be >= grains.diameter_min");
+  p.need(g.diameter_mean >= g.diameter_min && g.diameter_mean <= g.diameter_max,
+         "grains.diameter_mean", sig6(g.diameter_mean),
+         "must lie in [grains.diameter_min, grains.diameter_max]");
+  p.need(g.diameter_sd >= 0.0, "grains.diameter_sd", sig6(g.diameter_sd), "must be >= 0");
+  p.need(g.density > 0.0, "grains.density", sig6(g.density), "must be > 0");
+  p.need(g.gravity >= 0.0, "grains.gravity", sig6(g.gravity), "must be >= 0 (it acts towards -z)");
+  p.need(g.initial_spacing >= 1.0, "grains.initial_spacing", sig6(g.initial_spacing),
+         "must be >= 1");
+  p.need(g.initial_speed >= 0.0, "grains.initial_speed", sig6(g.initial_speed), "must be >= 0");
+}
+
+void checkContact(const ContactDef& c, SceneProblems& p) {
+  p.need(c.stiffness_number > 0.0, "contact.stiffness_number", sig6(c.stiffness_number),
+         "must be > 0");
+  p.need(c.stiffness_ratio > 0.0, "contact.stiffness_ratio", sig6(c.stiffness_ratio),
+         "must be > 0");
+  p.need(c.friction >= 0.0, "contact.friction", sig6(c.friction), "must be >= 0");
+  p.need(c.rolling_friction >= 0.0 && c.rolling_friction <= 0.4, "contact.rolling_friction",
+         sig6(c.rolling_friction),
+         "must be in [0, 0.4] (the rolling spring's stiffness grows as mu_r^2)");
   const double eMin = clampedRestitution(0.999);
-  need(c.restitution >= eMin && c.restitution <= 1.0, "contact.restitution", r(c.restitution),
-       "must lie in [0.21, 1] (the clamped spring-dashpot cannot give less)");
-  need(c.tangential_damping_ratio >= 0.0, "contact.tangential_damping_ratio",
-       r(c.tangential_damping_ratio), "must be >= 0");
-  need(c.steps_per_contact > 0.0, "contact.steps_per_contact", r(c.steps_per_contact),
-       "must be > 0");
-  need(c.time_step >= 0.0, "contact.time_step", r(c.time_step), "must be >= 0 (0: automatic)");
-  need(c.skin > 0.0, "contact.skin", r(c.skin), "must be > 0");
-  need(s.walls.top_mass_scale > 0.0, "walls.top_mass_scale", r(s.walls.top_mass_scale),
-       "must be > 0");
+  p.need(c.restitution >= eMin && c.restitution <= 1.0, "contact.restitution", sig6(c.restitution),
+         "must lie in [0.21, 1] (the clamped spring-dashpot cannot give less)");
+  p.need(c.tangential_damping_ratio >= 0.0, "contact.tangential_damping_ratio",
+         sig6(c.tangential_damping_ratio), "must be >= 0");
+  p.need(c.steps_per_contact > 0.0, "contact.steps_per_contact", sig6(c.steps_per_contact),
+         "must be > 0");
+  p.need(c.time_step >= 0.0, "contact.time_step", sig6(c.time_step), "must be >= 0 (0: automatic)");
+  p.need(c.skin > 0.0, "contact.skin", sig6(c.skin), "must be > 0");
+}
+
+void checkShearAndOutput(const SceneDef& s, SceneProblems& p) {
+  p.need(s.walls.top_mass_scale > 0.0, "walls.top_mass_scale", sig6(s.walls.top_mass_scale),
+         "must be > 0");
   const ShearDef& sh = s.shear;
-  need(sh.normal_stress > 0.0, "shear.normal_stress", r(sh.normal_stress), "must be > 0");
-  need(sh.duration >= 0.0, "shear.duration", r(sh.duration), "must be >= 0");
-  need(sh.compaction_window > 0.0, "shear.compaction_window", r(sh.compaction_window),
-       "must be > 0");
-  need(sh.compaction_tolerance > 0.0, "shear.compaction_tolerance", r(sh.compaction_tolerance),
-       "must be > 0");
-  need(sh.compaction_max_time >= 2.0 * sh.compaction_window, "shear.compaction_max_time",
-       r(sh.compaction_max_time), "must be >= 2 * shear.compaction_window");
-  need(sh.compaction_speed > 0.0, "shear.compaction_speed", r(sh.compaction_speed), "must be > 0");
-  // The fluid's keys are checked by the fluid itself (sceneFluidProblems, below), only when
-  // the scene has a fluid.
-  need(s.output.series_interval > 0.0, "output.series_interval", r(s.output.series_interval),
-       "must be > 0");
-  need(s.output.frame_interval >= 0.0, "output.frame_interval", r(s.output.frame_interval),
-       "must be >= 0 (0: no frames)");
-  // Values that are finite but would overflow the dynamics or never finish.
-  need(std::abs(sh.velocity) <= 1e3, "shear.velocity", r(sh.velocity),
-       "must lie in [-1000, 1000] m/s (faster shear overflows the contact forces)");
-  need(c.tangential_damping_ratio <= 100.0, "contact.tangential_damping_ratio",
-       r(c.tangential_damping_ratio), "must be <= 100");
-  need(c.stiffness_number <= 1e9, "contact.stiffness_number", r(c.stiffness_number),
-       "must be <= 1e9");
-  need(sh.normal_stress <= 1e12, "shear.normal_stress", r(sh.normal_stress), "must be <= 1e12 Pa");
-  need(g.gravity <= 1e6, "grains.gravity", r(g.gravity), "must be <= 1e6 m/s^2");
-  need(g.diameter_max <= 1.0, "grains.diameter_max", r(g.diameter_max), "must be <= 1 m");
-  need(g.initial_spacing <= 10.0, "grains.initial_spacing", r(g.initial_spacing),
-       "must be <= 10 (a looser start only lengthens the compaction)");
-  need(s.walls.top_mass_scale >= 1e-3 && s.walls.top_mass_scale <= 1e6, "walls.top_mass_scale",
-       r(s.walls.top_mass_scale), "must lie in [1e-3, 1e6]");
-  {
-    const double wd = s.walls.grain_diameter;
-    const double period = g.columns * g.diameter_mean;
-    need(wd == 0.0 || (wd >= g.diameter_min && wd <= 10.0 * g.diameter_max && wd <= period / 3.0),
-         "walls.grain_diameter", r(wd),
+  p.need(sh.normal_stress > 0.0, "shear.normal_stress", sig6(sh.normal_stress), "must be > 0");
+  p.need(sh.duration >= 0.0, "shear.duration", sig6(sh.duration), "must be >= 0");
+  p.need(sh.compaction_window > 0.0, "shear.compaction_window", sig6(sh.compaction_window),
+         "must be > 0");
+  p.need(sh.compaction_tolerance > 0.0, "shear.compaction_tolerance", sig6(sh.compaction_tolerance),
+         "must be > 0");
+  p.need(sh.compaction_max_time >= 2.0 * sh.compaction_window, "shear.compaction_max_time",
+         sig6(sh.compaction_max_time), "must be >= 2 * shear.compaction_window");
+  p.need(sh.compaction_speed > 0.0, "shear.compaction_speed", sig6(sh.compaction_speed),
+         "must be > 0");
+  // The fluid's keys are checked by the fluid itself (sceneFluidProblems, scene_fluid.hpp),
+  // only when the scene has a fluid.
+  p.need(s.output.series_interval > 0.0, "output.series_interval", sig6(s.output.series_interval),
+         "must be > 0");
+  p.need(s.output.frame_interval >= 0.0, "output.frame_interval", sig6(s.output.frame_interval),
+         "must be >= 0 (0: no frames)");
+}
+
+// Values that are finite but would overflow the dynamics or never finish.
+void checkMagnitudes(const SceneDef& s, SceneProblems& p) {
+  const GrainsDef& g = s.grains;
+  const ContactDef& c = s.contact;
+  const ShearDef& sh = s.shear;
+  p.need(std::abs(sh.velocity) <= 1e3, "shear.velocity", sig6(sh.velocity),
+         "must lie in [-1000, 1000] m/s (faster shear overflows the contact forces)");
+  p.need(c.tangential_damping_ratio <= 100.0, "contact.tangential_damping_ratio",
+         sig6(c.tangential_damping_ratio), "must be <= 100");
+  p.need(c.stiffness_number <= 1e9, "contact.stiffness_number", sig6(c.stiffness_number),
+         "must be <= 1e9");
+  p.need(sh.normal_stress <= 1e12, "shear.normal_stress", sig6(sh.normal_stress),
+         "must be <= 1e12 Pa");
+  p.need(g.gravity <= 1e6, "grains.gravity", sig6(g.gravity), "must be <= 1e6 m/s^2");
+  p.need(g.diameter_max <= 1.0, "grains.diameter_max", sig6(g.diameter_max), "must be <= 1 m");
+  p.need(g.initial_spacing <= 10.0, "grains.initial_spacing", sig6(g.initial_spacing),
+         "must be <= 10 (a looser start only lengthens the compaction)");
+  p.need(s.walls.top_mass_scale >= 1e-3 && s.walls.top_mass_scale <= 1e6, "walls.top_mass_scale",
+         sig6(s.walls.top_mass_scale), "must lie in [1e-3, 1e6]");
+  const double wd = s.walls.grain_diameter;
+  const double period = g.columns * g.diameter_mean;
+  p.need(wd == 0.0 || (wd >= g.diameter_min && wd <= 10.0 * g.diameter_max && wd <= period / 3.0),
+         "walls.grain_diameter", sig6(wd),
          "must be 0 (drawn like the free grains) or in [grains.diameter_min, 10 "
          "grains.diameter_max] and at most a third of grains.columns * grains.diameter_mean");
-  }
-  need(s.criterion.interval >= 0 && s.criterion.interval <= 1000000, "criterion.interval",
-       std::to_string(s.criterion.interval), "must be in [0, 1000000] (0: only at the records)");
-  need(s.criterion.slope >= 0 && s.criterion.slope <= 1000, "criterion.slope",
-       std::to_string(s.criterion.slope), "must be in [0, 1000]");
-  need(s.limits.max_steps > 0.0, "limits.max_steps", r(s.limits.max_steps), "must be > 0");
-  need(s.limits.max_memory >= 0.0, "limits.max_memory", r(s.limits.max_memory),
-       "must be >= 0 (0: half of the physical memory)");
+}
+
+void checkCriterionAndLimits(const SceneDef& s, SceneProblems& p) {
+  p.need(s.criterion.interval >= 0 && s.criterion.interval <= 1000000, "criterion.interval",
+         std::to_string(s.criterion.interval), "must be in [0, 1000000] (0: only at the records)");
+  p.need(s.criterion.slope >= 0 && s.criterion.slope <= 1000, "criterion.slope",
+         std::to_string(s.criterion.slope), "must be in [0, 1000]");
+  p.need(s.limits.max_steps > 0.0, "limits.max_steps", sig6(s.limits.max_steps), "must be > 0");
+  p.need(s.limits.max_memory >= 0.0, "limits.max_memory", sig6(s.limits.max_memory),
+         "must be >= 0 (0: half of the physical memory)");
+  const GrainsDef& g = s.grains;
   if (g.size_clip == SizeClip::kRedraw && g.diameter_sd > 0.0 && g.diameter_max >= g.diameter_min) {
     // Redrawing loops until a draw of N(mean, sd) falls inside [min, max].
     const auto phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
     const double inside = phi((g.diameter_max - g.diameter_mean) / g.diameter_sd) -
                           phi((g.diameter_min - g.diameter_mean) / g.diameter_sd);
     if (!(inside >= 1e-3))
-      bad.push_back("grains.diameter_sd = " + r(g.diameter_sd) + ": only a fraction " + r(inside) +
-                    " of the draws falls in [grains.diameter_min, " +
-                    "grains.diameter_max], so size_clip = redraw would never finish (use "
-                    "size_clip = clamp, a smaller sd or a wider window)");
+      p.bad.push_back("grains.diameter_sd = " + sig6(g.diameter_sd) + ": only a fraction " +
+                      sig6(inside) + " of the draws falls in [grains.diameter_min, " +
+                      "grains.diameter_max], so size_clip = redraw would never finish (use "
+                      "size_clip = clamp, a smaller sd or a wider window)");
   }
-  // The fluid's own values, reported with the rest (the coupling's stability needs valid
-  // contact scales: it is checked below).
-  if (!bad.empty()) {
-    const std::vector<std::string> fluid = fluid::sceneFluidProblems(s, false);
-    bad.insert(bad.end(), fluid.begin(), fluid.end());
-    return bad;
+}
+
+// What needs valid individual values: the time step against the stability limit, the period
+// against the neighbour cut-off, the fluid's coupling, and the estimated cost against limits.*.
+void checkDerived(const SceneDef& s, SceneProblems& p) {
+  const GrainsDef& g = s.grains;
+  const ContactDef& c = s.contact;
+  const ContactScales sc = deriveScales(s);
+  if (!(sc.timeStep <= sc.stabilityLimit)) {
+    const std::string limit =
+        "the stability limit sqrt(m_min/k_max) = " + sig6(sc.stabilityLimit) + " s";
+    if (c.time_step > 0.0)
+      p.bad.push_back("contact.time_step = " + sig6(c.time_step) + " s: above " + limit);
+    else
+      p.bad.push_back("contact.steps_per_contact = " + sig6(c.steps_per_contact) +
+                      " gives a time step " + sig6(sc.timeStep) + " s above " + limit);
   }
-  // The time step against the stability limit (only meaningful when the inputs are sane).
-  if (bad.empty()) {
-    const ContactScales sc = deriveScales(s);
-    if (!(sc.timeStep <= sc.stabilityLimit)) {
-      const std::string limit =
-          "the stability limit sqrt(m_min/k_max) = " + r(sc.stabilityLimit) + " s";
-      if (c.time_step > 0.0)
-        bad.push_back("contact.time_step = " + r(c.time_step) + " s: above " + limit);
-      else
-        bad.push_back("contact.steps_per_contact = " + r(c.steps_per_contact) +
-                      " gives a time step " + r(sc.timeStep) + " s above " + limit);
-    }
-    if (s.output.series_interval < sc.timeStep)
-      bad.push_back("output.series_interval = " + r(s.output.series_interval) +
-                    ": shorter than the time step " + r(sc.timeStep) + " s");
-    const double cut = g.diameter_max + c.skin * g.diameter_mean;
-    if (g.columns * g.diameter_mean < 2.0 * cut)
-      bad.push_back("grains.columns = " + std::to_string(g.columns) +
+  if (s.output.series_interval < sc.timeStep)
+    p.bad.push_back("output.series_interval = " + sig6(s.output.series_interval) +
+                    ": shorter than the time step " + sig6(sc.timeStep) + " s");
+  const double cut = g.diameter_max + c.skin * g.diameter_mean;
+  if (g.columns * g.diameter_mean < 2.0 * cut)
+    p.bad.push_back("grains.columns = " + std::to_string(g.columns) +
                     ": the layer is shorter than twice the neighbour cut-off");
-    const std::vector<std::string> fluid = fluid::sceneFluidProblems(s, true);
-    bad.insert(bad.end(), fluid.begin(), fluid.end());
-    const SceneCost cost = estimateCost(s);
-    if (!(cost.steps <= s.limits.max_steps))
-      bad.push_back("the scene needs about " + r(cost.steps) + " time steps of " +
-                    r(cost.timeStep) +
+  const std::vector<std::string> fluid = fluid::sceneFluidProblems(s, &sc);
+  p.bad.insert(p.bad.end(), fluid.begin(), fluid.end());
+  const SceneCost cost = estimateCost(s);
+  if (!(cost.steps <= s.limits.max_steps))
+    p.bad.push_back("the scene needs about " + sig6(cost.steps) + " time steps of " +
+                    sig6(cost.timeStep) +
                     " s (shear.compaction_max_time + shear.duration), above "
                     "limits.max_steps = " +
-                    r(s.limits.max_steps) + " (raise it to run anyway)");
-    const double memory = s.limits.max_memory > 0.0 ? s.limits.max_memory : 0.5 * physicalMemory();
-    if (!(cost.memoryBytes <= memory))
-      bad.push_back("the scene needs about " + r(cost.memoryBytes / 1e9) + " GB (" +
-                    r(cost.grains) +
+                    sig6(s.limits.max_steps) + " (raise it to run anyway)");
+  const double memory = s.limits.max_memory > 0.0 ? s.limits.max_memory : 0.5 * physicalMemory();
+  if (!(cost.memoryBytes <= memory))
+    p.bad.push_back("the scene needs about " + sig6(cost.memoryBytes / 1e9) + " GB (" +
+                    sig6(cost.grains) +
                     " grains, neighbour cells, fluid grid), above limits."
                     "max_memory = " +
-                    r(memory / 1e9) + " GB (" +
+                    sig6(memory / 1e9) + " GB (" +
                     (s.limits.max_memory > 0.0 ? "as set" : "half of this machine's memory") + ")");
+}
+
+}  // namespace
+
+std::vector<std::string> validate(const SceneDef& s) {
+  SceneProblems p;
+  checkGrains(s.grains, p);
+  checkContact(s.contact, p);
+  checkShearAndOutput(s, p);
+  checkMagnitudes(s, p);
+  checkCriterionAndLimits(s, p);
+  if (!p.bad.empty()) {
+    // The fluid's own values, reported with the rest (its coupling's stability needs valid
+    // contact scales, so it is left out).
+    const std::vector<std::string> fluid = fluid::sceneFluidProblems(s, nullptr);
+    p.bad.insert(p.bad.end(), fluid.begin(), fluid.end());
+    return p.bad;
   }
-  return bad;
+  checkDerived(s, p);
+  return p.bad;
 }
 
 double physicalMemory() {

@@ -12,24 +12,6 @@
 
 namespace liqcrit::sim {
 
-ContactScales deriveScales(const SceneDef& scene) {
-  ContactScales c;
-  const ContactDef& k = scene.contact;
-  c.law.kn = k.stiffness_number * scene.shear.normal_stress;
-  c.law.kt = k.stiffness_ratio * c.law.kn;
-  c.law.friction = k.friction;
-  c.law.zeta = dampingRatioForRestitution(k.restitution);
-  c.law.gammaTRatio = k.tangential_damping_ratio;
-  c.rollingFriction = k.rolling_friction;
-  const double rmin = 0.5 * scene.grains.diameter_min;
-  c.massMin = scene.grains.density * M_PI * rmin * rmin;
-  const double omega0 = std::sqrt(c.law.kn / (0.5 * c.massMin));
-  c.contactTime = clampedContactPhase(c.law.zeta) / omega0;
-  c.timeStep = k.time_step > 0.0 ? k.time_step : c.contactTime / k.steps_per_contact;
-  c.stabilityLimit = std::sqrt(c.massMin / std::max(c.law.kn, 3.0 * c.law.kt));
-  return c;
-}
-
 const char* stageName(Stage stage) {
   switch (stage) {
     case Stage::kIntegratePositions:

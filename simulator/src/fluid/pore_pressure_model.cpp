@@ -57,7 +57,6 @@ std::unique_ptr<PorePressureModel> makePorePressureModel(const FluidOptions& opt
                                                          const GrainsView& grains,
                                                          const WallsState& walls, double lx,
                                                          double dt) {
-  options.validate();
   if (options.model == FluidModel::kNone) return nullptr;
   if (!(dt > 0.0)) throw InputError("fluid: time step must be positive");
   if (!(walls.zTop > walls.zBottom))

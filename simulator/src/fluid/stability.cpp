@@ -30,7 +30,6 @@ double effectiveFluidGrainStiffness(const FluidOptions& options, double grainRad
 }
 
 std::string checkStability(const FluidOptions& options, const CouplingCheck& check) {
-  options.validate();
   std::ostringstream s;
   if (!(check.dt > 0.0 && std::isfinite(check.dt))) {
     s << "time step = " << check.dt << " s: must be positive";

@@ -69,8 +69,10 @@ struct ModelChoice {
 ModelChoice chooseModel(const FluidOptions& options, const GrainsView& grains,
                         const WallsState& walls, double lx, double dt);
 
-// Validates options, checks the stability range (stability.hpp) and builds the chosen model
-// with the grains' initial state (P = 0). Returns nullptr for FluidModel::kNone.
+// Builds the chosen model with the grains' initial state (P = 0); nullptr for FluidModel::kNone.
+// `options` must be valid (FluidOptions::problems() empty; a scene's are checked once by its
+// validation); the coupling's stability is the caller's (stability.hpp). Throws InputError for
+// a time step <= 0 or a top wall not above the bottom one.
 std::unique_ptr<PorePressureModel> makePorePressureModel(const FluidOptions& options,
                                                          const GrainsView& grains,
                                                          const WallsState& walls, double lx,

@@ -36,6 +36,8 @@ double effectiveFluidGrainStiffness(const FluidOptions& options, double grainRad
                                     double cellSize, double porosity, double dt);
 
 // Throws InputError if the coupling is outside the stable range; returns a one-line summary.
+// `options` must be valid (FluidOptions::problems() empty): a scene's are checked once, by its
+// validation (scene_fluid.hpp), and not again here.
 std::string checkStability(const FluidOptions& options, const CouplingCheck& check);
 
 }  // namespace liqcrit::sim::fluid

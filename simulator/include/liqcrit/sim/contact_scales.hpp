@@ -1,0 +1,28 @@
+// The contact scales a scene implies (stiffnesses, damping, the lightest grain, the collision
+// time and the time step), derived from the description alone. The description layer
+// (scene validation) reads them to check the time step and the fluid coupling before any
+// engine exists; the World reads the same values when it is built.
+#pragma once
+
+#include "liqcrit/sim/contact_law.hpp"
+#include "liqcrit/sim/scene_def.hpp"
+
+namespace liqcrit::sim {
+
+// Contact scales derived from a scene (all per unit depth).
+struct ContactScales {
+  LinearSpringDashpot law;
+  double rollingFriction = 0.0;  // > 0: the pair loop runs RollingSpringDashpot
+  RollingSpringDashpot rollingLaw() const { return {law, rollingFriction}; }
+  double massMin = 0.0;      // lightest free grain (kg/m)
+  double contactTime = 0.0;  // t_c of a collision of two lightest grains (s)
+  double timeStep = 0.0;     // dt used (s)
+  // Stability limit of the explicit integration, dt_max = sqrt(m_min / k_max) with
+  // k_max = max(k_n, 3 k_t): 2 / omega at the band edge omega = 2 sqrt(k/m) of a chain of the
+  // lightest grains; the factor 3 is the tangential mode of a disc (1/m + r^2/I = 3/m).
+  double stabilityLimit = 0.0;
+};
+// Requires the scene's contact and grain values to be valid.
+ContactScales deriveScales(const SceneDef& scene);
+
+}  // namespace liqcrit::sim
