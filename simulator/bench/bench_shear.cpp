@@ -10,8 +10,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "../src/world_state.hpp"
@@ -36,6 +38,8 @@ void writeLammps(const World& w, const std::string& dataPath, const std::string&
   const Packing p = w.packing();
   const SceneDef& s = w.scene();
   const ContactScales& sc = w.scales();
+  // The LAMMPS comparison is of the linear law (gran/hooke/history).
+  const LinearSpringDashpot& law = std::get<LinearSpringDashpot>(sc.law);
   std::ofstream d(dataPath);
   double zmin = 1e300, zmax = -1e300;
   std::size_t nTop = 0;
@@ -45,7 +49,7 @@ void writeLammps(const World& w, const std::string& dataPath, const std::string&
     zmax = std::max(zmax, g.z + g.radius);
     if (g.kind == GrainKind::kTop) {
       ++nTop;
-      topMass += s.walls.top_mass_scale * s.grains.density * M_PI * g.radius * g.radius;
+      topMass += s.walls.top_mass_scale * s.grains.density * std::numbers::pi * g.radius * g.radius;
     }
   }
   d.precision(17);
@@ -68,12 +72,12 @@ void writeLammps(const World& w, const std::string& dataPath, const std::string&
   // LAMMPS gran/hooke/history damps with m_eff * gamma * v: one gamma for all pairs, taken for
   // a pair of mean grains (liqcrit uses 2 zeta sqrt(m* k_n) per pair).
   const double rMean = 0.5 * s.grains.diameter_mean;
-  const double mEff = 0.5 * s.grains.density * M_PI * rMean * rMean;
-  const double gammaN = 2.0 * sc.law.zeta * std::sqrt(sc.law.kn / mEff);
+  const double mEff = 0.5 * s.grains.density * std::numbers::pi * rMean * rMean;
+  const double gammaN = 2.0 * law.zeta * std::sqrt(law.kn / mEff);
   std::ofstream v(paramsPath);
   v.precision(17);
-  v << "variable kn equal " << sc.law.kn << "\n"
-    << "variable kt equal " << sc.law.kt << "\n"
+  v << "variable kn equal " << law.kn << "\n"
+    << "variable kt equal " << law.kt << "\n"
     << "variable gamman equal " << gammaN << "\n"
     << "variable gammat equal " << s.contact.tangential_damping_ratio * gammaN << "\n"
     << "variable xmu equal " << s.contact.friction << "\n"

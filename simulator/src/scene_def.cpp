@@ -138,6 +138,17 @@ const std::vector<Key>& keys() {
            [](SceneDef& s) -> double& { return s.grains.initial_spacing; }),
       real("grains.initial_speed", [](SceneDef& s) -> double& { return s.grains.initial_speed; }),
       text("grains.packing", [](SceneDef& s) -> std::string& { return s.grains.packing; }),
+      Key{"contact.law",
+          [](SceneDef& s, const std::string& v) -> std::string {
+            const std::string name = trim(v);
+            for (const std::string& n : contactLawNames())
+              if (name == n) {
+                s.contact.law = name;
+                return "";
+              }
+            return "expected " + contactLawChoices();
+          },
+          [](const SceneDef& s) { return s.contact.law; }},
       real("contact.stiffness_number",
            [](SceneDef& s) -> double& { return s.contact.stiffness_number; }),
       real("contact.stiffness_ratio",
@@ -304,9 +315,7 @@ struct SceneProblems {
 
 // Messages show values to 6 significant digits (formatScene keeps every digit).
 std::string sig6(double v) {
-  std::ostringstream os;
-  os << std::setprecision(6) << v;
-  return os.str();
+  return shownValue(v);
 }
 
 void checkGrains(const GrainsDef& g, SceneProblems& p) {
@@ -335,9 +344,7 @@ void checkContact(const ContactDef& c, SceneProblems& p) {
   p.need(c.rolling_friction >= 0.0 && c.rolling_friction <= 0.4, "contact.rolling_friction",
          sig6(c.rolling_friction),
          "must be in [0, 0.4] (the rolling spring's stiffness grows as mu_r^2)");
-  const double eMin = clampedRestitution(0.999);
-  p.need(c.restitution >= eMin && c.restitution <= 1.0, "contact.restitution", sig6(c.restitution),
-         "must lie in [0.21, 1] (the clamped spring-dashpot cannot give less)");
+  checkContactLaw(c, p.bad);  // the law's own values (contact.restitution, ...)
   p.need(c.tangential_damping_ratio >= 0.0, "contact.tangential_damping_ratio",
          sig6(c.tangential_damping_ratio), "must be >= 0");
   p.need(c.steps_per_contact > 0.0, "contact.steps_per_contact", sig6(c.steps_per_contact),

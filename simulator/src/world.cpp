@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/checkpoint.hpp"
@@ -69,6 +70,7 @@ World::World(const SceneDef& scene, const Packing& packing, WorldOptions options
   State& s = *s_;
   s.scene = scene;
   s.scales = deriveScales(scene);
+  s.pairs.law = makePairLawData(s.scales.law);
   s.options = options;
   if (s.options.threads < 1) s.options.threads = 1;
   s.lx = packing.lx;
@@ -93,7 +95,7 @@ World::World(const SceneDef& scene, const Packing& packing, WorldOptions options
       g.angle[slot] = pg.angle;
       g.radius[slot] = pg.radius;
       g.id[slot] = static_cast<std::uint32_t>(k);
-      const double m = scene.grains.density * M_PI * pg.radius * pg.radius;
+      const double m = scene.grains.density * std::numbers::pi * pg.radius * pg.radius;
       if (kind == GrainKind::kFree) {
         g.mass[slot] = m;
         g.invMass[slot] = 1.0 / m;
@@ -247,7 +249,7 @@ LayerDiagnostics World::diagnostics() const {
   double solid = 0.0, ke = 0.0;
   for (std::size_t k = 0; k < s.g.size(); ++k) {
     const double r = s.g.radius[k];
-    const double area = M_PI * r * r;
+    const double area = std::numbers::pi * r * r;
     solid += k < s.nFree ? area : 0.5 * area;  // a wall grain's centre sits on the line
   }
   for (std::size_t k = 0; k < s.nFree; ++k) {
@@ -352,10 +354,7 @@ double World::totalMechanicalEnergy() const {
     const double dx = s.g.x[b] + s.pairs.shiftX[k] - s.g.x[a], dz = s.g.z[b] - s.g.z[a];
     const double delta = s.g.radius[a] + s.g.radius[b] - std::sqrt(dx * dx + dz * dz);
     if (delta <= 0.0) continue;
-    e += s.scales.rollingFriction > 0.0
-             ? s.scales.rollingLaw().energy(s.pairs.rollingState[k], delta, s.g.radius[a],
-                                            s.g.radius[b])
-             : s.scales.law.energy(s.pairs.state[k], delta, s.g.radius[a], s.g.radius[b]);
+    e += s.pairs.law->energy(k, delta, s.g.radius[a], s.g.radius[b]);
   }
   if (s.top.mass > 0.0)
     e += 0.5 * s.top.mass * s.top.vz * s.top.vz +
@@ -364,6 +363,13 @@ double World::totalMechanicalEnergy() const {
 }
 
 namespace {
+void archivePairLaw(CheckpointWriter& out, const PairLawData& law) {
+  law.save(out);
+}
+void archivePairLaw(CheckpointReader& in, PairLawData& law) {
+  law.load(in);
+}
+
 // The same list of members for saving and loading (Archive: CheckpointWriter or Reader).
 template <class Archive, class State>
 void archiveState(Archive& a, State& s) {
@@ -386,8 +392,7 @@ void archiveState(Archive& a, State& s) {
   io("inv_inertia", g.invInertia), io("id", g.id), io("x0", g.x0), io("z0", g.z0);
   auto& p = s.pairs;
   io("pair_i", p.i), io("pair_j", p.j), io("pair_shift_x", p.shiftX);
-  io("pair_constants", p.constants), io("pair_state", p.state);
-  io("pair_rolling_state", p.rollingState);
+  archivePairLaw(a, *p.law);  // the law's constants and states
   io("pair_fx", p.fx), io("pair_fz", p.fz), io("pair_ti", p.ti), io("pair_tj", p.tj);
   io("pair_first_begin", p.firstBegin), io("pair_second_begin", p.secondBegin);
   io("pair_second", p.secondPair);
@@ -402,8 +407,7 @@ void World::saveState(CheckpointWriter& out) const {
 void World::loadState(CheckpointReader& in) {
   archiveState(in, *s_);
   const PairList& p = s_->pairs;
-  const std::size_t states =
-      s_->scales.rollingFriction > 0.0 ? p.rollingState.size() : p.state.size();
+  const std::size_t states = p.law->size();
   if (s_->g.id.size() != s_->g.x.size() || states != p.i.size())
     throw InputError("checkpoint " + in.path() + ": inconsistent grain or pair arrays");
 }

@@ -5,10 +5,11 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
-#include <type_traits>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "contact/pair_law_data.hpp"
 #include "liqcrit/sim/world.hpp"
 
 namespace liqcrit::sim {
@@ -43,18 +44,15 @@ struct GrainArrays {
 struct PairList {
   std::vector<std::uint32_t> i, j;
   std::vector<double> shiftX;  // periodic image of j relative to i (0 or +-lx)
-  // The law's per-pair constants and its state (the contact history), opaque to the list: the
-  // plain law's, or with rolling resistance the rolling law's (the other stays empty).
-  std::vector<LinearSpringDashpot::PairConstants> constants;
-  std::vector<LinearSpringDashpot::PairState> state;
-  std::vector<RollingSpringDashpot::PairState> rollingState;
+  // The running law's per-pair constants and state (the contact history), opaque to the list
+  // (pair_law_data.hpp). Only the current list has one.
+  std::unique_ptr<PairLawData> law;
+  // The states as the law `Law` keeps them (tests; throws std::logic_error for another law).
   template <class Law>
   std::vector<typename Law::PairState>& states() {
-    if constexpr (std::is_same_v<Law, RollingSpringDashpot>) {
-      return rollingState;
-    } else {
-      return state;
-    }
+    auto* data = dynamic_cast<PairLawDataFor<Law>*>(law.get());
+    if (!data) throw std::logic_error("the pair list holds another contact law's state");
+    return data->state;
   }
   std::vector<double> fx, fz, ti, tj;  // this step's force on i and torques on i, j
   // Gather index: pairs with first grain g are firstBegin[g] .. firstBegin[g+1]; pairs whose
@@ -95,16 +93,18 @@ struct World::State {
   std::vector<std::uint32_t> cellStart, cellGrains, cellOf, order, scratchId;
   std::vector<double> scratch;
   std::vector<std::uint32_t> cursor;
+  std::vector<std::uint32_t> carriedFrom;  // per new pair, its index in the previous list
+  std::vector<double> pairReducedMass;     // per new pair, m* (kg/m)
   PairList oldPairs;  // the previous list during a rebuild, to carry the contact history
 };
 
-// Threads for a loop over `items` (1 below WorldOptions::parallelMinItems).
 // x wrapped into [0, lx) (floor rounding can leave x == lx).
 inline double wrapX(double x, double lx) {
   x -= lx * std::floor(x / lx);
   return x >= lx ? x - lx : x;
 }
 
+// Threads for a loop over `items` (1 below WorldOptions::parallelMinItems).
 inline int threadsFor(const World::State& s, std::size_t items) {
   return items >= s.options.parallelMinItems ? s.options.threads : 1;
 }

@@ -8,7 +8,7 @@
 
 #include "../../simulator/src/world_state.hpp"
 #include "dem_support.hpp"
-#include "liqcrit/sim/contact_law.hpp"
+#include "liqcrit/sim/contact/linear_spring_dashpot.hpp"
 #include "liqcrit/sim/world.hpp"
 #include "tolerances.hpp"
 
@@ -82,7 +82,8 @@ TEST(ContactLawCollision, RestitutionAndDurationMatchClampedAnalyticValues) {
       const double m1 = scene.grains.density * M_PI * r1 * r1;
       const double m2 = scene.grains.density * M_PI * r2 * r2;
       const double reduced = r2 < 0 ? m1 : m1 * m2 / (m1 + m2);
-      const double tc = clampedContactPhase(sc.law.zeta) / std::sqrt(sc.law.kn / reduced);
+      const LinearSpringDashpot& law = std::get<LinearSpringDashpot>(sc.law);
+      const double tc = clampedContactPhase(law.zeta) / std::sqrt(law.kn / reduced);
       const Collision c = collide(scene, r1, r2);
       EXPECT_TRUE(relClose(c.restitution, e, kFineStepRel))
           << e << " " << r2 << " " << c.restitution;
@@ -118,7 +119,8 @@ TEST(ContactLawCollision, ElasticCollisionConservesEnergy) {
 Packing discOnSupport(const SceneDef& scene, double r, double v0, double spin) {
   const double big = 10.0;
   const double m = scene.grains.density * M_PI * r * r;
-  const double overlap = m * scene.grains.gravity / deriveScales(scene).law.kn;
+  const double kn = scene.contact.stiffness_number * scene.shear.normal_stress;  // the law's k_n
+  const double overlap = m * scene.grains.gravity / kn;
   Packing p;
   p.lx = 100.0;
   PackedGrain disc = test::grain(50.0, r - overlap, v0, 0.0, r);

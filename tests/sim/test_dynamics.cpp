@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "../../simulator/src/world_state.hpp"
 #include "dem_support.hpp"
@@ -158,11 +159,12 @@ TEST(Neighbours, TangentialHistorySurvivesRebuildsAndSorting) {
   // Total history by id pair before and after a forced rebuild (which re-sorts the grains).
   auto history = [&]() {
     std::vector<std::pair<std::uint64_t, std::pair<double, double>>> h;
+    const auto& state = s.pairs.states<LinearSpringDashpot>();
     for (std::size_t k = 0; k < s.pairs.size(); ++k)
-      if (s.pairs.state[k].xi != 0.0) {
+      if (state[k].xi != 0.0) {
         std::uint32_t a = s.g.id[s.pairs.i[k]], b = s.g.id[s.pairs.j[k]];
         if (a > b) std::swap(a, b);
-        h.emplace_back((std::uint64_t(a) << 32) | b, std::make_pair(s.pairs.state[k].xi, 0.0));
+        h.emplace_back((std::uint64_t(a) << 32) | b, std::make_pair(state[k].xi, 0.0));
       }
     std::sort(h.begin(), h.end());
     return h;
@@ -183,11 +185,11 @@ TEST(Neighbours, RollingStateSurvivesRebuildsAndSorting) {
   w.setPhase(Phase::kShear);
   for (int m = 0; m < 200; ++m) w.step();
   auto& s = w.state();
-  ASSERT_TRUE(s.pairs.state.empty());
+  ASSERT_THROW(s.pairs.states<LinearSpringDashpot>(), std::logic_error);  // the rolling law runs
   auto history = [&]() {
     std::vector<std::pair<std::uint64_t, std::pair<double, double>>> h;
     for (std::size_t k = 0; k < s.pairs.size(); ++k) {
-      const RollingSpringDashpot::PairState& st = s.pairs.rollingState[k];
+      const RollingSpringDashpot::PairState& st = s.pairs.states<RollingSpringDashpot>()[k];
       if (st.rollingTorque == 0.0) continue;
       std::uint32_t a = s.g.id[s.pairs.i[k]], b = s.g.id[s.pairs.j[k]];
       if (a > b) std::swap(a, b);

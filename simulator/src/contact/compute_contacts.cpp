@@ -1,14 +1,20 @@
 // The pair loop: a template over the pair law (contact_law.hpp describes the shape a law has;
-// the scenes use ContactLaw) for every pair of the Verlet list, then the per-grain gather. Each
+// the scene's law is the first of ContactLaws, contact_laws.hpp, that accepts it), instantiated
+// here for every registered law through PairLawDataFor (pair_law_data.hpp); for every pair of
+// the Verlet list, the law's evaluate(), then the per-grain gather. Each
 // pair writes only its own slots and each grain sums its pairs in list order, so the result is
 // bit-identical for any number of threads. (A branch-free variant of the law measured slower: a
 // pair's touch and slide outcomes change slowly, so the branches predict well.)
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <type_traits>
+#include <variant>
 
 #include <omp.h>
 
 #include "../world_state.hpp"
+#include "pair_law_data.hpp"
 
 namespace liqcrit::sim {
 
@@ -42,7 +48,8 @@ inline GrainForceSum sumPairForces(const PairList& p, std::size_t g, std::size_t
 }  // namespace
 
 template <class Law>
-void computeContactsWith(World::State& s, const Law lawValue) {
+void computeContactsWith(World::State& s, const Law lawValue, const typename Law::PairConstants* pc,
+                         typename Law::PairState* st) {
   // A local copy: the compiler can keep its parameters in registers across the stores below
   // (through a reference it would reload them after every store through a double*).
   const Law law = lawValue;
@@ -58,8 +65,6 @@ void computeContactsWith(World::State& s, const Law lawValue) {
   const std::uint32_t* pi = p.i.data();
   const std::uint32_t* pj = p.j.data();
   const double* sx = p.shiftX.data();
-  const typename Law::PairConstants* pc = p.constants.data();
-  typename Law::PairState* st = p.states<Law>().data();
   double* fx = p.fx.data();
   double* fz = p.fz.data();
   double* ti = p.ti.data();
@@ -73,9 +78,9 @@ void computeContactsWith(World::State& s, const Law lawValue) {
   // Pair k: the contact law, its force and torques kept in the pair's slots (and returned).
   auto evaluatePair = [&](std::size_t k) {
     const std::uint32_t a = pi[k], b = pj[k];
-    ContactForce f;
-    evaluateContact(law, pc[k], dt, x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
-                    vz[a] - vz[b], w[a], w[b], st[k], f);
+    const PairGeometry geometry{x[b] + sx[k] - x[a], z[b] - z[a], r[a], r[b], vx[a] - vx[b],
+                                vz[a] - vz[b],       w[a],        w[b], dt};
+    const ContactForce f = law.evaluate(ContactPair<Law>{geometry, pc[k], st[k]});
     fx[k] = f.fx;
     fz[k] = f.fz;
     ti[k] = f.ti;
@@ -105,9 +110,10 @@ void computeContactsWith(World::State& s, const Law lawValue) {
     }
     return;
   }
-  // Threads: thread t owns the block of free grains ownedBlock(t) (the same block it integrates,
-  // so a grain's data stays in one core's cache), computes the pairs whose first grain is in
-  // it, then sums the forces of its grains (and a share of the wall grains) in list order.
+  // Threads: thread t owns the block of free grains [blockBegin(t), blockBegin(t + 1)) (the
+  // same block it integrates, so a grain's data stays in one core's cache), computes the pairs
+  // whose first grain is in it, then sums the forces of its grains (and a share of the wall
+  // grains) in list order.
   const std::uint32_t* fb = p.firstBegin.data();
   double* gfx = s.g.fx.data();
   double* gfz = s.g.fz.data();
@@ -133,12 +139,22 @@ void computeContactsWith(World::State& s, const Law lawValue) {
   }
 }
 
+template <class Law>
+void PairLawDataFor<Law>::computeContacts(World::State& s) {
+  computeContactsWith(s, law_, constants.data(), state.data());
+}
+
+// One PairLawDataFor per registered law: this instantiates the pair loop for each.
+std::unique_ptr<PairLawData> makePairLawData(const AnyContactLaw& law) {
+  return std::visit(
+      [](const auto& l) -> std::unique_ptr<PairLawData> {
+        return std::make_unique<PairLawDataFor<std::decay_t<decltype(l)>>>(l);
+      },
+      law);
+}
+
 void computeContacts(World::State& s) {
-  if (s.scales.rollingFriction > 0.0) {
-    computeContactsWith(s, s.scales.rollingLaw());
-  } else {
-    computeContactsWith(s, s.scales.law);
-  }
+  s.pairs.law->computeContacts(s);
 }
 
 // The per-grain sums were made by computeContacts (scattered on one thread, gathered in list

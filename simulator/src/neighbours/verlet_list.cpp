@@ -1,8 +1,8 @@
 // Neighbour search: a Verlet list (pairs closer than r_i + r_j + skin) built from a cell list,
 // periodic in x, rebuilt when some grain has moved more than skin/2 since the last build (then
 // no pair can have come into contact unlisted). At each rebuild the free grains are sorted by
-// cell (row-major in z, x) so that neighbours sit close in memory, and the tangential contact
-// history is carried over through the permutation.
+// cell (row-major in z, x) so that neighbours sit close in memory, and the contact law's
+// per-pair state (the contact history) is carried over through the permutation.
 // Reference: Allen & Tildesley, Computer Simulation of Liquids (2nd ed., 2017), section 5.3.
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "../contact/pair_law_data.hpp"
 #include "../world_state.hpp"
 
 namespace liqcrit::sim {
@@ -27,10 +28,9 @@ double imageShift(double dx, double lx) {
   return 0.0;
 }
 
-// The index in the previous list of new pair (a, b) (indices after the re-sort), or kNoPair:
+// The index in the previous list of new pair (a, b) (indices after the re-sort), or kNewContact:
 // the old index of free grain a is order[a] (walls keep theirs); the pair was stored under
 // either grain as first, so both short per-grain ranges are scanned.
-constexpr std::uint32_t kNoPair = ~std::uint32_t{0};
 std::uint32_t previousPair(const World::State& s, std::uint32_t a, std::uint32_t b) {
   const PairList& old = s.oldPairs;
   const std::uint32_t oa = a < s.nFree ? s.order[a] : a;
@@ -39,7 +39,7 @@ std::uint32_t previousPair(const World::State& s, std::uint32_t a, std::uint32_t
     if (old.j[k] == ob) return k;
   for (std::uint32_t q = old.secondBegin[oa]; q < old.secondBegin[oa + 1]; ++q)
     if (old.i[old.secondPair[q]] == ob) return old.secondPair[q];
-  return kNoPair;
+  return kNewContact;
 }
 
 }  // namespace
@@ -64,24 +64,27 @@ namespace {
 }
 }  // namespace
 
-void rebuildNeighbours(World::State& s) {
+namespace {
+
+// The cell grid of a rebuild: ncx columns of width cw over the period, ncz rows of height cut
+// (the largest pair reach) from zmin.
+struct CellGrid {
+  long ncx = 1, ncz = 1;
+  double cw = 0.0, cut = 0.0, zmin = 0.0;
+  std::size_t count() const { return static_cast<std::size_t>(ncx * ncz); }
+  std::uint32_t of(const GrainArrays& g, std::size_t k) const {
+    const long cx = std::min(ncx - 1, static_cast<long>(g.x[k] / cw));
+    const long cz = std::min(ncz - 1, static_cast<long>((g.z[k] - zmin) / cut));
+    return static_cast<std::uint32_t>(cz * ncx + cx);
+  }
+};
+
+// Step 2: wrap x into [0, lx) and lay the cell grid over the current extent (a non-finite or
+// exploded state stops the run here).
+CellGrid layCells(World::State& s) {
   GrainArrays& g = s.g;
-  PairList& p = s.pairs;
   const std::size_t n = g.size();
   const double lx = s.lx;
-
-  // 1. Keep the previous list (indices before the re-sort) to carry the contact history over.
-  PairList& old = s.oldPairs;
-  std::swap(old.i, p.i);
-  std::swap(old.j, p.j);
-  std::swap(old.state, p.state);
-  std::swap(old.rollingState, p.rollingState);
-  std::swap(old.firstBegin, p.firstBegin);
-  std::swap(old.secondBegin, p.secondBegin);
-  std::swap(old.secondPair, p.secondPair);
-  const bool haveOld = old.firstBegin.size() == n + 1;
-
-  // 2. Wrap x into [0, lx) and lay the cell grid over the current extent.
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
   for (std::size_t k = 0; k < n; ++k) {
     if (!std::isfinite(g.x[k]) || !std::isfinite(g.z[k])) unstable(s, k);
@@ -89,46 +92,49 @@ void rebuildNeighbours(World::State& s) {
     zmin = std::min(zmin, g.z[k]);
     zmax = std::max(zmax, g.z[k]);
   }
-  const double cut = 2.0 * s.maxRadius + s.skin;
-  if (!((zmax - zmin) / cut < 1e7))
+  CellGrid c;
+  c.cut = 2.0 * s.maxRadius + s.skin;
+  if (!((zmax - zmin) / c.cut < 1e7))
     throw std::runtime_error("the run became unstable at t = " + std::to_string(s.time) +
                              " s (step " + std::to_string(s.steps) + "): the grains spread over " +
                              std::to_string(zmax - zmin) + " m across the layer");
-  const long ncx = std::max(1L, static_cast<long>(std::floor(lx / cut)));
-  const double cw = lx / static_cast<double>(ncx);
-  const long ncz = static_cast<long>(std::floor((zmax - zmin) / cut)) + 1;
-  const std::size_t ncell = static_cast<std::size_t>(ncx * ncz);
-  auto cellOf = [&](std::size_t k) {
-    const long cx = std::min(ncx - 1, static_cast<long>(g.x[k] / cw));
-    const long cz = std::min(ncz - 1, static_cast<long>((g.z[k] - zmin) / cut));
-    return static_cast<std::uint32_t>(cz * ncx + cx);
-  };
+  c.ncx = std::max(1L, static_cast<long>(std::floor(lx / c.cut)));
+  c.cw = lx / static_cast<double>(c.ncx);
+  c.ncz = static_cast<long>(std::floor((zmax - zmin) / c.cut)) + 1;
+  c.zmin = zmin;
+  return c;
+}
 
-  // 3. Spatial sort of the free grains (counting sort by cell; stable, so deterministic).
+// Steps 3 and 4: the spatial sort of the free grains (counting sort by cell; stable, so
+// deterministic), then every grain binned (free grains land in index order within a cell).
+void sortAndBin(World::State& s, const CellGrid& cells) {
+  GrainArrays& g = s.g;
+  const std::size_t n = g.size(), ncell = cells.count();
   s.cellStart.assign(ncell + 1, 0);
   s.cellOf.resize(n);
-  for (std::size_t k = 0; k < s.nFree; ++k) s.cellStart[(s.cellOf[k] = cellOf(k)) + 1] += 1;
+  for (std::size_t k = 0; k < s.nFree; ++k) s.cellStart[(s.cellOf[k] = cells.of(g, k)) + 1] += 1;
   for (std::size_t c = 0; c < ncell; ++c) s.cellStart[c + 1] += s.cellStart[c];
   s.order.resize(s.nFree);
-  {
-    s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
-    for (std::size_t k = 0; k < s.nFree; ++k)
-      s.order[s.cursor[s.cellOf[k]]++] = static_cast<std::uint32_t>(k);
-  }
+  s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
+  for (std::size_t k = 0; k < s.nFree; ++k)
+    s.order[s.cursor[s.cellOf[k]]++] = static_cast<std::uint32_t>(k);
   g.permuteFront(s.order, s.scratch, s.scratchId);
 
-  // 4. Bin every grain (free grains land in index order within a cell).
   s.cellStart.assign(ncell + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) s.cellStart[(s.cellOf[k] = cellOf(k)) + 1] += 1;
+  for (std::size_t k = 0; k < n; ++k) s.cellStart[(s.cellOf[k] = cells.of(g, k)) + 1] += 1;
   for (std::size_t c = 0; c < ncell; ++c) s.cellStart[c + 1] += s.cellStart[c];
   s.cellGrains.resize(n);
-  {
-    s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
-    for (std::size_t k = 0; k < n; ++k)
-      s.cellGrains[s.cursor[s.cellOf[k]]++] = static_cast<std::uint32_t>(k);
-  }
+  s.cursor.assign(s.cellStart.begin(), s.cellStart.end() - 1);
+  for (std::size_t k = 0; k < n; ++k)
+    s.cellGrains[s.cursor[s.cellOf[k]]++] = static_cast<std::uint32_t>(k);
+}
 
-  // 5. Pairs: each free grain i against grains j > i in the 3 x 3 cells around it.
+// Step 5: pairs, each free grain i against grains j > i in the 3 x 3 cells around it.
+void listPairs(World::State& s, const CellGrid& cells) {
+  const GrainArrays& g = s.g;
+  PairList& p = s.pairs;
+  const std::size_t n = g.size();
+  const long ncx = cells.ncx, ncz = cells.ncz;
   p.i.clear();
   p.j.clear();
   p.shiftX.clear();
@@ -150,7 +156,7 @@ void rebuildNeighbours(World::State& s) {
           const std::uint32_t b = s.cellGrains[m];
           if (b <= a || bothWalls(s, a, b)) continue;
           double dx = g.x[b] - g.x[a];
-          const double shift = imageShift(dx, lx);
+          const double shift = imageShift(dx, s.lx);
           dx += shift;
           const double dz2 = g.z[b] - g.z[a];
           const double reach = g.radius[a] + g.radius[b] + s.skin;
@@ -165,39 +171,56 @@ void rebuildNeighbours(World::State& s) {
   }
   const std::size_t np = p.i.size();
   for (std::size_t a = s.nFree; a <= n; ++a) p.firstBegin[a] = static_cast<std::uint32_t>(np);
+}
 
-  // 6. Per-pair damping, carried-over history, gather index.
-  const bool rolling = s.scales.rollingFriction > 0.0;
-  p.constants.resize(np);
-  p.state.resize(rolling ? 0 : np);
-  p.rollingState.resize(rolling ? np : 0);
+// Step 6: the law's per-pair data (constants from the reduced mass, state carried over from the
+// previous list; the law's own business, pair_law_data.hpp), this step's force slots and the
+// gather index.
+void finishPairs(World::State& s, bool haveOld) {
+  const GrainArrays& g = s.g;
+  PairList& p = s.pairs;
+  const std::size_t n = g.size(), np = p.i.size();
   p.fx.assign(np, 0.0);
   p.fz.assign(np, 0.0);
   p.ti.assign(np, 0.0);
   p.tj.assign(np, 0.0);
   p.secondBegin.assign(n + 1, 0);
+  s.carriedFrom.resize(np);
+  s.pairReducedMass.resize(np);
   for (std::size_t k = 0; k < np; ++k) {
     const std::uint32_t a = p.i[k], b = p.j[k];
     const double ma = g.mass[a];
-    const double reduced = b < s.nFree ? ma * g.mass[b] / (ma + g.mass[b]) : ma;
-    p.constants[k] = s.scales.law.pairConstants(reduced);
-    const std::uint32_t o = haveOld ? previousPair(s, a, b) : kNoPair;
-    if (rolling) {
-      p.rollingState[k] =
-          o != kNoPair ? s.oldPairs.rollingState[o] : RollingSpringDashpot::PairState{};
-    } else {
-      p.state[k] = o != kNoPair ? s.oldPairs.state[o] : LinearSpringDashpot::PairState{};
-    }
+    s.pairReducedMass[k] = b < s.nFree ? ma * g.mass[b] / (ma + g.mass[b]) : ma;
+    s.carriedFrom[k] = haveOld ? previousPair(s, a, b) : kNewContact;
     p.secondBegin[b + 1] += 1;
   }
+  p.law->rebuild(s.carriedFrom, s.pairReducedMass);
   for (std::size_t k = 0; k < n; ++k) p.secondBegin[k + 1] += p.secondBegin[k];
   p.secondPair.resize(np);
   s.order.assign(p.secondBegin.begin(), p.secondBegin.end() - 1);
   for (std::size_t k = 0; k < np; ++k)
     p.secondPair[s.order[p.j[k]]++] = static_cast<std::uint32_t>(k);
+}
 
-  g.x0 = g.x;
-  g.z0 = g.z;
+}  // namespace
+
+void rebuildNeighbours(World::State& s) {
+  PairList& p = s.pairs;
+  // 1. Keep the previous list (indices before the re-sort) to carry the contact history over
+  // (the law's per-pair data keeps its own previous states, pair_law_data.hpp).
+  PairList& old = s.oldPairs;
+  std::swap(old.i, p.i);
+  std::swap(old.j, p.j);
+  std::swap(old.firstBegin, p.firstBegin);
+  std::swap(old.secondBegin, p.secondBegin);
+  std::swap(old.secondPair, p.secondPair);
+  const bool haveOld = old.firstBegin.size() == s.g.size() + 1;
+  const CellGrid cells = layCells(s);  // 2.
+  sortAndBin(s, cells);                // 3, 4.
+  listPairs(s, cells);                 // 5.
+  finishPairs(s, haveOld);             // 6.
+  s.g.x0 = s.g.x;
+  s.g.z0 = s.g.z;
   s.profile.neighbourRebuilds += 1;
 }
 

@@ -4,22 +4,20 @@
 // engine exists; the World reads the same values when it is built.
 #pragma once
 
-#include "liqcrit/sim/contact_law.hpp"
+#include "liqcrit/sim/contact_laws.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 
 namespace liqcrit::sim {
 
 // Contact scales derived from a scene (all per unit depth).
 struct ContactScales {
-  LinearSpringDashpot law;
-  double rollingFriction = 0.0;  // > 0: the pair loop runs RollingSpringDashpot
-  RollingSpringDashpot rollingLaw() const { return {law, rollingFriction}; }
+  AnyContactLaw law;         // the law the scene runs, with its parameters (contact_laws.hpp)
   double massMin = 0.0;      // lightest free grain (kg/m)
-  double contactTime = 0.0;  // t_c of a collision of two lightest grains (s)
+  double contactTime = 0.0;  // t_c of a collision of two lightest grains (s), the law's
   double timeStep = 0.0;     // dt used (s)
-  // Stability limit of the explicit integration, dt_max = sqrt(m_min / k_max) with
-  // k_max = max(k_n, 3 k_t): 2 / omega at the band edge omega = 2 sqrt(k/m) of a chain of the
-  // lightest grains; the factor 3 is the tangential mode of a disc (1/m + r^2/I = 3/m).
+  // Stability limit of the explicit integration, dt_max = sqrt(m_min / k_max) with the law's
+  // k_max (maxStiffness()): 2 / omega at the band edge omega = 2 sqrt(k/m) of a chain of the
+  // lightest grains.
   double stabilityLimit = 0.0;
 };
 // Requires the scene's contact and grain values to be valid.

@@ -187,8 +187,9 @@ class World {
   // The fluid stage's view of the current state (what step() passes to addForces).
   FluidStepContext fluidContext();
   const StepProfile& profile() const;
-  // Total energy terms for verification: kinetic (free grains) + elastic normal springs
-  // (1/2 k_n delta^2 summed over contacts) + gravitational potential (J/m).
+  // Total energy terms for verification: kinetic (free grains) + the contact law's elastic
+  // energy summed over touching pairs (energy(), contact_law.hpp) + gravitational potential +
+  // the top wall's kinetic energy and the work of sigma_n on it (J/m).
   double totalMechanicalEnergy() const;
   // The whole engine state (grains in their current order, pair list with contact history,
   // walls, time, phase) for checkpoints; loadState() after constructing a World for the same
