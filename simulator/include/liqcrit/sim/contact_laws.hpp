@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "liqcrit/sim/contact/hertz_tsuji.hpp"
 #include "liqcrit/sim/contact/linear_spring_dashpot.hpp"
 #include "liqcrit/sim/contact/rolling_resistance.hpp"
 #include "liqcrit/sim/scene_def.hpp"
@@ -22,7 +23,7 @@ struct ContactLawList {
 };
 
 // The registration: the first law whose selectedBy() accepts a scene runs it.
-using ContactLaws = ContactLawList<LinearSpringDashpot, RollingSpringDashpot>;
+using ContactLaws = ContactLawList<LinearSpringDashpot, RollingSpringDashpot, HertzTsuji>;
 
 // One of the registered laws, with its parameters.
 using AnyContactLaw = ContactLaws::Any;

@@ -51,7 +51,8 @@ struct GrainsDef {
 
 struct ContactDef {
   /// contact.law: the pair law, one of the registered laws (contact_laws.hpp): linear (spring-
-  /// dashpot, contact/linear_spring_dashpot.hpp; with rolling_friction > 0 the rolling law).
+  /// dashpot, contact/linear_spring_dashpot.hpp; with rolling_friction > 0 the rolling law) |
+  /// hertz (Hertz-Tsuji, contact/hertz_tsuji.hpp).
   std::string law = "linear";
   /// contact.stiffness_number: kappa = k_n / (sigma_n d), d = diameter_mean, k_n the stiffness of
   /// a slice of depth d (N/m). Per unit depth: k_n' = kappa * sigma_n (N/m^2). Typical overlap
