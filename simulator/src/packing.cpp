@@ -23,11 +23,8 @@ enum RngStream : std::uint64_t {
   kStreamVelocities = 5,
 };
 
-// One wall: glued grains with centres on the line z, diameters from the scene's distribution,
-// side by side around the period (spacing scaled by lx / sum(d) <= 1, so neighbours overlap a
-// little and no free grain can slip between them). Roughness comes from the size spread, or,
-// with walls.grain_diameter, from glued grains all of that size (ceil(lx / D) of them, evenly
-// spaced).
+// One diameter from the scene's Gaussian, clipped to [diameter_min, diameter_max] by
+// grains.size_clip: drawn again (redraw) or set to the nearest bound (clamp).
 double drawDiameter(const GrainsDef& grains, Rng& rng) {
   for (;;) {
     const double v = grains.diameter_mean + grains.diameter_sd * rng.normal();
@@ -38,6 +35,11 @@ double drawDiameter(const GrainsDef& grains, Rng& rng) {
   }
 }
 
+// One wall: glued grains with centres on the line z, diameters from the scene's distribution,
+// side by side around the period (spacing scaled by lx / sum(d) <= 1, so neighbours overlap a
+// little and no free grain can slip between them). Roughness comes from the size spread, or,
+// with walls.grain_diameter, from glued grains all of that size (ceil(lx / D) of them, evenly
+// spaced).
 void addWall(const SceneDef& scene, std::uint64_t stream, double z, GrainKind kind, Packing& p) {
   std::vector<double> d;
   double sum = 0.0;

@@ -15,7 +15,10 @@ namespace liqcrit::sim::fluid {
 // same with the symbolic analysis once and the numeric refactorisation skipped while the matrix
 // is unchanged; kCg = incomplete-Cholesky PCG warm-started from the previous pressure; kFftPcg =
 // PCG preconditioned by the x-averaged operator solved exactly with FFTs along the periodic x
-// axis (FFTW); kAuto = kDirectReuse below 1024 cells, kFftPcg above).
+// axis (FFTW); kAuto = below 1024 cells the grid model's banded fast path, the kDirectReuse
+// solve without Eigen's sparse overhead (banded_pressure.hpp), or Jacobi sweeps while the
+// matrix is diagonally dominant enough (jacobi_pressure.hpp); kFftPcg from 1024 cells on,
+// pressure_solvers.cpp resolveSolver).
 enum class PermeabilityModel { kCarmanKozeny, kImposed };
 
 struct PermeabilityOptions {

@@ -98,9 +98,8 @@ class GridPressureModel final : public PorePressureModel {
   bool banded_ = false, iterate_ = false;
   BandedPressureSolver bandedSolver_;
   JacobiPressureSolver jacobiSolver_;
-  std::vector<double> diagonal_, rhs_;
-  std::vector<double> previous_;  // P^{n-1}, for the Jacobi warm start  // banded path: beta Phi A
-                                  // / dt per cell, right-hand side
+  std::vector<double> diagonal_, rhs_;  // banded path: beta Phi A / dt per cell, right-hand side
+  std::vector<double> previous_;        // P^{n-1}, for the Jacobi warm start
   Eigen::VectorXd x_;
   double balanceResidual_ = 0.0, balanceScale_ = 0.0;
 };
