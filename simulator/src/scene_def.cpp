@@ -120,6 +120,21 @@ Key choice(const char* name, Ref ref, std::vector<std::pair<const char*, E>> nam
           }};
 }
 
+// contact.law: one of the registered laws' names (contact_laws.hpp).
+Key contactLawKey() {
+  return {"contact.law",
+          [](SceneDef& s, const std::string& v) -> std::string {
+            const std::string name = trim(v);
+            for (const std::string& n : contactLawNames())
+              if (name == n) {
+                s.contact.law = name;
+                return "";
+              }
+            return "expected " + contactLawChoices();
+          },
+          [](const SceneDef& s) { return s.contact.law; }};
+}
+
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = {
       integer("seed", [](SceneDef& s) -> std::uint64_t& { return s.seed; }),
@@ -138,17 +153,7 @@ const std::vector<Key>& keys() {
            [](SceneDef& s) -> double& { return s.grains.initial_spacing; }),
       real("grains.initial_speed", [](SceneDef& s) -> double& { return s.grains.initial_speed; }),
       text("grains.packing", [](SceneDef& s) -> std::string& { return s.grains.packing; }),
-      Key{"contact.law",
-          [](SceneDef& s, const std::string& v) -> std::string {
-            const std::string name = trim(v);
-            for (const std::string& n : contactLawNames())
-              if (name == n) {
-                s.contact.law = name;
-                return "";
-              }
-            return "expected " + contactLawChoices();
-          },
-          [](const SceneDef& s) { return s.contact.law; }},
+      contactLawKey(),
       real("contact.stiffness_number",
            [](SceneDef& s) -> double& { return s.contact.stiffness_number; }),
       real("contact.stiffness_ratio",

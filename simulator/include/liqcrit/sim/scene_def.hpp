@@ -63,7 +63,7 @@ struct ContactDef {
   /// contact.friction: Coulomb coefficient mu_p.
   double friction = 0.5;
   /// contact.rolling_friction: rolling-resistance coefficient mu_r (0: none), the usual stand-in
-  /// for grain angularity in 2D; range [0, 0.4]. See contact_law.hpp.
+  /// for grain angularity in 2D; range [0, 0.4]. See contact/rolling_resistance.hpp.
   double rolling_friction = 0.0;
   /// contact.restitution: normal restitution coefficient e of a binary collision with the force
   /// law as implemented (clamped at zero); sets the damping ratio. Range [0.21, 1].

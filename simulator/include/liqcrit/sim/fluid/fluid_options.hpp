@@ -50,7 +50,7 @@ struct FluidOptions {
   // changes, so the direct solver reuses its factorisation.
   double coefficientTolerance = 1e-3;
   // The fluid is advanced every `substeps` DEM steps with dt_f = substeps * dt and the grains'
-  // mean velocity over the interval (world_stage.cpp); 0 or 1 = every step. N > 1 holds the
+  // mean velocity over the interval (stage_update.cpp); 0 or 1 = every step. N > 1 holds the
   // fluid force for N steps, which is anti-damped on stiff couplings and checked before use.
   int substeps = 0;
   double cgRelTolerance = 1e-12;  // relative residual of the iterative solvers
