@@ -50,6 +50,10 @@ struct GrainsDef {
 };
 
 struct ContactDef {
+  /// contact.law: the pair law, one of the registered laws (contact_laws.hpp): linear (spring-
+  /// dashpot, contact/linear_spring_dashpot.hpp; with rolling_friction > 0 the rolling law) |
+  /// hertz (Hertz-Tsuji, contact/hertz_tsuji.hpp).
+  std::string law = "linear";
   /// contact.stiffness_number: kappa = k_n / (sigma_n d), d = diameter_mean, k_n the stiffness of
   /// a slice of depth d (N/m). Per unit depth: k_n' = kappa * sigma_n (N/m^2). Typical overlap
   /// is about d / kappa.
@@ -59,7 +63,7 @@ struct ContactDef {
   /// contact.friction: Coulomb coefficient mu_p.
   double friction = 0.5;
   /// contact.rolling_friction: rolling-resistance coefficient mu_r (0: none), the usual stand-in
-  /// for grain angularity in 2D; range [0, 0.4]. See contact_law.hpp.
+  /// for grain angularity in 2D; range [0, 0.4]. See contact/rolling_resistance.hpp.
   double rolling_friction = 0.0;
   /// contact.restitution: normal restitution coefficient e of a binary collision with the force
   /// law as implemented (clamped at zero); sets the damping ratio. Range [0.21, 1].

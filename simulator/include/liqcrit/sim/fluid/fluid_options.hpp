@@ -15,7 +15,10 @@ namespace liqcrit::sim::fluid {
 // same with the symbolic analysis once and the numeric refactorisation skipped while the matrix
 // is unchanged; kCg = incomplete-Cholesky PCG warm-started from the previous pressure; kFftPcg =
 // PCG preconditioned by the x-averaged operator solved exactly with FFTs along the periodic x
-// axis (FFTW); kAuto = kDirectReuse below 1024 cells, kFftPcg above).
+// axis (FFTW); kAuto = below 1024 cells the grid model's banded fast path, the kDirectReuse
+// solve without Eigen's sparse overhead (banded_pressure.hpp), or Jacobi sweeps while the
+// matrix is diagonally dominant enough (jacobi_pressure.hpp); kFftPcg from 1024 cells on,
+// pressure_solvers.cpp resolveSolver).
 enum class PermeabilityModel { kCarmanKozeny, kImposed };
 
 struct PermeabilityOptions {
@@ -47,7 +50,7 @@ struct FluidOptions {
   // changes, so the direct solver reuses its factorisation.
   double coefficientTolerance = 1e-3;
   // The fluid is advanced every `substeps` DEM steps with dt_f = substeps * dt and the grains'
-  // mean velocity over the interval (world_stage.cpp); 0 or 1 = every step. N > 1 holds the
+  // mean velocity over the interval (stage_update.cpp); 0 or 1 = every step. N > 1 holds the
   // fluid force for N steps, which is anti-damped on stiff couplings and checked before use.
   int substeps = 0;
   double cgRelTolerance = 1e-12;  // relative residual of the iterative solvers
