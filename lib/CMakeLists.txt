@@ -1,4 +1,5 @@
-# liqcrit::core: the criterion (field model, metrics, surface searches). Depends on Eigen only.
+# liqcrit::core: the criterion (field model, metrics, surface searches). Depends on the C++
+# standard library only.
 add_library(liqcrit_core
   core/src/field.cpp
   core/src/planar.cpp
@@ -8,7 +9,6 @@ file(GLOB LIQCRIT_CORE_EXTRA CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/
 target_sources(liqcrit_core PRIVATE ${LIQCRIT_CORE_EXTRA})
 add_library(liqcrit::core ALIAS liqcrit_core)
 target_include_directories(liqcrit_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
-target_link_libraries(liqcrit_core PUBLIC Eigen3::Eigen)
 liqcrit_setup_target(liqcrit_core)
 
 # liqcrit::io: file formats (netCDF, HDF5, CSV). Depends on core.

@@ -6,8 +6,9 @@ if(LIQCRIT_SIM_SOURCES)
   add_library(liqcrit_sim ${LIQCRIT_SIM_SOURCES})
   add_library(liqcrit::sim ALIAS liqcrit_sim)
   target_include_directories(liqcrit_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(liqcrit_sim PUBLIC liqcrit::io liqcrit::core
-                        PRIVATE OpenMP::OpenMP_CXX Boost::program_options)
+  # Eigen: the fluid's pressure systems are Eigen types in the public headers.
+  target_link_libraries(liqcrit_sim PUBLIC liqcrit::io liqcrit::core Eigen3::Eigen
+                        PRIVATE liqcrit::criteria OpenMP::OpenMP_CXX Boost::program_options)
   # Bit-identical results across builds: no fused multiply-add contraction.
   target_compile_options(liqcrit_sim PRIVATE -ffp-contract=off)
   # The batched kernel stencils select values without branches; without trapping math the

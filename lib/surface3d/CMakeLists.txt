@@ -1,6 +1,6 @@
 # liqcrit::surface3d: exact 3D graph surfaces by minimum s-t cut. Depends on liqcrit::core and
 # the max-flow libraries (LEMON 1.3, Boost licence; Boost.Graph, BSL-1.0, header-only), so that
-# liqcrit_core stays Eigen-only.
+# liqcrit_core needs no library beyond the C++ standard one.
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LEMON REQUIRED IMPORTED_TARGET lemon)

@@ -62,10 +62,10 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
                                               static_cast<std::size_t>(g0.nx), g0.dz(), g0.dx(),
                                               criterionSlope_);
   for (std::size_t c = 0; c < InRunCriteria::kCount; ++c) {
-    const std::string n = InRunCriteria::kSeries[c];
-    if (c >= 2)
+    const std::string n = InRunCriteria::series()[c];
+    if (!InRunCriteria::fluidWritesValue(c))
       w.addVariable(var(n, {"time"}, "Pa",
-                        std::string("best ") + InRunCriteria::kNames[c] +
+                        std::string("best ") + InRunCriteria::names()[c] +
                             " average of the pressure map at the record (liqcrit criterion)"));
     w.addVariable(
         var(n + "_peak", {"time"}, "Pa",
@@ -77,8 +77,8 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
     s->model().pressureMap(s->criterionMap_);
     const auto now = s->criteria_->evaluate(s->criterionMap_, s->sigmaN_);
     for (std::size_t c = 0; c < now.size(); ++c) {
-      const std::string n = InRunCriteria::kSeries[c];
-      if (c >= 2) wr.writeRecord(n, k, {{now[c]}});
+      const std::string& n = InRunCriteria::series()[c];
+      if (!InRunCriteria::fluidWritesValue(c)) wr.writeRecord(n, k, {{now[c]}});
       wr.writeRecord(n + "_peak", k, {{std::max(now[c], s->peak_[c])}});
     }
     s->peak_ = lowestPeaks();

@@ -2,20 +2,56 @@
 #include "in_run_criteria.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
-#include "liqcrit/criteria_core.hpp"
+#include "liqcrit/criteria.hpp"
+#include "liqcrit/error.hpp"
 #include "liqcrit/surface.hpp"
 
 namespace liqcrit::sim {
 
+namespace {
+std::array<std::string, InRunCriteria::kCount> fromList(bool series) {
+  const std::vector<std::string> list = inRunCriteria();
+  if (list.size() != InRunCriteria::kCount)
+    throw std::logic_error("the criteria list has " + std::to_string(list.size()) +
+                           " in-run criteria; the simulator keeps " +
+                           std::to_string(InRunCriteria::kCount));
+  std::array<std::string, InRunCriteria::kCount> out;
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = series ? criterionEntry(list[k]).runSeries : list[k];
+  return out;
+}
+std::size_t positionOf(const std::string& name) {
+  const auto& n = InRunCriteria::names();
+  for (std::size_t k = 0; k < n.size(); ++k)
+    if (n[k] == name) return k;
+  throw std::logic_error("the criteria list has no in-run criterion " + name);
+}
+}  // namespace
+
+const std::array<std::string, InRunCriteria::kCount>& InRunCriteria::names() {
+  static const std::array<std::string, kCount> n = fromList(false);
+  return n;
+}
+
+const std::array<std::string, InRunCriteria::kCount>& InRunCriteria::series() {
+  static const std::array<std::string, kCount> s = fromList(true);
+  return s;
+}
+
+bool InRunCriteria::fluidWritesValue(std::size_t k) {
+  return series()[k] == "p_mean" || series()[k] == "p_max";
+}
+
 InRunCriteria::InRunCriteria(std::size_t nz, std::size_t nx, double dz, double dx, int slope)
-    : grid_(Grid::uniform2D(nz, nx, dz, dx, true)) {
-  SurfaceOptions so;
-  so.slope = slope;
-  criteria_.push_back(makeMeanCriterion());
-  criteria_.push_back(makeMaxCriterion());
-  criteria_.push_back(makePlanarCriterion());
-  criteria_.push_back(makeSurfaceCriterion2D(so, false));
+    : grid_(Grid::uniform2D(nz, nx, dz, dx, true)),
+      planar_(positionOf("planar")),
+      surface_(positionOf("surface")) {
+  CriteriaOptions co;
+  co.surface.slope = slope;
+  const auto& n = names();
+  criteria_ = makeCriteria(std::vector<std::string>(n.begin(), n.end()), grid_, co);
 }
 
 std::array<double, InRunCriteria::kCount> InRunCriteria::evaluate(const std::vector<double>& map,
@@ -45,13 +81,13 @@ const std::vector<double>& fieldOf(const Criterion& c, const CriterionRecord& r,
 }  // namespace
 
 int InRunCriteria::planeRow() const {
-  const std::vector<double>& v = fieldOf(*criteria_[2], records_[2], "best_row");
+  const std::vector<double>& v = fieldOf(*criteria_[planar_], records_[planar_], "best_row");
   return v.empty() || std::isnan(v[0]) ? -1 : static_cast<int>(v[0]);
 }
 
 std::vector<int> InRunCriteria::surfaceRows(bool* periodic) const {
-  const std::vector<double>& rows = fieldOf(*criteria_[3], records_[3], "rows");
-  const std::vector<double>& closed = fieldOf(*criteria_[3], records_[3], "periodic");
+  const std::vector<double>& rows = fieldOf(*criteria_[surface_], records_[surface_], "rows");
+  const std::vector<double>& closed = fieldOf(*criteria_[surface_], records_[surface_], "periodic");
   std::vector<int> out;
   for (double r : rows) {
     if (std::isnan(r)) return {};

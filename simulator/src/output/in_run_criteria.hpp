@@ -1,12 +1,14 @@
 // The liquefaction criteria inside a run (scene section [criterion], scene_def.hpp): the
-// library's layer mean, maximum, best plane and best surface (slope K) evaluated on the fluid's
-// pressure map (row-major [z][x], x periodic), with the same code `liqcrit analyze` runs on the
-// run file's frames. The fluid stage calls evaluate() every criterion.interval fluid steps and at
-// every series record, and keeps the peaks (the maxima since the last record).
+// criteria list's in-run entries (liqcrit/criteria.hpp inRunCriteria(): the layer mean, maximum,
+// best plane and best surface, slope K) evaluated on the fluid's pressure map (row-major [z][x], x
+// periodic), with the same code `liqcrit analyze` runs on the run file's frames. The fluid stage
+// calls evaluate() every criterion.interval fluid steps and at every series record, and keeps the
+// peaks (the maxima since the last record).
 #pragma once
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "liqcrit/criterion.hpp"
@@ -16,13 +18,15 @@ namespace liqcrit::sim {
 
 class InRunCriteria {
  public:
+  // How many criteria the list evaluates in runs (fixed: the checkpoint keeps their peaks in an
+  // array); the constructor refuses a list that disagrees.
   static constexpr std::size_t kCount = 4;
-  static constexpr std::array<const char*, kCount> kNames = {"p_mean", "p_max", "planar",
-                                                             "surface"};
-  // Their names in the run file's series: the value at each record (p_mean and p_max are the
-  // fluid's own series), and NAME_peak, the maximum since the previous record.
-  static constexpr std::array<const char*, kCount> kSeries = {"p_mean", "p_max", "planar_best",
-                                                              "surface_best"};
+  // Their names, in list order, and their series in the run file (the entry's runSeries): the
+  // value at each record, and SERIES_peak, the maximum since the previous record.
+  static const std::array<std::string, kCount>& names();
+  static const std::array<std::string, kCount>& series();
+  // True for the series the fluid stage writes itself (p_mean, p_max): only their peak is added.
+  static bool fluidWritesValue(std::size_t k);
 
   InRunCriteria(std::size_t nz, std::size_t nx, double dz, double dx, int slope);
   // The four best values (Pa) of `map`.
@@ -39,6 +43,7 @@ class InRunCriteria {
   std::array<CriterionRecord, kCount> records_;
   // The map and sigma_n of the last evaluate(): a frame and a series record at the same step
   // ask for the same map, which is then not searched again.
+  std::size_t planar_ = 0, surface_ = 0;  // their positions in names()
   std::vector<double> lastMap_;
   double lastSigmaN_ = 0.0;
   std::array<double, kCount> lastBest_{};

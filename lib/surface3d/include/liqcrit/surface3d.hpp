@@ -10,7 +10,7 @@
 // (the native backend reads the maximal source side of the z-mirrored graph: the same surface).
 // Impassable (masked) cells carry a big-M cost; capacities then mix M with the pressure scale,
 // so masked 3D frames are exact up to ~1e-16 M.
-// Lives in its own target so that liqcrit_core stays Eigen-only.
+// Lives in its own target so that liqcrit_core needs no library beyond the C++ standard one.
 #pragma once
 
 #include <cstddef>
