@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -47,9 +48,11 @@ inline std::string sourceDir() {
   return s ? s : ".";
 }
 
-// A fresh empty directory for one test.
+// A fresh folder of the test's own: the process id keeps two test runs at once (ctest -j, two
+// checkouts on one machine) out of each other's files.
 inline std::filesystem::path scratchDir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("liqcrit-test-" + name);
+  auto d = std::filesystem::temp_directory_path() /
+           ("liqcrit-test-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
