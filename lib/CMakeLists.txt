@@ -23,6 +23,8 @@ add_library(liqcrit::figures ALIAS liqcrit_figures)
 target_include_directories(liqcrit_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/figures/include)
 target_link_libraries(liqcrit_figures PUBLIC liqcrit::core)
 liqcrit_setup_target(liqcrit_figures)
+# liqcrit::surrogates: surrogate maps for the nulls (core + FFTW3).
+add_subdirectory(surrogates)
 # liqcrit::validation: the in-run criteria scored against friction drops (criteria, io, figures).
 add_subdirectory(validation)
 # liqcrit::analysis: `analyze` as a library (criteria, io, figures).

@@ -19,7 +19,7 @@ function(liqcrit_add_test name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area core criteria io validation sim study apps)
+foreach(area core criteria io surrogates validation sim study apps)
   if(area STREQUAL "sim" AND NOT TARGET liqcrit_sim)
     continue()
   endif()
