@@ -46,7 +46,8 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "liquefied: sigma_n - best <= tolerance * sigma_n (as analyze)")
     ("null", po::value(&o.null)->default_value("time-shift"),
      "null models, a comma list: time-shift (episodes against shifted events), shuffle-rows "
-     "(every frame's best surface against row-shuffled maps), none")
+     "(every frame's best surface against row-shuffled maps), phase (against multivariate "
+     "phase-randomised maps, a p-value per frame), none")
     ("null-draws", po::value(&o.nullDraws)->default_value(200), "draws of the null model")
     ("block", po::value(&o.block)->default_value(0.05),
      "s: bootstrap block length (and the null's smallest shift)")
@@ -56,6 +57,8 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("seed", po::value(&o.seed)->default_value(1), "seed of the bootstrap and null draws")
     ("shuffle-draws", po::value(&o.shuffleDraws)->default_value(20),
      "row-shuffled maps per frame (--null shuffle-rows)")
+    ("phase-draws", po::value(&o.phaseDraws)->default_value(19),
+     "phase surrogates per frame (--null phase; p = rank / (draws + 1))")
     ("json", po::value(&c.json), "write the scores and events as JSON (FILE or -)")
     ("out,o", po::value(&c.out), "write the scores and events as CF netCDF")
     ("figure", po::value(&c.figure),

@@ -183,6 +183,66 @@ TEST(Validate, RowShuffleNullKeepsConstantRowsAndBreaksADiagonalBand) {
   }
 }
 
+// The phase null on maps: rows constant along x have no wavenumber to randomise, so every
+// surrogate is the map (p = 1 on every frame); a meandering band of 2 standard deviations of
+// the noise, which a connected surface follows but no plane, is detected on both frames (the
+// power measured in tests/surrogates is 0.995).
+TEST(Validate, PhaseNullKeepsConstantRowsAndDetectsAMeanderingBand) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-phase");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  std::ofstream(dir / "maps.py")
+      << "import sys, netCDF4, numpy as np\n"
+         "d = netCDF4.Dataset('run.nc', 'a'); nz, nx = 12, 34; s = 2.4e6\n"
+         "d.createDimension('frame', None); d.createDimension('z', nz)\n"
+         "d.createDimension('x', nx)\n"
+         "x = d.createVariable('x', 'f8', ('x',)); x[:] = (np.arange(nx) + 0.5) * 1e-3\n"
+         "x.axis = 'X'\n"
+         "z = d.createVariable('z', 'f8', ('z',)); z[:] = (np.arange(nz) + 0.5) * 1e-3\n"
+         "z.axis = 'Z'; z.positive = 'up'\n"
+         "d.createVariable('frame_time', 'f8', ('frame',))[:] = [0.0, 0.1, 0.2]\n"
+         "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', 'x')); p.units = 'Pa'\n"
+         "if sys.argv[1] == 'rows':\n"
+         "    m = np.zeros((3, nz, nx)) + (np.arange(nz) * 0.05 * s)[None, :, None]\n"
+         "else:\n"
+         "    m = 0.5 * s + 0.1 * s * np.random.default_rng(4).standard_normal((3, nz, nx))\n"
+         "    for i in range(nx):\n"
+         "        m[:, 6 + int(round(3 * np.sin(2 * np.pi * i / nx))), i] += 0.2 * s\n"
+         "p[:] = m; d.close()\n";
+  for (const char* kind : {"rows", "band"}) {
+    ASSERT_EQ(
+        runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py " + std::string(kind), dir)
+            .exitCode,
+        0);
+    const CommandResult r =
+        runShell(kExe + " validate run.nc --null phase --json v.json -o v.nc -q", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const CommandResult py = runShell(
+        "/usr/bin/python3 -c \"import json, netCDF4; s = json.load(open('v.json'))['phase']; "
+        "d = netCDF4.Dataset('v.nc'); "
+        "print(s['frames'], s['surrogates_per_frame'], s['share_p_at_most_0_05'], s['mean_p'], "
+        "s['surface_excess_real'] - s['surface_excess_surrogates'], "
+        "d.getncattr('phase_share_p_at_most_0_05') == s['share_p_at_most_0_05'])\"",
+        dir);
+    ASSERT_EQ(py.exitCode, 0) << py.err;
+    std::istringstream is(py.out);
+    double frames = 0, draws = 0, share = 0, meanP = 0, gap = 0;
+    std::string same;
+    is >> frames >> draws >> share >> meanP >> gap >> same;
+    EXPECT_EQ(frames, 2.0) << py.out;  // frames 1 and 2 (frame 0 is the prepared packing)
+    EXPECT_EQ(draws, 19.0) << py.out;
+    EXPECT_EQ(same, "True") << py.out;
+    if (std::string(kind) == "rows") {
+      EXPECT_EQ(share, 0.0) << py.out;
+      EXPECT_EQ(meanP, 1.0) << py.out;
+      EXPECT_NEAR(gap, 0.0, 1e-12) << py.out;
+    } else {
+      EXPECT_EQ(share, 1.0) << py.out;
+      EXPECT_GT(gap, 0.01) << py.out;  // measured 0.034 sigma_n
+    }
+  }
+}
+
 // The figure: well-formed SVG with the four time panels, an arrow per event, and the map of the
 // chosen event (the synthetic run with maps: the first event only a surface explains is the
 // second, at 0.07 s; the frame before it is the one at 0.0 s).

@@ -261,6 +261,18 @@ TEST(ValidationOptions, EveryProblemInOneLine) {
   EXPECT_NO_THROW(o.validate());
   EXPECT_TRUE(o.timeShift());
   EXPECT_TRUE(o.shuffleRows());
+  EXPECT_FALSE(o.phase());
+  o.null = "phase";
+  EXPECT_NO_THROW(o.validate());
+  EXPECT_TRUE(o.phase());
+  EXPECT_FALSE(o.shuffleRows());
+  o.phaseDraws = 0;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--phase-draws: expected 1 to 10000");
+  }
 }
 
 }  // namespace

@@ -117,6 +117,15 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                  "surface %.4g, row-shuffled surface %.4g\n",
                  fn.frames, fn.realExcess, fn.nullExcess, fn.shufflesPerFrame, fn.planeLiquefied,
                  fn.realLiquefied, fn.nullLiquefied);
+  const SurrogateNullResult& ph = r.phaseNull;
+  if (ph.frames > 0)
+    std::fprintf(out,
+                 "frames: %.0f; phase null (%d surrogates a frame): best surface over the best "
+                 "plane (mean, / sigma_n): real %.4g, surrogates %.4g; frames with p <= 0.05 "
+                 "%.4g (0.05 expected without structure), mean p %.4g; frames liquefied: plane "
+                 "%.4g, surface %.4g, surrogate surface %.4g\n",
+                 ph.frames, ph.shufflesPerFrame, ph.realExcess, ph.nullExcess, ph.shareP05,
+                 ph.meanP, ph.planeLiquefied, ph.realLiquefied, ph.nullLiquefied);
   if (!r.haveTractions()) return;
   std::fprintf(out,
                "tractions over sigma_n across the frame's best plane and surface, median [25%%, "
@@ -162,6 +171,20 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
     js.key("plane_liquefied_share").value(fn.planeLiquefied);
     js.key("surface_liquefied_share").value(fn.realLiquefied);
     js.key("shuffled_surface_liquefied_share").value(fn.nullLiquefied);
+    js.endObject();
+  }
+  const SurrogateNullResult& ph = r.phaseNull;
+  if (ph.frames > 0) {
+    js.key("phase").beginObject();
+    js.key("frames").value(ph.frames);
+    js.key("surrogates_per_frame").value(ph.shufflesPerFrame);
+    js.key("surface_excess_real").value(ph.realExcess);
+    js.key("surface_excess_surrogates").value(ph.nullExcess);
+    js.key("plane_liquefied_share").value(ph.planeLiquefied);
+    js.key("surface_liquefied_share").value(ph.realLiquefied);
+    js.key("surrogate_surface_liquefied_share").value(ph.nullLiquefied);
+    js.key("share_p_at_most_0_05").value(ph.shareP05);
+    js.key("mean_p").value(ph.meanP);
     js.endObject();
   }
   if (r.haveTractions()) tractionsJson(js, r);
@@ -268,9 +291,10 @@ std::vector<Column> eventColumns(const ValidationResult& r) {
                             "time of the last frame before the onset (tractions)", T::kDouble,
                             [](const EventInfo& e) { return e.tractionTime; }));
   for (std::size_t q = 0; q < tractionNames().size(); ++q)
-    out.push_back(eventColumn(r, "event_" + tractionNames()[q], "1",
-                              tractionNames()[q] + " over sigma_n at the last frame before the onset",
-                              T::kDouble, [q](const EventInfo& e) { return e.tractions[q]; }));
+    out.push_back(
+        eventColumn(r, "event_" + tractionNames()[q], "1",
+                    tractionNames()[q] + " over sigma_n at the last frame before the onset",
+                    T::kDouble, [q](const EventInfo& e) { return e.tractions[q]; }));
   return out;
 }
 
@@ -292,6 +316,17 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     w.setAttribute("mu_threshold", o.muThreshold);
     w.setAttribute("window", o.window);
     w.setAttribute("null", o.null);
+    if (r.phaseNull.frames > 0) {  // the phase null's means over frames (JSON "phase")
+      const SurrogateNullResult& ph = r.phaseNull;
+      w.setAttribute("phase_frames", ph.frames);
+      w.setAttribute("phase_surrogates_per_frame", static_cast<double>(ph.shufflesPerFrame));
+      w.setAttribute("phase_surface_excess_real", ph.realExcess);
+      w.setAttribute("phase_surface_excess_surrogates", ph.nullExcess);
+      w.setAttribute("phase_surface_liquefied_share", ph.realLiquefied);
+      w.setAttribute("phase_surrogate_surface_liquefied_share", ph.nullLiquefied);
+      w.setAttribute("phase_share_p_at_most_0_05", ph.shareP05);
+      w.setAttribute("phase_mean_p", ph.meanP);
+    }
     for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
       w.writeText("criterion", c, scoredCriteria()[c]);
     for (const Column& c : perCriterion) w.write(c.name, c.values);

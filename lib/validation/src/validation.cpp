@@ -207,12 +207,14 @@ void ValidationOptions::validate() const {
   if (boot < 10 || boot > 1000000) problems.push_back("--boot: expected 10 to 1000000");
   if (nullDraws < 1 || nullDraws > 100000) problems.push_back("--null-draws: expected 1 to 100000");
   for (const std::string& m : nullModels(null))
-    if (m != "time-shift" && m != "shuffle-rows" && m != "none") {
-      problems.push_back("--null " + null + ": expected time-shift, shuffle-rows or none");
+    if (m != "time-shift" && m != "shuffle-rows" && m != "phase" && m != "none") {
+      problems.push_back("--null " + null + ": expected time-shift, shuffle-rows, phase or none");
       break;
     }
   if (shuffleDraws < 1 || shuffleDraws > 10000)
     problems.push_back("--shuffle-draws: expected 1 to 10000");
+  if (phaseDraws < 1 || phaseDraws > 10000)
+    problems.push_back("--phase-draws: expected 1 to 10000");
   if (problems.empty()) return;
   std::string all = problems[0];
   for (std::size_t k = 1; k < problems.size(); ++k) all += "; " + problems[k];
@@ -227,6 +229,11 @@ bool ValidationOptions::timeShift() const {
 bool ValidationOptions::shuffleRows() const {
   const std::vector<std::string> m = nullModels(null);
   return std::find(m.begin(), m.end(), "shuffle-rows") != m.end();
+}
+
+bool ValidationOptions::phase() const {
+  const std::vector<std::string> m = nullModels(null);
+  return std::find(m.begin(), m.end(), "phase") != m.end();
 }
 
 ValidationResult validateRuns(const std::vector<RunSeries>& rs, const ValidationOptions& o) {
@@ -255,6 +262,7 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
     out.tractionAllFrames.push_back(quartilesOf(everyFrame));
   }
   if (o.shuffleRows()) out.rowShuffle = rowShuffleNull(rs, o);
+  if (o.phase()) out.phaseNull = phaseNull(rs, o);
   return out;
 }
 

@@ -24,13 +24,15 @@ struct ValidationOptions {
   int boot = 1000;                  // bootstrap replicates
   int nullDraws = 200;              // draws of the time-shift null
   int shuffleDraws = 20;            // row-shuffled maps per frame
-  std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, none
+  int phaseDraws = 19;              // phase surrogates per frame (p = rank / 20 reaches 0.05)
+  std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, phase, none
   std::uint64_t seed = 1;           // of the bootstrap and the nulls
 
   // Throws one InputError naming the option(s) when a value is out of range.
   void validate() const;
   bool timeShift() const;    // `null` lists time-shift
   bool shuffleRows() const;  // `null` lists shuffle-rows
+  bool phase() const;        // `null` lists phase
 };
 
 struct EventInfo {
@@ -54,14 +56,18 @@ struct CriterionResult {
   double skill = kNaN;        // recall - null mean recall
 };
 
-// The row-shuffle null over every pressure frame but the first (the prepared packing): the
-// means over frames of the best surface's excess over the best plane (/ sigma_n) and of the
-// liquefied shares, for the real and the row-shuffled maps.
-struct RowShuffleResult {
+// A map null (shuffle-rows, phase) over every pressure frame but the first (the prepared
+// packing): the means over frames of the best surface's excess over the best plane (/ sigma_n)
+// and of the liquefied shares, for the real and the surrogate maps. The phase null also gives
+// each frame a rank p-value (surrogates.hpp ExcessTest): the share of frames with p <= 0.05
+// (1/20 expected without structure) and the mean p (NaN for shuffle-rows).
+struct SurrogateNullResult {
   double frames = 0;
-  int shufflesPerFrame = 0;
+  int shufflesPerFrame = 0;  // surrogates per frame
   double realExcess = 0, nullExcess = 0, realLiquefied = 0, nullLiquefied = 0, planeLiquefied = 0;
+  double shareP05 = kNaN, meanP = kNaN;
 };
+using RowShuffleResult = SurrogateNullResult;
 
 struct ValidationResult {
   std::vector<std::string> runs;
@@ -71,7 +77,8 @@ struct ValidationResult {
   std::vector<CriterionResult> criteria;  // per scoredCriteria()
   std::vector<EventInfo> events;
   std::size_t inertialEvents = 0;
-  RowShuffleResult rowShuffle;  // frames = 0: not computed
+  RowShuffleResult rowShuffle;    // frames = 0: not computed
+  SurrogateNullResult phaseNull;  // frames = 0: not computed
   // Per tractionNames() entry: quartiles at the events and over every frame (frame 0 excluded).
   std::vector<Quartiles> tractionAtEvents, tractionAllFrames;
   bool haveTractions() const { return !tractionAllFrames.empty() && tractionAllFrames[0].n > 0; }
@@ -83,5 +90,7 @@ ValidationResult validateRuns(const std::vector<RunSeries>& runs, const Validati
 // The row-shuffle null over the pore_pressure frames of `runs` (dry runs have none).
 RowShuffleResult rowShuffleNull(const std::vector<RunSeries>& runs,
                                 const ValidationOptions& options);
+// The phase null (multivariate phase surrogates, options.phaseDraws a frame) over the same frames.
+SurrogateNullResult phaseNull(const std::vector<RunSeries>& runs, const ValidationOptions& options);
 
 }  // namespace liqcrit::validation
