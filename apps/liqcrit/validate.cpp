@@ -59,6 +59,9 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "row-shuffled maps per frame (--null shuffle-rows)")
     ("phase-draws", po::value(&o.phaseDraws)->default_value(19),
      "phase surrogates per frame (--null phase; p = rank / (draws + 1))")
+    ("roc", po::bool_switch(&o.roc),
+     "the equal-alarm-rate comparison: each criterion's threshold swept from 0.8 to 1 sigma_n, "
+     "recall against base rate, the plane at the surface's base rate (docs/validation.md)")
     ("json", po::value(&c.json), "write the scores and events as JSON (FILE or -)")
     ("out,o", po::value(&c.out), "write the scores and events as CF netCDF")
     ("figure", po::value(&c.figure),

@@ -86,6 +86,48 @@ void eventJson(io::JsonWriter& js, const EventInfo& e) {
   js.endObject();
 }
 
+void rocTable(std::FILE* out, const RocResult& roc, const ValidationOptions& o) {
+  std::fprintf(out,
+               "ROC: threshold swept %g to %g sigma_n (step %g); partial area under recall "
+               "against base rate, base rate 0 to %g:",
+               roc.levels.front(), roc.levels.back(), o.rocOptions.levelStep,
+               o.rocOptions.maxBaseRate);
+  for (const RocCurve& c : roc.curves)
+    std::fprintf(out, " %s %s", c.name.c_str(), fmt(c.partialArea).c_str());
+  std::fprintf(out,
+               "\nequal alarm rate: surface recall %s at base rate %s; plane recall at that base "
+               "rate %s; surface - plane %s\n",
+               fmt(roc.surfaceRecall).c_str(), fmt(roc.surfaceBaseRate).c_str(),
+               fmt(roc.planeRecallAtSurfaceBaseRate).c_str(), band(roc.difference).c_str());
+}
+
+void rocJson(io::JsonWriter& js, const RocResult& roc, const ValidationOptions& o) {
+  js.key("roc").beginObject();
+  js.key("levels").beginArray();
+  for (double l : roc.levels) js.value(l);
+  js.endArray();
+  js.key("max_base_rate").value(o.rocOptions.maxBaseRate);
+  js.key("curves").beginArray();
+  for (const RocCurve& c : roc.curves) {
+    js.beginObject();
+    js.key("name").value(c.name);
+    js.key("recall").beginArray();
+    for (double v : c.recall) js.value(v);
+    js.endArray();
+    js.key("base_rate").beginArray();
+    for (double v : c.baseRate) js.value(v);
+    js.endArray();
+    js.key("partial_area").value(c.partialArea);
+    js.endObject();
+  }
+  js.endArray();
+  js.key("surface_recall").value(roc.surfaceRecall);
+  js.key("surface_base_rate").value(roc.surfaceBaseRate);
+  js.key("plane_recall_at_surface_base_rate").value(roc.planeRecallAtSurfaceBaseRate);
+  bandJson(js, "surface_minus_plane", roc.difference);
+  js.endObject();
+}
+
 }  // namespace
 
 void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o) {
@@ -126,6 +168,7 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                  "%.4g, surface %.4g, surrogate surface %.4g\n",
                  ph.frames, ph.shufflesPerFrame, ph.realExcess, ph.nullExcess, ph.shareP05,
                  ph.meanP, ph.planeLiquefied, ph.realLiquefied, ph.nullLiquefied);
+  if (r.roc.computed()) rocTable(out, r.roc, o);
   if (!r.haveTractions()) return;
   std::fprintf(out,
                "tractions over sigma_n across the frame's best plane and surface, median [25%%, "
@@ -187,6 +230,7 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
     js.key("mean_p").value(ph.meanP);
     js.endObject();
   }
+  if (r.roc.computed()) rocJson(js, r.roc, o);
   if (r.haveTractions()) tractionsJson(js, r);
   js.key("events").beginArray();
   for (const EventInfo& e : r.events) eventJson(js, e);
@@ -251,6 +295,40 @@ Column eventColumn(const ValidationResult& r, std::string name, std::string unit
   return c;
 }
 
+// The ROC over a `level` dimension (roc.hpp): the levels, each criterion's curve and partial
+// area; the matched comparison as global attributes.
+void defineRoc(io::RunWriter& w, const RocResult& roc) {
+  w.addDimension("level", roc.levels.size());
+  w.addVariable(spec("roc_level", "level", io::VarType::kDouble, "1",
+                     "alarm level: peak >= level sigma_n (within round-off)"));
+  io::VariableSpec v = spec("roc_recall", "criterion", io::VarType::kDouble, "1", "recall");
+  v.dims = {"criterion", "level"};
+  w.addVariable(v);
+  v.name = "roc_base_rate", v.longName = "share of time in an alarm window";
+  w.addVariable(v);
+  w.addVariable(spec("roc_partial_area", "criterion", io::VarType::kDouble, "1",
+                     "area under recall against base rate, base rate 0 to max_base_rate"));
+  w.setAttribute("roc_surface_recall", roc.surfaceRecall);
+  w.setAttribute("roc_surface_base_rate", roc.surfaceBaseRate);
+  w.setAttribute("roc_plane_recall_at_surface_base_rate", roc.planeRecallAtSurfaceBaseRate);
+  w.setAttribute("roc_surface_minus_plane", roc.difference.value);
+  w.setAttribute("roc_surface_minus_plane_lo", roc.difference.lo);
+  w.setAttribute("roc_surface_minus_plane_hi", roc.difference.hi);
+}
+
+void writeRoc(io::RunWriter& w, const RocResult& roc) {
+  w.write("roc_level", roc.levels);
+  std::vector<double> recall, base, area;
+  for (const RocCurve& c : roc.curves) {
+    recall.insert(recall.end(), c.recall.begin(), c.recall.end());
+    base.insert(base.end(), c.baseRate.begin(), c.baseRate.end());
+    area.push_back(c.partialArea);
+  }
+  w.write("roc_recall", recall);
+  w.write("roc_base_rate", base);
+  w.write("roc_partial_area", area);
+}
+
 io::VarType varType(Column::Type t) {
   if (t == Column::Type::kInt) return io::VarType::kInt;
   if (t == Column::Type::kFlag) return io::VarType::kByte;
@@ -304,6 +382,7 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     io::RunWriter w(tmp, "validation");
     w.addDimension("criterion", scoredCriteria().size());
     w.addDimension("event", std::max<std::size_t>(1, r.events.size()));
+    if (r.roc.computed()) defineRoc(w, r.roc);
     w.addVariable(spec("criterion", "criterion", io::VarType::kString, "", "criterion name"));
     const std::vector<Column> perCriterion = criterionColumns(r), perEvent = eventColumns(r);
     for (const Column& c : perCriterion)
@@ -330,6 +409,7 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
       w.writeText("criterion", c, scoredCriteria()[c]);
     for (const Column& c : perCriterion) w.write(c.name, c.values);
+    if (r.roc.computed()) writeRoc(w, r.roc);
     // A run without events still has an event dimension of length 1 (netCDF-4 needs no empty
     // fixed dimension): one missing value.
     for (const Column& c : perEvent)

@@ -72,10 +72,11 @@ RunSeries readRunSeries(const std::string& path, double tolerance) {
   for (const std::string& c : scoredCriteria()) {
     if (r.dry) {
       r.liquefied.emplace_back(r.t.size(), 0);
+      r.peak.emplace_back(r.t.size(), 0.0);
       continue;
     }
     const std::string series = criterionEntry(c).runSeries + "_peak";
-    const std::vector<double> peak = required(f, series);
+    std::vector<double> peak = required(f, series);
     if (peak.size() != r.t.size())
       throw InputError("run " + path + ": " + series + " has " + std::to_string(peak.size()) +
                        " records, time has " + std::to_string(r.t.size()));
@@ -83,6 +84,7 @@ RunSeries readRunSeries(const std::string& path, double tolerance) {
     for (std::size_t k = 0; k < peak.size(); ++k)
       l[k] = std::isfinite(peak[k]) && r.sigmaN - peak[k] <= tolerance * r.sigmaN;
     r.liquefied.push_back(std::move(l));
+    r.peak.push_back(std::move(peak));
   }
   if (r.mu.size() != r.t.size())
     throw InputError("run " + path + ": mu_a and time differ in length");

@@ -22,6 +22,7 @@ struct RunSeries {
   double sigmaN = 0.0;                         // Pa
   double dt = 0.0;                             // the series interval (s)
   std::vector<std::vector<char>> liquefied;    // per scored criterion, per record
+  std::vector<std::vector<double>> peak;       // per scored criterion, per record (Pa; dry: 0)
   bool dry = false;                            // no fluid (no p_mean series): P = 0
   std::vector<double> frameTime;               // s (empty without tractions)
   std::vector<std::vector<double>> tractions;  // per tractionNames() entry, per frame

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "liqcrit/criterion.hpp"
+#include "liqcrit/validation/roc.hpp"
 #include "liqcrit/validation/run_series.hpp"
 #include "liqcrit/validation/statistics.hpp"
 
@@ -27,6 +28,8 @@ struct ValidationOptions {
   int phaseDraws = 19;              // phase surrogates per frame (p = rank / 20 reaches 0.05)
   std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, phase, none
   std::uint64_t seed = 1;           // of the bootstrap and the nulls
+  bool roc = false;                 // the equal-alarm-rate comparison (roc.hpp)
+  RocOptions rocOptions;
 
   // Throws one InputError naming the option(s) when a value is out of range.
   void validate() const;
@@ -79,6 +82,7 @@ struct ValidationResult {
   std::size_t inertialEvents = 0;
   RowShuffleResult rowShuffle;    // frames = 0: not computed
   SurrogateNullResult phaseNull;  // frames = 0: not computed
+  RocResult roc;                  // levels empty: not computed
   // Per tractionNames() entry: quartiles at the events and over every frame (frame 0 excluded).
   std::vector<Quartiles> tractionAtEvents, tractionAllFrames;
   bool haveTractions() const { return !tractionAllFrames.empty() && tractionAllFrames[0].n > 0; }
