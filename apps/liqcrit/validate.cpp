@@ -59,6 +59,12 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "row-shuffled maps per frame (--null shuffle-rows)")
     ("phase-draws", po::value(&o.phaseDraws)->default_value(19),
      "phase surrogates per frame (--null phase; p = rank / (draws + 1))")
+    ("decluster", po::value(&o.decluster)->default_value(0.0),
+     "s: merge events whose onsets are closer than this (0: none; 5e-3 recommended, "
+     "docs/validation.md)")
+    ("leads", po::bool_switch(&o.leads),
+     "the lead times: recall with a lead of at least one record, their quartiles, each "
+     "event's lead per criterion")
     ("roc", po::bool_switch(&o.roc),
      "the equal-alarm-rate comparison: each criterion's threshold swept from 0.8 to 1 sigma_n, "
      "recall against base rate, the plane at the surface's base rate (docs/validation.md)")

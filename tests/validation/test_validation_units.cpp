@@ -100,6 +100,45 @@ TEST(Scores, HandValues) {
 }
 
 // The definitions written again record by record (docs/validation.md), on seeded random runs.
+TEST(Scores, RecallWithALeadOfAtLeastOneRecord) {
+  // Event at 10: the episode [6, 8) starts 4 records before (lead). Event at 20: the episode
+  // [20, 22) starts at the onset itself (explained, lead 0, no lead). Event at 30: unexplained.
+  std::vector<char> on(40, 0);
+  on[6] = on[7] = on[20] = on[21] = 1;
+  std::vector<double> mu(40, 0.3);
+  mu[10] = mu[20] = mu[30] = 0.0;
+  const std::vector<Interval> events = eventsOf(mu, 0.01);
+  std::vector<char> explained(events.size());
+  std::vector<double> lead(events.size());
+  const std::vector<Counts> b = scoreRun(0.1, events, on, 3, 40, &explained, &lead);
+  EXPECT_EQ(b[0].explained, 2.0);
+  EXPECT_EQ(b[0].explainedWithLead, 1.0);
+  EXPECT_EQ(lead[1], 0.0);
+  const Scores s = scoresOf(b[0]);
+  EXPECT_DOUBLE_EQ(s.recall, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.recallWithLead, 1.0 / 3.0);
+}
+
+TEST(Events, DeclusteringMergesCloseOnsetsInChains) {
+  // Onsets at 0, 3, 7, 20, 24 with a separation of 5 records: 0-3 and 3-7 chain (each fewer
+  // than 5 after the one before), 20-24 merge; 7 -> 20 does not.
+  const std::vector<Interval> ev = {{0, 1}, {3, 5}, {7, 8}, {20, 22}, {24, 25}};
+  const std::vector<Interval> d = declustered(ev, 5);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].begin, 0u);
+  EXPECT_EQ(d[0].end, 8u);
+  EXPECT_EQ(d[1].begin, 20u);
+  EXPECT_EQ(d[1].end, 25u);
+  // Exactly the separation apart: kept apart; 0 and 1 merge nothing.
+  EXPECT_EQ(declustered({{0, 1}, {5, 6}}, 5).size(), 2u);
+  for (std::size_t sep : {0u, 1u}) {
+    const std::vector<Interval> same = declustered(ev, sep);
+    ASSERT_EQ(same.size(), ev.size());
+    for (std::size_t k = 0; k < ev.size(); ++k) EXPECT_EQ(same[k].begin, ev[k].begin);
+  }
+  EXPECT_TRUE(declustered({}, 5).empty());
+}
+
 TEST(Scores, AgainstBruteForce) {
   Rng rng(7, 1);
   for (int trial = 0; trial < 200; ++trial) {
@@ -111,7 +150,7 @@ TEST(Scores, AgainstBruteForce) {
     const std::vector<Interval> events = eventsOf(mu, 0.01);
     Counts sum;
     for (const Counts& c : scoreRun(1.0, events, on, w, 1 + rng.below(50))) sum.add(c);
-    double explained = 0, trueEpisodes = 0, episodes = 0, covered = 0;
+    double explained = 0, trueEpisodes = 0, episodes = 0, covered = 0, withLead = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const bool onset = drop[k] && (k == 0 || !drop[k - 1]);
       const bool start = on[k] && (k == 0 || !on[k - 1]);
@@ -120,6 +159,9 @@ TEST(Scores, AgainstBruteForce) {
         bool hit = false;
         for (std::size_t j = (k >= w ? k - w : 0); j <= k; ++j) hit = hit || on[j];
         explained += hit;
+        // With a lead: the latest such episode starts before the onset, i.e. no episode starts
+        // at the onset itself.
+        withLead += hit && !start;
       }
       if (start) {
         episodes += 1;
@@ -137,6 +179,7 @@ TEST(Scores, AgainstBruteForce) {
     }
     ASSERT_EQ(sum.events, static_cast<double>(events.size())) << trial;
     ASSERT_EQ(sum.explained, explained) << trial;
+    ASSERT_EQ(sum.explainedWithLead, withLead) << trial;
     ASSERT_EQ(sum.episodes, episodes) << trial;
     ASSERT_EQ(sum.trueEpisodes, trueEpisodes) << trial;
     ASSERT_EQ(sum.covered, covered) << trial;

@@ -23,4 +23,15 @@ std::vector<Interval> eventsOf(const std::vector<double>& mu, double threshold) 
   return intervalsOf(below);
 }
 
+std::vector<Interval> declustered(const std::vector<Interval>& events, std::size_t minSeparation) {
+  std::vector<Interval> out;
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    if (k > 0 && !out.empty() && events[k].begin - events[k - 1].begin < minSeparation)
+      out.back().end = events[k].end;
+    else
+      out.push_back(events[k]);
+  }
+  return out;
+}
+
 }  // namespace liqcrit::validation

@@ -31,7 +31,16 @@ void bandJson(io::JsonWriter& js, const char* k, const Band& b) {
   js.endObject();
 }
 
-void criterionJson(io::JsonWriter& js, const CriterionResult& r) {
+void quartilesJson(io::JsonWriter& js, const char* k, const Quartiles& qs) {
+  js.key(k).beginObject();
+  js.key("n").value(qs.n);
+  js.key("q25").value(qs.q25);
+  js.key("median").value(qs.median);
+  js.key("q75").value(qs.q75);
+  js.endObject();
+}
+
+void criterionJson(io::JsonWriter& js, const CriterionResult& r, bool leads) {
   js.beginObject();
   js.key("name").value(r.name);
   js.key("episodes").value(r.episodes);
@@ -44,6 +53,10 @@ void criterionJson(io::JsonWriter& js, const CriterionResult& r) {
   bandJson(js, "null_recall", r.nullRecall);
   bandJson(js, "null_lift", r.nullLift);
   js.key("skill").value(r.skill);
+  if (leads) {
+    bandJson(js, "recall_lead_at_least_one_record", r.recallWithLead);
+    quartilesJson(js, "lead_quartiles", r.lead);
+  }
   js.endObject();
 }
 
@@ -51,21 +64,14 @@ void tractionsJson(io::JsonWriter& js, const ValidationResult& r) {
   js.key("tractions").beginObject();
   for (std::size_t q = 0; q < tractionNames().size(); ++q) {
     js.key(tractionNames()[q]).beginObject();
-    for (const auto& [k, qs] : {std::make_pair("at_events", r.tractionAtEvents[q]),
-                                std::make_pair("all_frames", r.tractionAllFrames[q])}) {
-      js.key(k).beginObject();
-      js.key("n").value(qs.n);
-      js.key("q25").value(qs.q25);
-      js.key("median").value(qs.median);
-      js.key("q75").value(qs.q75);
-      js.endObject();
-    }
+    quartilesJson(js, "at_events", r.tractionAtEvents[q]);
+    quartilesJson(js, "all_frames", r.tractionAllFrames[q]);
     js.endObject();
   }
   js.endObject();
 }
 
-void eventJson(io::JsonWriter& js, const EventInfo& e) {
+void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads) {
   js.beginObject();
   js.key("run").value(static_cast<long long>(e.run));
   js.key("onset").value(e.onset);
@@ -83,7 +89,22 @@ void eventJson(io::JsonWriter& js, const EventInfo& e) {
   for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
     if (e.explained[c]) js.value(scoredCriteria()[c]);
   js.endArray();
+  if (leads) {  // s; null: not explained
+    js.key("lead").beginObject();
+    for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
+      js.key(scoredCriteria()[c]).value(e.lead[c]);
+    js.endObject();
+  }
   js.endObject();
+}
+
+void leadTable(std::FILE* out, const ValidationResult& r) {
+  std::fprintf(out, "%-8s %-24s %6s %9s %9s %9s   (lead times of the explained events, s)\n",
+               "criterion", "recall, lead >= 1 record", "n", "lead 25%", "median", "75%");
+  for (const CriterionResult& c : r.criteria)
+    std::fprintf(out, "%-8s %-24s %6.0f %9s %9s %9s\n", c.name.c_str(),
+                 band(c.recallWithLead).c_str(), c.lead.n, fmt(c.lead.q25).c_str(),
+                 fmt(c.lead.median).c_str(), fmt(c.lead.q75).c_str());
 }
 
 void rocTable(std::FILE* out, const RocResult& roc, const ValidationOptions& o) {
@@ -138,6 +159,9 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                r.runs.size(), r.seconds, r.events.size(), o.muThreshold, r.inertialEvents,
                o.inertialRatio, o.window, o.tolerance, o.boot, o.block, o.null.c_str(),
                o.nullDraws);
+  if (o.decluster > 0)
+    std::fprintf(out, "events declustered: onsets fewer than %g s after the previous merged\n",
+                 o.decluster);
   std::fprintf(out,
                "layer: events per second %s; share of time with max P >= sigma_n %s; largest "
                "<P> / sigma_n %s, share of time with <P> >= sigma_n %s\n",
@@ -151,6 +175,7 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                  c.episodes, band(c.recall).c_str(), band(c.precision).c_str(),
                  band(c.falseAlarms).c_str(), fmt(c.baseRate).c_str(), fmt(c.medianLead).c_str(),
                  band(c.lift).c_str(), band(c.nullRecall).c_str(), fmt(c.skill).c_str());
+  if (r.leads) leadTable(out, r);
   const RowShuffleResult& fn = r.rowShuffle;
   if (fn.frames > 0)
     std::fprintf(out,
@@ -195,6 +220,7 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   js.key("window").value(o.window);
   js.key("tolerance").value(o.tolerance);
   js.key("null").value(o.null);
+  if (o.decluster > 0) js.key("decluster").value(o.decluster);
   js.key("seconds").value(r.seconds);
   bandJson(js, "events_per_second", r.eventsPerSecond);
   bandJson(js, "share_max_p_above_sigma_n", r.maxAboveShare);
@@ -202,7 +228,7 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   js.key("share_mean_p_above_sigma_n").value(r.shareMeanAbove);
   js.key("inertial_events").value(static_cast<long long>(r.inertialEvents));
   js.key("criteria").beginArray();
-  for (const CriterionResult& c : r.criteria) criterionJson(js, c);
+  for (const CriterionResult& c : r.criteria) criterionJson(js, c, r.leads);
   js.endArray();
   const RowShuffleResult& fn = r.rowShuffle;
   if (fn.frames > 0) {
@@ -233,7 +259,7 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   if (r.roc.computed()) rocJson(js, r.roc, o);
   if (r.haveTractions()) tractionsJson(js, r);
   js.key("events").beginArray();
-  for (const EventInfo& e : r.events) eventJson(js, e);
+  for (const EventInfo& e : r.events) eventJson(js, e, r.leads);
   js.endArray();
   js.endObject();
   os << "\n";
@@ -344,6 +370,24 @@ std::vector<Column> criterionColumns(const ValidationResult& r) {
     for (const CriterionResult& cr : r.criteria) c.values.push_back(g.get(cr));
     out.push_back(std::move(c));
   }
+  if (!r.leads) return out;
+  // clang-format off
+  static const std::vector<CriterionGetter> leadCols = {
+    {"recall_lead", "recall with a lead of at least one record",
+     [](const CriterionResult& c) { return c.recallWithLead.value; }},
+    {"recall_lead_lo", "recall with a lead, 2.5%",
+     [](const CriterionResult& c) { return c.recallWithLead.lo; }},
+    {"recall_lead_hi", "recall with a lead, 97.5%",
+     [](const CriterionResult& c) { return c.recallWithLead.hi; }},
+    {"lead_q25", "lead time, 25% (s)", [](const CriterionResult& c) { return c.lead.q25; }},
+    {"lead_q75", "lead time, 75% (s)", [](const CriterionResult& c) { return c.lead.q75; }},
+  };
+  // clang-format on
+  for (const CriterionGetter& g : leadCols) {
+    Column c{g.name, g.longName, "1", Column::Type::kDouble, {}};
+    for (const CriterionResult& cr : r.criteria) c.values.push_back(g.get(cr));
+    out.push_back(std::move(c));
+  }
   return out;
 }
 
@@ -365,6 +409,10 @@ std::vector<Column> eventColumns(const ValidationResult& r) {
     out.push_back(eventColumn(r, "event_explained_" + scoredCriteria()[c], "",
                               "1: explained by " + scoredCriteria()[c], T::kFlag,
                               [c](const EventInfo& e) { return e.explained[c] ? 1.0 : 0.0; }));
+  for (std::size_t c = 0; r.leads && c < scoredCriteria().size(); ++c)
+    out.push_back(eventColumn(r, "event_lead_" + scoredCriteria()[c], "s",
+                              "lead time of " + scoredCriteria()[c] + " (NaN: not explained)",
+                              T::kDouble, [c](const EventInfo& e) { return e.lead[c]; }));
   out.push_back(eventColumn(r, "event_traction_time", "s",
                             "time of the last frame before the onset (tractions)", T::kDouble,
                             [](const EventInfo& e) { return e.tractionTime; }));
@@ -395,6 +443,7 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     w.setAttribute("mu_threshold", o.muThreshold);
     w.setAttribute("window", o.window);
     w.setAttribute("null", o.null);
+    if (o.decluster > 0) w.setAttribute("decluster", o.decluster);
     if (r.phaseNull.frames > 0) {  // the phase null's means over frames (JSON "phase")
       const SurrogateNullResult& ph = r.phaseNull;
       w.setAttribute("phase_frames", ph.frames);

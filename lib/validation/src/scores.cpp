@@ -8,6 +8,7 @@ namespace liqcrit::validation {
 Scores scoresOf(const Counts& c) {
   Scores s;
   if (c.events > 0) s.recall = c.explained / c.events;
+  if (c.events > 0) s.recallWithLead = c.explainedWithLead / c.events;
   if (c.episodes > 0) s.precision = c.trueEpisodes / c.episodes;
   if (c.seconds > 0) {
     s.falseAlarmsPerSecond = (c.episodes - c.trueEpisodes) / c.seconds;
@@ -49,11 +50,15 @@ std::vector<Counts> scoreRun(double dt, const std::vector<Interval>& events,
     b.events += 1;
     // The latest episode that starts at or before the onset and ends within the window before it.
     double lead = kNaN;
+    std::size_t leadRecords = 0;
     for (const Interval& e : episodes)
-      if (e.begin <= onset && e.end + windowRecords > onset)
+      if (e.begin <= onset && e.end + windowRecords > onset) {
         lead = static_cast<double>(onset - e.begin) * dt;
+        leadRecords = onset - e.begin;
+      }
     const bool explained = !std::isnan(lead);
     b.explained += explained ? 1 : 0;
+    b.explainedWithLead += explained && leadRecords >= 1 ? 1 : 0;
     if (explainedOut) (*explainedOut)[v] = explained;
     if (leadOut) (*leadOut)[v] = lead;
   }

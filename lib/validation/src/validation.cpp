@@ -179,14 +179,17 @@ CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
   res.episodes = total.episodes;
   res.baseRate = s.baseRate;
   res.medianLead = quantileOf(leads, 0.5);
-  std::vector<double> rec, pre, fa, lift;
+  res.lead = quartilesOf(leads);
+  std::vector<double> rec, pre, fa, lift, recLead;
   for (int b = 0; b < o.boot; ++b) {
     Counts sum;
     for (std::size_t u = 0; u < units.size(); ++u) sum.add(units[rng.below(units.size())]);
     const Scores bs = scoresOf(sum);
     rec.push_back(bs.recall), pre.push_back(bs.precision);
     fa.push_back(bs.falseAlarmsPerSecond), lift.push_back(bs.lift);
+    recLead.push_back(bs.recallWithLead);
   }
+  res.recallWithLead = bandOf(s.recallWithLead, recLead);
   res.recall = bandOf(s.recall, rec);
   res.precision = bandOf(s.precision, pre);
   res.falseAlarms = bandOf(s.falseAlarmsPerSecond, fa);
@@ -203,6 +206,7 @@ void ValidationOptions::validate() const {
     problems.push_back("--mu-threshold: must be in (0, 1)");
   if (!(window >= 0)) problems.push_back("--window: must be >= 0 seconds");
   if (!(block > 0)) problems.push_back("--block: must be > 0 seconds");
+  if (!(decluster >= 0)) problems.push_back("--decluster: must be >= 0 seconds");
   if (!(tolerance >= 0 && tolerance < 1)) problems.push_back("--tolerance: must be in [0, 1)");
   if (boot < 10 || boot > 1000000) problems.push_back("--boot: expected 10 to 1000000");
   if (nullDraws < 1 || nullDraws > 100000) problems.push_back("--null-draws: expected 1 to 100000");
@@ -239,10 +243,14 @@ bool ValidationOptions::phase() const {
 ValidationResult validateRuns(const std::vector<RunSeries>& rs, const ValidationOptions& o) {
   o.validate();
   ValidationResult out;
+  out.leads = o.leads;
   std::vector<std::vector<Interval>> events(rs.size());
   for (std::size_t r = 0; r < rs.size(); ++r) {
     out.runs.push_back(rs[r].path);
     events[r] = eventsOf(rs[r].mu, o.muThreshold);
+    if (o.decluster > 0)
+      events[r] =
+          declustered(events[r], static_cast<std::size_t>(std::llround(o.decluster / rs[r].dt)));
     out.seconds += static_cast<double>(rs[r].records()) * rs[r].dt;
   }
   out.events = describeEvents(rs, events, o);

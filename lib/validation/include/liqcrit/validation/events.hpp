@@ -1,5 +1,6 @@
 // Events and episodes: maximal runs of consecutive records where an indicator holds.
-//   events    records with mu_a < the threshold (a friction drop); the onset is the first
+//   events    records with mu_a < the threshold (a friction drop); the onset is the first;
+//             optionally declustered (events closer than a time merged)
 //   episodes  records where a criterion is liquefied
 #pragma once
 
@@ -17,5 +18,11 @@ std::vector<Interval> intervalsOf(const std::vector<char>& on);
 
 // The intervals of records with mu < threshold.
 std::vector<Interval> eventsOf(const std::vector<double>& mu, double threshold);
+
+// Declustering (validate --decluster T, minSeparation = round(T / dt) records): an event whose
+// onset is fewer than minSeparation records after the previous event's onset joins that
+// event's cluster (chained: each event is compared with the one before it). A cluster becomes
+// one event from its first onset to its last end. minSeparation 0 or 1 merges nothing.
+std::vector<Interval> declustered(const std::vector<Interval>& events, std::size_t minSeparation);
 
 }  // namespace liqcrit::validation

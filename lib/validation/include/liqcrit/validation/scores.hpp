@@ -1,6 +1,7 @@
 // Scoring one criterion's episodes against a run's events (docs/validation.md):
 //   explained   an event whose onset t has an episode overlapping [t - window, t]; its lead
-//               time is t - the start of the latest such episode
+//               time is t - the start of the latest such episode; explained with a lead when
+//               that episode starts at least one record before the onset
 //   true alarm  an episode with an event onset in [start, end + window]
 //   covered     records within [start, end + window) of some episode (the base rate's numerator)
 // recall = explained / events, precision = true alarms / episodes, false alarms per second,
@@ -18,14 +19,17 @@ namespace liqcrit::validation {
 // Counts of one (run, block) unit; the bootstrap sums resampled units.
 struct Counts {
   double events = 0, explained = 0, episodes = 0, trueEpisodes = 0, seconds = 0, covered = 0;
+  double explainedWithLead = 0;
   void add(const Counts& o) {
     events += o.events, explained += o.explained, episodes += o.episodes;
+    explainedWithLead += o.explainedWithLead;
     trueEpisodes += o.trueEpisodes, seconds += o.seconds, covered += o.covered;
   }
 };
 
 struct Scores {
   double recall = kNaN, precision = kNaN, falseAlarmsPerSecond = kNaN, baseRate = kNaN, lift = kNaN;
+  double recallWithLead = kNaN;  // events explained with a lead of at least one record / events
 };
 Scores scoresOf(const Counts& c);
 

@@ -28,7 +28,9 @@ struct ValidationOptions {
   int phaseDraws = 19;              // phase surrogates per frame (p = rank / 20 reaches 0.05)
   std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, phase, none
   std::uint64_t seed = 1;           // of the bootstrap and the nulls
-  bool roc = false;                 // the equal-alarm-rate comparison (roc.hpp)
+  double decluster = 0;  // s: merge events whose onsets are closer (events.hpp declustered)
+  bool leads = false;    // the lead-time outputs (recall with a lead, quartiles, per event)
+  bool roc = false;      // the equal-alarm-rate comparison (roc.hpp)
   RocOptions rocOptions;
 
   // Throws one InputError naming the option(s) when a value is out of range.
@@ -55,6 +57,8 @@ struct CriterionResult {
   double episodes = 0;
   Band recall, precision, falseAlarms, lift;
   double baseRate = kNaN, medianLead = kNaN;
+  Band recallWithLead;        // explained with a lead of at least one record / events
+  Quartiles lead;             // of the explained events' lead times (s)
   Band nullRecall, nullLift;  // value: the null's mean; lo, hi: its 2.5 and 97.5 percentiles
   double skill = kNaN;        // recall - null mean recall
 };
@@ -74,6 +78,7 @@ using RowShuffleResult = SurrogateNullResult;
 
 struct ValidationResult {
   std::vector<std::string> runs;
+  bool leads = false;                   // options.leads: the outputs carry the lead times
   double seconds = 0;                   // of shear, over all runs
   Band eventsPerSecond, maxAboveShare;  // the share of time with max P >= sigma_n
   double largestMeanOverSigmaN = kNaN, shareMeanAbove = kNaN;
