@@ -62,6 +62,8 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("decluster", po::value(&o.decluster)->default_value(0.0),
      "s: merge events whose onsets are closer than this (0: none; 5e-3 recommended, "
      "docs/validation.md)")
+    ("run-bootstrap", po::bool_switch(&o.runBootstrap),
+     "intervals from resampling whole runs too (beside the block bootstrap)")
     ("leads", po::bool_switch(&o.leads),
      "the lead times: recall with a lead of at least one record, their quartiles, each "
      "event's lead per criterion")

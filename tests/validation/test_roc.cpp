@@ -154,5 +154,32 @@ TEST(Roc, CurvesOfRandomRunsMatchTheDefinitions) {
     }
 }
 
+// Two runs: the surface explains both events of the first (hand run) and neither of the
+// second (its surface peaks moved away from the events). Recall 0.5; resampling whole runs gives
+// 0 ([B, B]) to 1 ([A, A]), while blocks within runs are not resampled across them.
+TEST(RunBootstrap, ResamplesWholeRuns) {
+  RunSeries a = handRun(), b = handRun();
+  b.path = "moved";
+  const std::size_t surface = b.liquefied.size() - 1;
+  b.liquefied[surface].assign(b.records(), 0);
+  b.liquefied[surface][40] = 1;
+  ValidationOptions o = handOptions();
+  o.null = "none";
+  o.boot = 1000;
+  o.runBootstrap = true;
+  const ValidationResult r = validateRuns({a, b}, o);
+  const CriterionResult& s = r.criteria.back();
+  EXPECT_DOUBLE_EQ(s.recall.value, 0.5);
+  EXPECT_DOUBLE_EQ(s.runRecall.value, 0.5);
+  EXPECT_DOUBLE_EQ(s.runRecall.lo, 0.0);
+  EXPECT_DOUBLE_EQ(s.runRecall.hi, 1.0);
+  // The block bootstrap is unchanged by the option (its own stream).
+  o.runBootstrap = false;
+  const ValidationResult plain = validateRuns({a, b}, o);
+  EXPECT_EQ(plain.criteria.back().recall.lo, s.recall.lo);
+  EXPECT_EQ(plain.criteria.back().recall.hi, s.recall.hi);
+  EXPECT_TRUE(std::isnan(plain.criteria.back().runRecall.value));
+}
+
 }  // namespace
 }  // namespace liqcrit::validation

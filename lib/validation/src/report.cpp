@@ -40,7 +40,7 @@ void quartilesJson(io::JsonWriter& js, const char* k, const Quartiles& qs) {
   js.endObject();
 }
 
-void criterionJson(io::JsonWriter& js, const CriterionResult& r, bool leads) {
+void criterionJson(io::JsonWriter& js, const CriterionResult& r, bool leads, bool runs) {
   js.beginObject();
   js.key("name").value(r.name);
   js.key("episodes").value(r.episodes);
@@ -53,6 +53,13 @@ void criterionJson(io::JsonWriter& js, const CriterionResult& r, bool leads) {
   bandJson(js, "null_recall", r.nullRecall);
   bandJson(js, "null_lift", r.nullLift);
   js.key("skill").value(r.skill);
+  if (runs) {
+    js.key("run_bootstrap").beginObject();
+    bandJson(js, "recall", r.runRecall);
+    bandJson(js, "precision", r.runPrecision);
+    bandJson(js, "lift", r.runLift);
+    js.endObject();
+  }
   if (leads) {
     bandJson(js, "recall_lead_at_least_one_record", r.recallWithLead);
     quartilesJson(js, "lead_quartiles", r.lead);
@@ -102,9 +109,17 @@ void leadTable(std::FILE* out, const ValidationResult& r) {
   std::fprintf(out, "%-8s %-24s %6s %9s %9s %9s   (lead times of the explained events, s)\n",
                "criterion", "recall, lead >= 1 record", "n", "lead 25%", "median", "75%");
   for (const CriterionResult& c : r.criteria)
-    std::fprintf(out, "%-8s %-24s %6.0f %9s %9s %9s\n", c.name.c_str(),
+    std::fprintf(out, "%-8s %-24s %6.0f %9s %9s %s\n", c.name.c_str(),
                  band(c.recallWithLead).c_str(), c.lead.n, fmt(c.lead.q25).c_str(),
                  fmt(c.lead.median).c_str(), fmt(c.lead.q75).c_str());
+}
+
+void runBootstrapTable(std::FILE* out, const ValidationResult& r) {
+  std::fprintf(out, "%-8s %-24s %-24s %-24s   (95%% intervals resampling the %zu runs)\n",
+               "criterion", "recall", "precision", "lift", r.runs.size());
+  for (const CriterionResult& c : r.criteria)
+    std::fprintf(out, "%-8s %-24s %-24s %s\n", c.name.c_str(), band(c.runRecall).c_str(),
+                 band(c.runPrecision).c_str(), band(c.runLift).c_str());
 }
 
 void rocTable(std::FILE* out, const RocResult& roc, const ValidationOptions& o) {
@@ -175,6 +190,7 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                  c.episodes, band(c.recall).c_str(), band(c.precision).c_str(),
                  band(c.falseAlarms).c_str(), fmt(c.baseRate).c_str(), fmt(c.medianLead).c_str(),
                  band(c.lift).c_str(), band(c.nullRecall).c_str(), fmt(c.skill).c_str());
+  if (r.runBootstrap) runBootstrapTable(out, r);
   if (r.leads) leadTable(out, r);
   const RowShuffleResult& fn = r.rowShuffle;
   if (fn.frames > 0)
@@ -228,7 +244,7 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   js.key("share_mean_p_above_sigma_n").value(r.shareMeanAbove);
   js.key("inertial_events").value(static_cast<long long>(r.inertialEvents));
   js.key("criteria").beginArray();
-  for (const CriterionResult& c : r.criteria) criterionJson(js, c, r.leads);
+  for (const CriterionResult& c : r.criteria) criterionJson(js, c, r.leads, r.runBootstrap);
   js.endArray();
   const RowShuffleResult& fn = r.rowShuffle;
   if (fn.frames > 0) {

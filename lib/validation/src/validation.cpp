@@ -149,14 +149,31 @@ void timeShiftNull(const std::vector<RunSeries>& rs,
   res.skill = res.recall.value - res.nullRecall.value;
 }
 
-// Criterion c's scores over every run, with block-bootstrap intervals; fills the events'
-// explained flags and lead times.
+// The run (cluster) bootstrap: whole runs resampled with replacement, their summed counts
+// scored. `perRun`: each run's counts.
+void runBootstrap(const std::vector<Counts>& perRun, const Scores& point, int boot, Rng& rng,
+                  CriterionResult& res) {
+  std::vector<double> rec, pre, lift;
+  for (int b = 0; b < boot; ++b) {
+    Counts sum;
+    for (std::size_t u = 0; u < perRun.size(); ++u) sum.add(perRun[rng.below(perRun.size())]);
+    const Scores bs = scoresOf(sum);
+    rec.push_back(bs.recall), pre.push_back(bs.precision), lift.push_back(bs.lift);
+  }
+  res.runRecall = bandOf(point.recall, rec);
+  res.runPrecision = bandOf(point.precision, pre);
+  res.runLift = bandOf(point.lift, lift);
+}
+
+// Criterion c's scores over every run, with block-bootstrap intervals (and run-bootstrap ones
+// from `runRng` when given); fills the events' explained flags and lead times.
 CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
                                const std::vector<std::vector<Interval>>& events, std::size_t c,
-                               const ValidationOptions& o, Rng& rng, std::vector<EventInfo>& info) {
+                               const ValidationOptions& o, Rng& rng, Rng* runRng,
+                               std::vector<EventInfo>& info) {
   CriterionResult res;
   res.name = scoredCriteria()[c];
-  std::vector<Counts> units;
+  std::vector<Counts> units, perRun(rs.size());
   std::vector<double> leads;
   std::size_t eventBase = 0;
   for (std::size_t r = 0; r < rs.size(); ++r) {
@@ -172,6 +189,7 @@ CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
     }
     eventBase += events[r].size();
     units.insert(units.end(), blocks.begin(), blocks.end());
+    for (const Counts& b : blocks) perRun[r].add(b);
   }
   Counts total;
   for (const Counts& u : units) total.add(u);
@@ -195,6 +213,7 @@ CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
   res.falseAlarms = bandOf(s.falseAlarmsPerSecond, fa);
   res.lift = bandOf(s.lift, lift);
   if (o.timeShift()) timeShiftNull(rs, events, c, o, rng, res);
+  if (runRng) runBootstrap(perRun, s, o.boot, *runRng, res);
   return res;
 }
 
@@ -256,8 +275,11 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   out.events = describeEvents(rs, events, o);
   Rng rng(o.seed, 0x76616c);  // "val"
   layerStatements(rs, events, o, rng, out);
+  Rng runRng(o.seed, 0x72756e73);  // "runs": the block bootstrap's draws stay as they were
+  out.runBootstrap = o.runBootstrap;
   for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
-    out.criteria.push_back(scoreCriterion(rs, events, c, o, rng, out.events));
+    out.criteria.push_back(
+        scoreCriterion(rs, events, c, o, rng, o.runBootstrap ? &runRng : nullptr, out.events));
   for (const EventInfo& e : out.events) out.inertialEvents += e.inertial;
   // The tractions' quartiles at the events and over every frame (frame 0 excluded).
   for (std::size_t q = 0; q < tractionNames().size(); ++q) {

@@ -28,9 +28,10 @@ struct ValidationOptions {
   int phaseDraws = 19;              // phase surrogates per frame (p = rank / 20 reaches 0.05)
   std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, phase, none
   std::uint64_t seed = 1;           // of the bootstrap and the nulls
-  double decluster = 0;  // s: merge events whose onsets are closer (events.hpp declustered)
-  bool leads = false;    // the lead-time outputs (recall with a lead, quartiles, per event)
-  bool roc = false;      // the equal-alarm-rate comparison (roc.hpp)
+  double decluster = 0;       // s: merge events whose onsets are closer (events.hpp declustered)
+  bool leads = false;         // the lead-time outputs (recall with a lead, quartiles, per event)
+  bool roc = false;           // the equal-alarm-rate comparison (roc.hpp)
+  bool runBootstrap = false;  // intervals from resampling whole runs too (cluster bootstrap)
   RocOptions rocOptions;
 
   // Throws one InputError naming the option(s) when a value is out of range.
@@ -57,8 +58,11 @@ struct CriterionResult {
   double episodes = 0;
   Band recall, precision, falseAlarms, lift;
   double baseRate = kNaN, medianLead = kNaN;
-  Band recallWithLead;        // explained with a lead of at least one record / events
-  Quartiles lead;             // of the explained events' lead times (s)
+  Band recallWithLead;  // explained with a lead of at least one record / events
+  Quartiles lead;       // of the explained events' lead times (s)
+  // options.runBootstrap: the same scores' intervals from resampling whole runs (value: the
+  // point estimate, as for the block bootstrap).
+  Band runRecall, runPrecision, runLift;
   Band nullRecall, nullLift;  // value: the null's mean; lo, hi: its 2.5 and 97.5 percentiles
   double skill = kNaN;        // recall - null mean recall
 };
@@ -79,6 +83,7 @@ using RowShuffleResult = SurrogateNullResult;
 struct ValidationResult {
   std::vector<std::string> runs;
   bool leads = false;                   // options.leads: the outputs carry the lead times
+  bool runBootstrap = false;            // options.runBootstrap: and the run-bootstrap bands
   double seconds = 0;                   // of shear, over all runs
   Band eventsPerSecond, maxAboveShare;  // the share of time with max P >= sigma_n
   double largestMeanOverSigmaN = kNaN, shareMeanAbove = kNaN;
