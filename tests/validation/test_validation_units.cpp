@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "io_test_util.hpp"
@@ -11,6 +12,7 @@
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/rng.hpp"
 #include "liqcrit/validation/events.hpp"
+#include "liqcrit/validation/report.hpp"
 #include "liqcrit/validation/run_series.hpp"
 #include "liqcrit/validation/scores.hpp"
 #include "liqcrit/validation/statistics.hpp"
@@ -316,6 +318,41 @@ TEST(ValidationOptions, EveryProblemInOneLine) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "--phase-draws: expected 1 to 10000");
   }
+}
+
+// A quantity the runs lack is missing, never 0: without kinetic energy no event is known to be
+// inertial or not (the count and each flag missing), and the outputs say so.
+TEST(Validation, MissingKineticEnergyIsMissingNotZero) {
+  test::TempDir dir;
+  RunSeries r = readRunSeries(writeRun(dir, "Pa", true), 0.04);  // no kinetic_energy
+  ASSERT_TRUE(std::isnan(r.ke[0]));
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 20;
+  o.null = "none";
+  const ValidationResult v = validateRuns({r}, o);
+  ASSERT_EQ(v.events.size(), 2u);
+  EXPECT_EQ(v.eventsWithKe, 0u);
+  EXPECT_EQ(v.inertialEvents, 0u);
+  for (const EventInfo& e : v.events) EXPECT_FALSE(e.inertialKnown());
+  std::ostringstream js;
+  writeJson(js, v, o);
+  EXPECT_NE(js.str().find("\"inertial_events\": null"), std::string::npos) << js.str();
+  EXPECT_NE(js.str().find("\"inertial\": null"), std::string::npos);
+  for (const Column& c : eventColumns(v)) {
+    if (c.name != "event_inertial") continue;
+    for (double x : c.values) EXPECT_TRUE(std::isnan(x));
+  }
+  // With kinetic energy (a burst before the second drop), the count is a number again.
+  r.ke.assign(r.records(), 1.0);
+  r.ke[59] = 50.0;
+  const ValidationResult w = validateRuns({r}, o);
+  EXPECT_EQ(w.eventsWithKe, 2u);
+  EXPECT_EQ(w.inertialEvents, 1u);
+  std::ostringstream js2;
+  writeJson(js2, w, o);
+  EXPECT_NE(js2.str().find("\"inertial_events\": 1"), std::string::npos) << js2.str();
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "liqcrit/validation/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -84,7 +85,10 @@ void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads) {
   js.key("onset").value(e.onset);
   js.key("duration").value(e.duration);
   js.key("kinetic_energy_ratio").value(e.keRatio);
-  js.key("inertial").value(e.inertial);
+  if (e.inertialKnown())
+    js.key("inertial").value(e.inertial);
+  else
+    js.key("inertial").value(kNaN);  // null: no kinetic energy
   if (std::isfinite(e.tractionTime)) {
     js.key("tractions").beginObject();
     js.key("frame_time").value(e.tractionTime);
@@ -164,14 +168,23 @@ void rocJson(io::JsonWriter& js, const RocResult& roc, const ValidationOptions& 
   js.endObject();
 }
 
+// The inertial count: "-" when no event has kinetic energy, "n (of m events with KE)" when
+// only some have.
+std::string inertialCount(const ValidationResult& r) {
+  if (r.eventsWithKe == r.events.size()) return std::to_string(r.inertialEvents);
+  if (r.eventsWithKe == 0) return "-";
+  return std::to_string(r.inertialEvents) + " (of " + std::to_string(r.eventsWithKe) +
+         " events with KE)";
+}
+
 }  // namespace
 
 void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o) {
   std::fprintf(out,
-               "%zu runs, %.4g s of shear, %zu events (mu_a < %g), %zu inertial (KE > %g x "
+               "%zu runs, %.4g s of shear, %zu events (mu_a < %g), %s inertial (KE > %g x "
                "median); window %g s; tolerance %g; 95%% intervals from %d block-bootstrap "
                "replicates (blocks of %g s); null: %s (%d draws)\n",
-               r.runs.size(), r.seconds, r.events.size(), o.muThreshold, r.inertialEvents,
+               r.runs.size(), r.seconds, r.events.size(), o.muThreshold, inertialCount(r).c_str(),
                o.inertialRatio, o.window, o.tolerance, o.boot, o.block, o.null.c_str(),
                o.nullDraws);
   if (o.decluster > 0)
@@ -242,7 +255,12 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   bandJson(js, "share_max_p_above_sigma_n", r.maxAboveShare);
   js.key("largest_mean_p_over_sigma_n").value(r.largestMeanOverSigmaN);
   js.key("share_mean_p_above_sigma_n").value(r.shareMeanAbove);
-  js.key("inertial_events").value(static_cast<long long>(r.inertialEvents));
+  if (r.eventsWithKe == 0 && !r.events.empty())
+    js.key("inertial_events").value(kNaN);  // null: no kinetic_energy
+  else
+    js.key("inertial_events").value(static_cast<long long>(r.inertialEvents));
+  if (r.eventsWithKe != r.events.size())
+    js.key("events_with_kinetic_energy").value(static_cast<long long>(r.eventsWithKe));
   js.key("criteria").beginArray();
   for (const CriterionResult& c : r.criteria) criterionJson(js, c, r.leads, r.runBootstrap);
   js.endArray();
@@ -371,6 +389,16 @@ void writeRoc(io::RunWriter& w, const RocResult& roc) {
   w.write("roc_partial_area", area);
 }
 
+constexpr long long kFlagFill = -127;  // NC_FILL_BYTE
+bool hasNaN(const std::vector<double>& v) {
+  return std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+}
+std::vector<double> filled(std::vector<double> v) {
+  for (double& x : v)
+    if (std::isnan(x)) x = static_cast<double>(kFlagFill);
+  return v;
+}
+
 io::VarType varType(Column::Type t) {
   if (t == Column::Type::kInt) return io::VarType::kInt;
   if (t == Column::Type::kFlag) return io::VarType::kByte;
@@ -419,8 +447,10 @@ std::vector<Column> eventColumns(const ValidationResult& r) {
   out.push_back(eventColumn(r, "event_kinetic_energy_ratio", "1",
                             "kinetic energy at onset / the run's median", T::kDouble,
                             [](const EventInfo& e) { return e.keRatio; }));
-  out.push_back(eventColumn(r, "event_inertial", "", "1: inertial", T::kFlag,
-                            [](const EventInfo& e) { return e.inertial ? 1.0 : 0.0; }));
+  out.push_back(
+      eventColumn(r, "event_inertial", "", "1: inertial", T::kFlag, [](const EventInfo& e) {
+        return !e.inertialKnown() ? kNaN : e.inertial ? 1.0 : 0.0;
+      }));
   for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
     out.push_back(eventColumn(r, "event_explained_" + scoredCriteria()[c], "",
                               "1: explained by " + scoredCriteria()[c], T::kFlag,
@@ -451,8 +481,14 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     const std::vector<Column> perCriterion = criterionColumns(r), perEvent = eventColumns(r);
     for (const Column& c : perCriterion)
       w.addVariable(spec(c.name, "criterion", varType(c.type), c.units, c.longName));
-    for (const Column& c : perEvent)
-      w.addVariable(spec(c.name, "event", varType(c.type), c.units, c.longName));
+    for (const Column& c : perEvent) {
+      io::VariableSpec v = spec(c.name, "event", varType(c.type), c.units, c.longName);
+      // A flag that is missing for some event (event_inertial without kinetic energy): NaN
+      // is written as the byte fill value -127, declared as _FillValue.
+      if (c.type == Column::Type::kFlag && !r.events.empty() && hasNaN(c.values))
+        v.integerFill = kFlagFill;
+      w.addVariable(v);
+    }
     std::string runs;
     for (const std::string& p : r.runs) runs += (runs.empty() ? "" : " ") + p;
     w.setAttribute("runs", runs);
@@ -478,7 +514,9 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     // A run without events still has an event dimension of length 1 (netCDF-4 needs no empty
     // fixed dimension): one missing value.
     for (const Column& c : perEvent)
-      w.write(c.name, c.values.empty() ? std::vector<double>{kNaN} : c.values);
+      w.write(c.name, c.values.empty() ? std::vector<double>{kNaN}
+                      : c.type == Column::Type::kFlag && hasNaN(c.values) ? filled(c.values)
+                                                                          : c.values);
     w.close();
   }
   std::error_code ec;

@@ -113,7 +113,7 @@ void layerStatements(const std::vector<RunSeries>& rs,
   }
   out.eventsPerSecond = bandOf(point.first, a);
   out.maxAboveShare = bandOf(point.second, b);
-  out.largestMeanOverSigmaN = maxMean;
+  out.largestMeanOverSigmaN = fluidRecords > 0 ? maxMean : kNaN;  // no p_mean: missing
   out.shareMeanAbove = fluidRecords > 0 ? meanAbove / fluidRecords : kNaN;
 }
 
@@ -280,7 +280,8 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
     out.criteria.push_back(
         scoreCriterion(rs, events, c, o, rng, o.runBootstrap ? &runRng : nullptr, out.events));
-  for (const EventInfo& e : out.events) out.inertialEvents += e.inertial;
+  for (const EventInfo& e : out.events)
+    out.inertialEvents += e.inertialKnown() && e.inertial, out.eventsWithKe += e.inertialKnown();
   // The tractions' quartiles at the events and over every frame (frame 0 excluded).
   for (std::size_t q = 0; q < tractionNames().size(); ++q) {
     std::vector<double> atEvents, everyFrame;

@@ -4,6 +4,7 @@
 // `liqcrit validate` is this function plus its outputs (report.hpp, figure.hpp).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -44,7 +45,9 @@ struct ValidationOptions {
 struct EventInfo {
   std::size_t run = 0;
   double onset = 0, duration = 0, keRatio = kNaN;
-  bool inertial = false;
+  bool inertial = false;  // meaningful only when inertialKnown()
+  // False without a kinetic_energy series (or with a zero median): the outputs say missing.
+  bool inertialKnown() const { return std::isfinite(keRatio); }
   std::vector<char> explained;  // per scored criterion
   std::vector<double> lead;     // per scored criterion (NaN: not explained)
   // At the last frame at or before the onset (not the prepared packing, frame 0): its time and
@@ -90,6 +93,7 @@ struct ValidationResult {
   std::vector<CriterionResult> criteria;  // per scoredCriteria()
   std::vector<EventInfo> events;
   std::size_t inertialEvents = 0;
+  std::size_t eventsWithKe = 0;   // events whose runs have kinetic energy (inertialKnown)
   RowShuffleResult rowShuffle;    // frames = 0: not computed
   SurrogateNullResult phaseNull;  // frames = 0: not computed
   RocResult roc;                  // levels empty: not computed
