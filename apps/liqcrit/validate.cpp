@@ -64,6 +64,9 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "docs/validation.md)")
     ("run-bootstrap", po::bool_switch(&o.runBootstrap),
      "intervals from resampling whole runs too (beside the block bootstrap)")
+    ("sensitivity", po::bool_switch(&o.sensitivity),
+     "the headline scores with the window, mu threshold, tolerance and declustering changed one "
+     "at a time (docs/validation.md)")
     ("leads", po::bool_switch(&o.leads),
      "the lead times: recall with a lead of at least one record, their quartiles, each "
      "event's lead per criterion")

@@ -15,6 +15,7 @@
 #include "liqcrit/validation/report.hpp"
 #include "liqcrit/validation/run_series.hpp"
 #include "liqcrit/validation/scores.hpp"
+#include "liqcrit/validation/sensitivity.hpp"
 #include "liqcrit/validation/statistics.hpp"
 #include "liqcrit/validation/validation.hpp"
 #include "tolerances.hpp"
@@ -353,6 +354,44 @@ TEST(Validation, MissingKineticEnergyIsMissingNotZero) {
   std::ostringstream js2;
   writeJson(js2, w, o);
   EXPECT_NE(js2.str().find("\"inertial_events\": 1"), std::string::npos) << js2.str();
+}
+
+// --sensitivity: 16 rows, one option changed at a time; a row equals the plain scoring at that
+// option (the tolerance row: the run re-read at that tolerance, the reader's own path).
+TEST(Validation, SensitivityRowsEqualTheScoringAtThatOption) {
+  test::TempDir dir;
+  const std::string path = writeRun(dir, "Pa", true);
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 20;
+  o.null = "none";
+  o.sensitivity = true;
+  const ValidationResult v = validateRuns({readRunSeries(path, 0.04)}, o);
+  ASSERT_EQ(v.sensitivity.size(), 16u);
+  for (const SensitivityRow& row : v.sensitivity) {
+    ValidationOptions p = o;
+    p.sensitivity = false;
+    double tolerance = o.tolerance;
+    if (row.parameter == "window") p.window = row.value;
+    if (row.parameter == "mu_threshold") p.muThreshold = row.value;
+    if (row.parameter == "tolerance") tolerance = p.tolerance = row.value;
+    if (row.parameter == "decluster") p.decluster = row.value;
+    const ValidationResult w = validateRuns({readRunSeries(path, tolerance)}, p);
+    EXPECT_EQ(row.events, static_cast<double>(w.events.size())) << row.parameter << row.value;
+    const CriterionResult& s = w.criteria.back();
+    ASSERT_EQ(s.name, "surface");
+    EXPECT_EQ(std::isnan(row.surface.recall), std::isnan(s.recall.value));
+    if (!std::isnan(s.recall.value)) {
+      EXPECT_DOUBLE_EQ(row.surface.recall, s.recall.value);
+    }
+    EXPECT_DOUBLE_EQ(row.surface.baseRate, s.baseRate) << row.parameter << row.value;
+  }
+  // The surface episode (records 15-18) ends two records before the first drop (20): a window of
+  // 0.5 ms (rounded to one 1 ms record) misses it, 5 ms catches it; the drop at 60 stays
+  // unexplained.
+  EXPECT_DOUBLE_EQ(v.sensitivity[0].surface.recall, 0.0);
+  EXPECT_DOUBLE_EQ(v.sensitivity[3].surface.recall, 0.5);
 }
 
 }  // namespace

@@ -126,6 +126,39 @@ void runBootstrapTable(std::FILE* out, const ValidationResult& r) {
                  band(c.runPrecision).c_str(), band(c.runLift).c_str());
 }
 
+void sensitivityTable(std::FILE* out, const ValidationResult& r) {
+  std::fprintf(out,
+               "sensitivity (one option changed at a time, the others as given; point values):\n"
+               "%-12s %8s %6s | %-8s %9s %7s | %-8s %9s %s\n",
+               "option", "value", "events", "plane", "base rate", "lift", "surface", "base rate",
+               "lift");
+  for (const SensitivityRow& s : r.sensitivity)
+    std::fprintf(out, "%-12s %8g %6.0f | %-8s %9s %7s | %-8s %9s %s\n", s.parameter.c_str(),
+                 s.value, s.events, fmt(s.plane.recall).c_str(), fmt(s.plane.baseRate).c_str(),
+                 fmt(s.plane.lift).c_str(), fmt(s.surface.recall).c_str(),
+                 fmt(s.surface.baseRate).c_str(), fmt(s.surface.lift).c_str());
+}
+
+void sensitivityJson(io::JsonWriter& js, const ValidationResult& r) {
+  js.key("sensitivity").beginArray();
+  for (const SensitivityRow& s : r.sensitivity) {
+    js.beginObject();
+    js.key("option").value(s.parameter);
+    js.key("value").value(s.value);
+    js.key("events").value(s.events);
+    for (const auto& [k, h] :
+         {std::make_pair("planar", s.plane), std::make_pair("surface", s.surface)}) {
+      js.key(k).beginObject();
+      js.key("recall").value(h.recall);
+      js.key("base_rate").value(h.baseRate);
+      js.key("lift").value(h.lift);
+      js.endObject();
+    }
+    js.endObject();
+  }
+  js.endArray();
+}
+
 void rocTable(std::FILE* out, const RocResult& roc, const ValidationOptions& o) {
   std::fprintf(out,
                "ROC: threshold swept %g to %g sigma_n (step %g); partial area under recall "
@@ -223,6 +256,7 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                  ph.frames, ph.shufflesPerFrame, ph.realExcess, ph.nullExcess, ph.shareP05,
                  ph.meanP, ph.planeLiquefied, ph.realLiquefied, ph.nullLiquefied);
   if (r.roc.computed()) rocTable(out, r.roc, o);
+  if (!r.sensitivity.empty()) sensitivityTable(out, r);
   if (!r.haveTractions()) return;
   std::fprintf(out,
                "tractions over sigma_n across the frame's best plane and surface, median [25%%, "
@@ -291,6 +325,7 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
     js.endObject();
   }
   if (r.roc.computed()) rocJson(js, r.roc, o);
+  if (!r.sensitivity.empty()) sensitivityJson(js, r);
   if (r.haveTractions()) tractionsJson(js, r);
   js.key("events").beginArray();
   for (const EventInfo& e : r.events) eventJson(js, e, r.leads);

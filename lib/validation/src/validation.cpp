@@ -294,6 +294,7 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   }
   if (o.shuffleRows()) out.rowShuffle = rowShuffleNull(rs, o);
   if (o.phase()) out.phaseNull = phaseNull(rs, o);
+  if (o.sensitivity) out.sensitivity = sensitivityOf(rs, o);
   if (o.roc) {
     Rng rocRng(o.seed, 0x726f63);  // "roc": the other draws stay as they were
     out.roc = rocOf(rs, events, o, o.rocOptions, rocRng);

@@ -13,6 +13,7 @@
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/validation/roc.hpp"
 #include "liqcrit/validation/run_series.hpp"
+#include "liqcrit/validation/sensitivity.hpp"
 #include "liqcrit/validation/statistics.hpp"
 
 namespace liqcrit::validation {
@@ -33,6 +34,7 @@ struct ValidationOptions {
   bool leads = false;         // the lead-time outputs (recall with a lead, quartiles, per event)
   bool roc = false;           // the equal-alarm-rate comparison (roc.hpp)
   bool runBootstrap = false;  // intervals from resampling whole runs too (cluster bootstrap)
+  bool sensitivity = false;   // the headline scores at other options (sensitivity.hpp)
   RocOptions rocOptions;
 
   // Throws one InputError naming the option(s) when a value is out of range.
@@ -93,10 +95,11 @@ struct ValidationResult {
   std::vector<CriterionResult> criteria;  // per scoredCriteria()
   std::vector<EventInfo> events;
   std::size_t inertialEvents = 0;
-  std::size_t eventsWithKe = 0;   // events whose runs have kinetic energy (inertialKnown)
-  RowShuffleResult rowShuffle;    // frames = 0: not computed
-  SurrogateNullResult phaseNull;  // frames = 0: not computed
-  RocResult roc;                  // levels empty: not computed
+  std::size_t eventsWithKe = 0;             // events whose runs have kinetic energy (inertialKnown)
+  RowShuffleResult rowShuffle;              // frames = 0: not computed
+  SurrogateNullResult phaseNull;            // frames = 0: not computed
+  RocResult roc;                            // levels empty: not computed
+  std::vector<SensitivityRow> sensitivity;  // empty: not computed
   // Per tractionNames() entry: quartiles at the events and over every frame (frame 0 excluded).
   std::vector<Quartiles> tractionAtEvents, tractionAllFrames;
   bool haveTractions() const { return !tractionAllFrames.empty() && tractionAllFrames[0].n > 0; }
