@@ -106,6 +106,74 @@ const char* kCheck =
     "      got['planar']['precision']['value'], got['surface']['median_lead'],\n"
     "      [e['inertial'] for e in v['events']])\n";
 
+// --decluster, --leads and --roc written again from docs/validation.md: events whose onsets are
+// fewer than round(T / dt) records after the previous one's merge (chained); an explained
+// event's lead is its onset minus the start of the latest episode with start <= onset < end +
+// window; at level L a record alarms when sigma_n - peak <= (1 - L) sigma_n.
+const char* kCheckOptions =
+    "import json, netCDF4, numpy as np\n"
+    "d = netCDF4.Dataset('run.nc'); v = json.load(open('v.json')); o = netCDF4.Dataset('v.nc')\n"
+    "mu = d['mu_a'][:]; s = d.getncattr('sigma_n'); n = len(mu); dt = 1e-4; w = 10\n"
+    "def runs(on):\n"
+    "    out = []; k = 0\n"
+    "    while k < n:\n"
+    "        if on[k]:\n"
+    "            b = k\n"
+    "            while k < n and on[k]: k += 1\n"
+    "            out.append((b, k))\n"
+    "        else: k += 1\n"
+    "    return out\n"
+    "raw = runs(mu < 0.01); sep = round(0.05 / dt); events = [raw[0]]\n"
+    "for prev, e in zip(raw, raw[1:]):\n"
+    "    if e[0] - prev[0] < sep: events[-1] = (events[-1][0], e[1])\n"
+    "    else: events.append(e)\n"
+    "assert [e['onset'] for e in v['events']] == [d['time'][a] for a, _ in events], v['events']\n"
+    "series = {'p_mean': 'p_mean', 'p_max': 'p_max', 'planar': 'planar_best',\n"
+    "          'surface': 'surface_best'}\n"
+    "for ci, c in enumerate(v['criteria']):\n"
+    "    peak = d[series[c['name']] + '_peak'][:]\n"
+    "    eps = runs(s - peak <= 0.04 * s)\n"
+    "    leads = []\n"
+    "    for (e0, _), ev in zip(events, v['events']):\n"
+    "        starts = [a for a, b in eps if a <= e0 < b + w]\n"
+    "        lead = (e0 - max(starts)) * dt if starts else None\n"
+    "        got = ev['lead'][c['name']]\n"
+    "        assert (got is None) == (lead is None) and (lead is None or abs(got - lead) < 1e-12)\n"
+    "        nc = float(o['event_lead_' + c['name']][len(leads)])\n"
+    "        assert (lead is None and np.isnan(nc)) or abs(nc - lead) < 1e-12, (c['name'], nc)\n"
+    "        leads.append(lead)\n"
+    "    with_lead = sum(1 for x in leads if x is not None and x >= dt * 0.5) / len(events)\n"
+    "    assert abs(c['recall_lead_at_least_one_record']['value'] - with_lead) < 1e-12, c\n"
+    "    curve = v['roc']['curves'][ci]; assert curve['name'] == c['name']\n"
+    "    for k, L in enumerate(v['roc']['levels']):\n"
+    "        on = s - peak <= (1 - L) * s; cover = np.zeros(n, bool)\n"
+    "        eps_l = runs(on)\n"
+    "        for a, b in eps_l: cover[a:min(n, b + w)] = True\n"
+    "        rec = sum(any(a <= e0 < b + w for a, b in eps_l) for e0, _ in events) / len(events)\n"
+    "        assert abs(curve['recall'][k] - rec) < 1e-12, (c['name'], L)\n"
+    "        assert abs(curve['base_rate'][k] - cover.mean()) < 1e-12, (c['name'], L)\n"
+    "        assert abs(o['roc_recall'][ci, k] - rec) < 1e-12\n"
+    "print('events', len(events), 'levels', len(v['roc']['levels']))\n";
+
+TEST(Validate, DeclusterLeadsAndRocMatchAnIndependentImplementation) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-options");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", dir).exitCode, 0);
+  const CommandResult r = runShell(
+      kExe + " validate run.nc --decluster 0.05 --leads --roc --json v.json --out v.nc -q", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ofstream(dir / "check.py") << kCheckOptions;
+  const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
+  ASSERT_EQ(py.exitCode, 0) << py.out << py.err;
+  // The drops at 300 and 700 are 400 records apart (< 500): one event; 1500 stays apart.
+  EXPECT_EQ(py.out, "events 2 levels 41\n");
+  // A negative declustering time is refused in one line.
+  const CommandResult bad = runShell(kExe + " validate run.nc --decluster -1", dir);
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.err.find("--decluster: must be >= 0 seconds"), std::string::npos) << bad.err;
+}
+
 TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
   if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   const auto dir = scratchDir("validate-synthetic");
