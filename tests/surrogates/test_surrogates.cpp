@@ -173,6 +173,21 @@ TEST(Iaaft, FlagsASurrogateThatIsAShift) {
   EXPECT_EQ(s, x);
 }
 
+TEST(Iaaft, FlagsAPureSinusoidThatConvergesToAShift) {
+  // Rows c_k + a_k cos(2 pi i / nx): the start (a phase-shifted cosine) rank-ordered onto the
+  // row's own values is the row shifted by a whole number of cells, which the spectral step
+  // keeps: the surrogate is a circular shift of the map.
+  const std::size_t nz = 3, nx = 16;
+  std::vector<double> x(nz * nx);
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t i = 0; i < nx; ++i)
+      x[k * nx + i] = double(k) + (1.0 + double(k)) * std::cos(kTwoPi * double(i) / double(nx));
+  SurrogateMaker maker(nz, nx, {Method::kIaaft});
+  Rng rng(6);
+  std::vector<double> s;
+  for (int draw = 0; draw < 5; ++draw) EXPECT_TRUE(maker.make(x.data(), rng, s).collapsed) << draw;
+}
+
 TEST(CircularShift, HandValues) {
   const std::vector<double> x = {1, 2, 3, 4, 5, 6, 7, 9};        // 2 rows of 4
   const std::vector<double> shifted = {4, 1, 2, 3, 9, 5, 6, 7};  // both rows by 1
