@@ -47,7 +47,7 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("null", po::value(&o.null)->default_value("time-shift"),
      "null models, a comma list: time-shift (episodes against shifted events), shuffle-rows "
      "(every frame's best surface against row-shuffled maps), phase (against multivariate "
-     "phase-randomised maps, a p-value per frame), none")
+     "phase-randomised maps, a p-value per frame), iaaft (the same with IAAFT maps), none")
     ("null-draws", po::value(&o.nullDraws)->default_value(200), "draws of the null model")
     ("block", po::value(&o.block)->default_value(0.05),
      "s: bootstrap block length (and the null's smallest shift)")
@@ -58,7 +58,7 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("shuffle-draws", po::value(&o.shuffleDraws)->default_value(20),
      "row-shuffled maps per frame (--null shuffle-rows)")
     ("phase-draws", po::value(&o.phaseDraws)->default_value(19),
-     "phase surrogates per frame (--null phase; p = rank / (draws + 1))")
+     "surrogate maps per frame (--null phase, iaaft; p = rank / (draws + 1))")
     ("decluster", po::value(&o.decluster)->default_value(0.0),
      "s: merge events whose onsets are closer than this (0: none; 5e-3 recommended, "
      "docs/validation.md)")

@@ -252,9 +252,9 @@ TEST(Validate, RowShuffleNullKeepsConstantRowsAndBreaksADiagonalBand) {
 }
 
 // The phase null on maps: rows constant along x have no wavenumber to randomise, so every
-// surrogate is the map (p = 1 on every frame); a meandering band of 2 standard deviations of
-// the noise, which a connected surface follows but no plane, is detected on both frames (the
-// power measured in tests/surrogates is 0.995).
+// surrogate is the map (p = 1 on every frame; IAAFT flags each as collapsed); a meandering band of
+// 2 standard deviations of the noise, which a connected surface follows but no plane, is detected
+// on both frames (the power measured in tests/surrogates is 0.995).
 TEST(Validate, PhaseNullKeepsConstantRowsAndDetectsAMeanderingBand) {
   if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   const auto dir = scratchDir("validate-phase");
@@ -283,20 +283,21 @@ TEST(Validate, PhaseNullKeepsConstantRowsAndDetectsAMeanderingBand) {
             .exitCode,
         0);
     const CommandResult r =
-        runShell(kExe + " validate run.nc --null phase --json v.json -o v.nc -q", dir);
+        runShell(kExe + " validate run.nc --null phase,iaaft --json v.json -o v.nc -q", dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const CommandResult py = runShell(
         "/usr/bin/python3 -c \"import json, netCDF4; s = json.load(open('v.json'))['phase']; "
         "d = netCDF4.Dataset('v.nc'); "
         "print(s['frames'], s['surrogates_per_frame'], s['share_p_at_most_0_05'], s['mean_p'], "
         "s['surface_excess_real'] - s['surface_excess_surrogates'], "
-        "d.getncattr('phase_share_p_at_most_0_05') == s['share_p_at_most_0_05'])\"",
+        "d.getncattr('phase_share_p_at_most_0_05') == s['share_p_at_most_0_05'], "
+        "json.load(open('v.json'))['iaaft']['collapsed_surrogates'])\"",
         dir);
     ASSERT_EQ(py.exitCode, 0) << py.err;
     std::istringstream is(py.out);
-    double frames = 0, draws = 0, share = 0, meanP = 0, gap = 0;
+    double frames = 0, draws = 0, share = 0, meanP = 0, gap = 0, collapsed = 0;
     std::string same;
-    is >> frames >> draws >> share >> meanP >> gap >> same;
+    is >> frames >> draws >> share >> meanP >> gap >> same >> collapsed;
     EXPECT_EQ(frames, 2.0) << py.out;  // frames 1 and 2 (frame 0 is the prepared packing)
     EXPECT_EQ(draws, 19.0) << py.out;
     EXPECT_EQ(same, "True") << py.out;
@@ -304,7 +305,9 @@ TEST(Validate, PhaseNullKeepsConstantRowsAndDetectsAMeanderingBand) {
       EXPECT_EQ(share, 0.0) << py.out;
       EXPECT_EQ(meanP, 1.0) << py.out;
       EXPECT_NEAR(gap, 0.0, 1e-12) << py.out;
+      EXPECT_EQ(collapsed, 38.0) << py.out;  // IAAFT of a constant row is the row: 2 x 19
     } else {
+      EXPECT_LT(collapsed, 38.0) << py.out;
       EXPECT_EQ(share, 1.0) << py.out;
       EXPECT_GT(gap, 0.01) << py.out;  // measured 0.034 sigma_n
     }

@@ -312,6 +312,9 @@ TEST(ValidationOptions, EveryProblemInOneLine) {
   EXPECT_NO_THROW(o.validate());
   EXPECT_TRUE(o.phase());
   EXPECT_FALSE(o.shuffleRows());
+  EXPECT_FALSE(o.iaaft());
+  o.null = "iaaft,phase";
+  EXPECT_TRUE(o.iaaft() && o.phase());
   o.phaseDraws = 0;
   try {
     o.validate();

@@ -109,6 +109,37 @@ void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads) {
   js.endObject();
 }
 
+// A map null with p-values (phase, iaaft): one line, when computed.
+void surrogateTable(std::FILE* out, const char* name, const SurrogateNullResult& ph) {
+  if (ph.frames == 0) return;
+  std::fprintf(out,
+               "frames: %.0f; %s null (%d surrogates a frame): best surface over the best "
+               "plane (mean, / sigma_n): real %.4g, surrogates %.4g; frames with p <= 0.05 "
+               "%.4g (0.05 expected without structure), mean p %.4g; frames liquefied: plane "
+               "%.4g, surface %.4g, surrogate surface %.4g",
+               ph.frames, name, ph.shufflesPerFrame, ph.realExcess, ph.nullExcess, ph.shareP05,
+               ph.meanP, ph.planeLiquefied, ph.realLiquefied, ph.nullLiquefied);
+  if (std::string(name) == "iaaft")
+    std::fprintf(out, "; surrogates collapsed into a shift of their map: %.0f", ph.collapsed);
+  std::fprintf(out, "\n");
+}
+
+void surrogateJson(io::JsonWriter& js, const char* name, const SurrogateNullResult& ph) {
+  if (ph.frames == 0) return;
+  js.key(name).beginObject();
+  js.key("frames").value(ph.frames);
+  js.key("surrogates_per_frame").value(ph.shufflesPerFrame);
+  js.key("surface_excess_real").value(ph.realExcess);
+  js.key("surface_excess_surrogates").value(ph.nullExcess);
+  js.key("plane_liquefied_share").value(ph.planeLiquefied);
+  js.key("surface_liquefied_share").value(ph.realLiquefied);
+  js.key("surrogate_surface_liquefied_share").value(ph.nullLiquefied);
+  js.key("share_p_at_most_0_05").value(ph.shareP05);
+  js.key("mean_p").value(ph.meanP);
+  if (std::string(name) == "iaaft") js.key("collapsed_surrogates").value(ph.collapsed);
+  js.endObject();
+}
+
 void leadTable(std::FILE* out, const ValidationResult& r) {
   std::fprintf(out, "%-8s %-24s %6s %9s %9s %9s   (lead times of the explained events, s)\n",
                "criterion", "recall, lead >= 1 record", "n", "lead 25%", "median", "75%");
@@ -246,15 +277,8 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                  "surface %.4g, row-shuffled surface %.4g\n",
                  fn.frames, fn.realExcess, fn.nullExcess, fn.shufflesPerFrame, fn.planeLiquefied,
                  fn.realLiquefied, fn.nullLiquefied);
-  const SurrogateNullResult& ph = r.phaseNull;
-  if (ph.frames > 0)
-    std::fprintf(out,
-                 "frames: %.0f; phase null (%d surrogates a frame): best surface over the best "
-                 "plane (mean, / sigma_n): real %.4g, surrogates %.4g; frames with p <= 0.05 "
-                 "%.4g (0.05 expected without structure), mean p %.4g; frames liquefied: plane "
-                 "%.4g, surface %.4g, surrogate surface %.4g\n",
-                 ph.frames, ph.shufflesPerFrame, ph.realExcess, ph.nullExcess, ph.shareP05,
-                 ph.meanP, ph.planeLiquefied, ph.realLiquefied, ph.nullLiquefied);
+  surrogateTable(out, "phase", r.phaseNull);
+  surrogateTable(out, "iaaft", r.iaaftNull);
   if (r.roc.computed()) rocTable(out, r.roc, o);
   if (!r.sensitivity.empty()) sensitivityTable(out, r);
   if (!r.haveTractions()) return;
@@ -310,20 +334,8 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
     js.key("shuffled_surface_liquefied_share").value(fn.nullLiquefied);
     js.endObject();
   }
-  const SurrogateNullResult& ph = r.phaseNull;
-  if (ph.frames > 0) {
-    js.key("phase").beginObject();
-    js.key("frames").value(ph.frames);
-    js.key("surrogates_per_frame").value(ph.shufflesPerFrame);
-    js.key("surface_excess_real").value(ph.realExcess);
-    js.key("surface_excess_surrogates").value(ph.nullExcess);
-    js.key("plane_liquefied_share").value(ph.planeLiquefied);
-    js.key("surface_liquefied_share").value(ph.realLiquefied);
-    js.key("surrogate_surface_liquefied_share").value(ph.nullLiquefied);
-    js.key("share_p_at_most_0_05").value(ph.shareP05);
-    js.key("mean_p").value(ph.meanP);
-    js.endObject();
-  }
+  surrogateJson(js, "phase", r.phaseNull);
+  surrogateJson(js, "iaaft", r.iaaftNull);
   if (r.roc.computed()) rocJson(js, r.roc, o);
   if (!r.sensitivity.empty()) sensitivityJson(js, r);
   if (r.haveTractions()) tractionsJson(js, r);
@@ -409,6 +421,20 @@ void defineRoc(io::RunWriter& w, const RocResult& roc) {
   w.setAttribute("roc_surface_minus_plane", roc.difference.value);
   w.setAttribute("roc_surface_minus_plane_lo", roc.difference.lo);
   w.setAttribute("roc_surface_minus_plane_hi", roc.difference.hi);
+}
+
+// A map null's means over frames as global attributes NAME_* (JSON NAME), when computed.
+void surrogateAttributes(io::RunWriter& w, const std::string& name, const SurrogateNullResult& ph) {
+  if (ph.frames == 0) return;
+  w.setAttribute(name + "_frames", ph.frames);
+  w.setAttribute(name + "_surrogates_per_frame", static_cast<double>(ph.shufflesPerFrame));
+  w.setAttribute(name + "_surface_excess_real", ph.realExcess);
+  w.setAttribute(name + "_surface_excess_surrogates", ph.nullExcess);
+  w.setAttribute(name + "_surface_liquefied_share", ph.realLiquefied);
+  w.setAttribute(name + "_surrogate_surface_liquefied_share", ph.nullLiquefied);
+  w.setAttribute(name + "_share_p_at_most_0_05", ph.shareP05);
+  w.setAttribute(name + "_mean_p", ph.meanP);
+  if (name == "iaaft") w.setAttribute("iaaft_collapsed_surrogates", ph.collapsed);
 }
 
 void writeRoc(io::RunWriter& w, const RocResult& roc) {
@@ -531,17 +557,8 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     w.setAttribute("window", o.window);
     w.setAttribute("null", o.null);
     if (o.decluster > 0) w.setAttribute("decluster", o.decluster);
-    if (r.phaseNull.frames > 0) {  // the phase null's means over frames (JSON "phase")
-      const SurrogateNullResult& ph = r.phaseNull;
-      w.setAttribute("phase_frames", ph.frames);
-      w.setAttribute("phase_surrogates_per_frame", static_cast<double>(ph.shufflesPerFrame));
-      w.setAttribute("phase_surface_excess_real", ph.realExcess);
-      w.setAttribute("phase_surface_excess_surrogates", ph.nullExcess);
-      w.setAttribute("phase_surface_liquefied_share", ph.realLiquefied);
-      w.setAttribute("phase_surrogate_surface_liquefied_share", ph.nullLiquefied);
-      w.setAttribute("phase_share_p_at_most_0_05", ph.shareP05);
-      w.setAttribute("phase_mean_p", ph.meanP);
-    }
+    surrogateAttributes(w, "phase", r.phaseNull);
+    surrogateAttributes(w, "iaaft", r.iaaftNull);
     for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
       w.writeText("criterion", c, scoredCriteria()[c]);
     for (const Column& c : perCriterion) w.write(c.name, c.values);

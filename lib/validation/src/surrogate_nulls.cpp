@@ -4,6 +4,7 @@
 //   shuffle-rows  each row shifted circularly at random (biased where rows are correlated:
 //                 docs/validation.md gives the measurement)
 //   phase         multivariate phase randomisation, with a rank p-value per frame
+//   iaaft         multivariate IAAFT (each row's values kept), likewise, counting collapses
 #include <memory>
 
 #include "liqcrit/criteria_core.hpp"
@@ -79,15 +80,20 @@ RowShuffleResult rowShuffleNull(const std::vector<RunSeries>& runs, const Valida
 }
 
 SurrogateNullResult phaseNull(const std::vector<RunSeries>& runs, const ValidationOptions& o) {
+  return surrogateNull(runs, o, surrogates::Method::kPhase);
+}
+
+SurrogateNullResult surrogateNull(const std::vector<RunSeries>& runs, const ValidationOptions& o,
+                                  surrogates::Method method) {
   SurrogateNullResult fn;
   fn.shufflesPerFrame = o.phaseDraws;
-  Rng prng(o.seed, 0x70686173);  // "phas"
+  // Own streams: "phas" and "iaaf", so that each null's draws do not depend on the others.
+  Rng prng(o.seed, method == surrogates::Method::kIaaft ? 0x69616166 : 0x70686173);
   std::unique_ptr<surrogates::ExcessTester> tester;
   double atMost05 = 0, pSum = 0;
   forEachMap(runs, [&](const Grid& g, const Frame& fr, const RunSeries& r, bool first) {
     if (first)  // the run's grid
-      tester = std::make_unique<surrogates::ExcessTester>(
-          g, surrogates::SurrogateOptions{surrogates::Method::kPhase});
+      tester = std::make_unique<surrogates::ExcessTester>(g, surrogates::SurrogateOptions{method});
     const surrogates::ExcessTest t =
         tester->test(fr.values.data(), r.sigmaN, o.tolerance, o.phaseDraws, prng);
     const double tol = o.tolerance * r.sigmaN;
@@ -98,6 +104,7 @@ SurrogateNullResult phaseNull(const std::vector<RunSeries>& runs, const Validati
     fn.nullLiquefied += t.liquefiedShare;
     fn.planeLiquefied += r.sigmaN - t.plane <= tol;
     atMost05 += t.pValue <= 0.05;
+    fn.collapsed += static_cast<double>(t.collapsed);
     pSum += t.pValue;
   });
   if (fn.frames > 0) fn.shareP05 = atMost05 / fn.frames, fn.meanP = pSum / fn.frames;

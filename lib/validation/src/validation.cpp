@@ -230,8 +230,9 @@ void ValidationOptions::validate() const {
   if (boot < 10 || boot > 1000000) problems.push_back("--boot: expected 10 to 1000000");
   if (nullDraws < 1 || nullDraws > 100000) problems.push_back("--null-draws: expected 1 to 100000");
   for (const std::string& m : nullModels(null))
-    if (m != "time-shift" && m != "shuffle-rows" && m != "phase" && m != "none") {
-      problems.push_back("--null " + null + ": expected time-shift, shuffle-rows, phase or none");
+    if (m != "time-shift" && m != "shuffle-rows" && m != "phase" && m != "iaaft" && m != "none") {
+      problems.push_back("--null " + null +
+                         ": expected time-shift, shuffle-rows, phase, iaaft or none");
       break;
     }
   if (shuffleDraws < 1 || shuffleDraws > 10000)
@@ -257,6 +258,11 @@ bool ValidationOptions::shuffleRows() const {
 bool ValidationOptions::phase() const {
   const std::vector<std::string> m = nullModels(null);
   return std::find(m.begin(), m.end(), "phase") != m.end();
+}
+
+bool ValidationOptions::iaaft() const {
+  const std::vector<std::string> m = nullModels(null);
+  return std::find(m.begin(), m.end(), "iaaft") != m.end();
 }
 
 ValidationResult validateRuns(const std::vector<RunSeries>& rs, const ValidationOptions& o) {
@@ -294,6 +300,7 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   }
   if (o.shuffleRows()) out.rowShuffle = rowShuffleNull(rs, o);
   if (o.phase()) out.phaseNull = phaseNull(rs, o);
+  if (o.iaaft()) out.iaaftNull = surrogateNull(rs, o, surrogates::Method::kIaaft);
   if (o.sensitivity) out.sensitivity = sensitivityOf(rs, o);
   if (o.roc) {
     Rng rocRng(o.seed, 0x726f63);  // "roc": the other draws stay as they were

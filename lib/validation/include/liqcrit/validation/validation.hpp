@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "liqcrit/criterion.hpp"
+#include "liqcrit/surrogates/surrogates.hpp"
 #include "liqcrit/validation/roc.hpp"
 #include "liqcrit/validation/run_series.hpp"
 #include "liqcrit/validation/sensitivity.hpp"
@@ -42,6 +43,7 @@ struct ValidationOptions {
   bool timeShift() const;    // `null` lists time-shift
   bool shuffleRows() const;  // `null` lists shuffle-rows
   bool phase() const;        // `null` lists phase
+  bool iaaft() const;        // `null` lists iaaft
 };
 
 struct EventInfo {
@@ -82,6 +84,7 @@ struct SurrogateNullResult {
   int shufflesPerFrame = 0;  // surrogates per frame
   double realExcess = 0, nullExcess = 0, realLiquefied = 0, nullLiquefied = 0, planeLiquefied = 0;
   double shareP05 = kNaN, meanP = kNaN;
+  double collapsed = 0;  // iaaft: surrogates that were a circular shift of their map (counted)
 };
 using RowShuffleResult = SurrogateNullResult;
 
@@ -98,6 +101,7 @@ struct ValidationResult {
   std::size_t eventsWithKe = 0;             // events whose runs have kinetic energy (inertialKnown)
   RowShuffleResult rowShuffle;              // frames = 0: not computed
   SurrogateNullResult phaseNull;            // frames = 0: not computed
+  SurrogateNullResult iaaftNull;            // frames = 0: not computed
   RocResult roc;                            // levels empty: not computed
   std::vector<SensitivityRow> sensitivity;  // empty: not computed
   // Per tractionNames() entry: quartiles at the events and over every frame (frame 0 excluded).
@@ -113,5 +117,8 @@ RowShuffleResult rowShuffleNull(const std::vector<RunSeries>& runs,
                                 const ValidationOptions& options);
 // The phase null (multivariate phase surrogates, options.phaseDraws a frame) over the same frames.
 SurrogateNullResult phaseNull(const std::vector<RunSeries>& runs, const ValidationOptions& options);
+// The same with another surrogate method (phase or iaaft; docs/validation.md).
+SurrogateNullResult surrogateNull(const std::vector<RunSeries>& runs,
+                                  const ValidationOptions& options, surrogates::Method method);
 
 }  // namespace liqcrit::validation
