@@ -46,7 +46,8 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "liquefied: sigma_n - best <= tolerance * sigma_n (as analyze)")
     ("null", po::value(&o.null)->default_value("time-shift"),
      "null models, a comma list: time-shift (episodes against shifted events), shuffle-rows "
-     "(every frame's best surface against row-shuffled maps), none")
+     "(every frame's best surface against row-shuffled maps), phase (against multivariate "
+     "phase-randomised maps, a p-value per frame), iaaft (the same with IAAFT maps), none")
     ("null-draws", po::value(&o.nullDraws)->default_value(200), "draws of the null model")
     ("block", po::value(&o.block)->default_value(0.05),
      "s: bootstrap block length (and the null's smallest shift)")
@@ -56,6 +57,22 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("seed", po::value(&o.seed)->default_value(1), "seed of the bootstrap and null draws")
     ("shuffle-draws", po::value(&o.shuffleDraws)->default_value(20),
      "row-shuffled maps per frame (--null shuffle-rows)")
+    ("phase-draws", po::value(&o.phaseDraws)->default_value(19),
+     "surrogate maps per frame (--null phase, iaaft; p = rank / (draws + 1))")
+    ("decluster", po::value(&o.decluster)->default_value(0.0),
+     "s: merge events whose onsets are closer than this (0: none; 5e-3 recommended, "
+     "docs/validation.md)")
+    ("run-bootstrap", po::bool_switch(&o.runBootstrap),
+     "intervals from resampling whole runs too (beside the block bootstrap)")
+    ("sensitivity", po::bool_switch(&o.sensitivity),
+     "the headline scores with the window, mu threshold, tolerance and declustering changed one "
+     "at a time (docs/validation.md)")
+    ("leads", po::bool_switch(&o.leads),
+     "the lead times: recall with a lead of at least one record, their quartiles, each "
+     "event's lead per criterion")
+    ("roc", po::bool_switch(&o.roc),
+     "the equal-alarm-rate comparison: each criterion's threshold swept from 0.8 to 1 sigma_n, "
+     "recall against base rate, the plane at the surface's base rate (docs/validation.md)")
     ("json", po::value(&c.json), "write the scores and events as JSON (FILE or -)")
     ("out,o", po::value(&c.out), "write the scores and events as CF netCDF")
     ("figure", po::value(&c.figure),

@@ -106,6 +106,74 @@ const char* kCheck =
     "      got['planar']['precision']['value'], got['surface']['median_lead'],\n"
     "      [e['inertial'] for e in v['events']])\n";
 
+// --decluster, --leads and --roc written again from docs/validation.md: events whose onsets are
+// fewer than round(T / dt) records after the previous one's merge (chained); an explained
+// event's lead is its onset minus the start of the latest episode with start <= onset < end +
+// window; at level L a record alarms when sigma_n - peak <= (1 - L) sigma_n.
+const char* kCheckOptions =
+    "import json, netCDF4, numpy as np\n"
+    "d = netCDF4.Dataset('run.nc'); v = json.load(open('v.json')); o = netCDF4.Dataset('v.nc')\n"
+    "mu = d['mu_a'][:]; s = d.getncattr('sigma_n'); n = len(mu); dt = 1e-4; w = 10\n"
+    "def runs(on):\n"
+    "    out = []; k = 0\n"
+    "    while k < n:\n"
+    "        if on[k]:\n"
+    "            b = k\n"
+    "            while k < n and on[k]: k += 1\n"
+    "            out.append((b, k))\n"
+    "        else: k += 1\n"
+    "    return out\n"
+    "raw = runs(mu < 0.01); sep = round(0.05 / dt); events = [raw[0]]\n"
+    "for prev, e in zip(raw, raw[1:]):\n"
+    "    if e[0] - prev[0] < sep: events[-1] = (events[-1][0], e[1])\n"
+    "    else: events.append(e)\n"
+    "assert [e['onset'] for e in v['events']] == [d['time'][a] for a, _ in events], v['events']\n"
+    "series = {'p_mean': 'p_mean', 'p_max': 'p_max', 'planar': 'planar_best',\n"
+    "          'surface': 'surface_best'}\n"
+    "for ci, c in enumerate(v['criteria']):\n"
+    "    peak = d[series[c['name']] + '_peak'][:]\n"
+    "    eps = runs(s - peak <= 0.04 * s)\n"
+    "    leads = []\n"
+    "    for (e0, _), ev in zip(events, v['events']):\n"
+    "        starts = [a for a, b in eps if a <= e0 < b + w]\n"
+    "        lead = (e0 - max(starts)) * dt if starts else None\n"
+    "        got = ev['lead'][c['name']]\n"
+    "        assert (got is None) == (lead is None) and (lead is None or abs(got - lead) < 1e-12)\n"
+    "        nc = float(o['event_lead_' + c['name']][len(leads)])\n"
+    "        assert (lead is None and np.isnan(nc)) or abs(nc - lead) < 1e-12, (c['name'], nc)\n"
+    "        leads.append(lead)\n"
+    "    with_lead = sum(1 for x in leads if x is not None and x >= dt * 0.5) / len(events)\n"
+    "    assert abs(c['recall_lead_at_least_one_record']['value'] - with_lead) < 1e-12, c\n"
+    "    curve = v['roc']['curves'][ci]; assert curve['name'] == c['name']\n"
+    "    for k, L in enumerate(v['roc']['levels']):\n"
+    "        on = s - peak <= (1 - L) * s; cover = np.zeros(n, bool)\n"
+    "        eps_l = runs(on)\n"
+    "        for a, b in eps_l: cover[a:min(n, b + w)] = True\n"
+    "        rec = sum(any(a <= e0 < b + w for a, b in eps_l) for e0, _ in events) / len(events)\n"
+    "        assert abs(curve['recall'][k] - rec) < 1e-12, (c['name'], L)\n"
+    "        assert abs(curve['base_rate'][k] - cover.mean()) < 1e-12, (c['name'], L)\n"
+    "        assert abs(o['roc_recall'][ci, k] - rec) < 1e-12\n"
+    "print('events', len(events), 'levels', len(v['roc']['levels']))\n";
+
+TEST(Validate, DeclusterLeadsAndRocMatchAnIndependentImplementation) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-options");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", dir).exitCode, 0);
+  const CommandResult r = runShell(
+      kExe + " validate run.nc --decluster 0.05 --leads --roc --json v.json --out v.nc -q", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ofstream(dir / "check.py") << kCheckOptions;
+  const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
+  ASSERT_EQ(py.exitCode, 0) << py.out << py.err;
+  // The drops at 300 and 700 are 400 records apart (< 500): one event; 1500 stays apart.
+  EXPECT_EQ(py.out, "events 2 levels 41\n");
+  // A negative declustering time is refused in one line.
+  const CommandResult bad = runShell(kExe + " validate run.nc --decluster -1", dir);
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.err.find("--decluster: must be >= 0 seconds"), std::string::npos) << bad.err;
+}
+
 TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
   if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   const auto dir = scratchDir("validate-synthetic");
@@ -179,6 +247,69 @@ TEST(Validate, RowShuffleNullKeepsConstantRowsAndBreaksADiagonalBand) {
       // The real surface follows the band (2 sigma_n); on shuffled rows it still meets some of
       // the high cells by chance (measured gap 0.4 sigma_n).
       EXPECT_GT(gap, 0.2) << py.out;
+    }
+  }
+}
+
+// The phase null on maps: rows constant along x have no wavenumber to randomise, so every
+// surrogate is the map (p = 1 on every frame; IAAFT flags each as collapsed); a meandering band of
+// 2 standard deviations of the noise, which a connected surface follows but no plane, is detected
+// on both frames (the power measured in tests/surrogates is 0.995).
+TEST(Validate, PhaseNullKeepsConstantRowsAndDetectsAMeanderingBand) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-phase");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  std::ofstream(dir / "maps.py")
+      << "import sys, netCDF4, numpy as np\n"
+         "d = netCDF4.Dataset('run.nc', 'a'); nz, nx = 12, 34; s = 2.4e6\n"
+         "d.createDimension('frame', None); d.createDimension('z', nz)\n"
+         "d.createDimension('x', nx)\n"
+         "x = d.createVariable('x', 'f8', ('x',)); x[:] = (np.arange(nx) + 0.5) * 1e-3\n"
+         "x.axis = 'X'\n"
+         "z = d.createVariable('z', 'f8', ('z',)); z[:] = (np.arange(nz) + 0.5) * 1e-3\n"
+         "z.axis = 'Z'; z.positive = 'up'\n"
+         "d.createVariable('frame_time', 'f8', ('frame',))[:] = [0.0, 0.1, 0.2]\n"
+         "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', 'x')); p.units = 'Pa'\n"
+         "if sys.argv[1] == 'rows':\n"
+         "    m = np.zeros((3, nz, nx)) + (np.arange(nz) * 0.05 * s)[None, :, None]\n"
+         "else:\n"
+         "    m = 0.5 * s + 0.1 * s * np.random.default_rng(4).standard_normal((3, nz, nx))\n"
+         "    for i in range(nx):\n"
+         "        m[:, 6 + int(round(3 * np.sin(2 * np.pi * i / nx))), i] += 0.2 * s\n"
+         "p[:] = m; d.close()\n";
+  for (const char* kind : {"rows", "band"}) {
+    ASSERT_EQ(
+        runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py " + std::string(kind), dir)
+            .exitCode,
+        0);
+    const CommandResult r =
+        runShell(kExe + " validate run.nc --null phase,iaaft --json v.json -o v.nc -q", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const CommandResult py = runShell(
+        "/usr/bin/python3 -c \"import json, netCDF4; s = json.load(open('v.json'))['phase']; "
+        "d = netCDF4.Dataset('v.nc'); "
+        "print(s['frames'], s['surrogates_per_frame'], s['share_p_at_most_0_05'], s['mean_p'], "
+        "s['surface_excess_real'] - s['surface_excess_surrogates'], "
+        "d.getncattr('phase_share_p_at_most_0_05') == s['share_p_at_most_0_05'], "
+        "json.load(open('v.json'))['iaaft']['collapsed_surrogates'])\"",
+        dir);
+    ASSERT_EQ(py.exitCode, 0) << py.err;
+    std::istringstream is(py.out);
+    double frames = 0, draws = 0, share = 0, meanP = 0, gap = 0, collapsed = 0;
+    std::string same;
+    is >> frames >> draws >> share >> meanP >> gap >> same >> collapsed;
+    EXPECT_EQ(frames, 2.0) << py.out;  // frames 1 and 2 (frame 0 is the prepared packing)
+    EXPECT_EQ(draws, 19.0) << py.out;
+    EXPECT_EQ(same, "True") << py.out;
+    if (std::string(kind) == "rows") {
+      EXPECT_EQ(share, 0.0) << py.out;
+      EXPECT_EQ(meanP, 1.0) << py.out;
+      EXPECT_NEAR(gap, 0.0, 1e-12) << py.out;
+      EXPECT_EQ(collapsed, 38.0) << py.out;  // IAAFT of a constant row is the row: 2 x 19
+    } else {
+      EXPECT_LT(collapsed, 38.0) << py.out;
+      EXPECT_EQ(share, 1.0) << py.out;
+      EXPECT_GT(gap, 0.01) << py.out;  // measured 0.034 sigma_n
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "io_test_util.hpp"
@@ -11,8 +12,10 @@
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/rng.hpp"
 #include "liqcrit/validation/events.hpp"
+#include "liqcrit/validation/report.hpp"
 #include "liqcrit/validation/run_series.hpp"
 #include "liqcrit/validation/scores.hpp"
+#include "liqcrit/validation/sensitivity.hpp"
 #include "liqcrit/validation/statistics.hpp"
 #include "liqcrit/validation/validation.hpp"
 #include "tolerances.hpp"
@@ -100,6 +103,45 @@ TEST(Scores, HandValues) {
 }
 
 // The definitions written again record by record (docs/validation.md), on seeded random runs.
+TEST(Scores, RecallWithALeadOfAtLeastOneRecord) {
+  // Event at 10: the episode [6, 8) starts 4 records before (lead). Event at 20: the episode
+  // [20, 22) starts at the onset itself (explained, lead 0, no lead). Event at 30: unexplained.
+  std::vector<char> on(40, 0);
+  on[6] = on[7] = on[20] = on[21] = 1;
+  std::vector<double> mu(40, 0.3);
+  mu[10] = mu[20] = mu[30] = 0.0;
+  const std::vector<Interval> events = eventsOf(mu, 0.01);
+  std::vector<char> explained(events.size());
+  std::vector<double> lead(events.size());
+  const std::vector<Counts> b = scoreRun(0.1, events, on, 3, 40, &explained, &lead);
+  EXPECT_EQ(b[0].explained, 2.0);
+  EXPECT_EQ(b[0].explainedWithLead, 1.0);
+  EXPECT_EQ(lead[1], 0.0);
+  const Scores s = scoresOf(b[0]);
+  EXPECT_DOUBLE_EQ(s.recall, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.recallWithLead, 1.0 / 3.0);
+}
+
+TEST(Events, DeclusteringMergesCloseOnsetsInChains) {
+  // Onsets at 0, 3, 7, 20, 24 with a separation of 5 records: 0-3 and 3-7 chain (each fewer
+  // than 5 after the one before), 20-24 merge; 7 -> 20 does not.
+  const std::vector<Interval> ev = {{0, 1}, {3, 5}, {7, 8}, {20, 22}, {24, 25}};
+  const std::vector<Interval> d = declustered(ev, 5);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].begin, 0u);
+  EXPECT_EQ(d[0].end, 8u);
+  EXPECT_EQ(d[1].begin, 20u);
+  EXPECT_EQ(d[1].end, 25u);
+  // Exactly the separation apart: kept apart; 0 and 1 merge nothing.
+  EXPECT_EQ(declustered({{0, 1}, {5, 6}}, 5).size(), 2u);
+  for (std::size_t sep : {0u, 1u}) {
+    const std::vector<Interval> same = declustered(ev, sep);
+    ASSERT_EQ(same.size(), ev.size());
+    for (std::size_t k = 0; k < ev.size(); ++k) EXPECT_EQ(same[k].begin, ev[k].begin);
+  }
+  EXPECT_TRUE(declustered({}, 5).empty());
+}
+
 TEST(Scores, AgainstBruteForce) {
   Rng rng(7, 1);
   for (int trial = 0; trial < 200; ++trial) {
@@ -111,7 +153,7 @@ TEST(Scores, AgainstBruteForce) {
     const std::vector<Interval> events = eventsOf(mu, 0.01);
     Counts sum;
     for (const Counts& c : scoreRun(1.0, events, on, w, 1 + rng.below(50))) sum.add(c);
-    double explained = 0, trueEpisodes = 0, episodes = 0, covered = 0;
+    double explained = 0, trueEpisodes = 0, episodes = 0, covered = 0, withLead = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const bool onset = drop[k] && (k == 0 || !drop[k - 1]);
       const bool start = on[k] && (k == 0 || !on[k - 1]);
@@ -120,6 +162,9 @@ TEST(Scores, AgainstBruteForce) {
         bool hit = false;
         for (std::size_t j = (k >= w ? k - w : 0); j <= k; ++j) hit = hit || on[j];
         explained += hit;
+        // With a lead: the latest such episode starts before the onset, i.e. no episode starts
+        // at the onset itself.
+        withLead += hit && !start;
       }
       if (start) {
         episodes += 1;
@@ -137,6 +182,7 @@ TEST(Scores, AgainstBruteForce) {
     }
     ASSERT_EQ(sum.events, static_cast<double>(events.size())) << trial;
     ASSERT_EQ(sum.explained, explained) << trial;
+    ASSERT_EQ(sum.explainedWithLead, withLead) << trial;
     ASSERT_EQ(sum.episodes, episodes) << trial;
     ASSERT_EQ(sum.trueEpisodes, trueEpisodes) << trial;
     ASSERT_EQ(sum.covered, covered) << trial;
@@ -261,6 +307,94 @@ TEST(ValidationOptions, EveryProblemInOneLine) {
   EXPECT_NO_THROW(o.validate());
   EXPECT_TRUE(o.timeShift());
   EXPECT_TRUE(o.shuffleRows());
+  EXPECT_FALSE(o.phase());
+  o.null = "phase";
+  EXPECT_NO_THROW(o.validate());
+  EXPECT_TRUE(o.phase());
+  EXPECT_FALSE(o.shuffleRows());
+  EXPECT_FALSE(o.iaaft());
+  o.null = "iaaft,phase";
+  EXPECT_TRUE(o.iaaft() && o.phase());
+  o.phaseDraws = 0;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--phase-draws: expected 1 to 10000");
+  }
+}
+
+// A quantity the runs lack is missing, never 0: without kinetic energy no event is known to be
+// inertial or not (the count and each flag missing), and the outputs say so.
+TEST(Validation, MissingKineticEnergyIsMissingNotZero) {
+  test::TempDir dir;
+  RunSeries r = readRunSeries(writeRun(dir, "Pa", true), 0.04);  // no kinetic_energy
+  ASSERT_TRUE(std::isnan(r.ke[0]));
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 20;
+  o.null = "none";
+  const ValidationResult v = validateRuns({r}, o);
+  ASSERT_EQ(v.events.size(), 2u);
+  EXPECT_EQ(v.eventsWithKe, 0u);
+  EXPECT_EQ(v.inertialEvents, 0u);
+  for (const EventInfo& e : v.events) EXPECT_FALSE(e.inertialKnown());
+  std::ostringstream js;
+  writeJson(js, v, o);
+  EXPECT_NE(js.str().find("\"inertial_events\": null"), std::string::npos) << js.str();
+  EXPECT_NE(js.str().find("\"inertial\": null"), std::string::npos);
+  for (const Column& c : eventColumns(v)) {
+    if (c.name != "event_inertial") continue;
+    for (double x : c.values) EXPECT_TRUE(std::isnan(x));
+  }
+  // With kinetic energy (a burst before the second drop), the count is a number again.
+  r.ke.assign(r.records(), 1.0);
+  r.ke[59] = 50.0;
+  const ValidationResult w = validateRuns({r}, o);
+  EXPECT_EQ(w.eventsWithKe, 2u);
+  EXPECT_EQ(w.inertialEvents, 1u);
+  std::ostringstream js2;
+  writeJson(js2, w, o);
+  EXPECT_NE(js2.str().find("\"inertial_events\": 1"), std::string::npos) << js2.str();
+}
+
+// --sensitivity: 16 rows, one option changed at a time; a row equals the plain scoring at that
+// option (the tolerance row: the run re-read at that tolerance, the reader's own path).
+TEST(Validation, SensitivityRowsEqualTheScoringAtThatOption) {
+  test::TempDir dir;
+  const std::string path = writeRun(dir, "Pa", true);
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 20;
+  o.null = "none";
+  o.sensitivity = true;
+  const ValidationResult v = validateRuns({readRunSeries(path, 0.04)}, o);
+  ASSERT_EQ(v.sensitivity.size(), 16u);
+  for (const SensitivityRow& row : v.sensitivity) {
+    ValidationOptions p = o;
+    p.sensitivity = false;
+    double tolerance = o.tolerance;
+    if (row.parameter == "window") p.window = row.value;
+    if (row.parameter == "mu_threshold") p.muThreshold = row.value;
+    if (row.parameter == "tolerance") tolerance = p.tolerance = row.value;
+    if (row.parameter == "decluster") p.decluster = row.value;
+    const ValidationResult w = validateRuns({readRunSeries(path, tolerance)}, p);
+    EXPECT_EQ(row.events, static_cast<double>(w.events.size())) << row.parameter << row.value;
+    const CriterionResult& s = w.criteria.back();
+    ASSERT_EQ(s.name, "surface");
+    EXPECT_EQ(std::isnan(row.surface.recall), std::isnan(s.recall.value));
+    if (!std::isnan(s.recall.value)) {
+      EXPECT_DOUBLE_EQ(row.surface.recall, s.recall.value);
+    }
+    EXPECT_DOUBLE_EQ(row.surface.baseRate, s.baseRate) << row.parameter << row.value;
+  }
+  // The surface episode (records 15-18) ends two records before the first drop (20): a window of
+  // 0.5 ms (rounded to one 1 ms record) misses it, 5 ms catches it; the drop at 60 stays
+  // unexplained.
+  EXPECT_DOUBLE_EQ(v.sensitivity[0].surface.recall, 0.0);
+  EXPECT_DOUBLE_EQ(v.sensitivity[3].surface.recall, 0.5);
 }
 
 }  // namespace

@@ -113,7 +113,7 @@ void layerStatements(const std::vector<RunSeries>& rs,
   }
   out.eventsPerSecond = bandOf(point.first, a);
   out.maxAboveShare = bandOf(point.second, b);
-  out.largestMeanOverSigmaN = maxMean;
+  out.largestMeanOverSigmaN = fluidRecords > 0 ? maxMean : kNaN;  // no p_mean: missing
   out.shareMeanAbove = fluidRecords > 0 ? meanAbove / fluidRecords : kNaN;
 }
 
@@ -149,14 +149,31 @@ void timeShiftNull(const std::vector<RunSeries>& rs,
   res.skill = res.recall.value - res.nullRecall.value;
 }
 
-// Criterion c's scores over every run, with block-bootstrap intervals; fills the events'
-// explained flags and lead times.
+// The run (cluster) bootstrap: whole runs resampled with replacement, their summed counts
+// scored. `perRun`: each run's counts.
+void runBootstrap(const std::vector<Counts>& perRun, const Scores& point, int boot, Rng& rng,
+                  CriterionResult& res) {
+  std::vector<double> rec, pre, lift;
+  for (int b = 0; b < boot; ++b) {
+    Counts sum;
+    for (std::size_t u = 0; u < perRun.size(); ++u) sum.add(perRun[rng.below(perRun.size())]);
+    const Scores bs = scoresOf(sum);
+    rec.push_back(bs.recall), pre.push_back(bs.precision), lift.push_back(bs.lift);
+  }
+  res.runRecall = bandOf(point.recall, rec);
+  res.runPrecision = bandOf(point.precision, pre);
+  res.runLift = bandOf(point.lift, lift);
+}
+
+// Criterion c's scores over every run, with block-bootstrap intervals (and run-bootstrap ones
+// from `runRng` when given); fills the events' explained flags and lead times.
 CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
                                const std::vector<std::vector<Interval>>& events, std::size_t c,
-                               const ValidationOptions& o, Rng& rng, std::vector<EventInfo>& info) {
+                               const ValidationOptions& o, Rng& rng, Rng* runRng,
+                               std::vector<EventInfo>& info) {
   CriterionResult res;
   res.name = scoredCriteria()[c];
-  std::vector<Counts> units;
+  std::vector<Counts> units, perRun(rs.size());
   std::vector<double> leads;
   std::size_t eventBase = 0;
   for (std::size_t r = 0; r < rs.size(); ++r) {
@@ -172,6 +189,7 @@ CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
     }
     eventBase += events[r].size();
     units.insert(units.end(), blocks.begin(), blocks.end());
+    for (const Counts& b : blocks) perRun[r].add(b);
   }
   Counts total;
   for (const Counts& u : units) total.add(u);
@@ -179,19 +197,23 @@ CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
   res.episodes = total.episodes;
   res.baseRate = s.baseRate;
   res.medianLead = quantileOf(leads, 0.5);
-  std::vector<double> rec, pre, fa, lift;
+  res.lead = quartilesOf(leads);
+  std::vector<double> rec, pre, fa, lift, recLead;
   for (int b = 0; b < o.boot; ++b) {
     Counts sum;
     for (std::size_t u = 0; u < units.size(); ++u) sum.add(units[rng.below(units.size())]);
     const Scores bs = scoresOf(sum);
     rec.push_back(bs.recall), pre.push_back(bs.precision);
     fa.push_back(bs.falseAlarmsPerSecond), lift.push_back(bs.lift);
+    recLead.push_back(bs.recallWithLead);
   }
+  res.recallWithLead = bandOf(s.recallWithLead, recLead);
   res.recall = bandOf(s.recall, rec);
   res.precision = bandOf(s.precision, pre);
   res.falseAlarms = bandOf(s.falseAlarmsPerSecond, fa);
   res.lift = bandOf(s.lift, lift);
   if (o.timeShift()) timeShiftNull(rs, events, c, o, rng, res);
+  if (runRng) runBootstrap(perRun, s, o.boot, *runRng, res);
   return res;
 }
 
@@ -203,16 +225,20 @@ void ValidationOptions::validate() const {
     problems.push_back("--mu-threshold: must be in (0, 1)");
   if (!(window >= 0)) problems.push_back("--window: must be >= 0 seconds");
   if (!(block > 0)) problems.push_back("--block: must be > 0 seconds");
+  if (!(decluster >= 0)) problems.push_back("--decluster: must be >= 0 seconds");
   if (!(tolerance >= 0 && tolerance < 1)) problems.push_back("--tolerance: must be in [0, 1)");
   if (boot < 10 || boot > 1000000) problems.push_back("--boot: expected 10 to 1000000");
   if (nullDraws < 1 || nullDraws > 100000) problems.push_back("--null-draws: expected 1 to 100000");
   for (const std::string& m : nullModels(null))
-    if (m != "time-shift" && m != "shuffle-rows" && m != "none") {
-      problems.push_back("--null " + null + ": expected time-shift, shuffle-rows or none");
+    if (m != "time-shift" && m != "shuffle-rows" && m != "phase" && m != "iaaft" && m != "none") {
+      problems.push_back("--null " + null +
+                         ": expected time-shift, shuffle-rows, phase, iaaft or none");
       break;
     }
   if (shuffleDraws < 1 || shuffleDraws > 10000)
     problems.push_back("--shuffle-draws: expected 1 to 10000");
+  if (phaseDraws < 1 || phaseDraws > 10000)
+    problems.push_back("--phase-draws: expected 1 to 10000");
   if (problems.empty()) return;
   std::string all = problems[0];
   for (std::size_t k = 1; k < problems.size(); ++k) all += "; " + problems[k];
@@ -229,21 +255,39 @@ bool ValidationOptions::shuffleRows() const {
   return std::find(m.begin(), m.end(), "shuffle-rows") != m.end();
 }
 
+bool ValidationOptions::phase() const {
+  const std::vector<std::string> m = nullModels(null);
+  return std::find(m.begin(), m.end(), "phase") != m.end();
+}
+
+bool ValidationOptions::iaaft() const {
+  const std::vector<std::string> m = nullModels(null);
+  return std::find(m.begin(), m.end(), "iaaft") != m.end();
+}
+
 ValidationResult validateRuns(const std::vector<RunSeries>& rs, const ValidationOptions& o) {
   o.validate();
   ValidationResult out;
+  out.leads = o.leads;
   std::vector<std::vector<Interval>> events(rs.size());
   for (std::size_t r = 0; r < rs.size(); ++r) {
     out.runs.push_back(rs[r].path);
     events[r] = eventsOf(rs[r].mu, o.muThreshold);
+    if (o.decluster > 0)
+      events[r] =
+          declustered(events[r], static_cast<std::size_t>(std::llround(o.decluster / rs[r].dt)));
     out.seconds += static_cast<double>(rs[r].records()) * rs[r].dt;
   }
   out.events = describeEvents(rs, events, o);
   Rng rng(o.seed, 0x76616c);  // "val"
   layerStatements(rs, events, o, rng, out);
+  Rng runRng(o.seed, 0x72756e73);  // "runs": the block bootstrap's draws stay as they were
+  out.runBootstrap = o.runBootstrap;
   for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
-    out.criteria.push_back(scoreCriterion(rs, events, c, o, rng, out.events));
-  for (const EventInfo& e : out.events) out.inertialEvents += e.inertial;
+    out.criteria.push_back(
+        scoreCriterion(rs, events, c, o, rng, o.runBootstrap ? &runRng : nullptr, out.events));
+  for (const EventInfo& e : out.events)
+    out.inertialEvents += e.inertialKnown() && e.inertial, out.eventsWithKe += e.inertialKnown();
   // The tractions' quartiles at the events and over every frame (frame 0 excluded).
   for (std::size_t q = 0; q < tractionNames().size(); ++q) {
     std::vector<double> atEvents, everyFrame;
@@ -255,6 +299,13 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
     out.tractionAllFrames.push_back(quartilesOf(everyFrame));
   }
   if (o.shuffleRows()) out.rowShuffle = rowShuffleNull(rs, o);
+  if (o.phase()) out.phaseNull = phaseNull(rs, o);
+  if (o.iaaft()) out.iaaftNull = surrogateNull(rs, o, surrogates::Method::kIaaft);
+  if (o.sensitivity) out.sensitivity = sensitivityOf(rs, o);
+  if (o.roc) {
+    Rng rocRng(o.seed, 0x726f63);  // "roc": the other draws stay as they were
+    out.roc = rocOf(rs, events, o, o.rocOptions, rocRng);
+  }
   return out;
 }
 

@@ -4,13 +4,17 @@
 // `liqcrit validate` is this function plus its outputs (report.hpp, figure.hpp).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "liqcrit/criterion.hpp"
+#include "liqcrit/surrogates/surrogates.hpp"
+#include "liqcrit/validation/roc.hpp"
 #include "liqcrit/validation/run_series.hpp"
+#include "liqcrit/validation/sensitivity.hpp"
 #include "liqcrit/validation/statistics.hpp"
 
 namespace liqcrit::validation {
@@ -24,19 +28,30 @@ struct ValidationOptions {
   int boot = 1000;                  // bootstrap replicates
   int nullDraws = 200;              // draws of the time-shift null
   int shuffleDraws = 20;            // row-shuffled maps per frame
-  std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, none
+  int phaseDraws = 19;              // phase surrogates per frame (p = rank / 20 reaches 0.05)
+  std::string null = "time-shift";  // comma list: time-shift, shuffle-rows, phase, none
   std::uint64_t seed = 1;           // of the bootstrap and the nulls
+  double decluster = 0;       // s: merge events whose onsets are closer (events.hpp declustered)
+  bool leads = false;         // the lead-time outputs (recall with a lead, quartiles, per event)
+  bool roc = false;           // the equal-alarm-rate comparison (roc.hpp)
+  bool runBootstrap = false;  // intervals from resampling whole runs too (cluster bootstrap)
+  bool sensitivity = false;   // the headline scores at other options (sensitivity.hpp)
+  RocOptions rocOptions;
 
   // Throws one InputError naming the option(s) when a value is out of range.
   void validate() const;
   bool timeShift() const;    // `null` lists time-shift
   bool shuffleRows() const;  // `null` lists shuffle-rows
+  bool phase() const;        // `null` lists phase
+  bool iaaft() const;        // `null` lists iaaft
 };
 
 struct EventInfo {
   std::size_t run = 0;
   double onset = 0, duration = 0, keRatio = kNaN;
-  bool inertial = false;
+  bool inertial = false;  // meaningful only when inertialKnown()
+  // False without a kinetic_energy series (or with a zero median): the outputs say missing.
+  bool inertialKnown() const { return std::isfinite(keRatio); }
   std::vector<char> explained;  // per scored criterion
   std::vector<double> lead;     // per scored criterion (NaN: not explained)
   // At the last frame at or before the onset (not the prepared packing, frame 0): its time and
@@ -50,28 +65,45 @@ struct CriterionResult {
   double episodes = 0;
   Band recall, precision, falseAlarms, lift;
   double baseRate = kNaN, medianLead = kNaN;
+  Band recallWithLead;  // explained with a lead of at least one record / events
+  Quartiles lead;       // of the explained events' lead times (s)
+  // options.runBootstrap: the same scores' intervals from resampling whole runs (value: the
+  // point estimate, as for the block bootstrap).
+  Band runRecall, runPrecision, runLift;
   Band nullRecall, nullLift;  // value: the null's mean; lo, hi: its 2.5 and 97.5 percentiles
   double skill = kNaN;        // recall - null mean recall
 };
 
-// The row-shuffle null over every pressure frame but the first (the prepared packing): the
-// means over frames of the best surface's excess over the best plane (/ sigma_n) and of the
-// liquefied shares, for the real and the row-shuffled maps.
-struct RowShuffleResult {
+// A map null (shuffle-rows, phase) over every pressure frame but the first (the prepared
+// packing): the means over frames of the best surface's excess over the best plane (/ sigma_n)
+// and of the liquefied shares, for the real and the surrogate maps. The phase null also gives
+// each frame a rank p-value (surrogates.hpp ExcessTest): the share of frames with p <= 0.05
+// (1/20 expected without structure) and the mean p (NaN for shuffle-rows).
+struct SurrogateNullResult {
   double frames = 0;
-  int shufflesPerFrame = 0;
+  int shufflesPerFrame = 0;  // surrogates per frame
   double realExcess = 0, nullExcess = 0, realLiquefied = 0, nullLiquefied = 0, planeLiquefied = 0;
+  double shareP05 = kNaN, meanP = kNaN;
+  double collapsed = 0;  // iaaft: surrogates that were a circular shift of their map (counted)
 };
+using RowShuffleResult = SurrogateNullResult;
 
 struct ValidationResult {
   std::vector<std::string> runs;
+  bool leads = false;                   // options.leads: the outputs carry the lead times
+  bool runBootstrap = false;            // options.runBootstrap: and the run-bootstrap bands
   double seconds = 0;                   // of shear, over all runs
   Band eventsPerSecond, maxAboveShare;  // the share of time with max P >= sigma_n
   double largestMeanOverSigmaN = kNaN, shareMeanAbove = kNaN;
   std::vector<CriterionResult> criteria;  // per scoredCriteria()
   std::vector<EventInfo> events;
   std::size_t inertialEvents = 0;
-  RowShuffleResult rowShuffle;  // frames = 0: not computed
+  std::size_t eventsWithKe = 0;             // events whose runs have kinetic energy (inertialKnown)
+  RowShuffleResult rowShuffle;              // frames = 0: not computed
+  SurrogateNullResult phaseNull;            // frames = 0: not computed
+  SurrogateNullResult iaaftNull;            // frames = 0: not computed
+  RocResult roc;                            // levels empty: not computed
+  std::vector<SensitivityRow> sensitivity;  // empty: not computed
   // Per tractionNames() entry: quartiles at the events and over every frame (frame 0 excluded).
   std::vector<Quartiles> tractionAtEvents, tractionAllFrames;
   bool haveTractions() const { return !tractionAllFrames.empty() && tractionAllFrames[0].n > 0; }
@@ -83,5 +115,10 @@ ValidationResult validateRuns(const std::vector<RunSeries>& runs, const Validati
 // The row-shuffle null over the pore_pressure frames of `runs` (dry runs have none).
 RowShuffleResult rowShuffleNull(const std::vector<RunSeries>& runs,
                                 const ValidationOptions& options);
+// The phase null (multivariate phase surrogates, options.phaseDraws a frame) over the same frames.
+SurrogateNullResult phaseNull(const std::vector<RunSeries>& runs, const ValidationOptions& options);
+// The same with another surrogate method (phase or iaaft; docs/validation.md).
+SurrogateNullResult surrogateNull(const std::vector<RunSeries>& runs,
+                                  const ValidationOptions& options, surrogates::Method method);
 
 }  // namespace liqcrit::validation
