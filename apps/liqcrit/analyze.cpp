@@ -44,6 +44,7 @@ int runAnalyze(int argc, char** argv) {
   int slopeY = 0;
   double maxAngle = 0.0;
   std::string units;
+  Seconds isolateSeconds{limits.seconds};
   // clang-format off
   visible.add_options()
     ("help,h", "show this help")
@@ -66,7 +67,7 @@ int runAnalyze(int argc, char** argv) {
     ("figure-frame", po::value(&figureFrame), "frame drawn by --figure (default: the frame with the highest planar margin)")
     ("quiet,q", po::bool_switch(&opt.quiet), "no table on stdout")
     ("isolate", po::bool_switch(&isolate), "read and analyse in a child process with a time and memory limit (for services handling untrusted files: a crash or hang in a library becomes a one-line error)")
-    ("isolate-seconds", po::value(&limits.seconds)->default_value(600.0), "--isolate: wall-clock limit (s)")
+    ("isolate-seconds", po::value(&isolateSeconds)->default_value(Seconds{600.0}, "600 s"), "--isolate: wall-clock limit (seconds, or with a unit: '10 min')")
     ("isolate-memory", po::value(&limits.bytes)->default_value(0.0), "--isolate: address-space limit in bytes (0: half the physical memory)");
   // clang-format on
   const po::variables_map vm = parseCommandLine(argc, argv, visible, "input", opt.input, "analyze");
@@ -81,6 +82,7 @@ int runAnalyze(int argc, char** argv) {
   if (vm.count("slope-y")) opt.slopeY = slopeY;
   if (vm.count("max-angle")) opt.maxAngle = maxAngle;
   if (vm.count("units")) opt.units = units;
+  limits.seconds = isolateSeconds.value;
   for (int a = 0; a < argc; ++a) opt.history += std::string(a ? " " : "liqcrit ") + argv[a];
   opt.validate();
   if (isolate) {

@@ -365,8 +365,7 @@ int runSimulate(int argc, char** argv) {
   std::vector<std::string> sets;
   std::string out, packing, savePacking, scenePath, resume;
   int threads = 1;
-  double checkpointInterval = 600.0;
-  double stopAt = std::numeric_limits<double>::infinity();
+  Seconds checkpointEvery{600.0}, stopAtTime{std::numeric_limits<double>::infinity()};
   opts.add_options()("help,h", "this help, then every scene key with its default")(
       "set", po::value(&sets)->composing(), "override a scene key: section.key=value (repeatable)")(
       "out,o", po::value(&out), "run file to write (netCDF-4); default: none, summary only")(
@@ -375,14 +374,16 @@ int runSimulate(int argc, char** argv) {
       "threads,j", po::value(&threads)->default_value(1),
       "threads (results do not depend on the count)")(
       "profile", "print the time spent in each stage of the step")(
-      "checkpoint-interval", po::value(&checkpointInterval)->default_value(600.0),
-      "wall seconds between checkpoints (RUN.nc.checkpoint; also written on SIGINT/SIGTERM)")(
+      "checkpoint-interval", po::value(&checkpointEvery)->default_value(Seconds{600.0}, "600 s"),
+      "wall time between checkpoints (seconds, or with a unit: '10 min'; RUN.nc.checkpoint; also "
+      "written on SIGINT/SIGTERM)")(
       "resume", po::value(&resume),
       "continue the stopped run RUN.nc from its checkpoint (the scene comes from it)")(
-      "stop-at", po::value(&stopAt),
-      "stop at this shear time (s) as on SIGTERM: last checkpoint, run file closed (exit 0)")(
-      "quiet,q", "no progress display");
+      "stop-at", po::value(&stopAtTime),
+      "stop at this shear time (seconds, or with a unit: '20 ms') as on SIGTERM: last checkpoint, "
+      "run file closed (exit 0)")("quiet,q", "no progress display");
   const po::variables_map vm = parseCommandLine(argc, argv, opts, "scene", scenePath, "simulate");
+  const double checkpointInterval = checkpointEvery.value, stopAt = stopAtTime.value;
   if (vm.count("help")) {
     std::cout << opts << "\nScene keys and defaults (INI sections; --set section.key=value):\n"
               << sim::formatScene(sim::SceneDef{});

@@ -21,19 +21,22 @@ int runStudy(int argc, char** argv) {
       "validated first. Each writes DIR/variant_NNNN.nc; DIR/study.nc indexes them (parameters,\n"
       "status, errors, wall time, summary metrics) and is rewritten as variants finish. Options");
   study::StudyOptions opt;
+  Seconds checkpointEvery{opt.checkpointInterval};
   opts.add_options()("help,h", "this help")("jobs,j", po::value(&opt.jobs)->default_value(1),
                                             "variants run at once on this machine (without MPI)")(
       "out,o", po::value(&opt.out), "output folder (default: [study] output)")(
       "resume", "skip finished variants and continue the others from their checkpoints")(
       "dry-run", "list the variants and their estimated cost, run nothing")(
-      "checkpoint-interval", po::value(&opt.checkpointInterval)->default_value(300.0),
-      "wall seconds between checkpoints of each run")("quiet,q", "no progress lines");
+      "checkpoint-interval", po::value(&checkpointEvery)->default_value(Seconds{300.0}, "300 s"),
+      "wall time between checkpoints of each run (seconds, or with a unit: '5 min')")(
+      "quiet,q", "no progress lines");
   const po::variables_map vm = parseCommandLine(argc, argv, opts, "study", opt.studyPath, "study");
   if (vm.count("help")) {
     std::cout << opts;
     return 0;
   }
   if (opt.studyPath.empty()) throw InputError("study: no study file given (see --help)");
+  opt.checkpointInterval = checkpointEvery.value;
   opt.resume = vm.count("resume") > 0;
   opt.dryRun = vm.count("dry-run") > 0;
   opt.quiet = vm.count("quiet") > 0;

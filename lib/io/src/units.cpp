@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -35,6 +37,29 @@ double pressureUnitFactor(const std::string& units, const std::string& where) {
 
 double parsePressure(const std::string& text, const std::string& where) {
   return detail::parsePressureText(text, where);
+}
+
+std::optional<bool> periodicFromText(const std::string& text) {
+  return detail::parseYesNo(text);
+}
+
+double parseDuration(const std::string& text, const std::string& where) {
+  const std::string t = detail::trim(text);
+  const char* begin = t.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  const std::string unit = detail::trim(std::string(end));
+  const bool number = end != begin && errno == 0 && std::isfinite(v);
+  if (!number || unit.find("since") != std::string::npos)
+    throw InputError(where + " '" + detail::shortText(text) +
+                     "': expected a time in seconds or with a unit ('0.02 s', '20 ms')");
+  try {
+    return v * detail::timeUnitFactor(unit, where);
+  } catch (const InputError&) {
+    throw InputError(where + " '" + detail::shortText(text) + "': '" + detail::shortText(unit) +
+                     "' is not a time unit (s, ms, us, min, h, d)");
+  }
 }
 
 }  // namespace liqcrit::io

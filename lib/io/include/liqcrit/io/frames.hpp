@@ -20,7 +20,8 @@ namespace liqcrit::io {
 struct ReadOptions {
   std::string variable;              // variable (netCDF) or dataset path (HDF5); empty: discover
   std::vector<std::string> dims;     // explicit dimension roles, e.g. {"time","z","x"} (HDF5)
-  std::optional<bool> periodic;      // override: periodic in x (and y); default yes
+  std::optional<bool> periodic;      // override: periodic in x (and y); default: the file's
+                                     // `periodic` attribute, else no (docs/io.md)
   std::optional<std::string> units;  // override of the pressure units (Pa, kPa, MPa, bar, ...)
   std::size_t maxFrameCells = 0;     // refuse larger frames (0: a 32nd of the physical memory
                                      // over 32 bytes a cell, at most 2^31)
@@ -81,6 +82,14 @@ std::vector<double> sigmaNFromAttributes(const std::optional<std::vector<double>
                                          const std::optional<std::string>& text,
                                          const std::string& units, std::size_t frameCount,
                                          const std::string& where);
+
+// A `periodic` attribute as text ("yes"/"true"/"1", "no"/"false"/"0"); empty for anything else.
+// The readers and the Python module read it through this.
+std::optional<bool> periodicFromText(const std::string& text);
+
+// A duration: a number in seconds, or a number and a time unit ("0.02 s", "20 ms", "2 min").
+// Throws InputError naming `where` otherwise.
+double parseDuration(const std::string& text, const std::string& where);
 
 // Converts a pressure value in `units` to Pa; throws InputError for units it cannot convert.
 // Empty units are taken as Pa.
