@@ -60,7 +60,7 @@ int runAnalyze(int argc, char** argv) {
     ("max-angle", po::value(&maxAngle), "surface slope as a maximum angle in degrees, converted to K with the grid spacing (overrides --slope)")
     ("mask", po::value(&opt.mask)->default_value("impassable"), "masked cells for surfaces: impassable, row-mean (take the row's mean) or fill:VALUE (Pa)")
     ("decide", po::bool_switch(&opt.decide), "surface criterion as a decision: cheap bounds prove liquefied / not liquefied, the exact search runs only when they cannot (its record then has certificate and bounds, and best_average only when searched)")
-    ("periodic", po::value(&opt.periodic), "yes|no: the layer wraps around along x (and y); no: side walls, surfaces run wall to wall (default: the file's `periodic` attribute, else yes)")
+    ("periodic", po::value(&opt.periodic), "yes|no: the layer wraps around along x (and y); no: side walls, surfaces run wall to wall (default: the file's `periodic` attribute, else no: a map that does not say it wraps around is bounded)")
     ("json", po::value(&opt.json), "write the results as JSON to FILE (- for stdout; then no table)")
     ("out", po::value(&opt.out), "write every criterion's record per frame as CF netCDF-4 to FILE.nc")
     ("figure", po::value(&opt.figure), "draw one frame (map, sigma_n contour, best plane and surface, profile) to FILE.svg")

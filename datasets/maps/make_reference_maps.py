@@ -17,6 +17,10 @@ band of high excess pore pressure whose amplitude ramps up over time:
 
 band_3d.nc: one 3D frame (16 x 12 x 16) with a tilted sinuous band, for the 3D criteria.
 small_grid.csv: one 8 x 6 frame as CSV (row 0 of the file is the bottom row, z index 0).
+
+The two netCDF maps are periodic layers (their modes wrap around along x and y) and say so with
+the global attribute periodic = "yes"; the CSV grid has no `# periodic` line, so it is read as
+a bounded (walled) map.
 """
 import os
 
@@ -71,7 +75,7 @@ def band_series():
             "x": ("x", x, {"units": "m", "long_name": "position along the layer", "axis": "X"}),
         },
         attrs={"Conventions": "CF-1.8", "title": "liqcrit reference map series: band_series",
-               "sigma_n": SIGMA_N, "sigma_n_units": "Pa",
+               "sigma_n": SIGMA_N, "sigma_n_units": "Pa", "periodic": "yes",
                "source": "datasets/maps/make_reference_maps.py (synthetic, seed 20261212)"})
     enc = {"pore_pressure": {"zlib": True, "complevel": 4, "_FillValue": np.float32(np.nan)},
            "time": {"_FillValue": None}, "z": {"_FillValue": None}, "x": {"_FillValue": None}}
@@ -92,7 +96,8 @@ def band_3d():
         coords={"z": ("z", z, {"units": "m", "axis": "Z"}),
                 "y": ("y", y, {"units": "m", "axis": "Y"}),
                 "x": ("x", x, {"units": "m", "axis": "X"})},
-        attrs={"Conventions": "CF-1.8", "title": "liqcrit reference map: band_3d", "sigma_n": SIGMA_N})
+        attrs={"Conventions": "CF-1.8", "title": "liqcrit reference map: band_3d", "sigma_n": SIGMA_N,
+               "periodic": "yes"})
     enc = {"pore_pressure": {"_FillValue": np.nan}, "x": {"_FillValue": None},
            "y": {"_FillValue": None}, "z": {"_FillValue": None}}
     ds.to_netcdf(os.path.join(HERE, "band_3d.nc"), format="NETCDF4", encoding=enc)

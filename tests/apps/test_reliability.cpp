@@ -53,9 +53,12 @@ TEST(Reliability, ArcLengthSearchIsBoundedOnHugeRowCounts) {
     f << "# units: Pa\n# sigma_n: 1\n";
     for (int k = 0; k < 200000; ++k) f << (k % 7) << "," << (k % 5) << "," << (k % 3) << "\n";
   }
-  expectOneLineError(liqcrit("analyze tall.csv --criteria arc -q", d), "arc-length search");
+  // Quadratic in the rows only when periodic (one DP per start row): the map is read as a
+  // periodic layer. Bounded by walls (the default for a CSV grid) it is one DP.
+  expectOneLineError(liqcrit("analyze tall.csv --criteria arc --periodic yes -q", d),
+                     "arc-length search");
   // The projected surface on the same map is fine (linear in rows for K = 1).
-  auto r = liqcrit("analyze tall.csv --criteria surface -q", d);
+  auto r = liqcrit("analyze tall.csv --criteria surface --periodic yes -q", d);
   EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 

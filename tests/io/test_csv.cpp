@@ -21,7 +21,7 @@ TEST(Csv, CommaGridWithHeaderCommentsAndMissingCells) {
   ASSERT_EQ(g.nx(), 3u);
   EXPECT_EQ(g.x.centres[1], 3e-3);  // centres at (i + 1/2) dx
   EXPECT_EQ(g.z.centres[0], 0.5e-3);
-  EXPECT_TRUE(g.x.periodic);
+  EXPECT_FALSE(g.x.periodic);  // no `# periodic` line: a bounded (walled) map
   ASSERT_EQ(src->sigmaN().size(), 1u);
   EXPECT_EQ(src->sigmaN()[0], 2.4e6);
   const Frame f = src->read(0);

@@ -54,7 +54,7 @@ TEST_F(Ncgen, ClassicPackedShortKpaWithAxisAttributes) {
     EXPECT_EQ(g.rank(), 2);
     EXPECT_TRUE(relClose(g.z.centres[2], 4e-3, kFloat32Rel));
     EXPECT_TRUE(relClose(g.x.centres[1], 1.5e-2, kFloat32Rel));
-    EXPECT_TRUE(g.x.periodic);
+    EXPECT_FALSE(g.x.periodic);  // no `periodic` attribute: bounded
     ASSERT_EQ(src->times().size(), 2u);
     EXPECT_EQ(src->times()[1], 90.0);  // 1.5 minutes since the reference date
     ASSERT_EQ(src->sigmaN().size(), 1u);
@@ -114,7 +114,7 @@ TEST_F(Ncgen, Netcdf4DepthFlippedAndPerFrameSigma) {
   // is flipped and z index 0 is the deepest cell (file index 2).
   EXPECT_EQ(g.z.centres, (std::vector<double>{-0.3, -0.2, -0.1}));
   EXPECT_FALSE(g.x.periodic);
-  EXPECT_TRUE(g.y.periodic);
+  EXPECT_FALSE(g.y.periodic);  // no `periodic` attribute anywhere: bounded
   ASSERT_EQ(src->times().size(), 2u);
   EXPECT_EQ(src->times()[1], 0.02);
   ASSERT_EQ(src->sigmaN().size(), 2u);
@@ -265,6 +265,40 @@ data: p = 1, 2, 3, 4 ; arrival_time = 5, 3 ;
   auto src = io::openFrames(path);
   EXPECT_EQ(src->grid().x.centres, (std::vector<double>{0.5, 1.5}));
   EXPECT_EQ(src->read(0).values, (std::vector<double>{1, 2, 3, 4}));
+}
+
+// Periodicity: a map says it wraps around with a `periodic` attribute, on x's coordinate, on
+// the pressure variable or global (first found wins); without one it is bounded (walls).
+const char* kPeriodic = R"(netcdf per {
+dimensions:
+  z = 2 ; x = 3 ;
+variables:
+  double x(x) ; x:units = "m" ;
+  double p(z, x) ; p:units = "Pa" ;
+  double q(z, x) ; q:units = "Pa" ; q:periodic = "no" ;
+  :periodic = "yes" ;
+data:
+  x = 0.5, 1.5, 2.5 ;
+  p = 1, 2, 3, 4, 5, 6 ;
+  q = 1, 2, 3, 4, 5, 6 ;
+}
+)";
+
+TEST_F(Ncgen, PeriodicFromTheGlobalOrVariableAttributeElseBounded) {
+  const std::string path = ncgen(dir, "per", kPeriodic, "nc4");
+  io::ReadOptions o;
+  o.variable = "p";
+  EXPECT_TRUE(io::openFrames(path, o)->grid().x.periodic);  // the global attribute
+  o.variable = "q";
+  EXPECT_FALSE(io::openFrames(path, o)->grid().x.periodic);  // the variable's wins
+  o.periodic = true;
+  EXPECT_TRUE(io::openFrames(path, o)->grid().x.periodic);  // --periodic wins over both
+  const std::string bare = ncgen(dir, "bare",
+                                 "netcdf bare {\ndimensions: z = 2 ; x = 2 ;\nvariables:\n"
+                                 "  double p(z, x) ; p:units = \"Pa\" ;\ndata:\n"
+                                 "  p = 1, 2, 3, 4 ;\n}\n",
+                                 "nc3");
+  EXPECT_FALSE(io::openFrames(bare)->grid().x.periodic);
 }
 
 }  // namespace

@@ -134,9 +134,12 @@ class CsvSource final : public FrameSource {
     else
       warnings_.push_back(path +
                           " has no '# units:' line; values read as Pa (give --units to override)");
+    pressureUnits_ = options.units.value_or(units.value_or(""));
+    unitFactor_ = f;
     for (double& v : values_) v *= f;
     grid_.z = Axis::uniform("z", rows_, dz);
-    grid_.x = Axis::uniform("x", ncol, dx, 0.0, options.periodic.value_or(periodic.value_or(true)));
+    grid_.x =
+        Axis::uniform("x", ncol, dx, 0.0, options.periodic.value_or(periodic.value_or(false)));
     frameCount_ = 1;
   }
 

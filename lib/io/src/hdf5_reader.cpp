@@ -244,6 +244,8 @@ class Hdf5Source final : public LayoutSource {
     describeDimensions(options, where);
     readDecoder(where);
     settlePressureUnits(decoder_, options.units, where, warnings_);
+    pressureUnits_ = options.units.value_or(decoder_.unitsText.value_or(""));
+    unitFactor_ = decoder_.unitFactor;
     readSigmaN();
     space_ = Hid(H5Dget_space(ds_.get()), H5Sclose);
   }
@@ -438,6 +440,12 @@ class Hdf5Source final : public LayoutSource {
       if (ce.size() != 1 || ce[0] != s.length || !isNumericDataset(coord.get())) continue;
       readCoordinate(coord.get(), *s.role, s);
     }
+    CoordinateAttributes onDataset, root;
+    onDataset.periodicText = attrText(ds_.get(), "periodic");
+    if (!onDataset.periodicText) onDataset.periodicNumber = attrNumber(ds_.get(), "periodic");
+    root.periodicText = attrText(file_.get(), "periodic");
+    if (!root.periodicText) root.periodicNumber = attrNumber(file_.get(), "periodic");
+    applyMapPeriodic(dims, onDataset, root);
     adopt(FrameLayout(dims, options, where));
   }
 

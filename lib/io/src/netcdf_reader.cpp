@@ -194,6 +194,8 @@ class NetcdfSource final : public LayoutSource {
     const std::string where = path + ": variable '" + variable_ + "'";
     decoder_ = decoderFor(nc_, gid_, varid_, false, where);
     settlePressureUnits(decoder_, options.units, where, warnings_);
+    pressureUnits_ = options.units.value_or(decoder_.unitsText.value_or(""));
+    unitFactor_ = decoder_.unitFactor;
     readSigmaN();
   }
   ~NetcdfSource() override {
@@ -372,6 +374,12 @@ class NetcdfSource final : public LayoutSource {
         }
       }
     }
+    CoordinateAttributes onVariable, global;
+    onVariable.periodicText = nc_.text(gid_, varid_, "periodic");
+    if (!onVariable.periodicText) onVariable.periodicNumber = nc_.number(gid_, varid_, "periodic");
+    global.periodicText = nc_.text(ncid_, NC_GLOBAL, "periodic");
+    if (!global.periodicText) global.periodicNumber = nc_.number(ncid_, NC_GLOBAL, "periodic");
+    applyMapPeriodic(dims, onVariable, global);
     adopt(FrameLayout(dims, options, where));
     if (layout_->timeDim() >= 0) timeDimid_ = dimids[static_cast<std::size_t>(layout_->timeDim())];
   }

@@ -240,6 +240,23 @@ void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAt
   }
 }
 
+namespace {
+std::optional<bool> periodicOf(const CoordinateAttributes& a) {
+  if (a.periodicText) return parseYesNo(*a.periodicText);
+  if (a.periodicNumber) return *a.periodicNumber != 0.0;
+  return std::nullopt;
+}
+}  // namespace
+
+void applyMapPeriodic(std::vector<DimSpec>& dims, const CoordinateAttributes& variable,
+                      const CoordinateAttributes& global) {
+  std::optional<bool> p = periodicOf(variable);
+  if (!p) p = periodicOf(global);
+  if (!p) return;
+  for (DimSpec& d : dims)
+    if (!d.periodic) d.periodic = p;
+}
+
 FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& options,
                          const std::string& where) {
   const std::size_t rank = dims.size();
@@ -342,8 +359,10 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
     return a;
   };
   grid_.z = makeAxis(Role::kZ, false);
-  grid_.y = makeAxis(Role::kY, true);
-  grid_.x = makeAxis(Role::kX, true);
+  // A map that does not say it wraps around is bounded (a lab cell has walls); simulated
+  // periodic layers say so (docs/io.md "Periodicity").
+  grid_.y = makeAxis(Role::kY, false);
+  grid_.x = makeAxis(Role::kX, false);
 
   if (timeDim_ >= 0) {
     const DimSpec& t = dims[static_cast<std::size_t>(timeDim_)];

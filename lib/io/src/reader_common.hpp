@@ -107,6 +107,12 @@ struct CoordinateAttributes {
 void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAttributes& a,
                       const std::string& where, std::vector<double> c, DimSpec& spec);
 
+// The whole map's `periodic` attribute (on the pressure variable, else global; text such as
+// "yes"/"no" or a number, non-zero: periodic) given to the x and y dimensions whose coordinate
+// states none. Without any, the layout makes x and y non-periodic (docs/io.md "Periodicity").
+void applyMapPeriodic(std::vector<DimSpec>& dims, const CoordinateAttributes& variable,
+                      const CoordinateAttributes& global);
+
 // Where each stored dimension goes in the frame, and the grid it describes.
 class FrameLayout {
  public:

@@ -100,6 +100,7 @@ RunFile::RunFile(const std::string& path, const World& world, const std::string&
   w.setAttribute("seed", static_cast<long long>(world.scene().seed));
   w.setAttribute("sigma_n", world.scene().shear.normal_stress);
   w.setAttribute("lx", world.lx());
+  w.setAttribute("periodic", std::string("yes"));  // the layer wraps around in x (docs/io.md)
   w.setAttribute("scene", sceneText);
   const GrainSnapshot snap = world.snapshot();
   w.write("grain_radius", snap.radius);

@@ -41,6 +41,11 @@ class FrameSource {
   // sigma_n from the file (Pa): one value, one per frame, or none.
   const std::vector<double>& sigmaN() const { return sigmaN_; }
 
+  // The units the pressure values were given in (the --units override, else the file's; empty
+  // when none: read as Pa) and Pa per one of them.
+  const std::string& pressureUnits() const { return pressureUnits_; }
+  double unitFactor() const { return unitFactor_; }
+
   // Things the reader assumed that the user should know (one line each, naming the file and
   // the variable): e.g. a pressure variable without units read as Pa.
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -55,6 +60,8 @@ class FrameSource {
   std::vector<double> times_;
   std::vector<double> sigmaN_;
   std::vector<std::string> warnings_;
+  std::string pressureUnits_;
+  double unitFactor_ = 1.0;
 };
 
 // Call first in a program that reads or writes files through liqcrit (before any other HDF5 or
