@@ -42,7 +42,9 @@ _LENGTH = {"": 1.0, "m": 1.0, "meter": 1.0, "meters": 1.0, "metre": 1.0, "metres
 
 
 def criteria():
-    """The criteria liqcrit knows: a list of dicts (name, summary, rank, always, default)."""
+    """The criteria liqcrit knows: a list of dicts (name, summary, rank, always, default,
+    sufficient: whether its verdict counts, as the paper's separating-set criteria; p_mean and
+    p_max are diagnostics)."""
     return _liqcrit._criteria_table()
 
 
@@ -73,14 +75,31 @@ def _length_factor(units, where):
                      "(m, mm, cm, km, um)")
 
 
-def _sigma_from_attrs(attrs, where):
+def _sigma_from_attrs(attrs, where, frames):
+    """sigma_n (Pa, one value or one per frame) from ``sigma_n`` and ``sigma_n_units``
+    attributes, read by the C++ readers' own code (io::sigmaNFromAttributes)."""
     if "sigma_n" not in attrs:
         return None
-    v = attrs["sigma_n"]
-    if isinstance(v, str):
-        return _liqcrit._parse_pressure(v)
-    factor = _liqcrit._pressure_factor(str(attrs.get("sigma_n_units", "")))
-    return np.asarray(v, dtype=float) * factor
+    return np.asarray(_liqcrit._sigma_n_from_attrs(
+        attrs["sigma_n"], str(attrs.get("sigma_n_units", "")), int(frames),
+        f"{where}: attribute 'sigma_n'"), dtype=float)
+
+
+def _periodic_from_attrs(attrs):
+    """The ``periodic`` attribute as the file readers read it (None when absent or unreadable)."""
+    return _liqcrit._periodic_from_attr(attrs["periodic"]) if "periodic" in attrs else None
+
+
+def _source_metadata(da):
+    """sigma_n and periodicity of the file a DataArray was opened from (xarray keeps its path in
+    ``encoding["source"]``): a variable taken out of a Dataset loses the global attributes."""
+    path = da.encoding.get("source") if hasattr(da, "encoding") else None
+    if not path or not os.path.isfile(str(path)):
+        return None
+    try:
+        return _liqcrit._file_metadata(str(path), str(da.name) if da.name is not None else "")
+    except ValueError:
+        return None
 
 
 def _from_dataarray(da, dims, units, periodic):
@@ -162,17 +181,32 @@ def _from_dataarray(da, dims, units, periodic):
         times, has_time = np.asarray(t, dtype=float), True
     else:
         times, has_time = np.full(nt, np.nan), False
-    sig = None
+    # sigma_n: a sigma_n coordinate (with its units), else the attributes, else the file the
+    # DataArray came from; periodic: the argument, else the attribute, else the file, else no.
+    sig, source = None, None
     if "sigma_n" in da.coords:
-        sig = np.broadcast_to(np.asarray(da.coords["sigma_n"].values, dtype=float), (nt,))
+        c = da.coords["sigma_n"]
+        s = _sigma_from_attrs({"sigma_n": np.atleast_1d(np.asarray(c.values, dtype=float)),
+                               "sigma_n_units": c.attrs.get("units", "")}, where, nt)
     else:
-        s = _sigma_from_attrs(da.attrs, where)
-        if s is not None:
-            sig = np.broadcast_to(np.asarray(s, dtype=float), (nt,))
-    px = periodic if periodic is not None else bool(da.attrs.get("periodic", True))
+        s = _sigma_from_attrs(da.attrs, where, nt)
+        if s is None:
+            source = _source_metadata(da)
+            if source is not None and len(source["sigma_n"]) in (1, nt):
+                s = np.asarray(source["sigma_n"], dtype=float)
+    if s is not None:
+        sig = np.broadcast_to(np.asarray(s, dtype=float), (nt,))
+    px = periodic
+    if px is None:
+        px = _periodic_from_attrs(da.attrs)
+    if px is None:
+        source = source if source is not None else _source_metadata(da)
+        px = bool(source["periodic_x"]) if source is not None else False
     return dict(values=values, z=axes["z"], y=axes.get("y"), x=axes["x"], periodic_x=px,
                 periodic_y=px, times=times, has_time=has_time, sigma_n=sig,
-                frame_index=np.arange(nt), variable=str(name), path="")
+                frame_index=np.arange(nt), variable=str(name), path="", where=where,
+                units=str(units if units is not None else da.attrs.get("units", "")).strip(),
+                unit_factor=factor)
 
 
 def _from_numpy(a, spacing, periodic):
@@ -186,11 +220,11 @@ def _from_numpy(a, spacing, periodic):
     axes = _axes(a.shape, tuple(np.atleast_1d(spacing).tolist()))
     values = a if (a.dtype == np.float64 and a.flags.c_contiguous) else \
         np.ascontiguousarray(a, dtype=np.float64)
-    p = True if periodic is None else bool(periodic)
+    p = False if periodic is None else bool(periodic)  # bounded unless said (docs/io.md)
     return dict(values=values[np.newaxis], z=axes[0], y=axes[1] if a.ndim == 3 else None,
                 x=axes[-1], periodic_x=p, periodic_y=p, times=np.full(1, np.nan),
                 has_time=False, sigma_n=None, frame_index=np.arange(1), variable="values",
-                path="")
+                path="", where="values", units="", unit_factor=1.0)
 
 
 def _frames(obj, *, spacing=None, dims=None, variable=None, units=None, periodic=None,
@@ -219,15 +253,22 @@ def _frames(obj, *, spacing=None, dims=None, variable=None, units=None, periodic
                                  f"{', '.join(names)}); choose one with variable=")
             variable = names[0]
         da = obj[variable]
+        # The file readers read sigma_n (with its units) and periodic from the variable, else
+        # from the global attributes: the same here, the pair sigma_n/sigma_n_units together.
         if "sigma_n" not in da.attrs and "sigma_n" in obj.attrs:
-            da = da.assign_attrs(sigma_n=obj.attrs["sigma_n"])
+            da = da.assign_attrs(sigma_n=obj.attrs["sigma_n"],
+                                 sigma_n_units=obj.attrs.get("sigma_n_units", ""))
+        if "periodic" not in da.attrs and "periodic" in obj.attrs:
+            da = da.assign_attrs(periodic=obj.attrs["periodic"])
         obj = da
     if xr is not None and isinstance(obj, xr.DataArray):
         r = _from_dataarray(obj, dims, units, periodic)
     else:
         r = _from_numpy(obj, spacing, periodic)
         if units is not None:
-            r["values"] = r["values"] * _liqcrit._pressure_factor(units)
+            r["unit_factor"] = _liqcrit._pressure_factor(units)
+            r["units"] = str(units)
+            r["values"] = r["values"] * r["unit_factor"]
     if frames is not None:
         sel = frames if isinstance(frames, slice) else slice(int(frames), int(frames) + 1)
         for k in ("values", "times", "frame_index"):
@@ -246,6 +287,16 @@ def _sigma(r, sigma_n):
         src = r["path"] or r["variable"]
         raise ValueError(f"{src}: no sigma_n in the input (attribute or variable); give sigma_n=")
     return np.ascontiguousarray(np.broadcast_to(np.asarray(r["sigma_n"], dtype=float), (nt,)))
+
+
+def _warn_plausibility(r, sigma, stacklevel=3):
+    """analyze's plausibility warnings (the layer mean above 3 sigma_n, sigma_n below 1 kPa for a
+    map in kPa or MPa, cells below -sigma_n, masked cells), each once, as UserWarnings."""
+    for w in _liqcrit._plausibility(r["values"], np.ascontiguousarray(sigma, dtype=float),
+                                    [int(k) for k in r["frame_index"]], r.get("units", ""),
+                                    float(r.get("unit_factor", 1.0)),
+                                    r.get("where") or r.get("variable", "values")):
+        warnings.warn(w, stacklevel=stacklevel)
 
 
 def _run(r, sigma_n, criteria, slope, tolerance, decide, mask, max_angle, slope_y):
@@ -275,7 +326,10 @@ def analyze(obj, sigma_n=None, criteria=None, slope=1, periodic=None, tolerance=
     criteria: comma list or list of names, or "all"; default: p_mean, p_max, planar, surface,
     percolation. tolerance: relative; default DEFAULT_TOLERANCE (docs/physics.md 3.5).
     units: the pressure units, overriding the input's (a DataArray without units is read as
-    Pa with a warning). periodic: the layer wraps around in x (and y); default: the input's.
+    Pa with a warning). periodic: the layer wraps around in x (and y); default: the input's
+    ``periodic`` attribute (a DataArray's, else its Dataset's or file's), else not periodic.
+    Implausible inputs (the layer mean above 3 sigma_n, sigma_n below 1 kPa for a map in kPa or
+    MPa, cells below -sigma_n, masked cells) give one UserWarning each.
 
     The Dataset has the variables and attributes of ``liqcrit analyze --out``: ``sigma_n``,
     ``time`` and ``frame_index`` over ``frame``, and for each criterion NAME
@@ -290,6 +344,7 @@ def analyze(obj, sigma_n=None, criteria=None, slope=1, periodic=None, tolerance=
     r = _frames(obj, spacing=spacing, dims=dims, variable=variable, units=units,
                 periodic=periodic, frames=frames)
     out = _run(r, sigma_n, criteria, slope, tolerance, decide, mask, max_angle, slope_y)
+    _warn_plausibility(r, _sigma(r, sigma_n))
     return _dataset(r, out, _sigma(r, sigma_n),
                     DEFAULT_TOLERANCE if tolerance is None else float(tolerance))
 
@@ -358,6 +413,11 @@ def _analyze_dask(da, **kw):
     if role not in ("time", "t", "frame"):
         raise ValueError("dask: the DataArray's first dimension must be its frames (time), and "
                          "only it may be chunked")
+    if kw["periodic"] is None:  # resolved once, as the serial call does (the blocks lose it)
+        kw["periodic"] = _periodic_from_attrs(da.attrs)
+        if kw["periodic"] is None:
+            source = _source_metadata(da)
+            kw["periodic"] = bool(source["periodic_x"]) if source is not None else False
     if any(len(c) > 1 for c in da.chunks[1:]):
         da = da.chunk({d: -1 for d in da.dims[1:]})  # every frame is analysed whole
 
@@ -421,20 +481,27 @@ def _single(name, obj, sigma_n, spacing, frame, slope, tolerance, periodic, unit
         if sigma_n is None:
             raise ValueError("values: no sigma_n for a numpy array; give sigma_n=")
         axes = _axes(obj.shape, tuple(np.atleast_1d(spacing).tolist()))
-        values = obj if units is None else obj * _liqcrit._pressure_factor(units)
-        p = True if periodic is None else bool(periodic)
+        factor = 1.0 if units is None else _liqcrit._pressure_factor(units)
+        values = obj if units is None else obj * factor
+        p = False if periodic is None else bool(periodic)  # bounded unless said (docs/io.md)
         s = _liqcrit._parse_pressure(sigma_n) if isinstance(sigma_n, str) else float(sigma_n)
-        return _liqcrit._record(values, axes[0], axes[1] if obj.ndim == 3 else None, axes[-1],
-                                p, p, s, tol, name, int(slope), slope_y, max_angle, mask,
-                                bool(decide))
+        rec = _liqcrit._record(values, axes[0], axes[1] if obj.ndim == 3 else None, axes[-1],
+                               p, p, s, tol, name, int(slope), slope_y, max_angle, mask,
+                               bool(decide))
+        _warn_plausibility(dict(values=values[np.newaxis], frame_index=[0], where="values",
+                                units=str(units or ""), unit_factor=factor), [s],
+                           stacklevel=4)
+        return rec
     r = _frames(obj, spacing=spacing, dims=dims, variable=variable, units=units,
                 periodic=periodic, frames=0 if frame is None else frame)
     if r["values"].shape[0] != 1:
         raise ValueError("frame: choose one frame")
     s = _sigma(r, sigma_n)[0]
-    return _liqcrit._record(r["values"][0], r["z"], r["y"], r["x"], bool(r["periodic_x"]),
-                            bool(r["periodic_y"]), float(s), tol, name, int(slope), slope_y,
-                            max_angle, mask, bool(decide))
+    rec = _liqcrit._record(r["values"][0], r["z"], r["y"], r["x"], bool(r["periodic_x"]),
+                           bool(r["periodic_y"]), float(s), tol, name, int(slope), slope_y,
+                           max_angle, mask, bool(decide))
+    _warn_plausibility(r, [s], stacklevel=4)
+    return rec
 
 
 def planar(obj, sigma_n=None, *, spacing=None, frame=None, tolerance=None, periodic=None,

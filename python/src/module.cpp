@@ -6,6 +6,9 @@
 //   _read(path, variable, dims, periodic, units, begin, end) -> dict: values, axes, times, ...
 //   _zero_copy(array) -> bool: whether _analyze reads `array` in place
 //   _cpp_seconds_per_call(values2d, z, x, repeats, criteria) -> float: the C++ loop alone
+//   _sigma_n_from_attrs, _periodic_from_attr, _file_metadata: sigma_n and periodicity as the
+//            file readers resolve them (one place for every input path)
+//   _plausibility(values, sigma_n, index, units, unit_factor, where) -> analyze's warnings
 //
 // Float64 C-contiguous input is read in place (no copy); other dtypes and layouts are converted
 // once. The GIL is released while the criteria run. liqcrit::InputError becomes ValueError
@@ -22,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/analysis/plausibility.hpp"
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
@@ -321,6 +325,10 @@ py::dict readFrames(const std::string& path, const std::string& variable,
   r["format"] = src->format();
   r["path"] = src->path();
   r["warnings"] = src->warnings();
+  r["units"] = src->pressureUnits();
+  r["unit_factor"] = src->unitFactor();
+  r["where"] =
+      src->format() == "csv" ? src->path() : src->path() + ": variable '" + src->variable() + "'";
   return r;
 }
 
@@ -470,7 +478,63 @@ py::list criteriaTable() {
     d["rank"] = e.rank;
     d["always"] = e.always;
     d["default"] = e.byDefault;
+    d["sufficient"] = e.sufficient;
     out.append(d);
+  }
+  return out;
+}
+
+// sigma_n from an attribute value (a number, one per frame, or text such as "2.4 MPa") and its
+// `sigma_n_units`, exactly as the file readers read them (io::sigmaNFromAttributes).
+std::vector<double> sigmaNFromAttrs(py::object value, const std::string& units, std::size_t frames,
+                                    const std::string& where) {
+  if (py::isinstance<py::str>(value))
+    return io::sigmaNFromAttributes(std::nullopt, value.cast<std::string>(), units, frames, where);
+  const Array a = Array::ensure(value);
+  if (!a) throw InputError(where + ": expected a number, one per frame, or text such as '2.4 MPa'");
+  return io::sigmaNFromAttributes(std::vector<double>(a.data(), a.data() + a.size()), std::nullopt,
+                                  units, frames, where);
+}
+
+// A `periodic` attribute value as the readers read it: text (yes/true/1, no/false/0) or a
+// number (non-zero: periodic); None for anything else.
+std::optional<bool> periodicFromAttr(py::object value) {
+  if (py::isinstance<py::str>(value)) return io::periodicFromText(value.cast<std::string>());
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
+  const Array a = Array::ensure(value);
+  if (a && a.size() == 1) return a.data()[0] != 0.0;
+  return std::nullopt;
+}
+
+// What the file reader finds about a file's map without reading a frame: sigma_n, periodicity.
+py::dict fileMetadata(const std::string& path, const std::string& variable) {
+  io::ReadOptions ro;
+  ro.variable = variable;
+  auto src = io::openFrames(path, ro);
+  py::dict d;
+  d["sigma_n"] = src->sigmaN();
+  d["periodic_x"] = src->grid().x.periodic;
+  d["periodic_y"] = src->grid().rank() == 3 ? src->grid().y.periodic : false;
+  d["frames"] = src->frameCount();
+  return d;
+}
+
+// The plausibility warnings of analyze (liqcrit/analysis/plausibility.hpp) over frames
+// (frame, cells...) with their sigma_n and indices; each kind once.
+std::vector<std::string> plausibility(Array values, Array sigmaN, std::vector<long long> index,
+                                      const std::string& units, double unitFactor,
+                                      const std::string& where) {
+  const auto frames = static_cast<std::size_t>(values.ndim() > 0 ? values.shape(0) : 0);
+  if (frames == 0 || static_cast<std::size_t>(sigmaN.size()) != frames || index.size() != frames)
+    return {};
+  const std::size_t cells = static_cast<std::size_t>(values.size()) / frames;
+  const Grid grid = Grid::uniform2D(1, cells, 1.0, 1.0);
+  analysis::PlausibilityCheck check(where, units, unitFactor);
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < frames; ++k) {
+    const FieldView view{&grid, values.data() + k * cells};
+    for (std::string& w : check.frame(static_cast<std::size_t>(index[k]), view, sigmaN.data()[k]))
+      out.push_back(std::move(w));
   }
   return out;
 }
@@ -496,6 +560,12 @@ PYBIND11_MODULE(_liqcrit, m) {
         [](const std::string& units) { return io::pressureUnitFactor(units, "units"); });
   m.def("_parse_pressure",
         [](const std::string& text) { return io::parsePressure(text, "sigma_n"); });
+  m.def("_sigma_n_from_attrs", &sigmaNFromAttrs, py::arg("value"), py::arg("units"),
+        py::arg("frames"), py::arg("where"));
+  m.def("_periodic_from_attr", &periodicFromAttr);
+  m.def("_file_metadata", &fileMetadata, py::arg("path"), py::arg("variable"));
+  m.def("_plausibility", &plausibility, py::arg("values"), py::arg("sigma_n"), py::arg("index"),
+        py::arg("units"), py::arg("unit_factor"), py::arg("where"));
   m.attr("default_tolerance") = kDefaultTolerance;
   m.attr("results_schema_version") = io::kResultsSchemaVersion;
 }

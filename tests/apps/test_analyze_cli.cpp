@@ -35,9 +35,9 @@ TEST(AnalyzeCli, ReferenceSeriesShowsThePlanarEvent) {
                        " --out " + (d / "r.nc").string() + " --figure " + (d / "f.svg").string(),
                    d);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  // Table: a units line, a header and one line per frame.
-  // + the summary: a count line and one line per default criterion (5).
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 62 + 1 + 5);
+  // Table: a units line, a settings line (periodic, K, coarse-graining, masked cells), a header
+  // and one line per frame; + the summary: a count line and one line per default criterion (5).
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 63 + 1 + 5);
   const std::string svg = slurp(d / "f.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
@@ -190,6 +190,92 @@ TEST(AnalyzeCli, AllMissingFrameIsAnError) {
   std::ofstream(d / "make.py") << py;
   ASSERT_EQ(runShell("/usr/bin/python3 " + (d / "make.py").string(), d).exitCode, 0);
   expectOneLineError(analyze((d / "m.nc").string(), d), "frame 1");
+}
+
+// The line of stderr that contains `needle` ("" when none).
+std::string lineWith(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  if (at == std::string::npos) return "";
+  const auto begin = text.rfind('\n', at);
+  const auto end = text.find('\n', at);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1,
+                     end == std::string::npos ? std::string::npos
+                                              : end - (begin == std::string::npos ? 0 : begin + 1));
+}
+
+// A lab user's mistakes that still give an answer: one warning line each, exit code 0.
+TEST(AnalyzeCli, PlausibilityWarnings) {
+  auto d = scratchDir("plausible");
+  // Values in kPa, sigma_n given as a bare 100 (Pa): the mean is far above 3 sigma_n.
+  std::ofstream(d / "kpa.csv") << "# units: kPa\n# sigma_n: 100\n50,60,70\n80,90,100\n";
+  auto r = analyze("kpa.csv -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "liqcrit analyze: warning: kpa.csv: frame 0: the layer mean 7.5e+04 Pa is above 3 "
+            "sigma_n (sigma_n = 100 Pa): are the pressure units and sigma_n right?\n"
+            "liqcrit analyze: warning: kpa.csv: sigma_n = 100 Pa is below 1 kPa for a map given "
+            "in kPa: was sigma_n meant in kPa?\n");
+  r = analyze("kpa.csv -q --sigma-n '100 kPa'", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  // A -999 sentinel read as a pressure, and a masked cell; the table header counts it.
+  std::ofstream(d / "sentinel.csv") << "# units: Pa\n# sigma_n: 500\n100,-999,300\n400,,600\n";
+  r = analyze("sentinel.csv", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "liqcrit analyze: warning: sentinel.csv: frame 0: 1 of 6 cells below -sigma_n (-500 "
+            "Pa; lowest -999 Pa): suction beyond the load, or a missing-value marker such as -999 "
+            "(declare it as _FillValue or missing_value)\n"
+            "liqcrit analyze: warning: sentinel.csv: frame 0: 1 of 6 cells masked (missing "
+            "values): the criteria use the valid cells only\n");
+  EXPECT_EQ(lineWith(r.out, "# periodic"),
+            "# periodic: no; surface slope K = 1 (rows per column); coarse-graining: none; "
+            "masked cells: 1 of 6 (frame 0)");
+}
+
+// The verdict lists the sufficient criteria only; p_mean and p_max are diagnostics in `p>=sn`;
+// the surface's mean height, range and excess over the plane have their columns.
+TEST(AnalyzeCli, TableVerdictDiagnosticsAndSurfaceColumns) {
+  auto d = scratchDir("verdict");
+  auto r = analyze(maps() + "small_grid.csv --periodic yes --slope 2", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lineWith(r.out, "# periodic"),
+            "# periodic: yes; surface slope K = 2 (rows per column); coarse-graining: none; "
+            "masked cells: 0 of 48 (frame 0)");
+  const std::string header = lineWith(r.out, "frame  time_s");
+  for (const char* column : {"surf_z_m", "z_range_m", "excess", "liquefied", "p>=sn"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  const std::string row = lineWith(r.out, "0      -");
+  // liquefied: planar,surface,percolation (padded); p>=sn: p_max.
+  EXPECT_NE(row.find(" planar,surface,percolation "), std::string::npos) << row;
+  EXPECT_EQ(row.substr(row.size() - 6), " p_max") << row;
+  EXPECT_NE(r.out.find("# p_max        >= sigma_n in 1 of 1 frames; highest margin 0.0943 "
+                       "(frame 0) (a diagnostic, not a verdict)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("# planar       liquefied in 1 of 1 frames"), std::string::npos);
+}
+
+TEST(AnalyzeCli, UnknownOptionsGetSuggestionsAndTimesTakeUnits) {
+  auto d = scratchDir("suggest");
+  auto r = analyze(maps() + "small_grid.csv --sigman 2", d);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err,
+            "liqcrit: analyze: unrecognised option '--sigman'; did you mean --sigma-n? (see "
+            "liqcrit analyze --help)\n");
+  r = analyze(maps() + "small_grid.csv --figur-frame 0", d);
+  EXPECT_NE(r.err.find("did you mean --figure-frame?"), std::string::npos) << r.err;
+  r = analyze(maps() + "small_grid.csv --zzzzzzzz", d);
+  EXPECT_EQ(r.err,
+            "liqcrit: analyze: unrecognised option '--zzzzzzzz' (see liqcrit analyze --help)\n");
+  r = runShell(kExe + " simulate x.ini --chekpoint-interval 5", d);
+  EXPECT_NE(r.err.find("did you mean --checkpoint-interval?"), std::string::npos) << r.err;
+  r = analyze(maps() + "small_grid.csv -q --isolate --isolate-seconds '1 min'", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  r = analyze(maps() + "small_grid.csv -q --isolate --isolate-seconds '20 parsecs'", d);
+  EXPECT_EQ(r.err,
+            "liqcrit: analyze: '20 parsecs' for option '--isolate-seconds' is not a time: expected "
+            "seconds or a number with a unit ('0.02 s', '20 ms') (see liqcrit analyze --help)\n");
 }
 
 }  // namespace

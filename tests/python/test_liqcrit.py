@@ -180,3 +180,85 @@ def test_dask_local_cluster_equals_the_serial_call():
         b = np.asarray(serial[name].values, dtype=float)
         assert a.shape == b.shape, name
         assert np.array_equal(np.nan_to_num(a, nan=-7.0), np.nan_to_num(b, nan=-7.0)), name
+
+
+def _kpa_file(tmp_path):
+    """ONE netCDF file as a lab writes it: pressures in kPa, global sigma_n = 100 kPa, no
+    periodic attribute (a walled cell)."""
+    rng = np.random.default_rng(22)
+    p = rng.uniform(0.0, 140.0, (2, 6, 9))
+    p[:, 3, :] = rng.uniform(95.0, 130.0, (2, 9))
+    ds = xr.Dataset({"p": (("time", "z", "x"), p, {"units": "kPa"})},
+                    coords={"time": ("time", [0.0, 0.5], {"units": "s"}),
+                            "z": ("z", (np.arange(6) + 0.5) * 2.0, {"units": "mm"}),
+                            "x": ("x", (np.arange(9) + 0.5) * 2.0, {"units": "mm"})},
+                    attrs={"sigma_n": 100.0, "sigma_n_units": "kPa"})
+    path = tmp_path / "lab.nc"
+    ds.to_netcdf(path)
+    return path, p
+
+
+def test_one_file_gives_the_same_sigma_n_and_records_on_every_path(tmp_path):
+    path, p = _kpa_file(tmp_path)
+    from_file = liqcrit.analyze(path, criteria="all")
+    opened = xr.open_dataset(path)
+    from_dataset = liqcrit.analyze(opened, criteria="all")
+    from_dataarray = liqcrit.analyze(opened["p"], criteria="all")
+    from_numpy = [liqcrit.analyze(p[k], units="kPa", sigma_n=1e5, spacing=(0.002, 0.002),
+                                  criteria="all") for k in range(2)]
+    for ds in (from_file, from_dataset, from_dataarray):
+        assert np.array_equal(ds.sigma_n.values, [1e5, 1e5])
+        assert ds.surface_periodic.values.tolist() == [0, 0]  # no attribute: bounded
+    for name in from_file.data_vars:
+        a = np.nan_to_num(np.asarray(from_file[name].values, dtype=float), nan=-7.0)
+        for other in (from_dataset, from_dataarray):
+            b = np.nan_to_num(np.asarray(other[name].values, dtype=float), nan=-7.0)
+            assert np.array_equal(a, b), name
+        if name not in ("time", "frame_index"):
+            for k in range(2):
+                b = np.nan_to_num(np.asarray(from_numpy[k][name].values[0], dtype=float),
+                                  nan=-7.0)
+                assert np.array_equal(a[k], b), (name, k)
+    # The attribute forms the readers take, through the same C++ code.
+    assert liqcrit._liqcrit._sigma_n_from_attrs("2.4 MPa", "", 1, "a") == [2.4e6]
+    assert liqcrit._liqcrit._sigma_n_from_attrs([1.0, 2.0], "kPa", 2, "a") == [1e3, 2e3]
+    with pytest.raises(ValueError, match="not a pressure unit"):
+        liqcrit._liqcrit._sigma_n_from_attrs(1.0, "furlong", 1, "a")
+
+
+def test_periodic_is_said_or_false():
+    rng = np.random.default_rng(3)
+    p = rng.uniform(0, 2, (5, 8))
+    da = xr.DataArray(p, dims=("z", "x"), attrs={"units": "Pa", "sigma_n": 1.0})
+    assert int(liqcrit.analyze(da).surface_periodic[0]) == 0
+    assert int(liqcrit.analyze(da.assign_attrs(periodic="no")).surface_periodic[0]) == 0
+    assert int(liqcrit.analyze(da.assign_attrs(periodic="yes")).surface_periodic[0]) == 1
+    assert int(liqcrit.analyze(da, periodic=True).surface_periodic[0]) == 1
+    assert not liqcrit.surface(p, sigma_n=1.0, spacing=(1, 1))["periodic"]
+    assert int(liqcrit.analyze(p, sigma_n=1.0, spacing=(1, 1)).surface_periodic[0]) == 0
+    # The shipped periodic maps say so.
+    assert bool(liqcrit.analyze(os.path.join(MAPS, "band_series.nc"), frames=0)
+                .surface_periodic[0])
+
+
+def test_plausibility_warnings():
+    p = np.array([[50.0, 60.0, 70.0], [80.0, 90.0, 100.0]])
+    with pytest.warns(UserWarning) as got:
+        liqcrit.analyze(p, units="kPa", sigma_n=100.0, spacing=(1, 1))
+    assert [str(w.message) for w in got] == [
+        "values: frame 0: the layer mean 7.5e+04 Pa is above 3 sigma_n (sigma_n = 100 Pa): are "
+        "the pressure units and sigma_n right?",
+        "values: sigma_n = 100 Pa is below 1 kPa for a map given in kPa: was sigma_n meant in "
+        "kPa?"]
+    s = np.array([[100.0, -999.0, 300.0], [400.0, np.nan, 600.0]])
+    with pytest.warns(UserWarning) as got:
+        liqcrit.surface(s, sigma_n=500.0, spacing=(1, 1))
+    assert [str(w.message) for w in got] == [
+        "values: frame 0: 1 of 6 cells below -sigma_n (-500 Pa; lowest -999 Pa): suction beyond "
+        "the load, or a missing-value marker such as -999 (declare it as _FillValue or "
+        "missing_value)",
+        "values: frame 0: 1 of 6 cells masked (missing values): the criteria use the valid cells "
+        "only"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        liqcrit.analyze(p, units="kPa", sigma_n="100 kPa", spacing=(1, 1))

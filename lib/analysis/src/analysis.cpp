@@ -13,6 +13,7 @@
 #include "frame_json.hpp"
 #include "frame_table.hpp"
 #include "liqcrit/analysis/frame_range.hpp"
+#include "liqcrit/analysis/plausibility.hpp"
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/figures/map_figure.hpp"
@@ -70,7 +71,8 @@ class Outputs {
       nc_ = std::make_unique<io::ResultsWriter>(ncFile_->writePath(), grid, criteria, wo);
     }
     if (!o.quiet && std::isfinite(firstSigmaN))
-      table_.emplace(std::cout, criteria, firstSigmaN, o.tolerance);
+      table_.emplace(std::cout, criteria, firstSigmaN,
+                     TableSettings{o.tolerance, grid.x.periodic, o.slope, grid.cells()});
     grid_ = &grid;
   }
 
@@ -231,6 +233,9 @@ int analyzeFile(AnalysisOptions o) {
     sigmaNs.push_back(io::frameSigmaN(o.sigmaN, *src, k));
 
   Outputs outputs(o, *src, criteria, sigmaNs.empty() ? kMissing : sigmaNs.front());
+  PlausibilityCheck check(
+      src->format() == "csv" ? src->path() : src->path() + ": variable '" + src->variable() + "'",
+      src->pressureUnits(), src->unitFactor());
   const bool progress = isatty(STDERR_FILENO) && range.end - range.begin > 50;
   std::optional<FrameReport> figureReport;
   std::vector<double> figureValues;
@@ -247,6 +252,9 @@ int analyzeFile(AnalysisOptions o) {
       throw InputError(src->path() + ": variable " + src->variable() + ", frame " +
                        std::to_string(k) + ": every cell is missing");
     r.records = evaluateCriteria(owned, view, CriterionContext{r.sigmaN, o.tolerance});
+    // After the criteria: a map they refuse gets its one-line error, not warnings before it.
+    for (const std::string& w : check.frame(k, view, r.sigmaN))
+      std::fprintf(stderr, "liqcrit analyze: warning: %s\n", w.c_str());
     outputs.frame(r);
     const CriterionRecord* plane = r.find("planar");
     const bool wanted =

@@ -33,13 +33,13 @@ const std::vector<CriterionEntry>& criterionList() {
     {"p_max", "maximum P and its cell (always)", 0, true, true,
      [](const Grid&, const CriteriaOptions&) { return makeMaxCriterion(); }, "p_max"},
     {"planar", "best horizontal plane <P>_h(z), profile and intervals (always)", 0, true, true,
-     [](const Grid&, const CriteriaOptions&) { return makePlanarCriterion(); }, "planar_best"},
+     [](const Grid&, const CriteriaOptions&) { return makePlanarCriterion(); }, "planar_best", true},
     {"surface", "exact best surface within the slope bound (3D: minimum cut)", 0, false, true,
-     makeSurface, "surface_best"},
+     makeSurface, "surface_best", true},
     {"arc", "arc-length-weighted best surface (2D diagnostic)", 2, false, false,
-     [](const Grid&, const CriteriaOptions& o) { return makeArcCriterion(o.surface); }, ""},
+     [](const Grid&, const CriteriaOptions& o) { return makeArcCriterion(o.surface); }, "", true},
     {"percolation", "percolation level of the set P >= t", 0, false, true,
-     [](const Grid&, const CriteriaOptions&) { return makePercolationCriterion(); }, ""},
+     [](const Grid&, const CriteriaOptions&) { return makePercolationCriterion(); }, "", true},
   };
   // clang-format on
   return list;

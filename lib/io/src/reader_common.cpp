@@ -359,8 +359,6 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
     return a;
   };
   grid_.z = makeAxis(Role::kZ, false);
-  // A map that does not say it wraps around is bounded (a lab cell has walls); simulated
-  // periodic layers say so (docs/io.md "Periodicity").
   grid_.y = makeAxis(Role::kY, false);
   grid_.x = makeAxis(Role::kX, false);
 

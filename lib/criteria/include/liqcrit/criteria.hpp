@@ -29,6 +29,10 @@ struct CriterionEntry {
   // compute it). `runSeries + "_peak"` is the largest of the in-run evaluations since the
   // previous record, the series that validate scores.
   std::string runSeries = {};
+  // A sufficient criterion (the paper's: a separating set whose average reaches sigma_n): its
+  // verdict goes to analyze's `liquefied` column. The others (the layer mean, the largest
+  // cell) are diagnostics, shown apart as reaching sigma_n or not.
+  bool sufficient = false;
 };
 
 const std::vector<CriterionEntry>& criterionList();
