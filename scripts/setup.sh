@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Installs what liqcrit needs from Debian packages (only what is missing), then configures and
-# builds one CMake preset (every target, or only TARGET).
-# Usage: scripts/setup.sh [release|asan] [TARGET]   (run as root, or with sudo)
+# builds one CMake preset (every target, or only the TARGETs).
+# Usage: scripts/setup.sh [release|asan] [TARGET...]   (run as root, or with sudo)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset=${1:-release}
-target=${2:-}
+targets=("${@:2}")
 
 # Build and test dependencies. Benchmark peers (lammps, python3-skimage) are installed by the
 # benchmark scripts that use them, not here.
@@ -18,8 +18,8 @@ scripts/install_packages.sh build-essential cmake pkg-config libeigen3-dev libhd
 
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake --preset "$preset" >/dev/null
-if [[ -n "$target" ]]; then
-  cmake --build --preset "$preset" --target "$target" -j "$jobs"
+if ((${#targets[@]})); then
+  cmake --build --preset "$preset" --target "${targets[@]}" -j "$jobs"
 else
   cmake --build --preset "$preset" -j "$jobs"
 fi
