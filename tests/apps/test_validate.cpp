@@ -203,6 +203,8 @@ TEST(Validate, FigureHasThePanelsTheEventsAndTheEventMap) {
                                     "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', "
                                     "'x'))\n"
                                     "p.units = 'Pa'; p[:] = np.full((3, nz, nx), 2.5e6)\n"
+                                    "import sys\n"
+                                    "if len(sys.argv) < 2: p[:, :, 0] = 2.6e6  # not uniform\n"
 
                                     "d.close()\n";
   ASSERT_EQ(runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py", dir).exitCode, 0);
@@ -217,6 +219,17 @@ TEST(Validate, FigureHasThePanelsTheEventsAndTheEventMap) {
       dir);
   ASSERT_EQ(py.exitCode, 0) << py.err;
   EXPECT_EQ(py.out, "['panel-a', 'panel-b', 'panel-c', 'panel-d', 'panel-f'] 3 True\n") << py.out;
+  // Panels lettered (a) to (e) in order; a uniform (lumped) map is not drawn.
+  const std::string svg = slurp(dir / "f.svg");
+  for (const char* label : {"(a) mean P", "(b) max P", "(c) rows", "(d) mu_a", "(e) event"})
+    EXPECT_NE(svg.find(label), std::string::npos) << label;
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py uniform", dir).exitCode,
+            0);
+  ASSERT_EQ(runShell(kExe + " validate run.nc --figure u.svg -q", dir).exitCode, 0);
+  const std::string uniform = slurp(dir / "u.svg");
+  EXPECT_EQ(uniform.find("panel-f"), std::string::npos);
+  EXPECT_NE(uniform.find("no pressure map: the pore pressure is uniform (lumped) in this run"),
+            std::string::npos);
   expectOneLineError(runShell(kExe + " validate run.nc --figure g.svg --figure-run 1", dir),
                      "--figure-run 1");
 }

@@ -98,7 +98,8 @@ struct Scene {
   double x0 = 0, x1 = 0, z0 = 0, z1 = 0;  // physical extents (cell edges), m
   double vmin = 0, vmax = 1;              // colour range, Pa
   PressureUnit pu{1.0, "Pa"};
-  bool masked = false;  // some cell of the section is masked
+  bool masked = false;   // some cell of the section is masked
+  bool uniform = false;  // every valid cell equal (a lumped, uniform pressure)
   // Best plane, best surface (heights per column of the section), planar profile.
   double planeZ = kMissing, planeBest = kMissing, planeMargin = kMissing;
   bool planeLiquefied = false;
@@ -111,6 +112,9 @@ struct Scene {
 
   double cell(std::size_t k, std::size_t i) const { return view(k, jSection, i); }
 };
+
+// Text width estimate: about 0.6 em per character (Helvetica's average advance).
+constexpr double kEm = 0.6, kMaxWidth = 2400;
 
 struct Layout {
   double mapX = 80, mapY = 0, mapW = 0, mapH = 0;
@@ -149,6 +153,13 @@ Scene makeScene(const FigureInput& in) {
       else
         s.masked = true;
     }
+  double lo = kMissing, hi = kMissing;
+  for (std::size_t c = 0; c < g.cells(); ++c) {
+    const double v = s.view.values[c];
+    if (std::isfinite(v))
+      lo = std::isnan(lo) ? v : std::min(lo, v), hi = std::isnan(hi) ? v : std::max(hi, v);
+  }
+  s.uniform = std::isfinite(lo) && lo == hi;
   if (!(vmax > vmin)) vmax = vmin + 1.0;
   s.vmin = vmin;
   s.vmax = vmax;
@@ -187,8 +198,29 @@ Scene makeScene(const FigureInput& in) {
   return s;
 }
 
-// Map sized to the physical aspect within limits; colour bar; profile panel; legend below.
-Layout makeLayout(const Scene& s) {
+// The title and subtitle lines (the surface's line is Scene::surfaceLabel).
+struct TitleText {
+  std::string title, subtitle;
+};
+
+TitleText titleText(const Scene& s, const FigureInput& in) {
+  const FrameReport& r = *s.r;
+  std::ostringstream title;
+  title << in.source << " (" << in.variable << "), frame " << r.index;
+  if (r.time) title << ", t = " << num(*r.time) << " s";
+  if (s.g->rank() == 3) title << ", section y = " << num(s.g->y.centres[s.jSection]) << " m";
+  std::ostringstream sub;
+  sub << "sigma_n = " << num(r.sigmaN * s.pu.scale) << " " << s.pu.name << ", tolerance "
+      << num(r.tolerance) << ";  best plane <P>_h = " << num(s.planeBest * s.pu.scale) << " "
+      << s.pu.name << " at z = " << num(s.planeZ)
+      << " m: " << (s.planeLiquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
+      << num(100 * s.planeMargin, 3) << "%)";
+  return {title.str(), sub.str()};
+}
+
+// Map sized to the physical aspect within limits; colour bar; profile panel; legend below. The
+// width also holds the title lines (about kEm of the font size per character).
+Layout makeLayout(const Scene& s, const TitleText& text) {
   Layout L;
   const double aspect = (s.x1 - s.x0) / (s.z1 - s.z0);
   const double maxW = aspect > 2.0 ? 720 : 520, maxH = 560, minSide = 160;
@@ -205,7 +237,10 @@ Layout makeLayout(const Scene& s) {
   L.barX = L.mapX + L.mapW + 18;
   // Colour-bar ticks and label (~90 px), then the profile's z tick labels and label (~70 px).
   L.profX = L.barX + L.barW + 170;
-  L.width = std::max(L.profX + L.profW + 40, 760.0);
+  const double textW = std::max({kEm * 15.0 * static_cast<double>(text.title.size()),
+                                 kEm * 12.0 * static_cast<double>(text.subtitle.size()),
+                                 kEm * 12.0 * static_cast<double>(s.surfaceLabel.size())});
+  L.width = std::min(std::max({L.profX + L.profW + 40, 760.0, L.mapX + textW + 20}), kMaxWidth);
   L.legendY = L.mapY + L.mapH + 52;
   L.height = L.legendY + 3 * L.lineH + 12;
   return L;
@@ -218,25 +253,14 @@ struct Mapper {
   double z(double v) const { return L.mapY + L.mapH - (v - s.z0) / (s.z1 - s.z0) * L.mapH; }
 };
 
-void drawTitle(std::ostringstream& o, const Scene& s, const Layout& L, const FigureInput& in) {
-  const FrameReport& r = *s.r;
-  std::ostringstream title;
-  title << in.source << " (" << in.variable << "), frame " << r.index;
-  if (r.time) title << ", t = " << num(*r.time) << " s";
-  if (s.g->rank() == 3) title << ", section y = " << num(s.g->y.centres[s.jSection]) << " m";
-  std::string t = title.str();
-  const auto maxChars = static_cast<std::size_t>((L.width - L.mapX) / 8.5);
-  if (t.size() > maxChars) t = "..." + t.substr(t.size() - maxChars + 3);
-  std::ostringstream sub;
-  sub << "sigma_n = " << num(r.sigmaN * s.pu.scale) << " " << s.pu.name << ", tolerance "
-      << num(r.tolerance) << ";  best plane <P>_h = " << num(s.planeBest * s.pu.scale) << " "
-      << s.pu.name << " at z = " << num(s.planeZ)
-      << " m: " << (s.planeLiquefied ? "LIQUEFIED" : "not liquefied") << " (margin "
-      << num(100 * s.planeMargin, 3) << "%)";
+void drawTitle(std::ostringstream& o, const Scene& s, const Layout& L, const TitleText& text) {
+  std::string t = text.title;
+  const auto maxChars = static_cast<std::size_t>((L.width - L.mapX) / (kEm * 15.0));
+  if (t.size() > maxChars) t = "..." + t.substr(t.size() - maxChars + 3);  // beyond kMaxWidth
   o << "<text x=\"" << L.mapX << "\" y=\"" << L.titleY
     << "\" font-size=\"15\" font-weight=\"bold\">" << escape(t) << "</text>\n"
-    << "<text x=\"" << L.mapX << "\" y=\"" << L.titleY + L.lineH + 4 << "\">" << escape(sub.str())
-    << "</text>\n";
+    << "<text x=\"" << L.mapX << "\" y=\"" << L.titleY + L.lineH + 4 << "\">"
+    << escape(text.subtitle) << "</text>\n";
   if (!s.surfaceLabel.empty())
     o << "<text x=\"" << L.mapX << "\" y=\"" << L.titleY + 2 * L.lineH + 4 << "\">"
       << escape(s.surfaceLabel) << "</text>\n";
@@ -466,8 +490,8 @@ void drawProfile(std::ostringstream& o, const Scene& s, const Layout& L, const M
     << "</g>\n";
 }
 
-// One legend row per drawn element, below the panels.
-void drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
+// One legend entry per drawn element, in rows below the panels; returns the last row's y.
+double drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
   struct Item {
     std::string swatch, text;
   };
@@ -483,22 +507,34 @@ void drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
     items.push_back(
         {lineSwatch("#e41a1c", "stroke-width=\"2\" stroke-dasharray=\"7 4\""), "best plane"});
   if (s.surfaceSearched)
-    items.push_back({lineSwatch("#ff7f00", "stroke-width=\"4\""),
-                     "best surface (dotted on the profile: its average)"});
-  items.push_back({"<rect x=\"6\" y=\"-11\" width=\"14\" height=\"12\" fill=\"#fcbba1\"/>",
-                   "profile: <P>_h >= sigma_n (1 - tolerance); grey dashed: sigma_n"});
+    items.push_back({lineSwatch("#ff7f00", "stroke-width=\"4\""), "best surface"});
+  if (s.surfaceSearched && s.profile)
+    items.push_back({lineSwatch("#ff7f00", "stroke-width=\"2\" stroke-dasharray=\"2 3\""),
+                     "best surface average (profile)"});
+  if (s.profile) {
+    items.push_back({lineSwatch("#3b528b", "stroke-width=\"2\""), "planar profile <P>_h(z)"});
+    if (std::isfinite(s.planeBest))
+      items.push_back(
+          {"<circle cx=\"13\" cy=\"-4\" r=\"4\" fill=\"#e41a1c\"/>", "best plane on the profile"});
+    items.push_back({lineSwatch("#555", "stroke-dasharray=\"4 3\""), "sigma_n (profile)"});
+    if (liquefactionLevel(s.r->sigmaN, s.r->tolerance) < s.r->sigmaN)
+      items.push_back(
+          {lineSwatch("#aaa", "stroke-dasharray=\"1 2\""), "sigma_n (1 - tolerance) (profile)"});
+    items.push_back({"<rect x=\"6\" y=\"-11\" width=\"14\" height=\"12\" fill=\"#fcbba1\"/>",
+                     "profile: <P>_h >= sigma_n (1 - tolerance)"});
+  }
   if (s.masked)
     items.push_back(
         {"<rect x=\"6\" y=\"-11\" width=\"14\" height=\"12\" fill=\"#d9d9d9\" "
          "stroke=\"#999\"/>",
          "masked cell (no value)"});
   items.push_back({"", s.g->x.periodic ? "periodic in x: surfaces close across the side edges"
-                                       : "not periodic (--periodic no): side walls, surfaces run "
-                                         "wall to wall"});
+                                       : "not periodic: side walls, surfaces run wall to wall "
+                                         "(--periodic yes for a layer that wraps around)"});
   o << "<g id=\"legend\">\n";
   double x = L.mapX, y = L.legendY;
   for (const Item& it : items) {
-    const double w = 34 + 6.1 * static_cast<double>(it.text.size()) + 20;
+    const double w = 34 + kEm * 12.0 * static_cast<double>(it.text.size()) + 16;
     if (x + w > L.width - 10 && x > L.mapX) {
       x = L.mapX;
       y += L.lineH + 4;
@@ -508,31 +544,37 @@ void drawLegend(std::ostringstream& o, const Scene& s, const Layout& L) {
     x += w;
   }
   o << "</g>\n";
+  return y;
 }
 
 }  // namespace
 
 void writeFigureSvg(std::ostream& out, const FigureInput& in) {
   const Scene s = makeScene(in);
-  Layout L = makeLayout(s);
+  const TitleText text = titleText(s, in);
+  Layout L = makeLayout(s, text);
   const Mapper m{s, L};
   std::ostringstream body;
   body << std::fixed << std::setprecision(2);
-  drawTitle(body, s, L, in);
+  drawTitle(body, s, L, text);
   drawMap(body, s, m);
   drawContour(body, s, m);
   drawPlaneAndSurface(body, s, L, m);
   drawAxes(body, s, L, m);
   drawColourBar(body, s, L);
   drawProfile(body, s, L, m);
-  drawLegend(body, s, L);
+  L.height = drawLegend(body, s, L) + L.lineH + 12;
 
   std::ostringstream o;
   o << std::fixed << std::setprecision(2);
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << L.width << "\" height=\"" << L.height
     << "\" viewBox=\"0 0 " << L.width << " " << L.height
-    << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
+    << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\""
+    // For the validation figure, which nests this drawing: a uniform (lumped) map, and the
+    // drawn surface's margin.
+    << (s.uniform ? " data-uniform=\"yes\"" : "") << " data-surface-margin=\""
+    << (std::isfinite(s.surfaceMargin) ? num(s.surfaceMargin, 6) : std::string("nan")) << "\">\n"
     << "<defs><clipPath id=\"map-clip\"><rect x=\"" << L.mapX << "\" y=\"" << L.mapY
     << "\" width=\"" << L.mapW << "\" height=\"" << L.mapH << "\"/></clipPath></defs>\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
