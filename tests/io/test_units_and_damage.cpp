@@ -24,6 +24,21 @@ TEST(Units, PressureFactors) {
                 "f.nc: variable 'p'", {"'degC'", "pressure unit"});
 }
 
+// Command-line times: seconds, or a number and a time unit.
+TEST(Units, DurationsTakeUnits) {
+  EXPECT_EQ(io::parseDuration("0.02", "--t"), 0.02);
+  EXPECT_EQ(io::parseDuration("0.02 s", "--t"), 0.02);
+  EXPECT_DOUBLE_EQ(io::parseDuration("20 ms", "--t"), 0.02);
+  EXPECT_EQ(io::parseDuration("2min", "--t"), 120.0);
+  EXPECT_EQ(io::parseDuration(" 1 h ", "--t"), 3600.0);
+  EXPECT_EQ(inputErrorOf([] { io::parseDuration("20 parsecs", "--t"); }),
+            "--t '20 parsecs': 'parsecs' is not a time unit (s, ms, us, min, h, d)");
+  EXPECT_EQ(inputErrorOf([] { io::parseDuration("soon", "--t"); }),
+            "--t 'soon': expected a time in seconds or with a unit ('0.02 s', '20 ms')");
+  EXPECT_EQ(inputErrorOf([] { io::parseDuration("1 s since 2020", "--t"); }),
+            "--t '1 s since 2020': expected a time in seconds or with a unit ('0.02 s', '20 ms')");
+}
+
 TEST(Units, CsvInPsiAndDbar) {
   TempDir dir;
   const std::string a = dir.file("a.csv"), b = dir.file("b.csv");
