@@ -278,5 +278,24 @@ TEST(AnalyzeCli, UnknownOptionsGetSuggestionsAndTimesTakeUnits) {
             "seconds or a number with a unit ('0.02 s', '20 ms') (see liqcrit analyze --help)\n");
 }
 
+// HDF5: `periodic` on the dataset or the root group; without it the map is bounded.
+TEST(AnalyzeCli, Hdf5PeriodicFromTheRootGroup) {
+  if (!havePython("h5py, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with h5py";
+  auto d = scratchDir("h5periodic");
+  std::ofstream(d / "make.py") << "import h5py, numpy as np\n"
+                                  "for name, attr in (('yes.h5', 'yes'), ('bare.h5', None)):\n"
+                                  "    with h5py.File(name, 'w') as f:\n"
+                                  "        ds = f.create_dataset('p', data=np.ones((3, 4)))\n"
+                                  "        ds.attrs['units'] = 'Pa'; f.attrs['sigma_n'] = 2.0\n"
+                                  "        if attr: f.attrs['periodic'] = attr\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", d).exitCode, 0);
+  auto r = analyze("yes.h5", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lineWith(r.out, "# periodic").rfind("# periodic: yes;", 0), 0u) << r.out;
+  r = analyze("bare.h5", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lineWith(r.out, "# periodic").rfind("# periodic: no;", 0), 0u) << r.out;
+}
+
 }  // namespace
 }  // namespace liqcrit::test
