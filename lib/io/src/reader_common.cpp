@@ -310,7 +310,21 @@ Axis layoutAxis(const std::vector<DimSpec>& dims, int d, Role role, bool default
   return a;
 }
 
+std::optional<bool> periodicOf(const CoordinateAttributes& a) {
+  if (a.periodicText) return parseYesNo(*a.periodicText);
+  if (a.periodicNumber) return *a.periodicNumber != 0.0;
+  return std::nullopt;
+}
 }  // namespace
+
+void applyMapPeriodic(std::vector<DimSpec>& dims, const CoordinateAttributes& variable,
+                      const CoordinateAttributes& global) {
+  std::optional<bool> p = periodicOf(variable);
+  if (!p) p = periodicOf(global);
+  if (!p) return;
+  for (DimSpec& d : dims)
+    if (!d.periodic) d.periodic = p;
+}
 
 FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& options,
                          const std::string& where) {
@@ -359,8 +373,8 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
                       reversed);
   };
   grid_.z = makeAxis(Role::kZ, false);
-  grid_.y = makeAxis(Role::kY, true);
-  grid_.x = makeAxis(Role::kX, true);
+  grid_.y = makeAxis(Role::kY, false);
+  grid_.x = makeAxis(Role::kX, false);
 
   if (timeDim_ >= 0) {
     const DimSpec& t = dims[static_cast<std::size_t>(timeDim_)];
