@@ -1,6 +1,8 @@
 // liqcrit validate: scores the in-run criteria of simulator runs against the friction drops
 // (docs/validation.md). Parsing here; the statistics, nulls and outputs are liqcrit::validation.
+#include <algorithm>
 #include <boost/program_options.hpp>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -22,7 +24,7 @@ namespace po = boost::program_options;
 struct ValidateCommand {
   validation::ValidationOptions o;
   std::string json, out, figure;
-  std::size_t figureRun = 0;
+  long figureRun = -1;  // -1: the first run with events
   long figureEvent = -1;
   bool quiet = false;
   std::vector<std::string> runs;
@@ -78,8 +80,8 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("figure", po::value(&c.figure),
      "draw one run's history (mean and max P, liquefied rows, mu_a with the events) and the map "
      "at an event to FILE.svg")
-    ("figure-run", po::value(&c.figureRun)->default_value(0),
-     "the run to draw (its position on the command line, from 0)")
+    ("figure-run", po::value(&c.figureRun)->default_value(-1),
+     "the run to draw (its position on the command line, from 0; default: the first with events)")
     ("figure-event", po::value(&c.figureEvent)->default_value(-1),
      "the event whose map is drawn (from 0 in that run; default: the first that only a surface "
      "explains, else the first)")
@@ -94,7 +96,7 @@ void checkCommand(const ValidateCommand& c) {
   c.o.validate();
   if (!c.out.empty()) io::checkOutputPath("--out", c.out);
   if (!c.figure.empty()) io::checkOutputPath("--figure", c.figure);
-  if (!c.figure.empty() && c.figureRun >= c.runs.size())
+  if (!c.figure.empty() && (c.figureRun < -1 || c.figureRun >= static_cast<long>(c.runs.size())))
     throw InputError("--figure-run " + std::to_string(c.figureRun) + ": there are " +
                      std::to_string(c.runs.size()) + " runs (0 to " +
                      std::to_string(c.runs.size() - 1) + ")");
@@ -128,17 +130,56 @@ int runValidate(int argc, char** argv) {
 
   std::vector<validation::RunSeries> runs;
   for (const std::string& p : c.runs) runs.push_back(validation::readRunSeries(p, c.o.tolerance));
+  // Runs with and without fluid are scored apart (the dry runs are the controls), so that every
+  // score has one denominator; runs of one kind are scored together as given.
+  std::vector<std::size_t> index(runs.size());
+  for (std::size_t k = 0; k < index.size(); ++k) index[k] = k;
+  std::optional<validation::ValidationResult> controls;
+  std::vector<validation::RunSeries> controlRuns;
+  std::vector<std::size_t> controlIndex;
+  validation::RunGroups groups = validation::splitControls(runs);
+  if (!groups.fluid.empty() && !groups.dry.empty()) {
+    controls = validation::validateRuns(groups.dry, c.o);
+    controlRuns = std::move(groups.dry), controlIndex = std::move(groups.dryIndex);
+    runs = std::move(groups.fluid), index = std::move(groups.fluidIndex);
+  }
   const validation::ValidationResult result = validation::validateRuns(runs, c.o);
-  if (!c.quiet) validation::writeTable(stdout, result, c.o);
+  for (const std::string& w : result.warnings)
+    std::fprintf(stderr, "liqcrit validate: warning: %s\n", w.c_str());
+  if (controls)
+    for (const std::string& w : controls->warnings)
+      std::fprintf(stderr, "liqcrit validate: warning: controls: %s\n", w.c_str());
+  if (!c.quiet) {
+    validation::writeTable(stdout, result, c.o);
+    if (controls) validation::writeControlsTable(stdout, *controls, c.o);
+  }
   if (!c.json.empty()) {
     std::optional<io::OutputFile> file;
     if (c.json != "-") file.emplace("--json", c.json);
-    validation::writeJson(file ? file->stream() : std::cout, result, c.o);
+    validation::writeJson(file ? file->stream() : std::cout, result, c.o,
+                          controls ? &*controls : nullptr);
     if (file) file->commit();
   }
   if (!c.figure.empty()) {
+    if (c.figureRun < 0) {  // the first run (command-line order) with events, else the first
+      c.figureRun = 0;
+      std::vector<char> hasEvents(c.runs.size(), 0);
+      for (const validation::EventInfo& e : result.events) hasEvents[index[e.run]] = 1;
+      if (controls)
+        for (const validation::EventInfo& e : controls->events) hasEvents[controlIndex[e.run]] = 1;
+      const auto first = std::find(hasEvents.begin(), hasEvents.end(), 1);
+      if (first != hasEvents.end()) c.figureRun = first - hasEvents.begin();
+    }
+    // The figure's run, found in its group.
+    const auto at = [&](const std::vector<std::size_t>& ix) {
+      return static_cast<std::size_t>(
+          std::find(ix.begin(), ix.end(), static_cast<std::size_t>(c.figureRun)) - ix.begin());
+    };
+    const bool isControl = controls && at(controlIndex) < controlIndex.size();
+    const std::size_t k = isControl ? at(controlIndex) : at(index);
     const figures::ValidationFigureData fd =
-        validation::figureData(runs[c.figureRun], c.figureRun, result, c.figureEvent, c.o);
+        isControl ? validation::figureData(controlRuns[k], k, *controls, c.figureEvent, c.o)
+                  : validation::figureData(runs[k], k, result, c.figureEvent, c.o);
     io::OutputFile file("--figure", c.figure);
     figures::writeValidationFigure(file.stream(), fd);
     file.commit();

@@ -385,6 +385,50 @@ TEST(Validate, DryRunCountsEventsAsUnexplained) {
   EXPECT_EQ(py.out, "3 [0, 0, 0, 0] [0, 0, 0, 0]\n") << py.out << py.err;
 }
 
+// A run with fluid and its dry copy: the dry one is scored apart (the controls), so the main
+// scores are the fluid run's alone; three events give the few-events warning; a results file
+// is named by its schema; the figure's default run is the first with events.
+TEST(Validate, ControlsApartWarningsAndTheFileKind) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-controls");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py && cp run.nc dry.nc && /usr/bin/python3 -c "
+                     "\"import netCDF4; d = netCDF4.Dataset('dry.nc', 'a'); "
+                     "d.renameVariable('p_mean', 'q'); d.close()\"",
+                     dir)
+                .exitCode,
+            0);
+  const CommandResult alone = runShell(kExe + " validate run.nc --json a.json -q", dir);
+  ASSERT_EQ(alone.exitCode, 0) << alone.err;
+  EXPECT_EQ(alone.err,
+            "liqcrit validate: warning: only 3 events: intervals from so few are wide or "
+            "collapse to a point (such as 0.5 [0.5, 0.5]); score more runs or longer shears\n");
+  const CommandResult mixed =
+      runShell(kExe + " validate dry.nc run.nc --json m.json --figure f.svg", dir);
+  ASSERT_EQ(mixed.exitCode, 0) << mixed.err;
+  EXPECT_NE(mixed.out.find("controls: the runs without fluid (P = 0), scored apart"),
+            std::string::npos)
+      << mixed.out;
+  EXPECT_NE(mixed.out.find("1 runs (all without fluid: P = 0, the dry control)"),
+            std::string::npos);
+  const CommandResult py = runShell(
+      "/usr/bin/python3 -c \"import json; a = json.load(open('a.json')); "
+      "m = json.load(open('m.json')); print(a['criteria'] == m['criteria'], m['runs'], "
+      "m['controls']['runs'], len(m['controls']['events']))\"",
+      dir);
+  EXPECT_EQ(py.out, "True ['run.nc'] ['dry.nc'] 3\n") << py.out << py.err;
+  // The figure's default run is the first with events: dry.nc, first on the command line.
+  EXPECT_NE(slurp(dir / "f.svg").find("dry.nc"), std::string::npos);
+  ASSERT_EQ(runShell("/usr/bin/python3 -c \"import netCDF4; d = netCDF4.Dataset('res.nc', 'w'); "
+                     "d.setncattr('liqcrit_schema', 'results'); d.close()\"",
+                     dir)
+                .exitCode,
+            0);
+  expectOneLineError(runShell(kExe + " validate res.nc", dir),
+                     "run res.nc: an analyze results file; validate takes simulate run files "
+                     "(liqcrit_schema \"run\")");
+}
+
 TEST(Validate, BadInputGivesOneLine) {
   const auto dir = scratchDir("validate-bad");
   expectOneLineError(runShell(kExe + " validate", dir), "no run files");

@@ -244,13 +244,17 @@ std::string inertialCount(const ValidationResult& r) {
 }  // namespace
 
 void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o) {
+  const std::string dryNote = r.dryRuns == 0 ? ""
+                              : r.dryRuns == r.runs.size()
+                                  ? " (all without fluid: P = 0, the dry control)"
+                                  : " (" + std::to_string(r.dryRuns) + " without fluid)";
   std::fprintf(out,
-               "%zu runs, %.4g s of shear, %zu events (mu_a < %g), %s inertial (KE > %g x "
+               "%zu runs%s, %.4g s of shear, %zu events (mu_a < %g), %s inertial (KE > %g x "
                "median); window %g s; tolerance %g; 95%% intervals from %d block-bootstrap "
                "replicates (blocks of %g s); null: %s (%d draws)\n",
-               r.runs.size(), r.seconds, r.events.size(), o.muThreshold, inertialCount(r).c_str(),
-               o.inertialRatio, o.window, o.tolerance, o.boot, o.block, o.null.c_str(),
-               o.nullDraws);
+               r.runs.size(), dryNote.c_str(), r.seconds, r.events.size(), o.muThreshold,
+               inertialCount(r).c_str(), o.inertialRatio, o.window, o.tolerance, o.boot, o.block,
+               o.null.c_str(), o.nullDraws);
   if (o.decluster > 0)
     std::fprintf(out, "events declustered: onsets fewer than %g s after the previous merged\n",
                  o.decluster);
@@ -295,7 +299,16 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
   }
 }
 
-void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOptions& o) {
+void writeControlsTable(std::FILE* out, const ValidationResult& controls,
+                        const ValidationOptions& o) {
+  std::fprintf(out,
+               "controls: the runs without fluid (P = 0), scored apart so that every score above "
+               "has one denominator\n");
+  writeTable(out, controls, o);
+}
+
+void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOptions& o,
+               const ValidationResult* controls) {
   io::JsonWriter js(os);
   js.beginObject();
   js.key("liqcrit_schema").value("validation");
@@ -342,6 +355,22 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   js.key("events").beginArray();
   for (const EventInfo& e : r.events) eventJson(js, e, r.leads);
   js.endArray();
+  if (controls) {
+    js.key("controls").beginObject();
+    js.key("runs").beginArray();
+    for (const std::string& p : controls->runs) js.value(p);
+    js.endArray();
+    js.key("seconds").value(controls->seconds);
+    bandJson(js, "events_per_second", controls->eventsPerSecond);
+    js.key("criteria").beginArray();
+    for (const CriterionResult& c : controls->criteria)
+      criterionJson(js, c, controls->leads, controls->runBootstrap);
+    js.endArray();
+    js.key("events").beginArray();
+    for (const EventInfo& e : controls->events) eventJson(js, e, controls->leads);
+    js.endArray();
+    js.endObject();
+  }
   js.endObject();
   os << "\n";
 }

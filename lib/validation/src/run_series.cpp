@@ -53,8 +53,21 @@ void readTractions(const io::RunReader& f, RunSeries& r) {
 
 }  // namespace
 
+namespace {
+// What a liqcrit file of another schema is, for the refusal.
+std::string kindOf(const std::string& schema) {
+  if (schema == "results") return "an analyze results file";
+  if (schema == "validation") return "a validate results file";
+  if (schema == "study") return "a study index (validate takes its DIR/variant_NNNN.nc runs)";
+  return "a file of liqcrit_schema '" + schema.substr(0, 40) + "'";
+}
+}  // namespace
+
 RunSeries readRunSeries(const std::string& path, double tolerance) {
   const io::RunReader f(path);
+  if (const std::optional<std::string> schema = f.schema(); schema && *schema != "run")
+    throw InputError("run " + path + ": " + kindOf(*schema) +
+                     "; validate takes simulate run files (liqcrit_schema \"run\")");
   RunSeries r;
   r.path = path;
   r.t = required(f, "time");

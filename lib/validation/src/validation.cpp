@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "liqcrit/error.hpp"
@@ -265,9 +266,45 @@ bool ValidationOptions::iaaft() const {
   return std::find(m.begin(), m.end(), "iaaft") != m.end();
 }
 
+RunGroups splitControls(std::vector<RunSeries> runs) {
+  RunGroups g;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const bool dry = runs[k].dry;
+    (dry ? g.dry : g.fluid).push_back(std::move(runs[k]));
+    (dry ? g.dryIndex : g.fluidIndex).push_back(k);
+  }
+  return g;
+}
+
+namespace {
+std::string shortNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+std::vector<std::string> warningsOf(const std::vector<RunSeries>& rs, const ValidationResult& r,
+                                    const ValidationOptions& o) {
+  std::vector<std::string> w;
+  if (r.events.size() < 10)
+    w.push_back("only " + std::to_string(r.events.size()) +
+                " events: intervals from so few are wide or collapse to a point (such as "
+                "0.5 [0.5, 0.5]); score more runs or longer shears");
+  for (const RunSeries& run : rs) {
+    const double seconds = static_cast<double>(run.records()) * run.dt;
+    if (seconds < o.block)
+      w.push_back("run " + run.path + " lasts " + shortNumber(seconds) +
+                  " s, less than the bootstrap block (--block " + shortNumber(o.block) +
+                  " s): it is one block, and the intervals do not see its spread");
+  }
+  return w;
+}
+}  // namespace
+
 ValidationResult validateRuns(const std::vector<RunSeries>& rs, const ValidationOptions& o) {
   o.validate();
   ValidationResult out;
+  for (const RunSeries& r : rs) out.dryRuns += r.dry ? 1 : 0;
   out.leads = o.leads;
   std::vector<std::vector<Interval>> events(rs.size());
   for (std::size_t r = 0; r < rs.size(); ++r) {
@@ -302,6 +339,7 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   if (o.phase()) out.phaseNull = phaseNull(rs, o);
   if (o.iaaft()) out.iaaftNull = surrogateNull(rs, o, surrogates::Method::kIaaft);
   if (o.sensitivity) out.sensitivity = sensitivityOf(rs, o);
+  out.warnings = warningsOf(rs, out, o);
   if (o.roc) {
     Rng rocRng(o.seed, 0x726f63);  // "roc": the other draws stay as they were
     out.roc = rocOf(rs, events, o, o.rocOptions, rocRng);

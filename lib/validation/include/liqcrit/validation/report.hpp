@@ -21,7 +21,13 @@ std::vector<Column> criterionColumns(const ValidationResult& r);  // one value p
 std::vector<Column> eventColumns(const ValidationResult& r);      // one value per event
 
 void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o);
-void writeJson(std::ostream& out, const ValidationResult& r, const ValidationOptions& o);
+// `controls`: the scores of the runs without fluid, scored apart (a `controls` object with its
+// runs, events per second, criteria and events); nullptr when there are none beside `r`.
+void writeJson(std::ostream& out, const ValidationResult& r, const ValidationOptions& o,
+               const ValidationResult* controls = nullptr);
+// The controls' table (runs without fluid), printed after the main one.
+void writeControlsTable(std::FILE* out, const ValidationResult& controls,
+                        const ValidationOptions& o);
 // Writes PATH.partial, then renames it onto `path` (a killed run leaves no damaged PATH).
 void writeNetcdf(const std::string& path, const ValidationResult& r, const ValidationOptions& o);
 

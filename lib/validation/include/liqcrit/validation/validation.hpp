@@ -90,6 +90,10 @@ using RowShuffleResult = SurrogateNullResult;
 
 struct ValidationResult {
   std::vector<std::string> runs;
+  std::size_t dryRuns = 0;  // runs without a fluid (P = 0: the dry control)
+  // What the reader of the scores should know, one line each (few events, runs shorter than
+  // the bootstrap block); the command prints them on stderr.
+  std::vector<std::string> warnings;
   bool leads = false;                   // options.leads: the outputs carry the lead times
   bool runBootstrap = false;            // options.runBootstrap: and the run-bootstrap bands
   double seconds = 0;                   // of shear, over all runs
@@ -108,6 +112,15 @@ struct ValidationResult {
   std::vector<Quartiles> tractionAtEvents, tractionAllFrames;
   bool haveTractions() const { return !tractionAllFrames.empty() && tractionAllFrames[0].n > 0; }
 };
+
+// The runs with a fluid and the runs without (the controls), each in the given order, with
+// their positions in `runs`. validate scores the two groups apart, so that every score has one
+// denominator.
+struct RunGroups {
+  std::vector<RunSeries> fluid, dry;
+  std::vector<std::size_t> fluidIndex, dryIndex;
+};
+RunGroups splitControls(std::vector<RunSeries> runs);
 
 // Scores `runs` (read with readRunSeries at options.tolerance). Deterministic for a seed.
 ValidationResult validateRuns(const std::vector<RunSeries>& runs, const ValidationOptions& options);
