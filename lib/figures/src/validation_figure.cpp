@@ -3,11 +3,12 @@
 #include "liqcrit/figures/validation_figure.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
-#include <regex>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include "liqcrit/figures/map_figure.hpp"
@@ -74,18 +75,50 @@ void hline(std::ostringstream& o, const Axis& ax, const Panel& p, double v, cons
 }
 
 // Numbers written with more than 4 significant digits (a caption's "t = 0.00149997 s") at 4.
+// A number here: -?D+.D+ with an optional exponent, after the start, a space, '(' or '=', and
+// before the end, a space or one of "),;:" (so names such as "k2.5" are left alone).
 std::string fourDigits(const std::string& text) {
-  static const std::regex number(
-      R"((^|[\s(=])(-?[0-9]+\.[0-9]+(?:[eE][-+]?[0-9]+)?)(?=$|[\s),;:]))");
+  const auto digits = [&](std::size_t i) {
+    std::size_t j = i;
+    while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+    return j;
+  };
+  const auto before = [&](std::size_t i) {
+    return i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '(' ||
+           text[i - 1] == '=';
+  };
+  const auto after = [&](std::size_t i) {
+    return i == text.size() || std::isspace(static_cast<unsigned char>(text[i])) ||
+           std::string_view("),;:").find(text[i]) != std::string_view::npos;
+  };
   std::string out;
-  auto last = text.cbegin();
-  for (std::sregex_iterator it(text.begin(), text.end(), number), end; it != end; ++it) {
-    const std::smatch& m = *it;
-    out.append(last, m[2].first);
-    out += svg::num(std::stod(m[2].str()), 4);
-    last = m[2].second;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = i;
+    if (before(i)) {
+      if (j < text.size() && text[j] == '-') ++j;
+      const std::size_t intEnd = digits(j);
+      std::size_t end = std::string::npos;
+      if (intEnd > j && intEnd < text.size() && text[intEnd] == '.') {
+        const std::size_t fracEnd = digits(intEnd + 1);
+        if (fracEnd > intEnd + 1) {
+          end = fracEnd;
+          if (end < text.size() && (text[end] == 'e' || text[end] == 'E')) {
+            std::size_t k = end + 1;
+            if (k < text.size() && (text[k] == '-' || text[k] == '+')) ++k;
+            const std::size_t expEnd = digits(k);
+            if (expEnd > k) end = expEnd;
+          }
+        }
+      }
+      if (end != std::string::npos && after(end)) {
+        out += svg::num(std::stod(text.substr(i, end - i)), 4);
+        i = end;
+        continue;
+      }
+    }
+    out += text[i++];
   }
-  out.append(last, text.cend());
   return out;
 }
 
