@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/output_file.hpp"
@@ -23,6 +24,7 @@ namespace po = boost::program_options;
 
 struct ValidateCommand {
   validation::ValidationOptions o;
+  Seconds window{1e-3}, block{0.05}, decluster{0.0};  // times with units, copied into o
   std::string json, out, figure;
   long figureRun = -1;  // -1: the first run with events
   long figureEvent = -1;
@@ -42,8 +44,9 @@ po::options_description visibleOptions(ValidateCommand& c) {
   opts.add_options()
     ("help,h", "this help")
     ("mu-threshold", po::value(&o.muThreshold)->default_value(0.01), "an event: mu_a below this")
-    ("window", po::value(&o.window)->default_value(1e-3),
-     "s: an episode explains an event when it overlaps this window before the onset")
+    ("window", po::value(&c.window)->default_value(Seconds{1e-3}, "1 ms"),
+     "an episode explains an event when it overlaps this window before the onset (seconds, or "
+     "with a unit: '1 ms')")
     ("tolerance", po::value(&o.tolerance)->default_value(kDefaultTolerance),
      "liquefied: sigma_n - best <= tolerance * sigma_n (as analyze)")
     ("null", po::value(&o.null)->default_value("time-shift"),
@@ -51,8 +54,8 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "(every frame's best surface against row-shuffled maps), phase (against multivariate "
      "phase-randomised maps, a p-value per frame), iaaft (the same with IAAFT maps), none")
     ("null-draws", po::value(&o.nullDraws)->default_value(200), "draws of the null model")
-    ("block", po::value(&o.block)->default_value(0.05),
-     "s: bootstrap block length (and the null's smallest shift)")
+    ("block", po::value(&c.block)->default_value(Seconds{0.05}, "0.05 s"),
+     "bootstrap block length (and the null's smallest shift)")
     ("boot", po::value(&o.boot)->default_value(1000), "bootstrap replicates")
     ("inertial-ratio", po::value(&o.inertialRatio)->default_value(10.0),
      "flag an event inertial when the kinetic energy at onset exceeds this x the run's median")
@@ -61,8 +64,8 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "row-shuffled maps per frame (--null shuffle-rows)")
     ("phase-draws", po::value(&o.phaseDraws)->default_value(19),
      "surrogate maps per frame (--null phase, iaaft; p = rank / (draws + 1))")
-    ("decluster", po::value(&o.decluster)->default_value(0.0),
-     "s: merge events whose onsets are closer than this (0: none; 5e-3 recommended, "
+    ("decluster", po::value(&c.decluster)->default_value(Seconds{0.0}, "0 s"),
+     "merge events whose onsets are closer than this (0: none; '5 ms' recommended, "
      "docs/validation.md)")
     ("run-bootstrap", po::bool_switch(&o.runBootstrap),
      "intervals from resampling whole runs too (beside the block bootstrap)")
@@ -118,6 +121,11 @@ int runValidate(int argc, char** argv) {
   try {
     po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
     po::notify(vm);
+  } catch (const po::unknown_option& e) {
+    std::string hint;
+    for (const std::string& n : nearestOptions(e.get_option_name(), opts))
+      hint += (hint.empty() ? "; did you mean " : " or ") + n;
+    throw InputError(std::string("validate: ") + e.what() + (hint.empty() ? "" : hint + "?"));
   } catch (const po::error& e) {
     throw InputError(std::string("validate: ") + e.what());
   }
@@ -125,6 +133,7 @@ int runValidate(int argc, char** argv) {
     std::cout << opts;
     return 0;
   }
+  c.o.window = c.window.value, c.o.block = c.block.value, c.o.decluster = c.decluster.value;
   checkCommand(c);
   c.quiet = vm.count("quiet") > 0 || c.json == "-";
 

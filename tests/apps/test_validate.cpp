@@ -438,6 +438,16 @@ TEST(Validate, BadInputGivesOneLine) {
     ASSERT_EQ(runShell("/usr/bin/python3 make.py", dir).exitCode, 0);
     expectOneLineError(runShell(kExe + " validate run.nc --null bogus", dir), "--null bogus");
     expectOneLineError(runShell(kExe + " validate run.nc --mu-threshold 2", dir), "--mu-threshold");
+    // Times take units; an option typo gets a suggestion.
+    expectOneLineError(runShell(kExe + " validate run.nc --window 2parsec", dir),
+                       "validate: '2parsec' for option '--window' is not a time: expected seconds "
+                       "or a number with a unit ('0.02 s', '20 ms')");
+    expectOneLineError(runShell(kExe + " validate run.nc --windw 1", dir),
+                       "validate: unrecognised option '--windw'; did you mean --window?");
+    EXPECT_EQ(runShell(kExe + " validate run.nc -q --window '2 ms' --block 50ms --json w.json", dir)
+                  .exitCode,
+              0);
+    EXPECT_NE(slurp(dir / "w.json").find("\"window\": 0.002"), std::string::npos);
     // A run without in-run criteria (a dry run, or one of an older liqcrit).
     ASSERT_EQ(runShell("/usr/bin/python3 -c \"import netCDF4; d = netCDF4.Dataset('run.nc', 'a'); "
                        "d.renameVariable('planar_best_peak', 'x'); d.close()\"",
