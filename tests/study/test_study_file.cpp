@@ -159,5 +159,21 @@ TEST(StudyFile, InvalidVariantsAreListedWithTheirParameters) {
       << msg;
 }
 
+// A bad [set] value makes every variant invalid with the same message: it is told once.
+TEST(StudyFile, ABadSetValueIsReportedOnce) {
+  ScratchDir dir;
+  dir.write("small.ini", kSmallScene);
+  const study::StudyDef st = parseStudy(dir.write("s.ini",
+                                                  "[study]\nscene = small.ini\n[set]\n"
+                                                  "contact.friction = -1\n[vary]\nseed = 1:4\n"));
+  const std::string msg = errorOf([&] { expandStudy(st); });
+  EXPECT_NE(msg.find("4 of 4 variants are invalid: every variant: "), std::string::npos) << msg;
+  std::size_t count = 0;
+  for (std::size_t at = msg.find("contact.friction"); at != std::string::npos;
+       at = msg.find("contact.friction", at + 1))
+    ++count;
+  EXPECT_EQ(count, 1u) << msg;
+}
+
 }  // namespace
 }  // namespace liqcrit::test

@@ -83,7 +83,7 @@ TEST(StudyResults, MalformedResultTextIsRefused) {
     return t;
   };
   EXPECT_FALSE(study::parseResult(replaced("status failed", "status maybe"), r));
-  EXPECT_FALSE(study::parseResult(replaced("wall_seconds 0x", "wall_seconds x0x"), r));
+  EXPECT_FALSE(study::parseResult(replaced("wall_seconds ", "wall_seconds x"), r));
   EXPECT_FALSE(study::parseResult(replaced("mean_mu_a", "mean_mu_b"), r));
   // A truncated text (a surface value missing) is refused.
   EXPECT_FALSE(study::parseResult(good.substr(0, good.rfind("surface")), r));

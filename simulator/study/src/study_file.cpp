@@ -185,7 +185,9 @@ std::vector<Variant> expandStudy(const StudyDef& st) {
     }
   }
   std::vector<Variant> out(n);
-  std::vector<std::string> problems;
+  // Problems grouped by their text, so that one bad [set] value is told once, not per variant.
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> problems;
+  std::size_t invalid = 0;
   for (std::size_t v = 0; v < n; ++v) {
     Variant& var = out[v];
     var.index = v;
@@ -205,13 +207,31 @@ std::vector<Variant> expandStudy(const StudyDef& st) {
       var.scene = sim::loadScene(st.sceneText, var.overrides, st.scenePath);
       var.cost = sim::estimateCost(var.scene);
     } catch (const InputError& e) {
-      problems.push_back("variant " + std::to_string(v) + " (" + var.label() + "): " + e.what());
+      ++invalid;
+      auto it = std::find_if(problems.begin(), problems.end(),
+                             [&](const auto& p) { return p.first == e.what(); });
+      if (it == problems.end()) it = problems.insert(problems.end(), {e.what(), {}});
+      it->second.push_back(v);
     }
   }
   if (!problems.empty()) {
-    std::string msg = "study " + st.path + ": " + std::to_string(problems.size()) + " of " +
-                      std::to_string(n) + " variants are invalid: " + problems.front();
-    for (std::size_t i = 1; i < problems.size() && i < 20; ++i) msg += "; " + problems[i];
+    std::string msg = "study " + st.path + ": " + std::to_string(invalid) + " of " +
+                      std::to_string(n) + " variants are invalid: ";
+    for (std::size_t i = 0; i < problems.size() && i < 20; ++i) {
+      const auto& [text, which] = problems[i];
+      std::string who;
+      if (which.size() == n && n > 1) {
+        who = "every variant";
+      } else if (which.size() == 1) {
+        who = "variant " + std::to_string(which[0]) + " (" + out[which[0]].label() + ")";
+      } else {
+        who = "variants";
+        for (std::size_t k = 0; k < which.size() && k < 10; ++k)
+          who += (k ? ", " : " ") + std::to_string(which[k]);
+        if (which.size() > 10) who += ", ...";
+      }
+      msg += (i ? "; " : "") + who + ": " + text;
+    }
     if (problems.size() > 20) msg += "; ...";
     throw InputError(msg);
   }

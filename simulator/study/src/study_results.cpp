@@ -112,7 +112,7 @@ std::string formatResult(const VariantResult& r) {
   std::ostringstream os;
   char buf[64];
   auto num = [&](const char* key, double v) {
-    std::snprintf(buf, sizeof buf, "%a", v);
+    std::snprintf(buf, sizeof buf, "%.17g", v);
     os << key << " " << buf << "\n";
   };
   os << "liqcrit-variant 1\n";

@@ -37,7 +37,9 @@ std::string variantStem(const std::string& dir, std::size_t index);
 // Reads the summary metrics of a finished run file (throws InputError naming the file).
 RunSummary summariseRun(const std::string& runPath);
 
-// Result text: exact (hexadecimal floats); parse returns false on anything malformed.
+// Result text: decimal numbers with 17 significant digits (they read back to the same double;
+// the hexadecimal floats of older studies are still read); parse returns false on anything
+// malformed.
 std::string formatResult(const VariantResult& r);
 bool parseResult(const std::string& text, VariantResult& r);
 void writeResult(const std::string& path, const VariantResult& r);
