@@ -13,6 +13,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -21,6 +22,7 @@
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/output_file.hpp"
 #include "liqcrit/io/output_paths.hpp"
+#include "liqcrit/io/run_reader.hpp"
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/io/text_file.hpp"
 #include "liqcrit/sim/checkpoint.hpp"
@@ -170,7 +172,32 @@ struct ShearSetup {
   double checkpointInterval;
   Clock::time_point start;
   double stopAt = std::numeric_limits<double>::infinity();
+  std::string runId = "";  // a resumed run's id ("": a new run)
 };
+
+// A checkpoint continues only the run that wrote it: its records must be RUN (or RUN.resume),
+// and that file's run_id and scene must be the checkpoint's (a checkpoint copied beside
+// another run would otherwise continue that run's records under the wrong label).
+void checkCheckpointBelongs(const std::string& run, const std::string& checkpointPath,
+                            const std::string& recordsIn, const std::string& sceneText,
+                            const std::string& runId) {
+  const std::string refused = "checkpoint " + checkpointPath + " belongs to another run: ";
+  const std::string name = std::filesystem::path(run).filename().string();
+  const std::string records = std::filesystem::path(recordsIn).filename().string();
+  if (records != name && records != name + ".resume")
+    throw InputError(refused + "its records are in " + shortened(records) + ", not " + name);
+  if (!std::filesystem::exists(recordsIn))
+    throw InputError("--resume " + run + ": the checkpoint's records are in " + recordsIn +
+                     ", which is missing");
+  const io::RunReader reader(recordsIn);
+  const std::optional<std::string> id = reader.textAttribute("run_id");
+  if (!id || *id != runId)
+    throw InputError(refused + "its run_id " + shortened(runId) + " is not " + recordsIn + "'s " +
+                     (id ? shortened(*id) : std::string("(none)")));
+  const std::optional<std::string> scene = reader.textAttribute("scene");
+  if (!scene || *scene != sceneText)
+    throw InputError(refused + "its scene is not the one in " + recordsIn);
+}
 
 // What a checkpoint holds besides the World and the fluid (checkpoint.hpp): the scene, where
 // the records so far are, and the shear loop's and this app's counters.
@@ -180,11 +207,12 @@ struct RunCounters {
 };
 
 void writeCheckpoint(const std::string& path, const std::string& sceneText,
-                     const std::string& recordsIn, const RunCounters& n,
+                     const std::string& runId, const std::string& recordsIn, const RunCounters& n,
                      const sim::ShearCursor& cursor, const sim::World& world,
                      const sim::FluidCoupling* fluid) {
   sim::CheckpointWriter w;
   w.putText("scene", sceneText);
+  w.putText("run_id", runId);  // the run file's run_id: a checkpoint resumes only its own run
   // The records' file name only: it sits beside the checkpoint (RUN.nc or RUN.nc.resume), so
   // that a run folder can be moved, or resumed from another working directory.
   w.putText("records_in", std::filesystem::path(recordsIn).filename().string());
@@ -218,7 +246,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
                                  : su.out;
   const std::string checkpointPath = su.out + ".checkpoint";
   std::unique_ptr<sim::RunFile> file;
-  if (!su.out.empty()) file = std::make_unique<sim::RunFile>(target, world, su.sceneText);
+  if (!su.out.empty()) file = std::make_unique<sim::RunFile>(target, world, su.sceneText, su.runId);
   if (file && fluid) fluid->addOutputs(*file, world);
   if (file && resumed) {
     io::copyRunData(recordsFrom, file->writer(), before.series, before.frames);
@@ -247,7 +275,8 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
     obs.checkpoint_ = [&]() {
       const Clock::time_point t0 = Clock::now();
       file->writer().sync();
-      writeCheckpoint(checkpointPath, su.sceneText, target, counters(), obs.cursor_, world, fluid);
+      writeCheckpoint(checkpointPath, su.sceneText, file->runId(), target, counters(), obs.cursor_,
+                      world, fluid);
       obs.checkpointSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
       ++obs.checkpointCount_;
     };
@@ -323,6 +352,7 @@ int resumeSimulate(const std::string& run, int threads, double checkpointInterva
                      " (the run finished, or was started without --out)");
   sim::CheckpointReader in(checkpointPath);
   const std::string sceneText = in.getText("scene");
+  const std::string runId = in.getText("run_id");
   const std::string recordsIn = (std::filesystem::path(checkpointPath).parent_path() /
                                  std::filesystem::path(in.getText("records_in")).filename())
                                     .string();
@@ -332,10 +362,8 @@ int resumeSimulate(const std::string& run, int threads, double checkpointInterva
   in.get("counters", before);
   in.get("cursor", cursor);
   in.get("has_fluid", hasFluid);
+  checkCheckpointBelongs(run, checkpointPath, recordsIn, sceneText, runId);
   const sim::SceneDef scene = sim::loadScene(sceneText, {}, checkpointPath);
-  if (!std::filesystem::exists(recordsIn))
-    throw InputError("--resume " + run + ": the checkpoint's records are in " + recordsIn +
-                     ", which is missing");
   sim::WorldOptions wo;
   wo.threads = threads;
   wo.profile = profile;
@@ -349,8 +377,8 @@ int resumeSimulate(const std::string& run, int threads, double checkpointInterva
   if (!quiet)
     std::fprintf(stderr, "resuming %s at shear time %.6g s (%llu series records)\n", run.c_str(),
                  before.lastTime, static_cast<unsigned long long>(before.series));
-  ShearSetup setup{scene,   sceneText,          world,        run,   quiet,
-                   profile, checkpointInterval, Clock::now(), stopAt};
+  ShearSetup setup{scene,   sceneText,          world,        run,    quiet,
+                   profile, checkpointInterval, Clock::now(), stopAt, runId};
   return shearPhase(setup, &in, progress, recordsIn, before, cursor);
 }
 

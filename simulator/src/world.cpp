@@ -404,12 +404,80 @@ void World::saveState(CheckpointWriter& out) const {
   archiveState(out, *s_);
 }
 
+namespace {
+
+// A checkpoint is untrusted input: every count, size and index it holds is checked against the
+// grain and pair counts before the engine uses one (an index out of range would be a write out
+// of bounds in snapshot() or the neighbour rebuild). Throws InputError naming the variable.
+void checkLoadedState(const World::State& s, const std::string& path) {
+  auto fail = [&](const std::string& name, const std::string& what) {
+    throw InputError("checkpoint " + path + ": " + name + ": " + what);
+  };
+  const GrainArrays& g = s.g;
+  const std::size_t n = g.x.size();
+  if (n == 0 || n > std::numeric_limits<std::uint32_t>::max() - 1) fail("x", "no grains");
+  const std::pair<const char*, const std::vector<double>*> grainArrays[] = {
+      {"z", &g.z},
+      {"vx", &g.vx},
+      {"vz", &g.vz},
+      {"spin", &g.spin},
+      {"fx", &g.fx},
+      {"fz", &g.fz},
+      {"torque", &g.torque},
+      {"angle", &g.angle},
+      {"radius", &g.radius},
+      {"mass", &g.mass},
+      {"inv_mass", &g.invMass},
+      {"inv_inertia", &g.invInertia},
+      {"x0", &g.x0},
+      {"z0", &g.z0}};
+  for (const auto& [name, v] : grainArrays)
+    if (v->size() != n) fail(name, "not one value per grain (" + std::to_string(n) + ")");
+  if (g.id.size() != n) fail("id", "not one value per grain");
+  if (s.nFree > n || s.nBottom > n || s.nTop > n || s.nFree + s.nBottom + s.nTop != n)
+    fail("n_free", "n_free + n_bottom + n_top is not the grain count " + std::to_string(n));
+  std::vector<char> seen(n, 0);
+  for (std::uint32_t id : g.id) {
+    if (id >= n || seen[id])
+      fail("id", "grain id " + std::to_string(id) + " out of range or repeated");
+    seen[id] = 1;
+  }
+  const PairList& p = s.pairs;
+  const std::size_t np = p.i.size();
+  const std::pair<const char*, std::size_t> pairSizes[] = {
+      {"pair_j", p.j.size()},        {"pair_shift_x", p.shiftX.size()},
+      {"pair_state", p.law->size()}, {"pair_fx", p.fx.size()},
+      {"pair_fz", p.fz.size()},      {"pair_ti", p.ti.size()},
+      {"pair_tj", p.tj.size()},      {"pair_second", p.secondPair.size()}};
+  for (const auto& [name, size] : pairSizes)
+    if (size != np) fail(name, "not one value per pair (" + std::to_string(np) + ")");
+  for (std::size_t k = 0; k < np; ++k)
+    if (p.i[k] >= s.nFree || p.j[k] >= n || p.i[k] >= p.j[k])
+      fail("pair_i, pair_j", "pair " + std::to_string(k) + " has grain indices out of range");
+  for (const auto& [name, begin] : {std::pair{"pair_first_begin", &p.firstBegin},
+                                    std::pair{"pair_second_begin", &p.secondBegin}}) {
+    if (begin->size() != n + 1) fail(name, "not one value per grain + 1");
+    if ((*begin)[0] != 0 || (*begin)[n] != np) fail(name, "does not span the pair list");
+    for (std::size_t a = 0; a < n; ++a)
+      if ((*begin)[a] > (*begin)[a + 1]) fail(name, "decreases at grain " + std::to_string(a));
+  }
+  for (std::uint32_t q : p.secondPair)
+    if (q >= np) fail("pair_second", "pair index " + std::to_string(q) + " out of range");
+  if (s.phase != Phase::kCompaction && s.phase != Phase::kShear) fail("phase", "unknown phase");
+  for (double r : g.radius)
+    if (!(r > 0.0 && r <= s.maxRadius)) fail("radius", "a radius outside (0, max_radius]");
+  if (!(s.skin >= 0.0 && std::isfinite(s.maxRadius) && std::isfinite(s.skin)))
+    fail("skin", "not a finite length >= 0");
+  // The cell grid of the neighbour rebuild is lx / (2 max_radius + skin) columns wide.
+  if (!(s.lx > 0.0 && s.lx / (2.0 * s.maxRadius + s.skin) < 1e7))
+    fail("lx", "not a positive length of fewer than 1e7 cells");
+}
+
+}  // namespace
+
 void World::loadState(CheckpointReader& in) {
   archiveState(in, *s_);
-  const PairList& p = s_->pairs;
-  const std::size_t states = p.law->size();
-  if (s_->g.id.size() != s_->g.x.size() || states != p.i.size())
-    throw InputError("checkpoint " + in.path() + ": inconsistent grain or pair arrays");
+  checkLoadedState(*s_, in.path());
 }
 
 std::uint64_t World::stateHash() const {

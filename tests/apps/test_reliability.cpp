@@ -236,5 +236,104 @@ TEST(Reliability, IsolateGivesTheSameResultsAndEnforcesItsLimits) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+// A small dry layer stopped early, so that RUN.nc.checkpoint is left beside RUN.nc.
+const std::string kSmallStopped =
+    " --set grains.columns=8 --set grains.rows=4 --set shear.compaction_max_time=0.002"
+    " --set shear.duration=2e-3 --set output.frame_interval=1e-3 -q --stop-at 5e-4";
+
+void stoppedRun(const std::filesystem::path& dir, const std::string& out) {
+  const auto r = liqcrit(
+      "simulate " + sourceDir() + "/datasets/scenes/dry.ini" + kSmallStopped + " --out " + out,
+      dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(dir / (out + ".checkpoint")));
+}
+
+// Rewrites block `name` of a checkpoint: its first 4-byte element set to `value` (a u32), then
+// the checksum recomputed, as a crafted (not damaged) file would be.
+const char* kPatchCheckpoint =
+    "import struct, sys\n"
+    "path, name, value = sys.argv[1], sys.argv[2].encode(), int(sys.argv[3])\n"
+    "b = bytearray(open(path, 'rb').read())\n"
+    "at = len(b'liqcrit-checkpoint 2\\n')\n"
+    "while True:\n"
+    "    n = struct.unpack_from('<I', b, at)[0]; key = bytes(b[at + 4:at + 4 + n]); at += 4 + n\n"
+    "    size, count = struct.unpack_from('<IQ', b, at); at += 12\n"
+    "    if key == name:\n"
+    "        struct.pack_into('<I', b, at, value); break\n"
+    "    at += size * count\n"
+    "body = len(b) - 32\n"
+    "h = 1469598103934665603\n"
+    "for c in b[:body]: h = ((h ^ c) * 1099511628211) % (1 << 64)\n"
+    "struct.pack_into('<Q', b, body + 24, h)\n"
+    "open(path, 'wb').write(b)\n";
+
+// Checkpoints were read as trusted: a bit flipped in an array was resumed from silently.
+TEST(Reliability, ACheckpointWithAFlippedBitIsRefused) {
+  auto d = scratchDir("checkpoint-bitflip");
+  stoppedRun(d, "run.nc");
+  {
+    std::fstream f(d / "run.nc.checkpoint", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(0, std::ios::end);
+    const auto size = static_cast<std::streamoff>(f.tellg());
+    f.seekg(size / 2);
+    char c = 0;
+    f.get(c);
+    f.seekp(size / 2);
+    f.put(static_cast<char>(c ^ 0x10));
+  }
+  expectOneLineError(liqcrit("simulate --resume run.nc", d),
+                     "run.nc.checkpoint: checksum mismatch (damaged file?)");
+}
+
+// An out-of-range pair or grain index in a checkpoint was a write out of bounds on --resume.
+TEST(Reliability, ACheckpointWithAnOutOfRangeIndexIsRefused) {
+  auto d = scratchDir("checkpoint-index");
+  stoppedRun(d, "run.nc");
+  std::ofstream(d / "patch.py") << kPatchCheckpoint;
+  std::filesystem::copy(d / "run.nc.checkpoint", d / "good.checkpoint");
+  const struct {
+    const char* block;
+    const char* value;
+    const char* needle;
+  } cases[] = {{"pair_i", "4000000000", "pair_i, pair_j: pair 0 has grain indices out of range"},
+               {"pair_j", "123456", "pair_i, pair_j: pair 0 has grain indices out of range"},
+               {"pair_second", "99999", "pair_second: pair index 99999 out of range"},
+               {"id", "77777", "id: grain id 77777 out of range"},
+               {"pair_first_begin", "5", "pair_first_begin: does not span the pair list"},
+               {"n_free", "1", "n_free + n_bottom + n_top is not the grain count"}};
+  for (const auto& c : cases) {
+    std::filesystem::copy_file(d / "good.checkpoint", d / "run.nc.checkpoint",
+                               std::filesystem::copy_options::overwrite_existing);
+    ASSERT_EQ(runShell(std::string("/usr/bin/python3 patch.py run.nc.checkpoint ") + c.block + " " +
+                           c.value,
+                       d)
+                  .exitCode,
+              0);
+    expectOneLineError(liqcrit("simulate --resume run.nc", d), c.needle);
+  }
+}
+
+// A checkpoint copied beside another run continued that run's records under the wrong label.
+TEST(Reliability, ACheckpointCopiedBesideAnotherRunIsRefused) {
+  auto d = scratchDir("checkpoint-other-run");
+  std::filesystem::create_directories(d / "a");
+  std::filesystem::create_directories(d / "b");
+  stoppedRun(d, "a/run.nc");
+  stoppedRun(d, "b/run.nc");
+  std::filesystem::copy_file(d / "a/run.nc.checkpoint", d / "b/run.nc.checkpoint",
+                             std::filesystem::copy_options::overwrite_existing);
+  expectOneLineError(liqcrit("simulate --resume b/run.nc", d),
+                     "checkpoint b/run.nc.checkpoint belongs to another run: its run_id");
+  // Copied beside a run of another name: its records are named in it.
+  std::filesystem::copy_file(d / "a/run.nc.checkpoint", d / "b/other.nc.checkpoint");
+  std::filesystem::copy_file(d / "a/run.nc", d / "b/other.nc");
+  expectOneLineError(liqcrit("simulate --resume b/other.nc", d),
+                     "belongs to another run: its records are in run.nc, not other.nc");
+  // The checkpoint's own run still resumes.
+  const auto r = liqcrit("simulate --resume a/run.nc -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 }  // namespace
 }  // namespace liqcrit::test

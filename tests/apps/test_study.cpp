@@ -26,9 +26,11 @@ void writeSmallScene(const std::filesystem::path& dir) {
                                       "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
 }
 
-// The data of every variable, at full precision (ncdump without its first line, the file name).
+// The data of every variable, at full precision (ncdump without its first line, the file name,
+// and without run_id, which tells runs apart by design).
 std::string dataOf(const std::filesystem::path& dir, const std::string& file) {
-  const CommandResult r = runShell("(ncdump -p 9,17 " + file + " | tail -n +2)", dir);
+  const CommandResult r =
+      runShell("(ncdump -p 9,17 " + file + " | tail -n +2 | grep -v ':run_id = ')", dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_GT(r.out.size(), 1000u) << file << ": " << r.err;
   return r.out;

@@ -4,6 +4,11 @@
 // state would differ, so the resumed run continues bit for bit.
 #include "world_fluid_stage.hpp"
 
+#include <string>
+#include <utility>
+
+#include "liqcrit/error.hpp"
+
 namespace liqcrit::sim::fluid {
 
 template <class Archive, class Self>
@@ -35,6 +40,9 @@ void WorldFluidStage::save(CheckpointWriter& out) const {
 void WorldFluidStage::load(CheckpointReader& in) {
   int kind = 0;
   in.get("fluid_kind", kind);
+  if (kind != static_cast<int>(FluidModel::kGrid) && kind != static_cast<int>(FluidModel::kLumped))
+    throw InputError("checkpoint " + in.path() + ": fluid_kind: unknown model " +
+                     std::to_string(kind));
   in.get("fluid_ratio", choice_.ratio);
   choice_.reason = in.getText("fluid_reason");
   choice_.model = static_cast<FluidModel>(kind);
@@ -48,7 +56,14 @@ void WorldFluidStage::load(CheckpointReader& in) {
     model_ = makePorePressureModel(o, view_, walls, ctx.lx, ctx.dt);
     grainForces_ = choice_.model == FluidModel::kGrid;
   }
+  // Arrays by grain id, as built for this World: the checkpoint's must have the same sizes.
+  const std::size_t byId = lastX_.size();
   archiveCounters(in, *this);
+  for (const auto& [name, v] :
+       {std::pair{"fluid_last_x", &lastX_}, std::pair{"fluid_last_z", &lastZ_},
+        std::pair{"fluid_force_x", &forceX_}, std::pair{"fluid_force_z", &forceZ_}})
+    if (v->size() != byId)
+      throw InputError("checkpoint " + in.path() + ": " + name + ": not one value per grain");
   model_->load(in);
 }
 

@@ -1,24 +1,37 @@
-// Checkpoint files (checkpoint.hpp): "liqcrit-checkpoint 1\n", then blocks of
-// [name length u32][name][element size u32][count u64][bytes].
+// Checkpoint files (checkpoint.hpp): "liqcrit-checkpoint 2\n", then blocks of
+// [name length u32][name][element size u32][count u64][bytes], then a last block "checksum"
+// holding the FNV-1a 64 hash of every byte before it (magic included), so that a damaged file
+// is refused before any of it is used.
 #include "liqcrit/sim/checkpoint.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "liqcrit/error.hpp"
 
 namespace liqcrit::sim {
 
 namespace {
-const std::string kMagic = "liqcrit-checkpoint 1\n";
+const std::string kMagic = "liqcrit-checkpoint 2\n";
+const std::string kChecksumName = "checksum";
+// The checksum block: [u32 8]["checksum"][u32 8][u64 1][u64 hash].
+constexpr std::size_t kTrailerSize = 4 + 8 + 4 + 8 + 8;
 
 template <class T>
 void append(std::string& s, T v) {
   s.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 }  // namespace
+
+std::uint64_t checkpointChecksum(const char* data, std::size_t size) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t k = 0; k < size; ++k)
+    h = (h ^ static_cast<unsigned char>(data[k])) * 1099511628211ull;
+  return h;
+}
 
 void CheckpointWriter::block(const std::string& name, const void* data, std::size_t size,
                              std::size_t count) {
@@ -32,8 +45,15 @@ void CheckpointWriter::block(const std::string& name, const void* data, std::siz
 void CheckpointWriter::save(const std::string& path) const {
   const std::string tmp = path + ".partial";
   {
+    std::string all = kMagic + bytes_;
+    const std::uint64_t sum = checkpointChecksum(all.data(), all.size());
+    append(all, static_cast<std::uint32_t>(kChecksumName.size()));
+    all += kChecksumName;
+    append(all, static_cast<std::uint32_t>(sizeof sum));
+    append(all, std::uint64_t{1});
+    append(all, sum);
     std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    os << kMagic << bytes_;
+    os << all;
     os.flush();
     if (!os) throw InputError("checkpoint " + tmp + ": cannot write");
   }
@@ -47,9 +67,39 @@ CheckpointReader::CheckpointReader(const std::string& path) : path_(path) {
   if (!in) throw InputError("checkpoint " + path + ": cannot open");
   std::ostringstream os;
   os << in.rdbuf();
-  bytes_ = os.str();
+  setBytes(os.str());
+}
+
+CheckpointReader CheckpointReader::fromBytes(const std::string& name, std::string bytes) {
+  CheckpointReader r;
+  r.path_ = name;
+  r.setBytes(std::move(bytes));
+  return r;
+}
+
+void CheckpointReader::setBytes(std::string bytes) {
+  bytes_ = std::move(bytes);
+  const std::string kOld = "liqcrit-checkpoint ";
   if (bytes_.compare(0, kMagic.size(), kMagic) != 0)
-    throw InputError("checkpoint " + path + ": not a liqcrit checkpoint");
+    throw InputError("checkpoint " + path_ +
+                     (bytes_.compare(0, kOld.size(), kOld) == 0
+                          ? ": written by another version of liqcrit"
+                          : ": not a liqcrit checkpoint"));
+  if (bytes_.size() < kMagic.size() + kTrailerSize)
+    throw InputError("checkpoint " + path_ + ": truncated file (no checksum)");
+  const std::size_t body = bytes_.size() - kTrailerSize;
+  std::uint32_t len = 0, elem = 0;
+  std::uint64_t count = 0, sum = 0;
+  std::memcpy(&len, bytes_.data() + body, 4);
+  std::memcpy(&elem, bytes_.data() + body + 12, 4);
+  std::memcpy(&count, bytes_.data() + body + 16, 8);
+  std::memcpy(&sum, bytes_.data() + body + 24, 8);
+  if (len != kChecksumName.size() || bytes_.compare(body + 4, 8, kChecksumName) != 0 || elem != 8 ||
+      count != 1)
+    throw InputError("checkpoint " + path_ + ": truncated file (no checksum)");
+  if (sum != checkpointChecksum(bytes_.data(), body))
+    throw InputError("checkpoint " + path_ + ": checksum mismatch (damaged file?)");
+  bytes_.resize(body);
   at_ = kMagic.size();
 }
 

@@ -1,5 +1,13 @@
 #include "liqcrit/sim/run_file.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "liqcrit/sim/checkpoint.hpp"
+
 namespace liqcrit::sim {
 
 namespace {
@@ -62,8 +70,23 @@ io::VariableSpec spec(const std::string& name, std::vector<std::string> dims,
 
 }  // namespace
 
-RunFile::RunFile(const std::string& path, const World& world, const std::string& sceneText)
-    : writer_(std::make_unique<io::RunWriter>(path, "run")) {
+std::string makeRunId(const std::string& path, const std::string& sceneText) {
+  std::error_code ec;
+  const std::string where = std::filesystem::absolute(path, ec).string();
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  const std::string key = sceneText + '\n' + where + '\n' +
+                          std::to_string(std::chrono::nanoseconds(now).count()) + '\n' +
+                          std::to_string(static_cast<long long>(::getpid()));
+  char id[17];
+  std::snprintf(id, sizeof id, "%016llx",
+                static_cast<unsigned long long>(checkpointChecksum(key.data(), key.size())));
+  return id;
+}
+
+RunFile::RunFile(const std::string& path, const World& world, const std::string& sceneText,
+                 const std::string& runId)
+    : writer_(std::make_unique<io::RunWriter>(path, "run")),
+      runId_(runId.empty() ? makeRunId(path, sceneText) : runId) {
   io::RunWriter& w = *writer_;
   const std::size_t n = world.grainCount();
   w.addDimension("time", 0);
@@ -101,6 +124,7 @@ RunFile::RunFile(const std::string& path, const World& world, const std::string&
   w.setAttribute("sigma_n", world.scene().shear.normal_stress);
   w.setAttribute("lx", world.lx());
   w.setAttribute("scene", sceneText);
+  w.setAttribute("run_id", runId_);
   const GrainSnapshot snap = world.snapshot();
   w.write("grain_radius", snap.radius);
   const std::vector<double> kinds(snap.kind.begin(), snap.kind.end());

@@ -2,10 +2,11 @@
 // so a checkpoint on disk is always complete. A checkpoint holds named blocks in a fixed order
 // (the World's grains, pair list and walls, the fluid stage, the shear loop's cursor and the
 // app's counters); the reader checks every name and size and names the file and block in its
-// one-line error. The format is this build's memory layout (little-endian doubles, the structs
-// as they are): a checkpoint is for continuing a run with the same liqcrit, not an archive.
-// There is no random generator to save: the run draws random numbers only when it generates
-// the packing, before the first checkpoint.
+// one-line error. A last block holds a checksum (FNV-1a 64) of everything before it, checked
+// when the file is opened: a damaged checkpoint is refused before any block is read. The format is
+// this build's memory layout (little-endian doubles, the structs as they are): a checkpoint is for
+// continuing a run with the same liqcrit, not an archive. There is no random generator to save: the
+// run draws random numbers only when it generates the packing, before the first checkpoint.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,9 @@
 #include <vector>
 
 namespace liqcrit::sim {
+
+// FNV-1a 64 of `size` bytes (the checkpoint's checksum; also the run identity's hash).
+std::uint64_t checkpointChecksum(const char* data, std::size_t size);
 
 class CheckpointWriter {
  public:
@@ -47,6 +51,8 @@ class CheckpointWriter {
 class CheckpointReader {
  public:
   explicit CheckpointReader(const std::string& path);  // throws InputError
+  // A checkpoint held in memory (`name` stands for the file in messages; the fuzz target).
+  static CheckpointReader fromBytes(const std::string& name, std::string bytes);
   template <class T>
   void get(const std::string& name, T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -68,6 +74,8 @@ class CheckpointReader {
   const std::string& path() const { return path_; }
 
  private:
+  CheckpointReader() = default;
+  void setBytes(std::string bytes);  // checks the magic and the checksum
   // The next block, which must be `name` with elements of `size` bytes (one unless `array`).
   const std::string& block(const std::string& name, std::size_t size, bool array);
   std::string path_, bytes_, current_;

@@ -6,7 +6,8 @@
 // kinetic_energy, coordination_number; dimension `frame` (records) with coordinate frame_time and
 // grain snapshots grain_x, grain_z, grain_vx, grain_vz, grain_spin, grain_angle,
 // grain_contact_force over (frame, grain); grain_radius and grain_kind over (grain). Global
-// attributes: time_step, grain_count, seed, sigma_n, lx, scene (the resolved scene text).
+// attributes: time_step, grain_count, seed, sigma_n, lx, scene (the resolved scene text), run_id
+// (the run's identity, which its checkpoints carry: a resumed run keeps it).
 // Other stages add their own outputs through writer() and the onSeries / onFrame hooks
 // (e.g. the fluid's p_mean, p_max and pore_pressure(frame, z, x)).
 #pragma once
@@ -23,7 +24,10 @@ namespace liqcrit::sim {
 
 class RunFile : public ShearObserver {
  public:
-  RunFile(const std::string& path, const World& world, const std::string& sceneText);
+  // `runId` empty: a new run, whose id is made here (runId()); a resumed run passes its own.
+  RunFile(const std::string& path, const World& world, const std::string& sceneText,
+          const std::string& runId = "");
+  const std::string& runId() const { return runId_; }
 
   void series(const World& world, const SeriesRecord& record) override;
   void frame(World& world, double time) override;
@@ -46,6 +50,11 @@ class RunFile : public ShearObserver {
   std::vector<Hook> seriesHooks_, frameHooks_;
   std::size_t seriesCount_ = 0, frameCount_ = 0;
   bool grainSnapshots_ = true;  // output.grain_snapshots
+  std::string runId_;
 };
+
+// A new run's identity: a hash of the scene text, the file's absolute path and the moment of
+// creation (no random generator: the run's results never depend on it).
+std::string makeRunId(const std::string& path, const std::string& sceneText);
 
 }  // namespace liqcrit::sim

@@ -16,6 +16,7 @@
 // docs/physics.md sections 1.1, 4.3.
 #pragma once
 
+#include "liqcrit/error.hpp"
 #include "liqcrit/sim/fluid/pore_pressure_model.hpp"
 #include "liqcrit/sim/fluid/solid_fields.hpp"
 
@@ -46,7 +47,10 @@ class LumpedPressureModel final : public PorePressureModel {
     out.put("lumped_pressure", pressure_);
   }
   void load(CheckpointReader& in) override {
+    const int nx = grid_.nx, nz = grid_.nz;  // the scene's grid: the checkpoint must have it
     in.get("lumped_grid", grid_);
+    if (grid_.nx != nx || grid_.nz != nz)
+      throw InputError("checkpoint " + in.path() + ": lumped_grid: not the scene's fluid grid");
     in.get("lumped_phi3d", phi3D_);
     in.get("lumped_phi3d_area", phi3DArea_);
     in.get("lumped_solid_area", solidArea_);
