@@ -3,7 +3,7 @@
 # corpus (tests/fuzz/corpus/TARGET) for RUNS inputs with a fixed seed, so that a run is
 # reproducible. New inputs go to a scratch corpus under build/fuzz/corpus, never into the
 # tree; a finding is written to build/fuzz/findings/ and fails the script.
-#   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene)
+#   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene checkpoint)
 #   scripts/fuzz.sh 0 netcdf                 (replay the seed corpus only)
 # Longer campaigns: LIQCRIT_FUZZ_SECONDS=3600 scripts/fuzz.sh (time-limited, random seed).
 set -euo pipefail
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 runs=${1:-20000}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(csv netcdf hdf5 scene)
+[[ ${#targets[@]} -gt 0 ]] || targets=(csv netcdf hdf5 scene checkpoint)
 scripts/install_packages.sh clang libclang-rt-dev  # libFuzzer and the sanitizer runtimes
 cmake --preset fuzz >/dev/null
 jobs=$(nproc 2>/dev/null || echo 2)

@@ -464,6 +464,20 @@ void checkLoadedState(const World::State& s, const std::string& path) {
   for (std::uint32_t q : p.secondPair)
     if (q >= np) fail("pair_second", "pair index " + std::to_string(q) + " out of range");
   if (s.phase != Phase::kCompaction && s.phase != Phase::kShear) fail("phase", "unknown phase");
+  // Positions inside the period (give or take one period: x is wrapped at rebuilds) and within
+  // a layer's height of the walls; finite motion (the fluid's kernels index cells by them).
+  const double height = s.top.z - s.bottomZ;
+  if (!(std::isfinite(s.bottomZ) && std::isfinite(height) && height >= 0.0))
+    fail("top_wall", "not a finite wall position above bottom_z");
+  const double margin = height + 4.0 * s.maxRadius + s.skin;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!(g.x[k] >= -s.lx && g.x[k] <= 2.0 * s.lx))
+      fail("x", "grain " + std::to_string(k) + " outside the period");
+    if (!(g.z[k] >= s.bottomZ - margin && g.z[k] <= s.top.z + margin))
+      fail("z", "grain " + std::to_string(k) + " outside the layer");
+    if (!std::isfinite(g.vx[k] + g.vz[k] + g.spin[k] + g.angle[k]))
+      fail("vx", "grain " + std::to_string(k) + " has a non-finite velocity or angle");
+  }
   for (double r : g.radius)
     if (!(r > 0.0 && r <= s.maxRadius)) fail("radius", "a radius outside (0, max_radius]");
   if (!(s.skin >= 0.0 && std::isfinite(s.maxRadius) && std::isfinite(s.skin)))

@@ -79,7 +79,7 @@ void GridPressureModel::save(CheckpointWriter& out) const {
 }
 
 void GridPressureModel::load(CheckpointReader& in) {
-  const int nx = grid_.nx, nz = grid_.nz;  // the scene's grid: the checkpoint must have it
+  const FluidGrid built = grid_;  // the scene's grid: the checkpoint must have it
   in.get("grid", grid_);
   in.get("pressure", pressure_);
   in.get("previous", previous_);
@@ -92,8 +92,7 @@ void GridPressureModel::load(CheckpointReader& in) {
   in.get("matrix_valid", matrixValid_);
   in.get("refreshes", refreshes_);
   in.get("non_converged", nonConverged_);
-  if (grid_.nx != nx || grid_.nz != nz ||
-      (matrixValid_ && (matrixGrid_.nx != nx || matrixGrid_.nz != nz)))
+  if (!sameGridShape(grid_, built) || (matrixValid_ && !sameGridShape(matrixGrid_, built)))
     throw InputError("checkpoint " + in.path() + ": grid: not the scene's fluid grid");
   const std::size_t n = grid_.cells();
   if (pressure_.size() != n || (!previous_.empty() && previous_.size() != n) ||

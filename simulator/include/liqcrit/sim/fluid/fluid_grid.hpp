@@ -4,6 +4,7 @@
 // row-major [z][x], cell-centred, as everywhere in liqcrit (docs/physics.md section 2).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 namespace liqcrit::sim::fluid {
@@ -30,5 +31,13 @@ struct FluidGrid {
   // nz = round(height / cellSize), each at least 1.
   static FluidGrid forLayer(double lx, double zBottom, double zTop, double cellSize);
 };
+
+// Whether a grid read from a checkpoint has the shape of the one built for the scene: the same
+// cells and period, and walls at finite heights in order (they follow the layer, so may move).
+inline bool sameGridShape(const FluidGrid& loaded, const FluidGrid& built) {
+  return loaded.nx == built.nx && loaded.nz == built.nz && loaded.lx == built.lx &&
+         std::isfinite(loaded.zBottom) && std::isfinite(loaded.zTop) &&
+         loaded.zTop > loaded.zBottom;
+}
 
 }  // namespace liqcrit::sim::fluid

@@ -47,9 +47,9 @@ class LumpedPressureModel final : public PorePressureModel {
     out.put("lumped_pressure", pressure_);
   }
   void load(CheckpointReader& in) override {
-    const int nx = grid_.nx, nz = grid_.nz;  // the scene's grid: the checkpoint must have it
+    const FluidGrid built = grid_;  // the scene's grid: the checkpoint must have it
     in.get("lumped_grid", grid_);
-    if (grid_.nx != nx || grid_.nz != nz)
+    if (!sameGridShape(grid_, built))
       throw InputError("checkpoint " + in.path() + ": lumped_grid: not the scene's fluid grid");
     in.get("lumped_phi3d", phi3D_);
     in.get("lumped_phi3d_area", phi3DArea_);
