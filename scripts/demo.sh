@@ -16,7 +16,7 @@ echo "== liqcrit analyze datasets/maps/band_series.nc"
 "$exe" analyze datasets/maps/band_series.nc --json out/demo.json --out out/demo.nc \
   --figure out/demo.svg "$@" | tee out/demo.txt
 echo "== liqcrit simulate datasets/scenes/drained.ini (0.02 s of shear)"
-"$exe" simulate datasets/scenes/drained.ini --set shear.duration=0.02 --out out/drained.nc
+"$exe" simulate datasets/scenes/drained.ini --set shear.duration=0.02 --out out/drained.nc --overwrite
 echo "== liqcrit analyze out/drained.nc"
 "$exe" analyze out/drained.nc --json out/drained.json --figure out/drained.svg "$@" |
   tee out/drained.txt

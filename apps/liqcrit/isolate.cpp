@@ -16,6 +16,11 @@
 namespace liqcrit::app {
 
 int forkIsolated(const IsolateLimits& limits, const std::string& what) {
+  // Below this, the child cannot even map its libraries, and a valid file read as damaged.
+  constexpr double kMinBytes = 64.0 * 1024 * 1024;
+  if (limits.bytes > 0.0 && limits.bytes < kMinBytes)
+    throw InputError("--isolate-memory " + std::to_string(static_cast<long long>(limits.bytes)) +
+                     ": below the floor of 64 MiB (67108864 bytes; 0: half the memory)");
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <boost/program_options.hpp>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -37,14 +38,17 @@
 namespace liqcrit::app {
 
 namespace {
-// SIGINT / SIGTERM (a cluster's wall-time limit): stop at the next progress check, close the
-// run file cleanly and exit with 128 + the signal.
+// SIGINT / SIGTERM (a cluster's wall-time limit) / SIGHUP: stop at the next progress check, close
+// the run file cleanly and exit with 128 + the signal.
 volatile std::sig_atomic_t gStopSignal = 0;
 extern "C" void onStopSignal(int sig) {
   gStopSignal = sig;
 }
 const char* signalName(int sig) {
-  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
+  return sig == SIGINT    ? "SIGINT"
+         : sig == SIGTERM ? "SIGTERM"
+         : sig == SIGHUP  ? "SIGHUP"
+                          : "a signal";
 }
 }  // namespace
 
@@ -224,12 +228,53 @@ void writeCheckpoint(const std::string& path, const std::string& sceneText,
   w.save(path);
 }
 
+// The file a run writes: RUN.nc, or for a resumed run the other of RUN.nc and RUN.nc.resume than
+// the one holding its records (so that a stop during it leaves the checkpoint's records intact).
+std::string targetOf(const std::string& out, bool resumed, const std::string& recordsFrom) {
+  return resumed && std::filesystem::path(recordsFrom).filename() ==
+                        std::filesystem::path(out).filename()
+             ? out + ".resume"
+             : out;
+}
+
+// Whether the file system holding `path` is full (a write failed with ENOSPC, which netCDF and
+// HDF5 report only as a generic error).
+bool diskFull(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::absolute(path, ec).parent_path();
+  const std::filesystem::space_info sp = std::filesystem::space(dir, ec);
+  return errno == ENOSPC || (!ec && sp.available < (64u << 10));
+}
+
+int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& progress,
+               const std::string& recordsFrom, const RunCounters& before,
+               const sim::ShearCursor& cursorIn);
+
+// shearPhase, with a full disk named as such: the run file being written is removed (a file
+// cut short by a failed write is not left under the run's name) and the message says why.
+int shearOnDisk(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& progress,
+                const std::string& recordsFrom = "", const RunCounters& before = {},
+                const sim::ShearCursor& cursorIn = {}) {
+  try {
+    errno = 0;
+    return shearPhase(su, resumed, progress, recordsFrom, before, cursorIn);
+  } catch (const std::exception& e) {
+    if (su.out.empty() || !diskFull(su.out)) throw;
+    const std::string target = targetOf(su.out, resumed != nullptr, recordsFrom);
+    std::error_code ec;
+    std::filesystem::remove(target, ec);
+    throw InputError("--out " + su.out + ": no space left on device (" + target +
+                     " removed; free some space, then run again" +
+                     (std::filesystem::exists(su.out + ".checkpoint") ? " or --resume)" : ")"));
+  }
+}
+
 // Shears (from the start, or from `resumed`), writing the run file and checkpoints; closes the
 // file cleanly on a stop signal after a last checkpoint. `resumed` has been read up to the
 // fluid's state; the fluid stage is built here.
 int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& progress,
-               const std::string& recordsFrom = "", const RunCounters& before = {},
-               const sim::ShearCursor& cursorIn = {}) {
+               const std::string& recordsFrom, const RunCounters& before,
+               const sim::ShearCursor& cursorIn) {
   sim::World& world = su.world;
   std::unique_ptr<sim::FluidCoupling> fluidStage = sim::makeFluidStage(su.scene, world);
   sim::FluidCoupling* fluid = fluidStage.get();
@@ -240,10 +285,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   // A resumed run writes the other of RUN.nc and RUN.nc.resume than the one holding its
   // records, so that a stop during it leaves the checkpoint's records intact.
   const std::string resumePath = su.out + ".resume";
-  const std::string target = resumed && std::filesystem::path(recordsFrom).filename() ==
-                                            std::filesystem::path(su.out).filename()
-                                 ? resumePath
-                                 : su.out;
+  const std::string target = targetOf(su.out, resumed != nullptr, recordsFrom);
   const std::string checkpointPath = su.out + ".checkpoint";
   std::unique_ptr<sim::RunFile> file;
   if (!su.out.empty()) file = std::make_unique<sim::RunFile>(target, world, su.sceneText, su.runId);
@@ -318,6 +360,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
     if (ec) throw InputError("--out " + su.out + ": cannot replace (" + ec.message() + ")");
     std::filesystem::remove(resumePath, ec);
     std::filesystem::remove(checkpointPath, ec);
+    std::filesystem::remove(su.out + ".lock", ec);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - su.start).count();
   if (!su.quiet) {
@@ -347,6 +390,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
 int resumeSimulate(const std::string& run, int threads, double checkpointInterval, bool quiet,
                    bool profile, double stopAt) {
   const std::string checkpointPath = run + ".checkpoint";
+  sim::lockForThisProcess(run + ".lock", "--resume " + run);  // one process per run
   if (!std::filesystem::exists(checkpointPath))
     throw InputError("--resume " + run + ": no checkpoint " + checkpointPath +
                      " (the run finished, or was started without --out)");
@@ -374,12 +418,62 @@ int resumeSimulate(const std::string& run, int threads, double checkpointInterva
   Progress progress(quiet);
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGHUP, onStopSignal);  // a closed terminal or ssh session: as SIGTERM
   if (!quiet)
     std::fprintf(stderr, "resuming %s at shear time %.6g s (%llu series records)\n", run.c_str(),
                  before.lastTime, static_cast<unsigned long long>(before.series));
   ShearSetup setup{scene,   sceneText,          world,        run,    quiet,
                    profile, checkpointInterval, Clock::now(), stopAt, runId};
-  return shearPhase(setup, &in, progress, recordsIn, before, cursor);
+  return shearOnDisk(setup, &in, progress, recordsIn, before, cursor);
+}
+
+}  // namespace
+
+namespace {
+
+// An existing file is replaced only when asked (--overwrite): a rerun into the same name must
+// not silently destroy a finished run or a prepared packing.
+void refuseExisting(const std::string& option, const std::string& path, bool overwrite) {
+  std::error_code ec;
+  if (path.empty() || path == "-" || overwrite || !std::filesystem::is_regular_file(path, ec))
+    return;
+  throw InputError(option + " " + shortened(path) + ": exists (--overwrite replaces it)");
+}
+
+// A path that a scene file (not the command line) names for writing stays inside the folder the
+// command runs in: no absolute path, no "..".
+void confineFilePath(const std::string& key, const std::string& path, const std::string& file) {
+  const std::filesystem::path p(path);
+  bool escapes = p.is_absolute() || p.has_root_name() || p.has_root_directory();
+  for (const auto& part : p) escapes = escapes || part == "..";
+  if (escapes)
+    throw InputError(file + ": " + key + " = " + shortened(path) +
+                     ": a path in a file must be relative and without '..' (give it on the "
+                     "command line to write elsewhere)");
+}
+
+// The run's outputs, checked before any work (a run must not fail at its end because it cannot
+// write): not an input, writable, not an existing file unless --overwrite, a packing path from
+// the scene file inside its folder; the run file locked for this process.
+void checkOutputs(const sim::SceneDef& scene, const std::string& scenePath, const std::string& out,
+                  const std::string& savePacking, const std::vector<std::string>& sets,
+                  bool overwrite) {
+  io::refuseOverwritingInput("--out", out, scenePath);
+  if (!scene.grains.packing.empty()) io::refuseOverwritingInput("--out", out, scene.grains.packing);
+  // Output paths before any work: a run must not fail at its end because it cannot write.
+  if (!out.empty()) io::checkOutputPath("--out", out);
+  if (!scene.output.packing.empty()) io::checkOutputPath("output.packing", scene.output.packing);
+  if (!out.empty() && out.rfind("/dev/", 0) != 0)
+    sim::lockForThisProcess(out + ".lock", "--out " + out);  // one process per run
+  refuseExisting("--out", out, overwrite);
+  refuseExisting(savePacking.empty() ? "output.packing" : "--save-packing", scene.output.packing,
+                 overwrite);
+  const bool packingOnCommandLine =
+      !savePacking.empty() || std::any_of(sets.begin(), sets.end(), [](const std::string& s) {
+        return s.rfind("output.packing=", 0) == 0;
+      });
+  if (!scene.output.packing.empty() && !packingOnCommandLine)
+    confineFilePath("output.packing", scene.output.packing, "scene " + scenePath);
 }
 
 }  // namespace
@@ -409,6 +503,7 @@ int runSimulate(int argc, char** argv) {
       "continue the stopped run RUN.nc from its checkpoint (the scene comes from it)")(
       "stop-at", po::value(&stopAt),
       "stop at this shear time (s) as on SIGTERM: last checkpoint, run file closed (exit 0)")(
+      "overwrite", "replace an existing --out or --save-packing (output.packing) file")(
       "quiet,q", "no progress display");
   const po::variables_map vm = parseCommandLine(argc, argv, opts, "scene", scenePath, "simulate");
   if (vm.count("help")) {
@@ -442,11 +537,7 @@ int runSimulate(int argc, char** argv) {
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
   const sim::SceneDef scene = sim::loadScene(io::readTextFile(scenePath, "scene"), sets, scenePath);
-  io::refuseOverwritingInput("--out", out, scenePath);
-  if (!scene.grains.packing.empty()) io::refuseOverwritingInput("--out", out, scene.grains.packing);
-  // Output paths before any work: a run must not fail at its end because it cannot write.
-  if (!out.empty()) io::checkOutputPath("--out", out);
-  if (!scene.output.packing.empty()) io::checkOutputPath("output.packing", scene.output.packing);
+  checkOutputs(scene, scenePath, out, savePacking, sets, vm.count("overwrite") > 0);
   const std::string sceneText = sim::formatScene(scene);
   const bool quiet = vm.count("quiet") > 0;
   sim::WorldOptions wo;
@@ -455,6 +546,7 @@ int runSimulate(int argc, char** argv) {
   Progress progress(quiet);
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGHUP, onStopSignal);  // a closed terminal or ssh session: as SIGTERM
   const Clock::time_point start = Clock::now();
 
   std::unique_ptr<sim::World> world;
@@ -499,7 +591,7 @@ int runSimulate(int argc, char** argv) {
   }
   ShearSetup setup{scene,      sceneText,          *world, out,   quiet,
                    wo.profile, checkpointInterval, start,  stopAt};
-  return shearPhase(setup, nullptr, progress);
+  return shearOnDisk(setup, nullptr, progress);
 }
 
 }  // namespace liqcrit::app

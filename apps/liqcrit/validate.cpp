@@ -82,6 +82,11 @@ void checkCommand(const ValidateCommand& c) {
                      std::to_string(c.runs.size()) + " runs (0 to " +
                      std::to_string(c.runs.size() - 1) + ")");
   if (!c.json.empty()) io::checkOutputPath("--json", c.json);
+  for (const std::string& run : c.runs) {
+    io::refuseOverwritingInput("--out", c.out, run);
+    io::refuseOverwritingInput("--json", c.json, run);
+    io::refuseOverwritingInput("--figure", c.figure, run);
+  }
 }
 
 }  // namespace

@@ -249,11 +249,11 @@ void apply(SceneDef& s, const std::string& key, const std::string& value, const 
            std::vector<std::string>& problems) {
   const Key* k = findKey(key);
   if (!k) {
-    problems.push_back(where + "unknown key '" + key + "'");
+    problems.push_back(where + "unknown key '" + shortened(key) + "'");
     return;
   }
   const std::string why = k->set(s, value);
-  if (!why.empty()) problems.push_back(where + key + " = '" + trim(value) + "': " + why);
+  if (!why.empty()) problems.push_back(where + key + " = '" + shortened(trim(value)) + "': " + why);
 }
 
 }  // namespace
@@ -263,6 +263,17 @@ std::vector<std::string> sceneKeys() {
   for (const Key& k : keys()) out.push_back(k.name);
   return out;
 }
+
+namespace {
+// The number (from 1) of the first line of `text` that reads `line` once trimmed ("?" if none).
+std::string lineNumberOf(const std::string& text, const std::string& line) {
+  std::istringstream in(text);
+  std::string l;
+  for (int n = 1; std::getline(in, l); ++n)
+    if (trim(l) == trim(line)) return std::to_string(n);
+  return "?";
+}
+}  // namespace
 
 SceneDef parseScene(const std::string& textIn, const std::vector<std::string>& overrides,
                     std::vector<std::string>& problems) {
@@ -278,13 +289,18 @@ SceneDef parseScene(const std::string& textIn, const std::vector<std::string>& o
       if (++seen[o.string_key] == 2) problems.push_back("key '" + o.string_key + "' given twice");
       apply(s, o.string_key, value, "", problems);
     }
+  } catch (const po::invalid_config_file_syntax& e) {
+    // By its line number, never its text: the file may not be a scene at all (a study's scene
+    // path pointing at another file), and its content is not to be echoed.
+    problems.push_back("syntax: line " + lineNumberOf(textIn, e.tokens()) +
+                       " is not 'key = value' or '[section]'");
   } catch (const po::error& e) {
     problems.push_back(std::string("syntax: ") + e.what());
   }
   for (const std::string& ov : overrides) {
     const auto eq = ov.find('=');
     if (eq == std::string::npos) {
-      problems.push_back("--set '" + ov + "': expected section.key=value");
+      problems.push_back("--set '" + shortened(ov) + "': expected section.key=value");
       continue;
     }
     apply(s, trim(ov.substr(0, eq)), ov.substr(eq + 1), "--set ", problems);

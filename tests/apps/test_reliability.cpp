@@ -335,5 +335,193 @@ TEST(Reliability, ACheckpointCopiedBesideAnotherRunIsRefused) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 
+// A rerun into the same --out or --save-packing destroyed the earlier file silently.
+TEST(Reliability, SimulateDoesNotReplaceAnExistingFileUnlessAsked) {
+  auto d = scratchDir("no-overwrite");
+  const std::string scene = sourceDir() + "/datasets/scenes/dry.ini";
+  std::ofstream(d / "run.nc") << "earlier";
+  std::ofstream(d / "p.txt") << "earlier";
+  expectOneLineError(liqcrit("simulate " + scene + " --out run.nc", d),
+                     "--out run.nc: exists (--overwrite replaces it)");
+  expectOneLineError(liqcrit("simulate " + scene + " --save-packing p.txt", d),
+                     "--save-packing p.txt: exists");
+  EXPECT_EQ(slurp(d / "run.nc"), "earlier");
+  EXPECT_EQ(slurp(d / "p.txt"), "earlier");
+  const auto r = liqcrit("simulate " + scene + kSmallStopped + " --out run.nc --overwrite", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(slurp(d / "run.nc"), "earlier");
+}
+
+// validate RUN.nc --json RUN.nc replaced the run it was reading.
+TEST(Reliability, ValidateRefusesAnOutputThatIsOneOfItsRuns) {
+  auto d = scratchDir("validate-overwrite");
+  std::ofstream(d / "run.nc") << "not a run";
+  expectOneLineError(liqcrit("validate run.nc --json run.nc", d), "is the input file");
+  expectOneLineError(liqcrit("validate run.nc --out ./run.nc", d), "is the input file");
+  EXPECT_EQ(slurp(d / "run.nc"), "not a run");
+}
+
+// Output paths inside scene and study files wrote anywhere (an absolute path, "../.."); the
+// study's scene path pointing at another file printed that file's first line.
+TEST(Reliability, PathsInSceneAndStudyFilesStayInTheirFolder) {
+  auto d = scratchDir("confined");
+  const std::string scene = sourceDir() + "/datasets/scenes/dry.ini";
+  std::filesystem::copy(scene, d / "s.ini");
+  std::ofstream(d / "s.ini", std::ios::app) << "[output]\npacking = ../escaped.txt\n";
+  expectOneLineError(liqcrit("simulate s.ini", d),
+                     "output.packing = ../escaped.txt: a path in a file must be relative");
+  std::ofstream(d / "abs.ini") << "[study]\nscene = " << scene << "\noutput = /tmp/elsewhere\n";
+  expectOneLineError(liqcrit("study abs.ini --dry-run", d),
+                     "[study] output = /tmp/elsewhere: a path in a study file must be relative");
+  std::ofstream(d / "up.ini") << "[study]\nscene = " << scene
+                              << "\n[set]\noutput.packing = a/../../x.txt\n";
+  expectOneLineError(liqcrit("study up.ini --dry-run", d), "[set] output.packing = a/../../x.txt");
+  std::ofstream(d / "secret.txt") << "the secret first line\n";
+  std::ofstream(d / "other.ini") << "[study]\nscene = secret.txt\n";
+  const auto r = liqcrit("study other.ini --dry-run", d);
+  expectOneLineError(r, "line 1 is not 'key = value'");
+  EXPECT_EQ(r.err.find("secret first"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d.parent_path() / "escaped.txt"));
+}
+
+// A study of one small dry variant (seed 1), fast enough for the tests.
+void writeTinyStudy(const std::filesystem::path& d, const std::string& extra = "") {
+  std::ofstream(d / "s.ini") << "[study]\nscene = " << sourceDir()
+                             << "/datasets/scenes/dry.ini\n[set]\ngrains.columns = 8\n"
+                                "grains.rows = 4\nshear.compaction_max_time = 0.002\n"
+                                "shear.duration = 2e-3\n"
+                             << extra << "[vary]\nseed = 1:1\n";
+}
+
+// study --resume continued a study whose file had changed: its variants were mislabelled.
+TEST(Reliability, AStudyResumedAfterItsFileChangedIsRefused) {
+  auto d = scratchDir("study-changed");
+  writeTinyStudy(d);
+  auto r = liqcrit("study s.ini --out out -q", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = liqcrit("study s.ini --out out -q --resume", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  writeTinyStudy(d, "contact.friction = 0.4\n");
+  expectOneLineError(liqcrit("study s.ini --out out -q --resume", d),
+                     "--resume: s.ini or its scene changed since out was started");
+}
+
+// Two processes on one study folder or one run wrote the same files.
+TEST(Reliability, AStudyOrRunInUseIsRefused) {
+  auto d = scratchDir("in-use");
+  writeTinyStudy(d);
+  std::filesystem::create_directories(d / "out");
+  auto r =
+      runShell("bash -c 'exec 9>out/study.lock; flock 9; " + kExe + " study s.ini --out out'", d);
+  expectOneLineError(r, "--out out is in use by another liqcrit process");
+  stoppedRun(d, "run.nc");
+  r = runShell("bash -c 'exec 9>run.nc.lock; flock 9; " + kExe + " simulate --resume run.nc'", d);
+  expectOneLineError(r, "--resume run.nc is in use by another liqcrit process");
+}
+
+// SIGKILL to a study left its variants running as orphans; a variant killed by a signal was
+// recorded as failed for good (never retried by --resume).
+TEST(Reliability, AKilledStudyLeavesNoVariantRunningAndAKilledVariantIsRetried) {
+  auto d = scratchDir("study-killed");
+  writeTinyStudy(d);
+  {  // the same study with a long shear, so that its variant is running when it is killed
+    std::string text = slurp(d / "s.ini");
+    text.replace(text.find("shear.duration = 2e-3"), 21, "shear.duration = 50");
+    std::ofstream(d / "s.ini") << text;
+  }
+  const std::string findChild =
+      "child=; for i in $(seq 1 100); do sleep 0.1; child=$(pgrep -P $pid); "
+      "[ -n \"$child\" ] && break; done; sleep 0.5; ";
+  std::string script = kExe + " study s.ini --out out -q & pid=$!; " + findChild +
+                       "kill -KILL $pid; wait $pid; "
+                       "for i in $(seq 1 100); do kill -0 $child 2>/dev/null || break; sleep 0.1; "
+                       "done; if kill -0 $child 2>/dev/null; then echo orphan; kill -KILL $child; "
+                       "else echo gone; fi";
+  auto r = runShell("bash -c '" + script + "'", d);
+  EXPECT_EQ(r.out, "gone\n") << r.out << r.err;
+  // The variant killed (the study alive): recorded as pending, so --resume runs it again.
+  std::filesystem::remove_all(d / "out");
+  script = kExe + " study s.ini --out out & pid=$!; " + findChild +
+           "kill -KILL $child; wait $pid; echo $?";
+  r = runShell("bash -c '" + script + "'", d);
+  EXPECT_NE(r.err.find("0 failed, 1 pending"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(d / "out/variant_0000.result").find("status pending"), std::string::npos)
+      << slurp(d / "out/variant_0000.result");
+}
+
+// [vary] seed = A:INT64_MAX stepped past the end and wrapped around (an endless loop).
+TEST(Reliability, AVaryRangeEndingAtTheLargestIntegerEnds) {
+  auto d = scratchDir("vary-max");
+  std::ofstream(d / "s.ini") << "[study]\nscene = " << sourceDir()
+                             << "/datasets/scenes/dry.ini\n[vary]\n"
+                                "seed = 9223372036854775806:9223372036854775807\n";
+  const auto r = runShell("timeout 20 " + kExe + " study s.ini --dry-run", d);
+  EXPECT_NE(r.exitCode, 124) << "the range did not end";
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("2 variants"), std::string::npos) << r.out << r.err;
+}
+
+// A full disk during simulate --out gave a generic HDF5 error and left a cut-short run file
+// under its final name.
+TEST(Reliability, SimulateOnAFullDiskSaysSoAndLeavesNoRunFile) {
+  auto d = scratchDir("sim-full");
+  const auto small = d / "small";
+  std::filesystem::create_directories(small);
+  if (std::system(
+          ("mount -t tmpfs -o size=64k tmpfs " + small.string() + " 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (not root?)";
+  const auto r = liqcrit("simulate " + sourceDir() +
+                             "/datasets/scenes/dry.ini --set grains.columns=8 --set grains.rows=4"
+                             " --set shear.compaction_max_time=0.002 --set shear.duration=0.05"
+                             " --set output.frame_interval=1e-4 -q --out small/run.nc",
+                         d);
+  // (The compaction's "not settled" warning of this short scene comes first.)
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("\nliqcrit: --out small/run.nc: no space left on device"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(small / "run.nc"));
+  EXPECT_FALSE(std::filesystem::exists(small / "run.nc.checkpoint.partial"));
+  EXPECT_EQ(std::system(("umount " + small.string()).c_str()), 0);
+}
+
+// --isolate-memory 1 reported a valid file as damaged.
+TEST(Reliability, AnAbsurdIsolateMemoryIsRefused) {
+  auto d = scratchDir("isolate-floor");
+  const std::string map = sourceDir() + "/datasets/maps/band_series.nc";
+  expectOneLineError(liqcrit("analyze " + map + " -q --isolate --isolate-memory 1", d),
+                     "--isolate-memory 1: below the floor of 64 MiB");
+}
+
+// SIGHUP (a closed terminal or ssh session) killed a run without closing its file.
+TEST(Reliability, SighupStopsASimulationLikeSigterm) {
+  auto d = scratchDir("sighup");
+  const std::string script =
+      kExe + " simulate " + sourceDir() +
+      "/datasets/scenes/dry.ini --set grains.columns=8 --set grains.rows=4"
+      " --set shear.compaction_max_time=0.002 --set shear.duration=50 -q --out run.nc 2>sim.err &"
+      " pid=$!; for i in $(seq 1 100); do sleep 0.1; [ -f run.nc ] && break; done; sleep 0.3;"
+      " kill -HUP $pid; wait $pid; echo $? > sim.rc";
+  runShell("bash -c '" + script + "'", d);
+  EXPECT_EQ(slurp(d / "sim.rc"), "129\n") << slurp(d / "sim.err");
+  EXPECT_NE(slurp(d / "sim.err").find("stopped by SIGHUP"), std::string::npos)
+      << slurp(d / "sim.err");
+  EXPECT_TRUE(std::filesystem::exists(d / "run.nc.checkpoint"));
+}
+
+// A 5,000-character value was echoed whole in the error line.
+TEST(Reliability, LongValuesAreCutInMessages) {
+  auto d = scratchDir("long-values");
+  const std::string scene = sourceDir() + "/datasets/scenes/dry.ini";
+  const std::string huge(5000, '7');
+  auto r = liqcrit("simulate " + scene + " --set grains.rows=x" + huge, d);
+  expectOneLineError(r, "grains.rows = 'x777");
+  EXPECT_LT(r.err.size(), 400u) << r.err.size();
+  EXPECT_NE(r.err.find("..."), std::string::npos) << r.err.substr(0, 200);
+  r = liqcrit("simulate " + scene + " --set " + huge, d);
+  expectOneLineError(r, "--set '777");
+  EXPECT_LT(r.err.size(), 400u) << r.err.size();
+}
+
 }  // namespace
 }  // namespace liqcrit::test

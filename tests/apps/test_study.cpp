@@ -41,7 +41,8 @@ TEST(Checkpoint, StoppedAndResumedRunEqualsTheUninterruptedOne) {
   writeSmallScene(dir);
   for (const char* fluid : {"grid", "none"}) {
     const std::string set = std::string(" --set fluid.model=") + fluid;
-    ASSERT_EQ(runShell(kExe + " simulate small.ini -q" + set + " -o a.nc", dir).exitCode, 0);
+    ASSERT_EQ(
+        runShell(kExe + " simulate small.ini -q" + set + " -o a.nc --overwrite", dir).exitCode, 0);
     // Stopped twice (the second stop during a resumed run), then resumed to the end; the run's
     // folder is moved after the first stop, and the last resume runs from inside it.
     std::filesystem::remove_all(dir / "run");
@@ -63,7 +64,9 @@ TEST(Checkpoint, StoppedAndResumedRunEqualsTheUninterruptedOne) {
     EXPECT_TRUE(a == b) << fluid << ": the resumed run differs";
     // Not vacuous: a run of another seed differs.
     ASSERT_EQ(
-        runShell(kExe + " simulate small.ini -q --set seed=4" + set + " -o c.nc", dir).exitCode, 0);
+        runShell(kExe + " simulate small.ini -q --set seed=4" + set + " -o c.nc --overwrite", dir)
+            .exitCode,
+        0);
     EXPECT_NE(a, dataOf(dir, "c.nc"));
   }
 }

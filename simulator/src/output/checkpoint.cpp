@@ -4,6 +4,12 @@
 // is refused before any of it is used.
 #include "liqcrit/sim/checkpoint.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +31,18 @@ void append(std::string& s, T v) {
   s.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 }  // namespace
+
+void lockForThisProcess(const std::string& lockPath, const std::string& what) {
+  const int fd = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw InputError(what + ": cannot create the lock file " + lockPath + " (" +
+                     std::strerror(errno) + ")");
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw InputError(what + " is in use by another liqcrit process (lock " + lockPath + ")");
+  }
+  // Kept open on purpose: the lock lasts until this process exits.
+}
 
 std::uint64_t checkpointChecksum(const char* data, std::size_t size) {
   std::uint64_t h = 1469598103934665603ull;
@@ -55,7 +73,13 @@ void CheckpointWriter::save(const std::string& path) const {
     std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
     os << all;
     os.flush();
-    if (!os) throw InputError("checkpoint " + tmp + ": cannot write");
+    if (!os) {
+      const int err = errno;
+      os.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);  // no partial checkpoint left behind
+      throw InputError("checkpoint " + tmp + ": cannot write (" + std::strerror(err) + ")");
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <thread>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/text_file.hpp"
+#include "liqcrit/sim/checkpoint.hpp"
 #include "scheduler.hpp"
 
 #ifdef LIQCRIT_HAVE_MPI
@@ -44,6 +47,7 @@ void installSignalHandlers() {
   stop.sa_flags = 0;
   sigaction(SIGINT, &stop, nullptr);
   sigaction(SIGTERM, &stop, nullptr);
+  sigaction(SIGHUP, &stop, nullptr);  // a closed terminal or ssh session: as SIGTERM
 }
 
 // Under mpirun or srun (with more than one rank) the study runs over MPI.
@@ -53,15 +57,35 @@ bool launchedUnderMpi() {
   return false;
 }
 
-// Rank 0 prepares the folder; the others wait for it.
-void prepareFolder(const StudyOptions& opt) {
+// The study's fingerprint: a hash of the study file and its base scene, kept in the folder so
+// that --resume cannot continue a study under a changed file (its variants would be mislabelled).
+std::string fingerprint(const StudyDef& study) {
+  const std::string text = io::readTextFile(study.path, "study") + '\n' + study.sceneText;
+  return std::to_string(sim::checkpointChecksum(text.data(), text.size())) + "\n";
+}
+
+// Rank 0 prepares the folder (locked for this process); the others wait for it.
+void prepareFolder(const StudyOptions& opt, const StudyDef& study) {
   std::error_code ec;
   fs::create_directories(opt.out, ec);
   if (ec || !fs::is_directory(opt.out))
     throw InputError("--out " + opt.out + ": cannot create the folder");
+  sim::lockForThisProcess((fs::path(opt.out) / "study.lock").string(), "--out " + opt.out);
   if (!opt.resume && fs::exists(fs::path(opt.out) / "study.nc"))
     throw InputError("--out " + opt.out +
                      ": already holds a study (study.nc); use --resume, or another --out");
+  const fs::path stamp = fs::path(opt.out) / "study.fingerprint";
+  const std::string now = fingerprint(study);
+  if (opt.resume && fs::exists(stamp)) {
+    std::ifstream in(stamp);
+    std::string before;
+    std::getline(in, before);
+    if (before + "\n" != now)
+      throw InputError("--resume: " + study.path + " or its scene changed since " + opt.out +
+                       " was started (" + stamp.string() + "); run it into another --out");
+    return;
+  }
+  std::ofstream(stamp) << now;
 }
 
 // The closing lines of rank 0 and the exit code.
@@ -171,7 +195,7 @@ int runStudy(const StudyOptions& options, const StudyHooks& hooks) {
            "study: warning: launched under MPI but built without it; every rank "
            "would run the whole study, so only this process runs\n");
 #endif
-  if (rank == 0) prepareFolder(opt);
+  if (rank == 0) prepareFolder(opt, study);
   installSignalHandlers();
   detail::Scheduler s(std::move(study), std::move(variants), opt, hooks.progress);
   const Clock::time_point start = Clock::now();

@@ -4,7 +4,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -75,7 +75,8 @@ Running VariantRunner::start(std::size_t v) const {
   } else {
     args.push_back(study_.scenePath);
     for (const std::string& s : variants_[v].overrides) args.insert(args.end(), {"--set", s});
-    args.insert(args.end(), {"--out", run});
+    // The study owns its folder: a variant run again (no checkpoint) replaces its old file.
+    args.insert(args.end(), {"--out", run, "--overwrite"});
   }
   char interval[32];
   std::snprintf(interval, sizeof interval, "%g", opt_.checkpointInterval);
@@ -83,18 +84,27 @@ Running VariantRunner::start(std::size_t v) const {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
   const std::string log = stem + ".log";
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawn_file_actions_addclose(&fa, 0);
   Running r;
   r.variant = v;
   r.start = Clock::now();
-  const int rc = posix_spawn(&r.pid, exe_.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw InputError("study: cannot start " + exe_ + " (" + std::strerror(rc) + ")");
+  // fork + exec rather than posix_spawn, for PR_SET_PDEATHSIG: a variant gets SIGTERM (and
+  // checkpoints) when the study dies, even by SIGKILL, so that no variant outlives it. Only
+  // async-signal-safe calls between fork and exec.
+  const pid_t parent = ::getpid();
+  r.pid = ::fork();
+  if (r.pid < 0)
+    throw InputError("study: cannot start " + exe_ + " (" + std::strerror(errno) + ")");
+  if (r.pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(128 + SIGTERM);  // the study died before prctl
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int null = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || null < 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0 || ::dup2(null, 0) < 0)
+      ::_exit(127);
+    ::execve(exe_.c_str(), argv.data(), environ);
+    ::_exit(127);
+  }
   return r;
 }
 
@@ -113,12 +123,14 @@ VariantResult VariantRunner::finish(const Running& r, int status) const {
   } else if (WIFEXITED(status) && WEXITSTATUS(status) > 128) {
     res.status = VariantStatus::kPending;  // stopped by a signal: resumable
     res.error = lastLine(stem + ".log");
+  } else if (WIFSIGNALED(status)) {
+    // Killed (by the OOM killer, a node's reaper, SIGKILL): not the variant's fault, so it is
+    // run again on --resume, from its checkpoint if it wrote one.
+    res.status = VariantStatus::kPending;
+    res.error = "killed by signal " + std::to_string(WTERMSIG(status));
   } else {
     res.status = VariantStatus::kFailed;
     res.error = lastLine(stem + ".log");
-    if (WIFSIGNALED(status))
-      res.error = "killed by signal " + std::to_string(WTERMSIG(status)) +
-                  (res.error.empty() ? "" : ": " + res.error);
     if (res.error.empty()) res.error = "failed without a message";
   }
   return res;

@@ -54,12 +54,19 @@ std::vector<std::string> parseValues(const std::string& key, const std::string& 
                          "LAST and STEP > 0");
       return out;
     }
-    if (static_cast<unsigned long long>((b - a) / step) >= kMaxVariants) {
-      problems.push_back("[vary] " + key + " = " + t + ": more than " +
+    // In unsigned arithmetic: b - a and a + k * step cannot overflow there (b >= a), and the
+    // loop counts values rather than stepping past b (a range ending at INT64_MAX looped).
+    const unsigned long long span =
+        static_cast<unsigned long long>(b) - static_cast<unsigned long long>(a);
+    const unsigned long long count = span / static_cast<unsigned long long>(step) + 1;
+    if (count > kMaxVariants) {
+      problems.push_back("[vary] " + key + " = " + shortened(t) + ": more than " +
                          std::to_string(kMaxVariants) + " values");
       return out;
     }
-    for (long long v = a; v <= b; v += step) out.push_back(std::to_string(v));
+    for (unsigned long long k = 0; k < count; ++k)
+      out.push_back(std::to_string(static_cast<long long>(
+          static_cast<unsigned long long>(a) + k * static_cast<unsigned long long>(step))));
     return out;
   }
   std::stringstream ss(t);
@@ -73,6 +80,19 @@ std::vector<std::string> parseValues(const std::string& key, const std::string& 
   }
   if (out.empty()) problems.push_back("[vary] " + key + ": no values");
   return out;
+}
+
+const char* const kConfined =
+    "a path in a study file must be relative and without '..' (give --out on the command line "
+    "to write elsewhere)";
+
+// Whether a path named in a file for writing leaves the folder it is relative to.
+bool escapesFolder(const std::string& path) {
+  const fs::path p(path);
+  if (p.is_absolute() || p.has_root_name() || p.has_root_directory()) return true;
+  for (const fs::path& part : p)
+    if (part == "..") return true;
+  return false;
 }
 
 }  // namespace
@@ -164,6 +184,16 @@ StudyDef parseStudy(const std::string& path) {
   }
   if (output.empty()) output = fs::path(path).stem().string();
   st.output = output;  // relative to the current folder, like --out
+  // Paths a study file names for writing stay below the folder the study runs in.
+  if (escapesFolder(output))
+    problems.push_back("[study] output = " + shortened(output) + ": " + kConfined);
+  for (const std::string& s : st.sets)
+    if (s.rfind("output.packing=", 0) == 0 && escapesFolder(s.substr(15)))
+      problems.push_back("[set] output.packing = " + shortened(s.substr(15)) + ": " + kConfined);
+  for (const StudyAxis& a : st.axes)
+    for (const std::string& v : a.values)
+      if (a.key == "output.packing" && escapesFolder(v))
+        problems.push_back("[vary] output.packing = " + shortened(v) + ": " + kConfined);
   if (!problems.empty()) {
     std::string msg = "study " + path + ": " + problems.front();
     for (std::size_t i = 1; i < problems.size(); ++i) msg += "; " + problems[i];

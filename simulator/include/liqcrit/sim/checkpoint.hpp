@@ -20,6 +20,11 @@ namespace liqcrit::sim {
 // FNV-1a 64 of `size` bytes (the checkpoint's checksum; also the run identity's hash).
 std::uint64_t checkpointChecksum(const char* data, std::size_t size);
 
+// Takes an exclusive advisory lock (flock) on `lockPath`, creating it, for the life of the
+// process (the descriptor is closed on exec, and at exit the lock goes). Throws InputError
+// "`what` is in use by another liqcrit process" when another process holds it.
+void lockForThisProcess(const std::string& lockPath, const std::string& what);
+
 class CheckpointWriter {
  public:
   template <class T>
