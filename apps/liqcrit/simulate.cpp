@@ -390,10 +390,10 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
 int resumeSimulate(const std::string& run, int threads, double checkpointInterval, bool quiet,
                    bool profile, double stopAt) {
   const std::string checkpointPath = run + ".checkpoint";
-  sim::lockForThisProcess(run + ".lock", "--resume " + run);  // one process per run
   if (!std::filesystem::exists(checkpointPath))
     throw InputError("--resume " + run + ": no checkpoint " + checkpointPath +
                      " (the run finished, or was started without --out)");
+  sim::lockForThisProcess(run + ".lock", "--resume " + run);  // one process per run
   sim::CheckpointReader in(checkpointPath);
   const std::string sceneText = in.getText("scene");
   const std::string runId = in.getText("run_id");
@@ -463,8 +463,6 @@ void checkOutputs(const sim::SceneDef& scene, const std::string& scenePath, cons
   // Output paths before any work: a run must not fail at its end because it cannot write.
   if (!out.empty()) io::checkOutputPath("--out", out);
   if (!scene.output.packing.empty()) io::checkOutputPath("output.packing", scene.output.packing);
-  if (!out.empty() && out.rfind("/dev/", 0) != 0)
-    sim::lockForThisProcess(out + ".lock", "--out " + out);  // one process per run
   refuseExisting("--out", out, overwrite);
   refuseExisting(savePacking.empty() ? "output.packing" : "--save-packing", scene.output.packing,
                  overwrite);
@@ -474,6 +472,8 @@ void checkOutputs(const sim::SceneDef& scene, const std::string& scenePath, cons
       });
   if (!scene.output.packing.empty() && !packingOnCommandLine)
     confineFilePath("output.packing", scene.output.packing, "scene " + scenePath);
+  if (!out.empty() && out.rfind("/dev/", 0) != 0)
+    sim::lockForThisProcess(out + ".lock", "--out " + out);  // last: no lock file for a refused run
 }
 
 }  // namespace

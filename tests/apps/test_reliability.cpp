@@ -347,6 +347,10 @@ TEST(Reliability, SimulateDoesNotReplaceAnExistingFileUnlessAsked) {
                      "--save-packing p.txt: exists");
   EXPECT_EQ(slurp(d / "run.nc"), "earlier");
   EXPECT_EQ(slurp(d / "p.txt"), "earlier");
+  // A refused run writes nothing, not even its lock file.
+  expectOneLineError(liqcrit("simulate --resume none.nc", d), "no checkpoint");
+  EXPECT_FALSE(std::filesystem::exists(d / "run.nc.lock"));
+  EXPECT_FALSE(std::filesystem::exists(d / "none.nc.lock"));
   const auto r = liqcrit("simulate " + scene + kSmallStopped + " --out run.nc --overwrite", d);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(slurp(d / "run.nc"), "earlier");
