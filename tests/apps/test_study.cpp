@@ -26,9 +26,11 @@ void writeSmallScene(const std::filesystem::path& dir) {
                                       "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
 }
 
-// The data of every variable, at full precision (ncdump without its first line, the file name).
+// The data of every variable, at full precision (ncdump without its first line, the file name,
+// and without run_id, which tells runs apart by design).
 std::string dataOf(const std::filesystem::path& dir, const std::string& file) {
-  const CommandResult r = runShell("(ncdump -p 9,17 " + file + " | tail -n +2)", dir);
+  const CommandResult r =
+      runShell("(ncdump -p 9,17 " + file + " | tail -n +2 | grep -v ':run_id = ')", dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_GT(r.out.size(), 1000u) << file << ": " << r.err;
   return r.out;
@@ -39,7 +41,8 @@ TEST(Checkpoint, StoppedAndResumedRunEqualsTheUninterruptedOne) {
   writeSmallScene(dir);
   for (const char* fluid : {"grid", "none"}) {
     const std::string set = std::string(" --set fluid.model=") + fluid;
-    ASSERT_EQ(runShell(kExe + " simulate small.ini -q" + set + " -o a.nc", dir).exitCode, 0);
+    ASSERT_EQ(
+        runShell(kExe + " simulate small.ini -q" + set + " -o a.nc --overwrite", dir).exitCode, 0);
     // Stopped twice (the second stop during a resumed run), then resumed to the end; the run's
     // folder is moved after the first stop, and the last resume runs from inside it.
     std::filesystem::remove_all(dir / "run");
@@ -61,7 +64,9 @@ TEST(Checkpoint, StoppedAndResumedRunEqualsTheUninterruptedOne) {
     EXPECT_TRUE(a == b) << fluid << ": the resumed run differs";
     // Not vacuous: a run of another seed differs.
     ASSERT_EQ(
-        runShell(kExe + " simulate small.ini -q --set seed=4" + set + " -o c.nc", dir).exitCode, 0);
+        runShell(kExe + " simulate small.ini -q --set seed=4" + set + " -o c.nc --overwrite", dir)
+            .exitCode,
+        0);
     EXPECT_NE(a, dataOf(dir, "c.nc"));
   }
 }
