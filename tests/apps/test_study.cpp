@@ -162,7 +162,7 @@ TEST(Study, SignalToTheStudyStopsItsRunningVariant) {
              "shear.duration = 10\n");
   const CommandResult r = runShell(
       "(" + kExe +
-          " study s.ini -q & pid=$!; "
+          " study s.ini & pid=$!; "
           "for i in $(seq 300); do [ -e s/variant_0000.log ] && break; sleep 0.1; done; "
           "sleep 1; kill -TERM $pid; "
           "for i in $(seq 300); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done; "
@@ -172,6 +172,7 @@ TEST(Study, SignalToTheStudyStopsItsRunningVariant) {
   EXPECT_EQ(r.out.find("STILL RUNNING"), std::string::npos) << r.out << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "s" / "variant_0000.nc.checkpoint")) << r.err;
   EXPECT_NE(r.err.find("continue with --resume"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("efficiency"), std::string::npos) << r.err;  // not for a stopped study
 }
 
 TEST(Study, MpiRanksGiveTheSameRunsAsTheLocalPool) {

@@ -96,8 +96,9 @@ int finish(const detail::Scheduler& s, const StudyOptions& opt, int workers, dou
     report(progress,
            formatLine("study: %zu done, %zu failed, %zu pending in %.1f s; index %s/study.nc\n",
                       s.finished() - s.failed(), s.failed(), pending, wall, opt.out.c_str()));
-  // Parallel efficiency: the variants' run time over what the workers had.
-  if (!opt.quiet && wall > 0.0)
+  // Parallel efficiency: the variants' run time over what the workers had (not for a stopped
+  // study: its variants were cut short, so the ratio would mean nothing).
+  if (!opt.quiet && wall > 0.0 && !gStudyStop)
     report(progress,
            formatLine("study: efficiency %.3f (variant seconds %.1f / (%d x %.1f s))\n",
                       s.sessionSeconds() / (workers * wall), s.sessionSeconds(), workers, wall));
