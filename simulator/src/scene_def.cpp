@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/frames.hpp"
 #include "liqcrit/sim/contact_scales.hpp"
 #include "liqcrit/sim/fluid/scene_fluid.hpp"
 
@@ -72,6 +73,41 @@ Key real(const char* name, Ref ref) {
             return "";
           },
           [ref](const SceneDef& s) { return formatReal(ref(const_cast<SceneDef&>(s))); }};
+}
+
+// A real with a unit kind: plain numbers are in SI (s, Pa); text with a unit ("20 ms",
+// "2.4 MPa") is converted, as the command line's --sigma-n and times are (io::parseDuration,
+// io::parsePressure).
+template <class Ref>
+Key withUnit(const char* name, Ref ref, double (*parse)(const std::string&, const std::string&),
+             const char* what) {
+  return {name,
+          [ref, parse, what, name](SceneDef& s, const std::string& v) -> std::string {
+            double d;
+            if (parseReal(v, d)) {
+              ref(s) = d;
+              return "";
+            }
+            try {
+              d = parse(trim(v), name);
+            } catch (const InputError&) {
+              return std::string("not ") + what;
+            }
+            if (!std::isfinite(d)) return std::string("not ") + what;
+            ref(s) = d;
+            return "";
+          },
+          [ref](const SceneDef& s) { return formatReal(ref(const_cast<SceneDef&>(s))); }};
+}
+template <class Ref>
+Key duration(const char* name, Ref ref) {
+  return withUnit(name, ref, &io::parseDuration,
+                  "a time (seconds, or a number with a unit: '0.02 s', '20 ms')");
+}
+template <class Ref>
+Key pressure(const char* name, Ref ref) {
+  return withUnit(name, ref, &io::parsePressure,
+                  "a pressure (Pa, or a number with a unit: '2.4 MPa', '2400 kPa')");
 }
 
 template <class Ref>
@@ -166,19 +202,19 @@ const std::vector<Key>& keys() {
            [](SceneDef& s) -> double& { return s.contact.tangential_damping_ratio; }),
       real("contact.steps_per_contact",
            [](SceneDef& s) -> double& { return s.contact.steps_per_contact; }),
-      real("contact.time_step", [](SceneDef& s) -> double& { return s.contact.time_step; }),
+      duration("contact.time_step", [](SceneDef& s) -> double& { return s.contact.time_step; }),
       real("contact.skin", [](SceneDef& s) -> double& { return s.contact.skin; }),
       real("walls.top_mass_scale", [](SceneDef& s) -> double& { return s.walls.top_mass_scale; }),
       real("walls.grain_diameter", [](SceneDef& s) -> double& { return s.walls.grain_diameter; }),
-      real("shear.normal_stress", [](SceneDef& s) -> double& { return s.shear.normal_stress; }),
+      pressure("shear.normal_stress", [](SceneDef& s) -> double& { return s.shear.normal_stress; }),
       real("shear.velocity", [](SceneDef& s) -> double& { return s.shear.velocity; }),
-      real("shear.duration", [](SceneDef& s) -> double& { return s.shear.duration; }),
-      real("shear.compaction_window",
-           [](SceneDef& s) -> double& { return s.shear.compaction_window; }),
+      duration("shear.duration", [](SceneDef& s) -> double& { return s.shear.duration; }),
+      duration("shear.compaction_window",
+               [](SceneDef& s) -> double& { return s.shear.compaction_window; }),
       real("shear.compaction_tolerance",
            [](SceneDef& s) -> double& { return s.shear.compaction_tolerance; }),
-      real("shear.compaction_max_time",
-           [](SceneDef& s) -> double& { return s.shear.compaction_max_time; }),
+      duration("shear.compaction_max_time",
+               [](SceneDef& s) -> double& { return s.shear.compaction_max_time; }),
       real("shear.compaction_speed",
            [](SceneDef& s) -> double& { return s.shear.compaction_speed; }),
       choice<FluidModel>("fluid.model", [](SceneDef& s) -> FluidModel& { return s.fluid.model; },
@@ -226,9 +262,10 @@ const std::vector<Key>& keys() {
            [](SceneDef& s) -> double& { return s.fluid.coefficient_tolerance; }),
       integer("criterion.interval", [](SceneDef& s) -> int& { return s.criterion.interval; }),
       integer("criterion.slope", [](SceneDef& s) -> int& { return s.criterion.slope; }),
-      real("output.series_interval",
-           [](SceneDef& s) -> double& { return s.output.series_interval; }),
-      real("output.frame_interval", [](SceneDef& s) -> double& { return s.output.frame_interval; }),
+      duration("output.series_interval",
+               [](SceneDef& s) -> double& { return s.output.series_interval; }),
+      duration("output.frame_interval",
+               [](SceneDef& s) -> double& { return s.output.frame_interval; }),
       choice<bool>("output.grain_snapshots",
                    [](SceneDef& s) -> bool& { return s.output.grain_snapshots; },
                    {{"true", true}, {"false", false}}),
@@ -245,11 +282,43 @@ const Key* findKey(const std::string& name) {
   return nullptr;
 }
 
+// Edit distance (insertions, deletions, substitutions) between two names.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "; did you mean A or B?" for the known keys nearest to `key` (within a quarter of its length, at
+// least 2 edits; at most 3), or "".
+std::string nearestKeys(const std::string& key) {
+  if (key.size() > 200) return "";
+  const std::size_t limit = std::max<std::size_t>(2, key.size() / 4);
+  std::vector<std::pair<std::size_t, std::string>> near;
+  for (const Key& k : keys())
+    if (const std::size_t d = editDistance(key, k.name); d <= limit) near.emplace_back(d, k.name);
+  std::stable_sort(near.begin(), near.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::string out;
+  for (std::size_t n = 0; n < near.size() && n < 3; ++n)
+    out += (n ? " or " : "; did you mean ") + near[n].second;
+  return out.empty() ? out : out + "?";
+}
+
 void apply(SceneDef& s, const std::string& key, const std::string& value, const std::string& where,
            std::vector<std::string>& problems) {
   const Key* k = findKey(key);
   if (!k) {
-    problems.push_back(where + "unknown key '" + shortened(key) + "'");
+    problems.push_back(where + "unknown key '" + shortened(key) + "'" + nearestKeys(key));
     return;
   }
   const std::string why = k->set(s, value);

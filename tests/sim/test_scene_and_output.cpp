@@ -86,6 +86,25 @@ TEST(Scene, EveryProblemIsReportedAtOnce) {
   EXPECT_EQ(msg.find('\n'), std::string::npos);  // one line
 }
 
+// Times and pressures take units as the command line's do; a typo gets the nearest keys.
+TEST(Scene, TimesAndPressuresTakeUnitsAndTyposGetASuggestion) {
+  const SceneDef s =
+      loadScene("[shear]\nduration = 20 ms\nnormal_stress = 2.4 MPa\n",
+                {"output.series_interval=0.1 ms", "contact.time_step=2e-7"}, "t.ini");
+  EXPECT_DOUBLE_EQ(s.shear.duration, 0.02);
+  EXPECT_DOUBLE_EQ(s.shear.normal_stress, 2.4e6);
+  EXPECT_DOUBLE_EQ(s.output.series_interval, 1e-4);
+  EXPECT_DOUBLE_EQ(s.contact.time_step, 2e-7);
+  const std::string msg = errorOf("[shear]\nduration = fast\n", {"grains.colums=3"});
+  EXPECT_NE(msg.find("shear.duration = 'fast': not a time (seconds, or a number with a unit: "
+                     "'0.02 s', '20 ms')"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("unknown key 'grains.colums'; did you mean grains.columns?"),
+            std::string::npos)
+      << msg;
+}
+
 TEST(Scene, TimeStepAboveTheStabilityLimitIsRefusedNamingTheLimit) {
   const ContactScales sc = deriveScales(SceneDef{});
   EXPECT_LT(sc.timeStep, sc.stabilityLimit);
