@@ -200,6 +200,23 @@ TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
   EXPECT_EQ(nc.out, "True True\n") << nc.err;
 }
 
+// The start of a script that adds three pore_pressure frames of nz x nx cells (1 mm) to run.nc:
+// the coordinates, frame_time and the variable `p`; the caller fills p[:] and closes d.
+std::string mapsPreamble(int nz, int nx) {
+  return "import sys, netCDF4, numpy as np\n"
+         "d = netCDF4.Dataset('run.nc', 'a'); nz, nx = " +
+         std::to_string(nz) + ", " + std::to_string(nx) +
+         "; s = 2.4e6\n"
+         "d.createDimension('frame', None); d.createDimension('z', nz)\n"
+         "d.createDimension('x', nx)\n"
+         "x = d.createVariable('x', 'f8', ('x',)); x[:] = (np.arange(nx) + 0.5) * 1e-3\n"
+         "x.axis = 'X'\n"
+         "z = d.createVariable('z', 'f8', ('z',)); z[:] = (np.arange(nz) + 0.5) * 1e-3\n"
+         "z.axis = 'Z'; z.positive = 'up'\n"
+         "d.createVariable('frame_time', 'f8', ('frame',))[:] = [0.0, 0.1, 0.2]\n"
+         "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', 'x')); p.units = 'Pa'\n";
+}
+
 // The row-shuffle null on maps: rows that are constant along x are unchanged by any shift, so
 // the shuffled surfaces equal the real ones; a high band along a diagonal (which a connected
 // surface of slope 1 can follow, but no plane) is broken up by the shifts.
@@ -207,23 +224,13 @@ TEST(Validate, RowShuffleNullKeepsConstantRowsAndBreaksADiagonalBand) {
   if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   const auto dir = scratchDir("validate-shuffle");
   std::ofstream(dir / "make.py") << kMakeRun;
-  std::ofstream(dir / "maps.py")
-      << "import sys, netCDF4, numpy as np\n"
-         "d = netCDF4.Dataset('run.nc', 'a'); nz, nx = 6, 6; s = 2.4e6\n"
-         "d.createDimension('frame', None); d.createDimension('z', nz); d.createDimension('x', "
-         "nx)\n"
-         "x = d.createVariable('x', 'f8', ('x',)); x[:] = (np.arange(nx) + 0.5) * 1e-3\n"
-         "x.axis = 'X'\n"
-         "z = d.createVariable('z', 'f8', ('z',)); z[:] = (np.arange(nz) + 0.5) * 1e-3\n"
-         "z.axis = 'Z'; z.positive = 'up'\n"
-         "d.createVariable('frame_time', 'f8', ('frame',))[:] = [0.0, 0.1, 0.2]\n"
-         "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', 'x')); p.units = 'Pa'\n"
-         "m = np.zeros((3, nz, nx))\n"
-         "if sys.argv[1] == 'rows':\n"
-         "    m[:] = (np.arange(nz) * 0.1 * s)[None, :, None]\n"
-         "else:\n"
-         "    for i in range(nx): m[:, i, i] = 2.0 * s\n"
-         "p[:] = m; d.close()\n";
+  std::ofstream(dir / "maps.py") << mapsPreamble(6, 6)
+                                 << "m = np.zeros((3, nz, nx))\n"
+                                    "if sys.argv[1] == 'rows':\n"
+                                    "    m[:] = (np.arange(nz) * 0.1 * s)[None, :, None]\n"
+                                    "else:\n"
+                                    "    for i in range(nx): m[:, i, i] = 2.0 * s\n"
+                                    "p[:] = m; d.close()\n";
   for (const char* kind : {"rows", "diagonal"}) {
     ASSERT_EQ(
         runShell("/usr/bin/python3 make.py && /usr/bin/python3 maps.py " + std::string(kind), dir)
@@ -260,17 +267,8 @@ TEST(Validate, PhaseNullKeepsConstantRowsAndDetectsAMeanderingBand) {
   const auto dir = scratchDir("validate-phase");
   std::ofstream(dir / "make.py") << kMakeRun;
   std::ofstream(dir / "maps.py")
-      << "import sys, netCDF4, numpy as np\n"
-         "d = netCDF4.Dataset('run.nc', 'a'); nz, nx = 12, 34; s = 2.4e6\n"
-         "d.createDimension('frame', None); d.createDimension('z', nz)\n"
-         "d.createDimension('x', nx)\n"
-         "x = d.createVariable('x', 'f8', ('x',)); x[:] = (np.arange(nx) + 0.5) * 1e-3\n"
-         "x.axis = 'X'\n"
-         "z = d.createVariable('z', 'f8', ('z',)); z[:] = (np.arange(nz) + 0.5) * 1e-3\n"
-         "z.axis = 'Z'; z.positive = 'up'\n"
-         "d.createVariable('frame_time', 'f8', ('frame',))[:] = [0.0, 0.1, 0.2]\n"
-         "p = d.createVariable('pore_pressure', 'f8', ('frame', 'z', 'x')); p.units = 'Pa'\n"
-         "if sys.argv[1] == 'rows':\n"
+      << mapsPreamble(12, 34)
+      << "if sys.argv[1] == 'rows':\n"
          "    m = np.zeros((3, nz, nx)) + (np.arange(nz) * 0.05 * s)[None, :, None]\n"
          "else:\n"
          "    m = 0.5 * s + 0.1 * s * np.random.default_rng(4).standard_normal((3, nz, nx))\n"
