@@ -2,7 +2,7 @@
 // the legend's lines, no map for a uniform run, and the caption of an episode between frames.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -13,10 +13,20 @@
 namespace liqcrit::test {
 namespace {
 
+// The number in attribute `name` of the element that starts at `at` (NaN when absent). Plain
+// string search: <regex> makes GCC 12 warn (maybe-uninitialized) in the sanitizer build.
+double attributeAt(const std::string& svg, std::size_t at, const std::string& name) {
+  if (at == std::string::npos) return std::nan("");
+  const std::size_t end = svg.find('>', at);
+  const std::size_t a = svg.find(" " + name + "=\"", at);
+  if (a == std::string::npos || a > end) return std::nan("");
+  return std::stod(svg.substr(a + name.size() + 3));
+}
+
 double svgWidth(const std::string& svg) {
-  std::smatch m;
-  EXPECT_TRUE(std::regex_search(svg, m, std::regex("<svg [^>]*width=\"([0-9.]+)\"")));
-  return m.empty() ? 0.0 : std::stod(m[1].str());
+  const double w = attributeAt(svg, svg.find("<svg "), "width");
+  EXPECT_TRUE(std::isfinite(w));
+  return std::isfinite(w) ? w : 0.0;
 }
 
 // One frame's drawing: a 4 x 6 map with a band of `band` Pa at row 2 under sigma_n = 1 Pa.
@@ -75,9 +85,11 @@ TEST(Figures, ValidationPanelsAreLetteredInOrderAndTheCaptionSaysBetweenFrames) 
             std::string::npos)
       << svg.substr(0, 3000);
   // The threshold's label sits in the right margin, outside the panel.
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, std::regex("<text x=\"([0-9.]+)\"[^>]*>threshold<")));
-  EXPECT_GT(std::stod(m[1].str()), svgWidth(svg) - 74);
+  const std::size_t label = svg.find(">threshold<");
+  ASSERT_NE(label, std::string::npos);
+  const double x = attributeAt(svg, svg.rfind("<text ", label), "x");
+  ASSERT_TRUE(std::isfinite(x));
+  EXPECT_GT(x, svgWidth(svg) - 74);
   d.eventMap = mapSvg(std::vector<double>(24, 0.5), "run.nc");
   std::ostringstream uniform;
   figures::writeValidationFigure(uniform, d);
