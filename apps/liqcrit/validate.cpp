@@ -151,8 +151,13 @@ int runValidate(int argc, char** argv) {
   std::optional<validation::ValidationResult> controls;
   std::vector<validation::RunSeries> controlRuns;
   std::vector<std::size_t> controlIndex;
-  validation::RunGroups groups = validation::splitControls(runs);
-  if (!groups.fluid.empty() && !groups.dry.empty()) {
+  // Only the group flags are looked at here: the series are split (moved, not copied) only when
+  // both kinds are present.
+  const bool someDry = std::any_of(runs.begin(), runs.end(), [](const auto& r) { return r.dry; });
+  const bool someFluid =
+      std::any_of(runs.begin(), runs.end(), [](const auto& r) { return !r.dry; });
+  if (someDry && someFluid) {
+    validation::RunGroups groups = validation::splitControls(std::move(runs));
     controls = validation::validateRuns(groups.dry, c.o);
     controlRuns = std::move(groups.dry), controlIndex = std::move(groups.dryIndex);
     runs = std::move(groups.fluid), index = std::move(groups.fluidIndex);

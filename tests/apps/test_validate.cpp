@@ -51,20 +51,25 @@ const char* kMakeRun =
     "        d.createVariable(name, 'f8', ('frame',))[:] = q + np.arange(20) / 100\n"
     "d.close()\n";
 
+// The maximal runs of a boolean series: the definition of events and episodes, written once for
+// both independent checks below.
+#define LIQCRIT_PY_RUNS                         \
+  "def runs(on):\n"                             \
+  "    out = []; k = 0\n"                       \
+  "    while k < n:\n"                          \
+  "        if on[k]:\n"                         \
+  "            b = k\n"                         \
+  "            while k < n and on[k]: k += 1\n" \
+  "            out.append((b, k))\n"            \
+  "        else: k += 1\n"                      \
+  "    return out\n"
+
 // The definitions of docs/validation.md, written again without looking at validate.cpp.
 const char* kCheck =
     "import json, netCDF4, numpy as np\n"
     "d = netCDF4.Dataset('run.nc'); v = json.load(open('v.json'))\n"
-    "mu = d['mu_a'][:]; s = d.getncattr('sigma_n'); n = len(mu); dt = 1e-4; w = 10\n"
-    "def runs(on):\n"
-    "    out = []; k = 0\n"
-    "    while k < n:\n"
-    "        if on[k]:\n"
-    "            b = k\n"
-    "            while k < n and on[k]: k += 1\n"
-    "            out.append((b, k))\n"
-    "        else: k += 1\n"
-    "    return out\n"
+    "mu = d['mu_a'][:]; s = d.getncattr('sigma_n'); n = len(mu); dt = 1e-4; w = "
+    "10\n" LIQCRIT_PY_RUNS
     "events = runs(mu < 0.01)\n"
     "assert len(events) == 3 and len(v['events']) == 3\n"
     "got = {c['name']: c for c in v['criteria']}\n"
@@ -113,16 +118,8 @@ const char* kCheck =
 const char* kCheckOptions =
     "import json, netCDF4, numpy as np\n"
     "d = netCDF4.Dataset('run.nc'); v = json.load(open('v.json')); o = netCDF4.Dataset('v.nc')\n"
-    "mu = d['mu_a'][:]; s = d.getncattr('sigma_n'); n = len(mu); dt = 1e-4; w = 10\n"
-    "def runs(on):\n"
-    "    out = []; k = 0\n"
-    "    while k < n:\n"
-    "        if on[k]:\n"
-    "            b = k\n"
-    "            while k < n and on[k]: k += 1\n"
-    "            out.append((b, k))\n"
-    "        else: k += 1\n"
-    "    return out\n"
+    "mu = d['mu_a'][:]; s = d.getncattr('sigma_n'); n = len(mu); dt = 1e-4; w = "
+    "10\n" LIQCRIT_PY_RUNS
     "raw = runs(mu < 0.01); sep = round(0.05 / dt); events = [raw[0]]\n"
     "for prev, e in zip(raw, raw[1:]):\n"
     "    if e[0] - prev[0] < sep: events[-1] = (events[-1][0], e[1])\n"
