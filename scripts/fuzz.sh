@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan; the `fuzz` preset) and runs each on its seed
 # corpus (tests/fuzz/corpus/TARGET) for RUNS inputs with a fixed seed, so that a run is
-# reproducible. New inputs go to a scratch corpus under build/fuzz/corpus, never into the
-# tree; a finding is written to build/fuzz/findings/ and fails the script.
+# repeatable. New inputs go to a scratch corpus under build/fuzz/corpus, never into the tree; a
+# finding is written to build/fuzz/findings/ and fails the script, unless it lies inside a
+# third-party reader library (see below). libFuzzer runs with one seed are close to, not
+# exactly, repeatable: the libraries' own state changes which paths an input takes.
 #   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene checkpoint)
 #   scripts/fuzz.sh 0 netcdf                 (replay the seed corpus only)
 # Longer campaigns: LIQCRIT_FUZZ_SECONDS=3600 scripts/fuzz.sh (time-limited, random seed).
@@ -18,26 +20,52 @@ jobs=$(nproc 2>/dev/null || echo 2)
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=(--target "fuzz_$t"); done
 cmake --build --preset fuzz -j "$jobs" "${build_targets[@]}"
-mkdir -p build/fuzz/findings
+mkdir -p build/fuzz/findings/upstream
 status=0
+# A finding inside a third-party reader library (HDF5, netCDF-C) on a corrupt file is that
+# library's defect, not one liqcrit can guard against: it is kept under findings/upstream/ and
+# named in the log, and the campaign goes on with the next seed for the inputs still to run
+# (at most 4 restarts). A finding in liqcrit's own code, or one the classifier cannot place,
+# fails the script. scripts/fuzz_classify.py says which.
 for t in "${targets[@]}"; do
   work=build/fuzz/corpus/$t
+  log=build/fuzz/fuzz_"$t".log
   rm -rf "$work"
   mkdir -p "$work"
   cp tests/fuzz/corpus/"$t"/* "$work"/
-  args=(-timeout=20 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/findings/"$t"- -print_final_stats=1)
-  if [[ -n "${LIQCRIT_FUZZ_SECONDS:-}" ]]; then
-    args+=(-max_total_time="$LIQCRIT_FUZZ_SECONDS")
-  else
-    args+=(-seed=1 -runs="$runs")
-  fi
   echo "== fuzz_$t (${LIQCRIT_FUZZ_SECONDS:-$runs runs}${LIQCRIT_FUZZ_SECONDS:+ s})"
-  if ! ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
-       build/fuzz/tests/fuzz/fuzz_"$t" "${args[@]}" "$work" > build/fuzz/fuzz_"$t".log 2>&1; then
-    echo "fuzz_$t: FINDING (log: build/fuzz/fuzz_$t.log)"
-    grep -E "ERROR|SUMMARY|runtime error|Test unit written" build/fuzz/fuzz_"$t".log | head -5
+  left=$runs
+  seed=1
+  for attempt in 0 1 2 3 4; do
+    args=(-timeout=20 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/findings/"$t"- -print_final_stats=1)
+    if [[ -n "${LIQCRIT_FUZZ_SECONDS:-}" ]]; then
+      args+=(-max_total_time="$LIQCRIT_FUZZ_SECONDS")
+    else
+      args+=(-seed="$seed" -runs="$left")
+    fi
+    if ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+       LIQCRIT_FUZZ_SCRATCH="$PWD/build/fuzz/scratch-$t" \
+       build/fuzz/tests/fuzz/fuzz_"$t" "${args[@]}" "$work" > "$log" 2>&1; then
+      grep -E "^liqcrit fuzz:|^stat::peak_rss_mb" "$log" || true
+      break
+    fi
+    read -r kind where < <(python3 scripts/fuzz_classify.py "$log")
+    unit=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -1)
+    if [[ $kind == upstream && $attempt -lt 4 ]]; then
+      [[ -n $unit && -f $unit ]] && mv "$unit" build/fuzz/findings/upstream/
+      done_units=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+      echo "fuzz_$t: upstream finding in $where (seed $seed; input kept in build/fuzz/findings/upstream/)"
+      grep -E "ERROR:|SUMMARY" "$log" | head -2
+      left=$((left - ${done_units:-0}))
+      seed=$((seed + 1))
+      [[ $left -gt 0 || -n "${LIQCRIT_FUZZ_SECONDS:-}" ]] || break
+      continue
+    fi
+    echo "fuzz_$t: FINDING in $where (log: $log)"
+    grep -E "ERROR|SUMMARY|runtime error|Test unit written" "$log" | head -5
+    grep -E "^ +#[0-9]+ " "$log" | head -16
     status=1
-  fi
-  grep -E "^liqcrit fuzz:|^stat::peak_rss_mb" build/fuzz/fuzz_"$t".log || true
+    break
+  done
 done
 exit $status

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "fuzz_tally.hpp"
@@ -21,9 +22,25 @@
 
 namespace {
 
+// One scratch file per process. scripts/fuzz.sh names it (LIQCRIT_FUZZ_SCRATCH) so that a run is
+// repeatable: messages quote the path, and a path that changed from run to run would change the
+// code paths the fuzzer sees and so the inputs it tries. Otherwise a folder of its own in /tmp.
 const std::string& scratchPath() {
-  static const std::string p =
-      "/tmp/liqcrit-fuzz-" + std::to_string(::getpid()) + "." + LIQCRIT_FUZZ_EXTENSION;
+  static const std::string p = [] {
+    if (const char* named = std::getenv("LIQCRIT_FUZZ_SCRATCH"); named != nullptr && *named) {
+      return std::string(named) + "." + LIQCRIT_FUZZ_EXTENSION;
+    }
+    char dir[] = "/tmp/liqcrit-fuzz-XXXXXX";
+    if (::mkdtemp(dir) == nullptr) {
+      return std::string("/tmp/liqcrit-fuzz-input.") + LIQCRIT_FUZZ_EXTENSION;
+    }
+    static std::string folder = dir;
+    std::atexit([] {
+      std::remove((folder + "/input." + LIQCRIT_FUZZ_EXTENSION).c_str());
+      ::rmdir(folder.c_str());
+    });
+    return folder + "/input." + LIQCRIT_FUZZ_EXTENSION;
+  }();
   return p;
 }
 
