@@ -47,7 +47,9 @@ const std::string& scratchPath() {
 void analyse(const std::string& path) {
   using namespace liqcrit;
   io::ReadOptions ro;
-  ro.maxFrameCells = 1u << 20;  // the fuzzer's memory limit, not the machine's
+  // The fuzzer's limit, not the machine's: 2^16 cells keep the criteria on an accepted 3D frame
+  // (the min-cut surface, under ASan) well inside the 20 s timeout; the parsing is the target.
+  ro.maxFrameCells = 1u << 16;
   auto src = io::openFrames(path, ro);
   const Grid& grid = src->grid();
   CriteriaOptions co;
