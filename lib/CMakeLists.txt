@@ -1,6 +1,7 @@
 # liqcrit::core: the criterion (field model, metrics, surface searches). Depends on the C++
 # standard library only.
 add_library(liqcrit_core
+  core/src/coarse_grain.cpp
   core/src/field.cpp
   core/src/planar.cpp
 )
