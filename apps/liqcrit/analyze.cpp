@@ -43,7 +43,7 @@ int runAnalyze(int argc, char** argv) {
   long long figureFrame = 0;
   int slopeY = 0;
   double maxAngle = 0.0;
-  std::string units;
+  std::string units, coarseGrainText = "none";
   Seconds isolateSeconds{limits.seconds};
   // clang-format off
   visible.add_options()
@@ -59,6 +59,7 @@ int runAnalyze(int argc, char** argv) {
     ("slope-y", po::value(&slopeY), "3D: slope bound along y (default: --slope)")
     ("max-angle", po::value(&maxAngle), "surface slope as a maximum angle in degrees, converted to K with the grid spacing (overrides --slope)")
     ("mask", po::value(&opt.mask)->default_value("impassable"), "masked cells for surfaces: impassable, row-mean (take the row's mean) or fill:VALUE (Pa)")
+    ("coarse-grain", po::value(&coarseGrainText)->default_value("none"), "none|model|LENGTH: the scale the criteria read each map at, filtered in z only; model: the simulator's own operator, the pressure the grains feel across a level (1-2-1 in z; a liqcrit simulate run with a grid fluid only); LENGTH: a tent in z of that full width at half maximum, in m or with a unit ('4 mm'), for any map (docs/physics.md section 3.7)")
     ("decide", po::bool_switch(&opt.decide), "surface criterion as a decision: cheap bounds prove liquefied / not liquefied, the exact search runs only when they cannot (its record then has certificate and bounds, and best_average only when searched)")
     ("periodic", po::value(&opt.periodic), "yes|no: the layer wraps around along x (and y); no: side walls, surfaces run wall to wall (default: the file's `periodic` attribute, else no: a map that does not say it wraps around is bounded)")
     ("json", po::value(&opt.json), "write the results as JSON to FILE (- for stdout; then no table)")
@@ -82,6 +83,7 @@ int runAnalyze(int argc, char** argv) {
   if (vm.count("slope-y")) opt.slopeY = slopeY;
   if (vm.count("max-angle")) opt.maxAngle = maxAngle;
   if (vm.count("units")) opt.units = units;
+  opt.coarseGrain = io::parseCoarseGrain(coarseGrainText, "--coarse-grain");
   limits.seconds = isolateSeconds.value;
   for (int a = 0; a < argc; ++a) opt.history += std::string(a ? " " : "liqcrit ") + argv[a];
   opt.validate();

@@ -21,6 +21,7 @@
 #include "liqcrit/io/output_file.hpp"
 #include "liqcrit/io/output_paths.hpp"
 #include "liqcrit/io/results_writer.hpp"
+#include "liqcrit/io/run_reader.hpp"
 #include "liqcrit/io/schema.hpp"
 
 namespace liqcrit::analysis {
@@ -66,13 +67,15 @@ class Outputs {
       wo.source = src.path();
       wo.variable = src.variable();
       wo.tolerance = o.tolerance;
+      wo.coarseGrain = o.coarseGrain;
       wo.history = o.history;
       ncFile_.emplace("--out", o.out);
       nc_ = std::make_unique<io::ResultsWriter>(ncFile_->writePath(), grid, criteria, wo);
     }
     if (!o.quiet && std::isfinite(firstSigmaN))
       table_.emplace(std::cout, criteria, firstSigmaN,
-                     TableSettings{o.tolerance, grid.x.periodic, o.slope, grid.cells()});
+                     TableSettings{o.tolerance, grid.x.periodic, o.slope, grid.cells(),
+                                   o.coarseGrain.describe()});
     grid_ = &grid;
   }
 
@@ -124,6 +127,16 @@ class Outputs {
                               : std::vector<int>{int(grid.nz()), int(grid.ny()), int(grid.nx())});
     js.key("periodic").value(grid.x.periodic);
     js.key("tolerance").value(o_.tolerance);
+    const CoarseGrain& cg = o_.coarseGrain;
+    js.key("coarse_grain").beginObject();
+    js.key("method").value(cg.method());
+    js.key("length");
+    if (cg.kind == CoarseGrain::Kind::kLength)
+      js.value(cg.length);
+    else
+      js.null();
+    js.key("description").value(cg.describe());
+    js.endObject();
     js.key("criteria").beginArray();
     for (const Criterion* c : criteria) js.value(c->name());
     js.endArray();
@@ -176,6 +189,9 @@ void writeFigure(const AnalysisOptions& o, const io::FrameSource& src, const Fra
 
 void AnalysisOptions::validate() const {
   if (units) io::pressureUnitFactor(*units, "--units");  // refuses a unit it cannot convert
+  coarseGrain.validate("--coarse-grain");
+  if (coarseGrain.kind == CoarseGrain::Kind::kModel)
+    io::checkModelDiscretisation(input, "--coarse-grain model");
   if (!(tolerance >= 0.0 && tolerance < 1.0))
     throw InputError("--tolerance " + fmt(tolerance) +
                      ": must be in [0, 1) (a fraction of sigma_n)");
@@ -238,7 +254,7 @@ int analyzeFile(AnalysisOptions o) {
       src->pressureUnits(), src->unitFactor());
   const bool progress = isatty(STDERR_FILENO) && range.end - range.begin > 50;
   std::optional<FrameReport> figureReport;
-  std::vector<double> figureValues;
+  std::vector<double> figureValues, filtered;
   for (std::size_t k = range.begin; k < range.end; ++k) {
     Frame frame = src->read(k);
     FrameReport r;
@@ -247,13 +263,20 @@ int analyzeFile(AnalysisOptions o) {
     r.sigmaN = sigmaNs[k - range.begin];
     r.tolerance = o.tolerance;
     r.criteria = criteria;
-    const FieldView view = frame.view(grid);
-    if (countValid(view) == 0)
+    const FieldView raw = frame.view(grid);
+    if (countValid(raw) == 0)
       throw InputError(src->path() + ": variable " + src->variable() + ", frame " +
                        std::to_string(k) + ": every cell is missing");
+    // The criteria read the map at the chosen scale (a copy only when coarse-grained).
+    FieldView view = raw;
+    if (!o.coarseGrain.isNone()) {
+      coarseGrain(o.coarseGrain, raw, filtered);
+      view.values = filtered.data();
+    }
     r.records = evaluateCriteria(owned, view, CriterionContext{r.sigmaN, o.tolerance});
     // After the criteria: a map they refuse gets its one-line error, not warnings before it.
-    for (const std::string& w : check.frame(k, view, r.sigmaN))
+    // The plausibility checks read the map as stored (a sentinel is not smoothed away).
+    for (const std::string& w : check.frame(k, raw, r.sigmaN))
       std::fprintf(stderr, "liqcrit analyze: warning: %s\n", w.c_str());
     outputs.frame(r);
     const CriterionRecord* plane = r.find("planar");
@@ -263,7 +286,11 @@ int analyzeFile(AnalysisOptions o) {
             : (!figureReport || (plane && plane->margin > figureReport->find("planar")->margin));
     if (!o.figure.empty() && wanted) {
       figureReport = r;
-      figureValues = std::move(frame.values);  // the frame is not read after this
+      // The figure shows the map the criteria read; the frame is not read after this.
+      if (o.coarseGrain.isNone())
+        figureValues = std::move(frame.values);
+      else
+        figureValues = filtered;
     }
     if (progress && (k - range.begin) % 100 == 0)
       std::fprintf(stderr, "\ranalyze: frame %zu of %zu", k - range.begin + 1,

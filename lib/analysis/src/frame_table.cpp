@@ -36,7 +36,7 @@ void FrameTable::header(const FrameReport& first) {
   const double slope = first.scalar("surface", "slope");  // after --max-angle's conversion
   os_ << "# periodic: " << (settings_.periodic ? "yes" : "no")
       << "; surface slope K = " << (std::isnan(slope) ? settings_.slope : static_cast<int>(slope))
-      << " (rows per column); coarse-graining: none; masked cells: "
+      << " (rows per column); coarse-graining: " << settings_.coarseGrain << "; masked cells: "
       << (std::isnan(valid) ? std::string("?")
                             : std::to_string(settings_.cells - static_cast<std::size_t>(valid)))
       << " of " << settings_.cells << " (frame " << first.index << ")\n";

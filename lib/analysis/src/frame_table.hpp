@@ -10,6 +10,7 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "liqcrit/figures/pressure_unit.hpp"
@@ -22,7 +23,8 @@ struct TableSettings {
   double tolerance = kDefaultTolerance;
   bool periodic = false;
   int slope = 1;
-  std::size_t cells = 0;  // cells of a frame
+  std::size_t cells = 0;             // cells of a frame
+  std::string coarseGrain = "none";  // CoarseGrain::describe() of the scale used
 };
 
 class FrameTable {

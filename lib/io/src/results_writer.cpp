@@ -109,6 +109,12 @@ std::vector<ResultsVariable> resultsVariables(const Grid& grid,
   return out;
 }
 
+void setCoarseGrainAttributes(RunWriter& w, const std::string& prefix, const CoarseGrain& cg) {
+  w.setAttribute(prefix, cg.method());
+  if (cg.kind == CoarseGrain::Kind::kLength) w.setAttribute(prefix + "_length", cg.length);
+  w.setAttribute(prefix + "_description", cg.describe());
+}
+
 ResultsWriter::ResultsWriter(const std::string& path, const Grid& grid,
                              const std::vector<const Criterion*>& criteria,
                              const ResultsWriterOptions& options)
@@ -148,6 +154,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const Grid& grid,
   }
   w.setAttribute("title", std::string("liqcrit analyze results"));
   w.setAttribute("tolerance", options.tolerance);
+  setCoarseGrainAttributes(w, "coarse_grain", options.coarseGrain);
   w.setAttribute("source_file", options.source);
   w.setAttribute("source_variable", options.variable);
   if (!options.history.empty()) w.setAttribute("history", options.history);

@@ -2,6 +2,9 @@
 
 #include <netcdf.h>
 
+#include <cmath>
+#include <memory>
+
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
 
@@ -80,6 +83,42 @@ std::optional<double> RunReader::sigmaN() const {
   if (!number && !text) return std::nullopt;
   return sigmaNFromAttributes(number, text, textAttribute("sigma_n_units").value_or(""),
                               path_ + ": global attribute 'sigma_n'");
+}
+
+std::optional<CoarseGrain> RunReader::coarseGrain(const std::string& prefix) const {
+  const std::optional<std::string> method = textAttribute(prefix);
+  if (!method) return std::nullopt;
+  if (*method == "none") return CoarseGrain::none();
+  if (*method == "model") return CoarseGrain::model();
+  const std::optional<double> length = numberAttribute(prefix + "_length");
+  if (*method == "length" && length && *length > 0.0 && std::isfinite(*length))
+    return CoarseGrain::tent(*length);
+  throw InputError(path_ + ": global attribute '" + prefix + "' = '" + shortened(*method) +
+                   "' (with " + prefix + "_length): expected none, model, or length with a " +
+                   "positive " + prefix + "_length in m");
+}
+
+void checkModelDiscretisation(const std::string& path, const std::string& where) {
+  const std::string instead = ": give a LENGTH in m instead (a filter for any map)";
+  std::unique_ptr<RunReader> run;
+  try {
+    run = std::make_unique<RunReader>(path);
+  } catch (const InputError&) {
+    throw InputError(path + ": no global attribute 'fluid_model' (not a netCDF run file): " +
+                     where + " needs the discretisation of a liqcrit simulate run" + instead);
+  }
+  const std::optional<std::string> model = run->textAttribute("fluid_model");
+  if (!model)
+    throw InputError(path + ": no global attribute 'fluid_model': " + where +
+                     " needs the discretisation of a liqcrit simulate run with a grid fluid" +
+                     instead);
+  if (*model != "grid")
+    throw InputError(path + ": fluid_model = '" + *model + "': " + where +
+                     " needs a run with a grid fluid (a pressure grid the grains feel)" + instead);
+  const std::optional<std::string> scheme = run->textAttribute("fluid_discretisation");
+  if (scheme && *scheme != kFluidDiscretisation)
+    throw InputError(path + ": fluid_discretisation = '" + *scheme + "' is not one " + where +
+                     " knows ('" + kFluidDiscretisation + "')" + instead);
 }
 
 }  // namespace liqcrit::io

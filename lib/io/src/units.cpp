@@ -62,6 +62,41 @@ double parseDuration(const std::string& text, const std::string& where) {
   }
 }
 
+double parseLength(const std::string& text, const std::string& where) {
+  const std::string t = detail::trim(text);
+  const char* begin = t.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  const std::string unit = detail::trim(std::string(end));
+  if (end == begin || errno != 0 || !std::isfinite(v))
+    throw InputError(where + " '" + detail::shortText(text) +
+                     "': expected a length in metres or with a unit ('0.004', '4 mm')");
+  try {
+    return v * detail::lengthUnitFactor(unit, where);
+  } catch (const InputError&) {
+    throw InputError(where + " '" + detail::shortText(text) + "': '" + detail::shortText(unit) +
+                     "' is not a length unit (m, cm, mm, um)");
+  }
+}
+
+CoarseGrain parseCoarseGrain(const std::string& text, const std::string& where) {
+  const std::string t = detail::trim(text);
+  if (t == "none") return CoarseGrain::none();
+  if (t == "model") return CoarseGrain::model();
+  double length = 0.0;
+  try {
+    length = parseLength(t, where);
+  } catch (const InputError&) {
+    throw InputError(where + " '" + detail::shortText(text) +
+                     "': expected none, model or a length (in m, or with a unit: '4 mm')");
+  }
+  if (!(length > 0.0))
+    throw InputError(where + " '" + detail::shortText(text) +
+                     "': a coarse-graining length must be positive");
+  return CoarseGrain::tent(length);
+}
+
 }  // namespace liqcrit::io
 
 namespace liqcrit::io {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "liqcrit/coarse_grain.hpp"
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/surface.hpp"
 
@@ -30,6 +31,9 @@ struct AnalysisOptions {
   std::string mask = "impassable";  // impassable, row-mean or fill:VALUE
   bool decide = false;
   double tolerance = kDefaultTolerance;
+  // The scale the criteria read each map at (--coarse-grain none|model|LENGTH; docs/physics.md
+  // section 3.7): model needs a run file's fluid discretisation (checked at the start).
+  CoarseGrain coarseGrain;
   std::string history;  // the command line, for the netCDF `history` attribute
 
   // Checks the values and the output paths (writable, none naming the input) before any work;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/coarse_grain.hpp"
 #include "liqcrit/field.hpp"
 
 namespace liqcrit::io {
@@ -97,6 +98,16 @@ std::optional<bool> periodicFromText(const std::string& text);
 // A duration: a number in seconds, or a number and a time unit ("0.02 s", "20 ms", "2 min").
 // Throws InputError naming `where` otherwise.
 double parseDuration(const std::string& text, const std::string& where);
+
+// A length: a number in metres, or a number and a length unit ("0.004", "4 mm", "0.4 cm").
+// Throws InputError naming `where` otherwise.
+double parseLength(const std::string& text, const std::string& where);
+
+// A coarse-graining (liqcrit/coarse_grain.hpp) as the command line, Python and the scene key
+// `criterion.coarse_grain` give it: "none", "model" or a LENGTH (parseLength; positive).
+// Throws InputError naming `where` and the value otherwise. `model` is not checked against a
+// file here (run_reader.hpp checkModelDiscretisation).
+CoarseGrain parseCoarseGrain(const std::string& text, const std::string& where);
 
 // Converts a pressure value in `units` to Pa; throws InputError for units it cannot convert.
 // Empty units are taken as Pa.

@@ -10,8 +10,9 @@
 //               scalars over (frame), rows over (frame, z), columns over (frame, [y,] x),
 //               intervals over (frame, interval, bound); integers use _FillValue -1, categories
 //               are bytes with CF flag_values / flag_meanings.
-//   global      liqcrit_schema, liqcrit_schema_version, tolerance, source_file,
-//               source_variable, history
+//   global      liqcrit_schema, liqcrit_schema_version, tolerance, coarse_grain (none, model
+//               or length), coarse_grain_length (m, a length only), coarse_grain_description,
+//               source_file, source_variable, history
 #pragma once
 
 #include <cstddef>
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/coarse_grain.hpp"
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/field.hpp"
 #include "liqcrit/io/run_writer.hpp"
@@ -33,7 +35,13 @@ struct ResultsWriterOptions {
   std::string variable;  // input variable
   std::string history;   // command line, stored as the CF `history` attribute
   double tolerance = kDefaultTolerance;
+  CoarseGrain coarseGrain;  // the scale the criteria read the map at
 };
+
+// The attributes that state a coarse-graining (results files: PREFIX = "coarse_grain"; run files'
+// in-run criteria: "criterion_coarse_grain"): PREFIX (its method: none, model or length),
+// PREFIX_length (m, for a length only) and PREFIX_description (CoarseGrain::describe()).
+void setCoarseGrainAttributes(RunWriter& w, const std::string& prefix, const CoarseGrain& cg);
 
 struct FrameHeader {
   std::size_t index = 0;

@@ -11,7 +11,23 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/coarse_grain.hpp"
+
 namespace liqcrit::io {
+
+// The fluid discretisation of `liqcrit simulate` that coarse-graining `model` inverts (tent
+// grain <-> grid kernel with its wall fold, central pressure gradient with wall ghosts equal to
+// the boundary cell; docs/physics.md section 3.7). Run files with a grid fluid carry it as the
+// global attribute `fluid_discretisation`; runs written before the attribute existed had the
+// same discretisation (unchanged since the adjoint gradient) and carry `fluid_model = "grid"`.
+inline constexpr const char* kFluidDiscretisation =
+    "tent kernel folded at the walls; central pressure gradient, wall ghost = boundary cell";
+
+// Throws InputError, one line naming `path` and the missing or unexpected attribute, unless the
+// file is a run with a grid fluid of that discretisation: global attribute `fluid_model` =
+// "grid", and `fluid_discretisation`, when present, equal to kFluidDiscretisation. `where`
+// names the option ("--coarse-grain model").
+void checkModelDiscretisation(const std::string& path, const std::string& where);
 
 class RunReader {
  public:
@@ -37,6 +53,11 @@ class RunReader {
   // sigma_n (Pa) from the global attributes `sigma_n` and `sigma_n_units` (units default to Pa;
   // a text such as "2.4 MPa" is accepted), as analyze reads it. nullopt without the attribute.
   std::optional<double> sigmaN() const;
+  // The coarse-graining stated by the attributes PREFIX, PREFIX_length (results_writer.hpp
+  // setCoarseGrainAttributes), e.g. "criterion_coarse_grain"; nullopt without PREFIX (runs
+  // written before it existed read none). Throws InputError naming the attribute when its
+  // value is not one liqcrit writes.
+  std::optional<CoarseGrain> coarseGrain(const std::string& prefix) const;
 
  private:
   std::string path_;
