@@ -171,6 +171,23 @@ Key contactLawKey() {
           [](const SceneDef& s) { return s.contact.law; }};
 }
 
+// criterion.coarse_grain: none, model or a length (io::parseCoarseGrain).
+Key coarseGrainKey() {
+  return {"criterion.coarse_grain",
+          [](SceneDef& s, const std::string& v) -> std::string {
+            try {
+              s.criterion.coarse_grain = io::parseCoarseGrain(v, "criterion.coarse_grain");
+            } catch (const InputError&) {
+              return "expected none, model or a positive length (m, or with a unit: '4 mm')";
+            }
+            return "";
+          },
+          [](const SceneDef& s) {
+            const CoarseGrain& cg = s.criterion.coarse_grain;
+            return cg.kind == CoarseGrain::Kind::kLength ? formatReal(cg.length) : cg.value();
+          }};
+}
+
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = {
       integer("seed", [](SceneDef& s) -> std::uint64_t& { return s.seed; }),
@@ -262,6 +279,7 @@ const std::vector<Key>& keys() {
            [](SceneDef& s) -> double& { return s.fluid.coefficient_tolerance; }),
       integer("criterion.interval", [](SceneDef& s) -> int& { return s.criterion.interval; }),
       integer("criterion.slope", [](SceneDef& s) -> int& { return s.criterion.slope; }),
+      coarseGrainKey(),
       duration("output.series_interval",
                [](SceneDef& s) -> double& { return s.output.series_interval; }),
       duration("output.frame_interval",

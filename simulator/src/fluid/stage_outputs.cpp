@@ -5,6 +5,8 @@
 // frames that write it.
 #include <algorithm>
 
+#include "liqcrit/io/results_writer.hpp"
+#include "liqcrit/io/run_reader.hpp"
 #include "world_fluid_stage.hpp"
 
 namespace liqcrit::sim::fluid {
@@ -52,6 +54,9 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
   w.addVariable(var("p_mean", {"time"}, "Pa", "mean pore pressure over the layer"));
   w.addVariable(var("p_max", {"time"}, "Pa", "maximum pore pressure in the layer"));
   w.setAttribute("fluid_model", toString(s->model().kind()));
+  // What coarse-graining `model` inverts (run_reader.hpp checkModelDiscretisation).
+  if (s->model().kind() == FluidModel::kGrid)
+    w.setAttribute("fluid_discretisation", std::string(io::kFluidDiscretisation));
   w.setAttribute("fluid_choice", s->choice().reason);
   file.onSeries([s](io::RunWriter& wr, std::size_t k, const World&) {
     wr.writeRecord("p_mean", k, {{s->model().meanPressure()}});
@@ -60,7 +65,7 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
   // The criteria at every record, and their peaks over the evaluations since the last one.
   criteria_ = std::make_unique<InRunCriteria>(static_cast<std::size_t>(g0.nz),
                                               static_cast<std::size_t>(g0.nx), g0.dz(), g0.dx(),
-                                              criterionSlope_);
+                                              criterionSlope_, criterionCoarseGrain_);
   for (std::size_t c = 0; c < InRunCriteria::kCount; ++c) {
     const std::string n = InRunCriteria::series()[c];
     if (!InRunCriteria::fluidWritesValue(c))
@@ -73,6 +78,8 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
   }
   w.setAttribute("criterion_interval", static_cast<long long>(criterionInterval_));
   w.setAttribute("criterion_slope", static_cast<long long>(criterionSlope_));
+  // The scale the in-run criteria read the map at (validate states it; docs/physics.md 3.7).
+  io::setCoarseGrainAttributes(w, "criterion_coarse_grain", criterionCoarseGrain_);
   file.onSeries([s](io::RunWriter& wr, std::size_t k, const World&) {
     s->model().pressureMap(s->criterionMap_);
     const auto now = s->criteria_->evaluate(s->criterionMap_, s->sigmaN_);

@@ -61,6 +61,7 @@ class WorldFluidStage final : public FluidCoupling {
   // In-run criteria (created with the run file's outputs).
   std::unique_ptr<InRunCriteria> criteria_;
   int criterionInterval_ = 0, criterionSlope_ = 1, sinceCriterion_ = 0;
+  CoarseGrain criterionCoarseGrain_;
   double sigmaN_ = 0.0;
   std::array<double, InRunCriteria::kCount> peak_ = lowestPeaks();
   std::vector<double> criterionMap_;

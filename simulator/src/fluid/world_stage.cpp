@@ -47,6 +47,7 @@ WorldFluidStage::WorldFluidStage(const SceneDef& scene, const FluidOptions& opti
       world_(world),
       criterionInterval_(scene.criterion.interval),
       criterionSlope_(scene.criterion.slope),
+      criterionCoarseGrain_(scene.criterion.coarse_grain),
       sigmaN_(scene.shear.normal_stress) {
   const FluidStepContext ctx = world.fluidContext();
   const WallsState walls{ctx.bottomZ, ctx.topZ, 0.0, ctx.topVz};

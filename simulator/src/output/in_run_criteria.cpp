@@ -44,8 +44,10 @@ bool InRunCriteria::fluidWritesValue(std::size_t k) {
   return series()[k] == "p_mean" || series()[k] == "p_max";
 }
 
-InRunCriteria::InRunCriteria(std::size_t nz, std::size_t nx, double dz, double dx, int slope)
+InRunCriteria::InRunCriteria(std::size_t nz, std::size_t nx, double dz, double dx, int slope,
+                             const CoarseGrain& coarseGrain)
     : grid_(Grid::uniform2D(nz, nx, dz, dx, true)),
+      coarseGrain_(coarseGrain),
       planar_(positionOf("planar")),
       surface_(positionOf("surface")) {
   CriteriaOptions co;
@@ -58,7 +60,11 @@ std::array<double, InRunCriteria::kCount> InRunCriteria::evaluate(const std::vec
                                                                   double sigmaN) {
   if (!lastMap_.empty() && sigmaN == lastSigmaN_ && map == lastMap_) return lastBest_;
   std::array<double, kCount> best{};
-  const FieldView f{&grid_, map.data()};
+  FieldView f{&grid_, map.data()};
+  if (!coarseGrain_.isNone()) {
+    coarseGrain(coarseGrain_, f, filtered_);
+    f.values = filtered_.data();
+  }
   const CriterionContext c{sigmaN};
   for (std::size_t k = 0; k < kCount; ++k) {
     records_[k] = criteria_[k]->evaluate(f, c);

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/coarse_grain.hpp"
+
 namespace liqcrit::sim {
 
 // How values of the Gaussian that fall outside [diameter_min, diameter_max] are treated.
@@ -155,6 +157,9 @@ struct CriterionDef {
   int interval = 10;
   /// criterion.slope: K of the best surface (rows per column), as `analyze --slope`.
   int slope = 1;
+  /// criterion.coarse_grain: none | model | LENGTH (m, or "4 mm"): the map is coarse-grained in
+  /// z before the criteria read it, as `analyze --coarse-grain` (liqcrit/coarse_grain.hpp).
+  CoarseGrain coarse_grain;
 };
 
 struct OutputDef {
