@@ -282,9 +282,32 @@ def _run(r, sigma_n, criteria, slope, tolerance, decide, mask, max_angle, slope_
         criteria or "", int(slope), slope_y, max_angle, mask, bool(decide))
 
 
+class _CheckedCoarseGrain(str):
+    """A coarse_grain= value already checked against its source (the dask blocks lose it)."""
+
+
+def _coarse_grain(obj, coarse_grain):
+    """(text, attributes) of coarse_grain=, as analyze --coarse-grain: `model` is checked
+    against the run file obj comes from (a path, or a DataArray/Dataset opened from one)."""
+    text = "none" if coarse_grain is None else str(coarse_grain)
+    path = None
+    if isinstance(obj, (str, os.PathLike)):
+        path = os.fspath(obj)
+    elif hasattr(obj, "encoding") and obj.encoding.get("source"):
+        path = str(obj.encoding["source"])
+    # A value checked before the dask blocks is only parsed again (the blocks lose the source).
+    info = _liqcrit._coarse_grain_check(text, path,
+                                        not isinstance(coarse_grain, _CheckedCoarseGrain))
+    attrs = {"coarse_grain": info["method"],
+             "coarse_grain_description": info["description"]}
+    if info["length"] is not None:
+        attrs["coarse_grain_length"] = float(info["length"])
+    return _CheckedCoarseGrain(text), attrs
+
+
 def analyze(obj, sigma_n=None, criteria=None, slope=1, periodic=None, tolerance=None,
             units=None, *, spacing=None, dims=None, variable=None, frames=None, decide=False,
-            mask="impassable", max_angle=None, slope_y=None):
+            mask="impassable", max_angle=None, slope_y=None, coarse_grain=None):
     """Every criterion's record for every frame, as an ``xarray.Dataset``.
 
     obj: a path (netCDF, HDF5 or CSV, read as ``liqcrit analyze`` reads it), an
@@ -307,18 +330,34 @@ def analyze(obj, sigma_n=None, criteria=None, slope=1, periodic=None, tolerance=
     ``time`` and ``frame_index`` over ``frame``, and for each criterion NAME
     ``NAME_best_average``, ``NAME_margin``, ``NAME_effective_stress``, ``NAME_liquefied`` and
     its geometry ``NAME_FIELD``.
+
+    coarse_grain: "none" (default), "model" or a LENGTH (m, or text such as "4 mm"), as
+    ``analyze --coarse-grain``: the maps are filtered in z before the criteria read them
+    (docs/physics.md section 3.7); "model" needs a liqcrit simulate run (a path, or a DataArray
+    opened from one). The Dataset states it in the attributes ``coarse_grain``,
+    ``coarse_grain_length`` (a length only) and ``coarse_grain_description``.
     """
     import xarray as xr
+    cg, cg_attrs = _coarse_grain(obj, coarse_grain)
     if isinstance(obj, xr.DataArray) and obj.chunks is not None and frames is None:
         return _analyze_dask(obj, sigma_n=sigma_n, criteria=criteria, slope=slope,
                              periodic=periodic, tolerance=tolerance, units=units, dims=dims,
-                             decide=decide, mask=mask, max_angle=max_angle, slope_y=slope_y)
+                             decide=decide, mask=mask, max_angle=max_angle, slope_y=slope_y,
+                             coarse_grain=cg)
     r = _frames(obj, spacing=spacing, dims=dims, variable=variable, units=units,
                 periodic=periodic, frames=frames)
+    raw = r["values"]
+    if cg != "none":  # the criteria read the filtered maps; the warnings the stored ones
+        r["values"] = _liqcrit._coarse_grain_apply(np.ascontiguousarray(raw, dtype=float),
+                                                   np.ascontiguousarray(r["z"], dtype=float),
+                                                   str(cg))
     out = _run(r, sigma_n, criteria, slope, tolerance, decide, mask, max_angle, slope_y)
+    r["values"] = raw
     _warn_plausibility(r, _sigma(r, sigma_n))
-    return _dataset(r, out, _sigma(r, sigma_n),
-                    DEFAULT_TOLERANCE if tolerance is None else float(tolerance))
+    ds = _dataset(r, out, _sigma(r, sigma_n),
+                  DEFAULT_TOLERANCE if tolerance is None else float(tolerance))
+    ds.attrs.update(cg_attrs)
+    return ds
 
 
 def _dataset(r, out, sigma, tolerance):

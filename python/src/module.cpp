@@ -9,6 +9,9 @@
 //   _sigma_n_from_attrs, _periodic_from_attr, _file_metadata: sigma_n and periodicity as the
 //            file readers resolve them (one place for every input path)
 //   _plausibility(values, sigma_n, index, units, unit_factor, where) -> analyze's warnings
+//   _coarse_grain_check(text, path) -> dict: method, length, description (model: checked
+//            against the run file at `path`); _coarse_grain_apply(values, z, text) -> the
+//            frames filtered in z (liqcrit/coarse_grain.hpp)
 //
 // Float64 C-contiguous input is read in place (no copy); other dtypes and layouts are converted
 // once. The GIL is released while the criteria run. liqcrit::InputError becomes ValueError
@@ -26,11 +29,13 @@
 #include <vector>
 
 #include "liqcrit/analysis/plausibility.hpp"
+#include "liqcrit/coarse_grain.hpp"
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/axes.hpp"
 #include "liqcrit/io/frames.hpp"
 #include "liqcrit/io/results_writer.hpp"
+#include "liqcrit/io/run_reader.hpp"
 #include "liqcrit/io/schema.hpp"
 #include "liqcrit/validation/report.hpp"
 #include "liqcrit/validation/validation.hpp"
@@ -588,6 +593,51 @@ std::vector<std::string> plausibility(Array values, Array sigmaN, std::vector<lo
   return out;
 }
 
+// coarse_grain= as analyze --coarse-grain reads it; `model` needs the run file the map came
+// from (a path, or a DataArray opened from one).
+py::dict coarseGrainCheck(const std::string& text, std::optional<std::string> path,
+                          bool checkModel) {
+  const CoarseGrain cg = io::parseCoarseGrain(text, "coarse_grain");
+  if (cg.kind == CoarseGrain::Kind::kModel && checkModel) {
+    if (!path)
+      throw InputError(
+          "coarse_grain='model': needs the liqcrit simulate run file the map comes from (pass "
+          "its path, or a DataArray opened from it); give a LENGTH in m for any other map");
+    io::checkModelDiscretisation(*path, "coarse_grain='model'");
+  }
+  py::dict d;
+  d["method"] = cg.method();
+  d["length"] = cg.kind == CoarseGrain::Kind::kLength ? py::object(py::float_(cg.length))
+                                                      : py::object(py::none());
+  d["description"] = cg.describe();
+  return d;
+}
+
+// Frames (nt, nz, [ny,] nx) filtered in z; only the z centres matter to the filter.
+py::array_t<double> coarseGrainApply(const Array& values, const Array& z, const std::string& text) {
+  const CoarseGrain cg = io::parseCoarseGrain(text, "coarse_grain");
+  if (values.ndim() < 3 || values.ndim() > 4 || values.shape(1) != z.size())
+    throw InputError("coarse_grain: frames must be (time, z, [y,] x) with len(z) rows");
+  Grid g;
+  g.z = makeAxis("z", z, false);
+  const auto n = [&](py::ssize_t d) { return static_cast<std::size_t>(values.shape(d)); };
+  g.x = Axis::uniform("x", n(values.ndim() - 1), 1.0);
+  if (values.ndim() == 4) g.y = Axis::uniform("y", n(2), 1.0);
+  py::array_t<double> out(std::vector<py::ssize_t>(values.shape(), values.shape() + values.ndim()));
+  const std::size_t frames = n(0), cells = g.cells();
+  const double* src = values.data();
+  double* dst = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    std::vector<double> f;
+    for (std::size_t k = 0; k < frames; ++k) {
+      coarseGrain(cg, FieldView{&g, src + k * cells}, f);
+      std::copy(f.begin(), f.end(), dst + k * cells);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_liqcrit, m) {
@@ -632,6 +682,9 @@ PYBIND11_MODULE(_liqcrit, m) {
   m.def("_file_metadata", &fileMetadata, py::arg("path"), py::arg("variable"));
   m.def("_plausibility", &plausibility, py::arg("values"), py::arg("sigma_n"), py::arg("index"),
         py::arg("units"), py::arg("unit_factor"), py::arg("where"));
+  m.def("_coarse_grain_check", &coarseGrainCheck, py::arg("text"), py::arg("path"),
+        py::arg("check_model") = true);
+  m.def("_coarse_grain_apply", &coarseGrainApply, py::arg("values"), py::arg("z"), py::arg("text"));
   m.attr("default_tolerance") = kDefaultTolerance;
   m.attr("results_schema_version") = io::kResultsSchemaVersion;
 }
