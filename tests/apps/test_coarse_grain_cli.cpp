@@ -1,8 +1,8 @@
 // `--coarse-grain` end to end: analyze states the scale in its table header, JSON and netCDF and
 // its criteria read the filtered map (against numpy's own tent filter); `model` is refused in
 // one line for a map without a simulator's grid discretisation; a run with the scene key
-// criterion.coarse_grain = model states it, and its in-run criteria equal analyze
-// --coarse-grain model at the frame times.
+// criterion.coarse_grain = model states it, its in-run criteria equal analyze --coarse-grain
+// model at the frame times, and validate states the run's scale (and refuses to pool two).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -121,6 +121,27 @@ TEST(CoarseGrainCli, RunWithModelStatesItAndEqualsAnalyze) {
   const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
   EXPECT_EQ(py.exitCode, 0) << py.out << py.err;
   EXPECT_NE(py.out.find("matched 2"), std::string::npos) << py.out << py.err;
+  // validate reads the scale from the run and states it; runs of two scales are not pooled.
+  const CommandResult v = runShell(kExe + " validate r.nc --json v.json --out v.nc", dir);
+  ASSERT_EQ(v.exitCode, 0) << v.err;
+  EXPECT_NE(v.out.find("; coarse-graining: model (1-2-1 in z, wall rows 3-1)"), std::string::npos)
+      << v.out;
+  std::ofstream(dir / "check_v.py")
+      << "import json, netCDF4\n"
+         "v = json.load(open('v.json'))['coarse_grain']\n"
+         "assert v == {'method': 'model', 'length': None,\n"
+         "             'description': 'model (1-2-1 in z, wall rows 3-1)'}, v\n"
+         "assert netCDF4.Dataset('v.nc').coarse_grain == 'model'\n";
+  const CommandResult pv = runShell("/usr/bin/python3 check_v.py", dir);
+  EXPECT_EQ(pv.exitCode, 0) << pv.out << pv.err;
+  ASSERT_EQ(runShell(kExe + " simulate small.ini -q -o n.nc --set criterion.coarse_grain=none", dir)
+                .exitCode,
+            0);
+  expectOneLineError(runShell(kExe + " validate r.nc n.nc -q", dir),
+                     "validate runs of one scale together");
+  expectOneLineError(
+      runShell(kExe + " simulate small.ini -q -o b.nc --set criterion.coarse_grain=abc", dir),
+      "criterion.coarse_grain = 'abc': expected none, model or a positive length");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/json_writer.hpp"
+#include "liqcrit/io/results_writer.hpp"
 #include "liqcrit/io/run_writer.hpp"
 
 namespace liqcrit::validation {
@@ -251,10 +252,10 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
   std::fprintf(out,
                "%zu runs%s, %.4g s of shear, %zu events (mu_a < %g), %s inertial (KE > %g x "
                "median); window %g s; tolerance %g; 95%% intervals from %d block-bootstrap "
-               "replicates (blocks of %g s); null: %s (%d draws)\n",
+               "replicates (blocks of %g s); null: %s (%d draws); coarse-graining: %s\n",
                r.runs.size(), dryNote.c_str(), r.seconds, r.events.size(), o.muThreshold,
                inertialCount(r).c_str(), o.inertialRatio, o.window, o.tolerance, o.boot, o.block,
-               o.null.c_str(), o.nullDraws);
+               o.null.c_str(), o.nullDraws, r.coarseGrain.describe().c_str());
   if (o.decluster > 0)
     std::fprintf(out, "events declustered: onsets fewer than %g s after the previous merged\n",
                  o.decluster);
@@ -319,6 +320,15 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   js.key("mu_threshold").value(o.muThreshold);
   js.key("window").value(o.window);
   js.key("tolerance").value(o.tolerance);
+  js.key("coarse_grain").beginObject();  // as analyze --json states it
+  js.key("method").value(r.coarseGrain.method());
+  js.key("length");
+  if (r.coarseGrain.kind == CoarseGrain::Kind::kLength)
+    js.value(r.coarseGrain.length);
+  else
+    js.null();
+  js.key("description").value(r.coarseGrain.describe());
+  js.endObject();
   js.key("null").value(o.null);
   if (o.decluster > 0) js.key("decluster").value(o.decluster);
   js.key("seconds").value(r.seconds);
@@ -585,6 +595,7 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     w.setAttribute("mu_threshold", o.muThreshold);
     w.setAttribute("window", o.window);
     w.setAttribute("null", o.null);
+    io::setCoarseGrainAttributes(w, "coarse_grain", r.coarseGrain);
     if (o.decluster > 0) w.setAttribute("decluster", o.decluster);
     surrogateAttributes(w, "phase", r.phaseNull);
     surrogateAttributes(w, "iaaft", r.iaaftNull);

@@ -83,6 +83,7 @@ RunSeries readRunSeries(const std::string& path, double tolerance) {
   // events count as unexplained (the dry control).
   r.dry = r.pMean.empty();
   readTractions(f, r);
+  r.coarseGrain = f.coarseGrain("criterion_coarse_grain").value_or(CoarseGrain::none());
   for (const std::string& c : scoredCriteria()) {
     if (r.dry) {
       r.liquefied.emplace_back(r.t.size(), 0);

@@ -7,6 +7,7 @@
 //   iaaft         multivariate IAAFT (each row's values kept), likewise, counting collapses
 #include <memory>
 
+#include "liqcrit/coarse_grain.hpp"
 #include "liqcrit/criteria_core.hpp"
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/error.hpp"
@@ -21,7 +22,8 @@ namespace liqcrit::validation {
 namespace {
 
 // Calls f(grid, frame, run, first) for every pore_pressure frame but the first (the prepared
-// packing) of every run with a fluid; `first`: the run's first such frame (a new grid).
+// packing) of every run with a fluid, coarse-grained as the run's in-run criteria were
+// (RunSeries::coarseGrain); `first`: the run's first such frame (a new grid).
 template <class PerFrame>
 void forEachMap(const std::vector<RunSeries>& runs, PerFrame f) {
   for (const RunSeries& r : runs) {
@@ -31,7 +33,15 @@ void forEachMap(const std::vector<RunSeries>& runs, PerFrame f) {
     std::unique_ptr<io::FrameSource> src = io::openFrames(r.path, ro);
     const Grid& g = src->grid();
     if (g.rank() != 2) throw InputError("run " + r.path + ": pore_pressure is not 2D");
-    for (std::size_t fr = 1; fr < src->frameCount(); ++fr) f(g, src->read(fr), r, fr == 1);
+    std::vector<double> scaled;
+    for (std::size_t fr = 1; fr < src->frameCount(); ++fr) {
+      Frame frame = src->read(fr);
+      if (!r.coarseGrain.isNone()) {  // at the scale of the run's in-run criteria
+        coarseGrain(r.coarseGrain, frame.view(g), scaled);
+        frame.values.swap(scaled);
+      }
+      f(g, frame, r, fr == 1);
+    }
   }
 }
 

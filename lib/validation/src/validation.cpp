@@ -305,6 +305,20 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   o.validate();
   ValidationResult out;
   for (const RunSeries& r : rs) out.dryRuns += r.dry ? 1 : 0;
+  // One scale for every scored run: scores of criteria read at different scales do not pool.
+  const RunSeries* scaled = nullptr;
+  for (const RunSeries& r : rs) {
+    if (r.dry) continue;
+    if (!scaled) {
+      scaled = &r;
+      out.coarseGrain = r.coarseGrain;
+    } else if (r.coarseGrain.describe() != scaled->coarseGrain.describe()) {
+      throw InputError("run " + r.path + ": in-run criteria at coarse-graining '" +
+                       r.coarseGrain.describe() + "', run " + scaled->path + " at '" +
+                       scaled->coarseGrain.describe() +
+                       "' (criterion_coarse_grain): validate runs of one scale together");
+    }
+  }
   out.leads = o.leads;
   std::vector<std::vector<Interval>> events(rs.size());
   for (std::size_t r = 0; r < rs.size(); ++r) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "liqcrit/coarse_grain.hpp"
+
 namespace liqcrit::validation {
 
 // The criteria validate scores: those the simulator evaluates in-run (criterionList() entries
@@ -26,6 +28,9 @@ struct RunSeries {
   bool dry = false;                            // no fluid (no p_mean series): P = 0
   std::vector<double> frameTime;               // s (empty without tractions)
   std::vector<std::vector<double>> tractions;  // per tractionNames() entry, per frame
+  // The scale of the in-run criteria (attributes criterion_coarse_grain*; none when absent, as
+  // in runs written before them). The map nulls read the frames at the same scale.
+  CoarseGrain coarseGrain;
   std::size_t records() const { return t.size(); }
 };
 

@@ -94,6 +94,9 @@ struct ValidationResult {
   // What the reader of the scores should know, one line each (few events, runs shorter than
   // the bootstrap block); the command prints them on stderr.
   std::vector<std::string> warnings;
+  // The scale the scored in-run criteria read the maps at (RunSeries::coarseGrain), one for
+  // every run with a fluid (validateRuns refuses a mix).
+  CoarseGrain coarseGrain;
   bool leads = false;                   // options.leads: the outputs carry the lead times
   bool runBootstrap = false;            // options.runBootstrap: and the run-bootstrap bands
   double seconds = 0;                   // of shear, over all runs
