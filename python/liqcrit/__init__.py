@@ -625,5 +625,9 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
         "largest_mean_p_over_sigma_n": r["largest_mean_p_over_sigma_n"],
         "share_mean_p_above_sigma_n": r["share_mean_p_above_sigma_n"],
         "inertial_events": int(r["inertial_events"]),
+        "coarse_grain": r["coarse_grain"]["method"],
+        "coarse_grain_description": r["coarse_grain"]["description"],
     })
+    if r["coarse_grain"]["length"] is not None:
+        ds.attrs["coarse_grain_length"] = float(r["coarse_grain"]["length"])
     return ds

@@ -535,6 +535,13 @@ py::dict validateRuns(const std::vector<std::string>& runs,
   d["largest_mean_p_over_sigma_n"] = r.largestMeanOverSigmaN;
   d["share_mean_p_above_sigma_n"] = r.shareMeanAbove;
   d["inertial_events"] = r.inertialEvents;
+  py::dict cg;  // the scale of the scored in-run criteria, as the runs state it
+  cg["method"] = r.coarseGrain.method();
+  cg["length"] = r.coarseGrain.kind == CoarseGrain::Kind::kLength
+                     ? py::object(py::float_(r.coarseGrain.length))
+                     : py::object(py::none());
+  cg["description"] = r.coarseGrain.describe();
+  d["coarse_grain"] = cg;
   return d;
 }
 

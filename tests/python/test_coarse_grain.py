@@ -60,6 +60,26 @@ def test_model_is_refused_without_a_run_file():
         liqcrit.analyze(SERIES, coarse_grain="smooth")
 
 
+def test_validate_states_the_runs_scale(tmp_path):
+    scene = tmp_path / "s.ini"
+    scene.write_text("seed = 3\n[grains]\ncolumns = 20\nrows = 6\n[shear]\nduration = 2e-3\n"
+                     "compaction_window = 5e-4\ncompaction_max_time = 0.01\n"
+                     "compaction_speed = 3\n[fluid]\nmodel = grid\nboundary = drained\n"
+                     "permeability = 1e-14\n[criterion]\ncoarse_grain = 3 mm\n"
+                     "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n")
+    p = subprocess.run([EXE, "simulate", str(scene), "-q", "-o", "r.nc"], cwd=tmp_path,
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        v = liqcrit.validate(str(tmp_path / "r.nc"), boot=10, null_draws=10)
+    assert v.attrs["coarse_grain"] == "length" and v.attrs["coarse_grain_length"] == 0.003
+    assert v.attrs["coarse_grain_description"] == "tent in z, FWHM 3 mm"
+    ds = liqcrit.analyze(str(tmp_path / "r.nc"), coarse_grain="model")
+    assert ds.attrs["coarse_grain"] == "model"
+
+
 def test_dask_blocks_keep_the_scale():
     pytest.importorskip("dask")
     serial = liqcrit.analyze(SERIES, coarse_grain="4 mm")
