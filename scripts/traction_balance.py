@@ -10,8 +10,10 @@ pore_pressure) and prints, over all frames but the prepared packing (frame 0):
   equilibrium it is 1 for any surface (docs/validation.md "Tractions"); above 1, the grains do
   not feel all of the pressure the criterion reports. The same with the map smoothed by 1-2-1
   weights in z and x (zero beyond the walls) tests whether the grains feel the pressure over
-  about three cells, as the fluid force's interpolation implies. The control is the plane through the middle pressure row (middle_contact_normal),
-  which no search chose.
+  about three cells, as the fluid force's interpolation implies. The same with S = model, the
+  simulator's own operator (1-2-1 in z only, wall rows 3-1; docs/physics.md section 3.7, what
+  `analyze --coarse-grain model` applies). The control is the plane through the middle pressure
+  row (middle_contact_normal), which no search chose.
 - the contact shear traction t_s / sigma_n and mu_a at the frame time, and their correlation;
 - at the frames whose best plane (surface) is liquefied (sigma_n - <P> <= TOL sigma_n): t_n and
   t_s across it.
@@ -44,7 +46,8 @@ def per_run(path, tol):
     tn, ts = d["planar_contact_normal"][:], d["planar_contact_shear"][:]
     stn, sts = d["surface_contact_normal"][:], d["surface_contact_shear"][:]
     mid, drag = d["middle_contact_normal"][:], d["surface_form_drag"][:]
-    out = {k: [] for k in ["plane_smooth", "surface_smooth", "middle_balance", "plane_balance",
+    out = {k: [] for k in ["plane_model", "surface_model", "middle_model",
+                           "plane_smooth", "surface_smooth", "middle_balance", "plane_balance",
                            "surface_balance", "plane_ts", "surface_ts", "mu", "liq_tn", "liq_ts",
                            "drag", "liq", "pliq_tn", "pliq_ts"]}
     cols = np.arange(maps.shape[2])
@@ -54,6 +57,10 @@ def per_run(path, tol):
         k = int(np.argmin(np.abs(t - ft[f])))
         p, row, srow = maps[f], int(rows[f]), np.asarray(srows[f], int)
         sm = smooth121(p)
+        mo = model_z(p)
+        out["plane_model"].append(float(tn[f]) + float(mo[row].mean()) / sn)
+        out["surface_model"].append(float(stn[f]) + float(mo[srow, cols].mean()) / sn)
+        out["middle_model"].append(float(mid[f]) + float(mo[p.shape[0] // 2].mean()) / sn)
         pp, ps = float(p[row].mean()), float(p[srow, cols].mean())
         out["plane_smooth"].append(float(tn[f]) + float(sm[row].mean()) / sn)
         out["surface_smooth"].append(float(stn[f]) + float(sm[srow, cols].mean()) / sn)
@@ -80,6 +87,15 @@ def smooth121(p):
     z = np.pad(p, ((1, 1), (0, 0)))
     q = 0.25 * z[:-2] + 0.5 * z[1:-1] + 0.25 * z[2:]
     return 0.25 * np.roll(q, 1, axis=1) + 0.5 * q + 0.25 * np.roll(q, -1, axis=1)
+
+
+def model_z(p):
+    """The simulator's operator (docs/physics.md 3.7): 1-2-1 in z, the wall ghost folded onto
+    the boundary row (3/4, 1/4); nothing in x."""
+    if p.shape[0] == 1:
+        return p.copy()
+    z = np.concatenate([p[:1], p, p[-1:]])
+    return 0.25 * z[:-2] + 0.5 * z[1:-1] + 0.25 * z[2:]
 
 
 def boot(runs, stat, rng, n=2000):
@@ -121,6 +137,9 @@ def main():
           f"{boot(runs, pooled('surface_balance'), rng)} |")
     print(f"| (t_n + <P smoothed 1-2-1>) / sigma_n | - | {boot(runs, pooled('plane_smooth'), rng)} | "
           f"{boot(runs, pooled('surface_smooth'), rng)} |")
+    print(f"| (t_n + <S P>) / sigma_n, S = model (1-2-1 in z) | "
+          f"{boot(runs, pooled('middle_model'), rng)} | {boot(runs, pooled('plane_model'), rng)} | "
+          f"{boot(runs, pooled('surface_model'), rng)} |")
     print(f"| t_s / sigma_n | - | {boot(runs, pooled('plane_ts'), rng)} | "
           f"{boot(runs, pooled('surface_ts'), rng)} |")
 
