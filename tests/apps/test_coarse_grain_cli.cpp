@@ -27,10 +27,11 @@ TEST(CoarseGrainCli, AnalyzeStatesTheScaleAndReadsTheFilteredMap) {
   EXPECT_NE(none.out.find("; coarse-graining: none;"), std::string::npos) << none.out;
   const CommandResult r = runShell(kExe + " analyze " + maps() +
                                        "band_series.nc --frames 30:32 --coarse-grain '4 mm' "
-                                       "--json c.json --out c.nc",
+                                       "--json c.json --out c.nc --figure c.svg",
                                    d);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("; coarse-graining: tent in z, FWHM 4 mm;"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(d / "c.svg").find("coarse-grained: tent in z, FWHM 4 mm"), std::string::npos);
   if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   // The tent filter written again in numpy from its definition (docs/physics.md 3.7).
   std::ofstream(d / "check.py")

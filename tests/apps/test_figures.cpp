@@ -41,7 +41,7 @@ std::string mapSvg(const std::vector<double>& values, const std::string& source)
   const FieldView view{&grid, values.data()};
   r.records = evaluateCriteria(owned, view, CriterionContext{1.0, kDefaultTolerance});
   std::ostringstream os;
-  figures::writeFigureSvg(os, figures::FigureInput{&grid, view, &r, source, "p"});
+  figures::writeFigureSvg(os, figures::FigureInput{&grid, view, &r, source, "p", "none"});
   return os.str();
 }
 

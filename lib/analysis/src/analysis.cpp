@@ -178,8 +178,12 @@ FrameRange selectFrames(const AnalysisOptions& o, const io::FrameSource& src) {
 void writeFigure(const AnalysisOptions& o, const io::FrameSource& src, const FrameReport& report,
                  const std::vector<double>& values) {
   const Grid& grid = src.grid();
-  figures::FigureInput fi{&grid, FieldView{&grid, values.data()}, &report, src.path(),
-                          src.variable()};
+  figures::FigureInput fi{.grid = &grid,
+                          .view = FieldView{&grid, values.data()},
+                          .report = &report,
+                          .source = src.path(),
+                          .variable = src.variable(),
+                          .coarseGrain = o.coarseGrain.describe()};
   io::OutputFile file("--figure", o.figure);
   figures::writeFigureSvg(file.stream(), fi);
   file.commit();
@@ -190,8 +194,6 @@ void writeFigure(const AnalysisOptions& o, const io::FrameSource& src, const Fra
 void AnalysisOptions::validate() const {
   if (units) io::pressureUnitFactor(*units, "--units");  // refuses a unit it cannot convert
   coarseGrain.validate("--coarse-grain");
-  if (coarseGrain.kind == CoarseGrain::Kind::kModel)
-    io::checkModelDiscretisation(input, "--coarse-grain model");
   if (!(tolerance >= 0.0 && tolerance < 1.0))
     throw InputError("--tolerance " + fmt(tolerance) +
                      ": must be in [0, 1) (a fraction of sigma_n)");
@@ -233,6 +235,9 @@ SurfaceOptions surfaceOptions(const AnalysisOptions& o) {
 }
 
 int analyzeFile(AnalysisOptions o) {
+  // Here, not in validate(): it opens the input, which --isolate does only in its child.
+  if (o.coarseGrain.kind == CoarseGrain::Kind::kModel)
+    io::checkModelDiscretisation(o.input, "--coarse-grain model");
   std::unique_ptr<io::FrameSource> src = openSource(o);
   const Grid& grid = src->grid();
   const FrameRange range = selectFrames(o, *src);

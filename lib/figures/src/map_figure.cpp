@@ -209,6 +209,8 @@ TitleText titleText(const Scene& s, const FigureInput& in) {
   title << in.source << " (" << in.variable << "), frame " << r.index;
   if (r.time) title << ", t = " << num(*r.time) << " s";
   if (s.g->rank() == 3) title << ", section y = " << num(s.g->y.centres[s.jSection]) << " m";
+  if (!in.coarseGrain.empty() && in.coarseGrain != "none")
+    title << ", coarse-grained: " << in.coarseGrain;
   std::ostringstream sub;
   sub << "sigma_n = " << num(r.sigmaN * s.pu.scale) << " " << s.pu.name << ", tolerance "
       << num(r.tolerance) << ";  best plane <P>_h = " << num(s.planeBest * s.pu.scale) << " "

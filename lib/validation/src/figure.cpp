@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "liqcrit/coarse_grain.hpp"
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/figures/map_figure.hpp"
@@ -21,6 +22,17 @@ std::string fmtPlain(double v) {
   return os.str();
 }
 
+// Frame f of the run at the scale of its in-run criteria (RunSeries::coarseGrain).
+Frame readAtRunScale(io::FrameSource& src, const RunSeries& r, std::size_t f) {
+  Frame fr = src.read(f);
+  if (!r.coarseGrain.isNone()) {
+    std::vector<double> scaled;
+    coarseGrain(r.coarseGrain, fr.view(src.grid()), scaled);
+    fr.values.swap(scaled);
+  }
+  return fr;
+}
+
 std::size_t criterionIndex(const std::string& name) {
   const std::vector<std::string>& c = scoredCriteria();
   for (std::size_t k = 0; k < c.size(); ++k)
@@ -28,15 +40,15 @@ std::size_t criterionIndex(const std::string& name) {
   throw InputError("validate: criterion " + name + " is not scored");
 }
 
-// Panel (c): per frame, its time and which rows have <P>_h >= (1 - tol) sigma_n; returns the
-// last frame at or before `onset`.
+// Panel (c): per frame, its time and which rows have <P>_h >= (1 - tol) sigma_n (at the run's
+// scale); returns the last frame at or before `onset`.
 std::size_t liquefiedRows(io::FrameSource& src, const RunSeries& r, double tolerance, double onset,
                           figures::ValidationFigureData& fd) {
   const Grid& g = src.grid();
   const std::size_t nz = g.nz(), nx = g.nx();
   std::size_t eventFrame = 0;
   for (std::size_t f = 0; f < src.frameCount(); ++f) {
-    const Frame fr = src.read(f);
+    const Frame fr = readAtRunScale(src, r, f);
     const double ft = fr.time.value_or(static_cast<double>(f));
     fd.frameTimes.push_back(ft);
     std::vector<char> rows(nz);
@@ -52,14 +64,14 @@ std::size_t liquefiedRows(io::FrameSource& src, const RunSeries& r, double toler
   return eventFrame;
 }
 
-// Panel (f): the analyze drawing of frame `frame` (best plane and surface).
+// Panel (f): the analyze drawing of frame `frame` (best plane and surface), at the run's scale.
 std::string eventMap(io::FrameSource& src, const RunSeries& r, double tolerance, std::size_t frame,
                      Frame& fr) {
   const Grid& g = src.grid();
   std::vector<std::unique_ptr<Criterion>> owned =
       makeCriteria(selectCriteria("planar,surface", 2), g, CriteriaOptions{});
   FrameReport rep;
-  fr = src.read(frame);
+  fr = readAtRunScale(src, r, frame);
   rep.index = frame;
   rep.time = fr.time;
   rep.sigmaN = r.sigmaN;
@@ -67,8 +79,8 @@ std::string eventMap(io::FrameSource& src, const RunSeries& r, double tolerance,
   for (const auto& c : owned) rep.criteria.push_back(c.get());
   rep.records = evaluateCriteria(owned, fr.view(g), CriterionContext{r.sigmaN, tolerance});
   std::ostringstream svgOut;
-  figures::writeFigureSvg(svgOut,
-                          figures::FigureInput{&g, fr.view(g), &rep, r.path, "pore_pressure"});
+  figures::writeFigureSvg(svgOut, figures::FigureInput{&g, fr.view(g), &rep, r.path,
+                                                       "pore_pressure", r.coarseGrain.describe()});
   return svgOut.str();
 }
 

@@ -32,7 +32,7 @@ struct AnalysisOptions {
   bool decide = false;
   double tolerance = kDefaultTolerance;
   // The scale the criteria read each map at (--coarse-grain none|model|LENGTH; docs/physics.md
-  // section 3.7): model needs a run file's fluid discretisation (checked at the start).
+  // section 3.7): model needs a run file's fluid discretisation (analyzeFile checks it first).
   CoarseGrain coarseGrain;
   std::string history;  // the command line, for the netCDF `history` attribute
 

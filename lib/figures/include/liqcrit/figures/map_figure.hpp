@@ -18,6 +18,9 @@ struct FigureInput {
   const FrameReport* report = nullptr;
   std::string source;    // file name, for the title
   std::string variable;  // variable name, for the title
+  // The scale of the map drawn (CoarseGrain::describe()), stated in the title unless empty or
+  // "none" (the map as stored).
+  std::string coarseGrain;
 };
 
 // Helpers shared by the SVG figures.
