@@ -638,6 +638,7 @@ py::array_t<double> coarseGrainApply(const Array& values, const Array& z, const 
     py::gil_scoped_release release;
     std::vector<double> f;
     for (std::size_t k = 0; k < frames; ++k) {
+      checkFieldLimits(FieldView{&g, src + k * cells});  // as the criteria would, before the sums
       coarseGrain(cg, FieldView{&g, src + k * cells}, f);
       std::copy(f.begin(), f.end(), dst + k * cells);
     }

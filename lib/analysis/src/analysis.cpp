@@ -275,6 +275,7 @@ int analyzeFile(AnalysisOptions o) {
     // The criteria read the map at the chosen scale (a copy only when coarse-grained).
     FieldView view = raw;
     if (!o.coarseGrain.isNone()) {
+      checkFieldLimits(raw);  // the criteria's limits, on the stored map: no overflow in the sums
       coarseGrain(o.coarseGrain, raw, filtered);
       view.values = filtered.data();
     }
