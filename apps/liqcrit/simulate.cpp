@@ -31,6 +31,7 @@
 #include "liqcrit/sim/fluid_stage.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/protocol.hpp"
+#include "liqcrit/sim/run_checkpoint.hpp"
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
@@ -121,11 +122,12 @@ class Observer : public sim::ShearObserver {
       checkpoint_();
       lastCheckpoint_ = Clock::now();
     }
-    if (t >= stopAt_) stopped_ = true;
+    if (t >= stopAt_ || w.stepCount() >= stopAtStep_) stopped_ = true;
     return gStopSignal == 0 && !stopped_;
   }
   double stopAt_ = std::numeric_limits<double>::infinity();
-  bool stopped_ = false;            // reached --stop-at
+  std::uint64_t stopAtStep_ = std::numeric_limits<std::uint64_t>::max();
+  bool stopped_ = false;            // reached --stop-at or --stop-at-step
   double checkpointSeconds_ = 0.0;  // wall time spent writing checkpoints
   std::size_t checkpointCount_ = 0;
   // Writes a checkpoint of the current state (set by runSimulate when there is a run file).
@@ -176,57 +178,12 @@ struct ShearSetup {
   double checkpointInterval;
   Clock::time_point start;
   double stopAt = std::numeric_limits<double>::infinity();
-  std::string runId = "";  // a resumed run's id ("": a new run)
+  std::uint64_t stopAtStep = std::numeric_limits<std::uint64_t>::max();
+  std::string runId = "";                 // the run file's run_id ("": RunFile makes one)
+  sim::CompactionCursor compaction = {};  // where the compaction ended (in shear checkpoints)
 };
 
-// A checkpoint continues only the run that wrote it: its records must be RUN (or RUN.resume),
-// and that file's run_id and scene must be the checkpoint's (a checkpoint copied beside
-// another run would otherwise continue that run's records under the wrong label).
-void checkCheckpointBelongs(const std::string& run, const std::string& checkpointPath,
-                            const std::string& recordsIn, const std::string& sceneText,
-                            const std::string& runId) {
-  const std::string refused = "checkpoint " + checkpointPath + " belongs to another run: ";
-  const std::string name = std::filesystem::path(run).filename().string();
-  const std::string records = std::filesystem::path(recordsIn).filename().string();
-  if (records != name && records != name + ".resume")
-    throw InputError(refused + "its records are in " + shortened(records) + ", not " + name);
-  if (!std::filesystem::exists(recordsIn))
-    throw InputError("--resume " + run + ": the checkpoint's records are in " + recordsIn +
-                     ", which is missing");
-  const io::RunReader reader(recordsIn);
-  const std::optional<std::string> id = reader.textAttribute("run_id");
-  if (!id || *id != runId)
-    throw InputError(refused + "its run_id " + shortened(runId) + " is not " + recordsIn + "'s " +
-                     (id ? shortened(*id) : std::string("(none)")));
-  const std::optional<std::string> scene = reader.textAttribute("scene");
-  if (!scene || *scene != sceneText)
-    throw InputError(refused + "its scene is not the one in " + recordsIn);
-}
-
-// What a checkpoint holds besides the World and the fluid (checkpoint.hpp): the scene, where
-// the records so far are, and the shear loop's and this app's counters.
-struct RunCounters {
-  std::uint64_t series = 0, frames = 0, startSteps = 0, muCount = 0;
-  double muSum = 0.0, lastTime = 0.0;
-};
-
-void writeCheckpoint(const std::string& path, const std::string& sceneText,
-                     const std::string& runId, const std::string& recordsIn, const RunCounters& n,
-                     const sim::ShearCursor& cursor, const sim::World& world,
-                     const sim::FluidCoupling* fluid) {
-  sim::CheckpointWriter w;
-  w.putText("scene", sceneText);
-  w.putText("run_id", runId);  // the run file's run_id: a checkpoint resumes only its own run
-  // The records' file name only: it sits beside the checkpoint (RUN.nc or RUN.nc.resume), so
-  // that a run folder can be moved, or resumed from another working directory.
-  w.putText("records_in", std::filesystem::path(recordsIn).filename().string());
-  w.put("counters", n);
-  w.put("cursor", cursor);
-  w.put("has_fluid", fluid != nullptr);
-  world.saveState(w);
-  if (fluid) fluid->save(w);
-  w.save(path);
-}
+using sim::RunCounters;
 
 // The file a run writes: RUN.nc, or for a resumed run the other of RUN.nc and RUN.nc.resume than
 // the one holding its records (so that a stop during it leaves the checkpoint's records intact).
@@ -302,6 +259,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   obs.lastTime_ = before.lastTime;
   obs.cursor_ = cursorIn;
   obs.stopAt_ = su.stopAt;
+  obs.stopAtStep_ = su.stopAtStep;
   auto counters = [&]() {
     RunCounters n;
     n.series = file->seriesCount();
@@ -317,8 +275,15 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
     obs.checkpoint_ = [&]() {
       const Clock::time_point t0 = Clock::now();
       file->writer().sync();
-      writeCheckpoint(checkpointPath, su.sceneText, file->runId(), target, counters(), obs.cursor_,
-                      world, fluid);
+      sim::RunCheckpoint ck;
+      ck.scene = su.sceneText;
+      ck.runId = file->runId();
+      ck.recordsIn = target;
+      ck.phase = sim::RunPhase::kShear;
+      ck.compaction = su.compaction;
+      ck.counters = counters();
+      ck.cursor = obs.cursor_;
+      sim::saveRunCheckpoint(checkpointPath, ck, world, fluid);
       obs.checkpointSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
       ++obs.checkpointCount_;
     };
@@ -333,9 +298,10 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
     file->close();
     if (!su.quiet)
       std::fprintf(stderr,
-                   "simulate: stopped at shear time %.6g s (--stop-at); continue with: liqcrit "
-                   "simulate --resume %s\n",
-                   obs.lastTime_, su.out.c_str());
+                   "simulate: stopped at shear time %.6g s (%s); continue with: liqcrit simulate "
+                   "--resume %s\n",
+                   obs.lastTime_, obs.lastTime_ >= su.stopAt ? "--stop-at" : "--stop-at-step",
+                   su.out.c_str());
     return 0;
   }
   if (gStopSignal && file) {
@@ -387,44 +353,142 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   return 0;
 }
 
+// The compaction's observer: the progress display, checkpoints at the run's interval (when
+// there is a run file), and a stop on a signal or --stop-at-step.
+class CompactionWatch : public sim::CompactionObserver {
+ public:
+  CompactionWatch(Progress& progress, double maxTime) : progress_(progress), maxTime_(maxTime) {}
+  bool progress(const sim::World& w, const sim::CompactionCursor& c) override {
+    progress_.update("compaction", w.time(), maxTime_, w.stepCount(), w.grainCount());
+    cursor_ = c;
+    if (checkpoint_ && Clock::now() - lastCheckpoint_ >= checkpointEvery_) {
+      checkpoint_();
+      lastCheckpoint_ = Clock::now();
+    }
+    if (w.stepCount() >= stopAtStep_) stopped_ = true;
+    return gStopSignal == 0 && !stopped_;
+  }
+  std::uint64_t stopAtStep_ = std::numeric_limits<std::uint64_t>::max();
+  bool stopped_ = false;  // reached --stop-at-step
+  std::function<void()> checkpoint_;
+  std::chrono::duration<double> checkpointEvery_{600.0};
+  Clock::time_point lastCheckpoint_ = Clock::now();
+  sim::CompactionCursor cursor_;
+  double checkpointSeconds_ = 0.0;
+  std::size_t checkpointCount_ = 0;
+
+ private:
+  Progress& progress_;
+  double maxTime_;
+};
+
+// Compacts the loose packing, or continues the compaction at `resume`, with checkpoints of the
+// compaction beside the run file (RUN.nc.checkpoint, no records yet) at the run's interval and
+// on a stop. Then writes output.packing. Returns the exit code when the run stopped during the
+// compaction (a signal, --stop-at-step), nothing when the compaction ended.
+std::optional<int> compactionPhase(ShearSetup& su, Progress& progress,
+                                   const sim::CompactionCursor* resume) {
+  sim::World& world = su.world;
+  const sim::SceneDef& scene = su.scene;
+  const std::string checkpointPath = su.out + ".checkpoint";
+  CompactionWatch watch(progress, scene.shear.compaction_max_time);
+  watch.stopAtStep_ = su.stopAtStep;
+  if (resume) watch.cursor_ = *resume;
+  if (!su.out.empty()) {
+    watch.checkpointEvery_ = std::chrono::duration<double>(su.checkpointInterval);
+    watch.checkpoint_ = [&]() {
+      const Clock::time_point t0 = Clock::now();
+      sim::RunCheckpoint ck;
+      ck.scene = su.sceneText;
+      ck.runId = su.runId;
+      ck.phase = sim::RunPhase::kCompaction;
+      ck.compaction = watch.cursor_;
+      sim::saveRunCheckpoint(checkpointPath, ck, world, nullptr);
+      watch.checkpointSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+      ++watch.checkpointCount_;
+    };
+  }
+  progress.reset(world.stepCount());
+  const sim::CompactionResult c = sim::compact(world, watch, resume);
+  progress.done();
+  if (su.profile && watch.checkpointCount_)
+    std::fprintf(stderr, "compaction checkpoints: %zu in %.4g s (%.3g ms each)\n",
+                 watch.checkpointCount_, watch.checkpointSeconds_,
+                 1e3 * watch.checkpointSeconds_ / static_cast<double>(watch.checkpointCount_));
+  if (c.stopped) {
+    const std::string why =
+        gStopSignal ? std::string("by ") + signalName(gStopSignal)
+                    : "at step " + std::to_string(world.stepCount()) + " (--stop-at-step)";
+    if (su.out.empty()) {
+      std::fprintf(stderr, "simulate: stopped %s during the preparation; no run file written\n",
+                   why.c_str());
+    } else {
+      watch.checkpoint_();
+      if (!su.quiet || gStopSignal)
+        std::fprintf(stderr,
+                     "simulate: stopped %s during the compaction at time %.6g s; no run file yet; "
+                     "continue with: liqcrit simulate --resume %s\n",
+                     why.c_str(), c.time, su.out.c_str());
+    }
+    return gStopSignal ? 128 + gStopSignal : 0;
+  }
+  su.compaction = watch.cursor_;
+  if (!su.quiet || !c.settled)
+    std::fprintf(stderr, "compaction: %s after %.4g s (%llu steps), porosity %.4f, height %.4g m\n",
+                 c.settled ? "settled" : "WARNING: not settled", c.time,
+                 static_cast<unsigned long long>(c.steps), c.porosity, c.wallHeight);
+  if (!scene.output.packing.empty()) {
+    std::ofstream os(scene.output.packing, std::ios::binary);
+    os << sim::formatPacking(world.packing());
+    if (!os) throw InputError("output.packing " + scene.output.packing + ": cannot write");
+  }
+  return std::nullopt;
+}
+
+void installStopSignals() {
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGHUP, onStopSignal);  // a closed terminal or ssh session: as SIGTERM
+}
+
 int resumeSimulate(const std::string& run, int threads, double checkpointInterval, bool quiet,
-                   bool profile, double stopAt) {
+                   bool profile, double stopAt, std::uint64_t stopAtStep) {
   const std::string checkpointPath = run + ".checkpoint";
   if (!std::filesystem::exists(checkpointPath))
     throw InputError("--resume " + run + ": no checkpoint " + checkpointPath +
                      " (the run finished, or was started without --out)");
   sim::lockForThisProcess(run + ".lock", "--resume " + run);  // one process per run
   sim::CheckpointReader in(checkpointPath);
-  const std::string sceneText = in.getText("scene");
-  const std::string runId = in.getText("run_id");
-  const std::string recordsIn = (std::filesystem::path(checkpointPath).parent_path() /
-                                 std::filesystem::path(in.getText("records_in")).filename())
-                                    .string();
-  RunCounters before;
-  sim::ShearCursor cursor;
-  bool hasFluid = false;
-  in.get("counters", before);
-  in.get("cursor", cursor);
-  in.get("has_fluid", hasFluid);
-  checkCheckpointBelongs(run, checkpointPath, recordsIn, sceneText, runId);
-  const sim::SceneDef scene = sim::loadScene(sceneText, {}, checkpointPath);
+  const sim::RunCheckpoint ck = sim::readRunCheckpoint(in);
+  sim::checkCheckpointBelongs(run, checkpointPath, ck);
+  const std::string recordsIn = sim::checkpointRecordsPath(checkpointPath, ck);
+  const sim::SceneDef scene = sim::loadScene(ck.scene, {}, checkpointPath);
   sim::WorldOptions wo;
   wo.threads = threads;
   wo.profile = profile;
   sim::World world(scene, sim::generateLoosePacking(scene), wo);
   world.loadState(in);
-  if (hasFluid != (scene.fluid.model != sim::FluidModel::kNone))
+  const bool compacting = ck.phase == sim::RunPhase::kCompaction;
+  if (!compacting && ck.hasFluid != (scene.fluid.model != sim::FluidModel::kNone))
     throw InputError("checkpoint " + checkpointPath + ": fluid state does not match the scene");
   Progress progress(quiet);
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
-  std::signal(SIGHUP, onStopSignal);  // a closed terminal or ssh session: as SIGTERM
-  if (!quiet)
-    std::fprintf(stderr, "resuming %s at shear time %.6g s (%llu series records)\n", run.c_str(),
-                 before.lastTime, static_cast<unsigned long long>(before.series));
-  ShearSetup setup{scene,   sceneText,          world,        run,    quiet,
-                   profile, checkpointInterval, Clock::now(), stopAt, runId};
-  return shearOnDisk(setup, &in, progress, recordsIn, before, cursor);
+  installStopSignals();
+  ShearSetup setup{scene,    ck.scene,           world,        run,    quiet,
+                   profile,  checkpointInterval, Clock::now(), stopAt, stopAtStep,
+                   ck.runId, ck.compaction};
+  // Said even with -q (which silences the progress display): a run's log, a study variant's
+  // for one, then tells that it continued from a checkpoint.
+  if (compacting) {
+    std::fprintf(stderr, "resuming %s in the compaction at time %.6g s (window %llu)\n",
+                 run.c_str(), world.time() - ck.compaction.startTime,
+                 static_cast<unsigned long long>(ck.compaction.window));
+    if (const std::optional<int> stopped = compactionPhase(setup, progress, &ck.compaction))
+      return *stopped;
+    return shearOnDisk(setup, nullptr, progress);
+  }
+  std::fprintf(stderr, "resuming %s at shear time %.6g s (%llu series records)\n", run.c_str(),
+               ck.counters.lastTime, static_cast<unsigned long long>(ck.counters.series));
+  return shearOnDisk(setup, &in, progress, recordsIn, ck.counters, ck.cursor);
 }
 
 }  // namespace
@@ -487,6 +551,7 @@ int runSimulate(int argc, char** argv) {
   std::vector<std::string> sets;
   std::string out, packing, savePacking, scenePath, resume;
   int threads = 1;
+  long long stopAtStepValue = -1;
   Seconds checkpointEvery{600.0}, stopAtTime{std::numeric_limits<double>::infinity()};
   opts.add_options()("help,h", "this help, then every scene key with its default")(
       "set", po::value(&sets)->composing(), "override a scene key: section.key=value (repeatable)")(
@@ -504,10 +569,17 @@ int runSimulate(int argc, char** argv) {
       "stop-at", po::value(&stopAtTime),
       "stop at this shear time (seconds, or with a unit: '20 ms') as on SIGTERM: last checkpoint, "
       "run file closed (exit 0)")(
+      "stop-at-step", po::value(&stopAtStepValue),
+      "stop at this step of the run (compaction and shear counted together; checked every 256 "
+      "steps) as on SIGTERM: last checkpoint (exit 0)")(
       "overwrite", "replace an existing --out or --save-packing (output.packing) file")(
       "quiet,q", "no progress display");
   const po::variables_map vm = parseCommandLine(argc, argv, opts, "scene", scenePath, "simulate");
   const double checkpointInterval = checkpointEvery.value, stopAt = stopAtTime.value;
+  if (vm.count("stop-at-step") && stopAtStepValue <= 0)
+    throw InputError("--stop-at-step " + std::to_string(stopAtStepValue) + ": must be > 0");
+  const std::uint64_t stopAtStep = stopAtStepValue > 0 ? static_cast<std::uint64_t>(stopAtStepValue)
+                                                       : std::numeric_limits<std::uint64_t>::max();
   if (vm.count("help")) {
     std::cout << opts << "\nScene keys and defaults (INI sections; --set section.key=value):\n"
               << sim::formatScene(sim::SceneDef{});
@@ -529,12 +601,14 @@ int runSimulate(int argc, char** argv) {
       throw InputError("--resume " + resume +
                        ": takes no scene, --set, --out or packing (they come from the checkpoint)");
     return resumeSimulate(resume, threads, checkpointInterval, vm.count("quiet") > 0,
-                          vm.count("profile") > 0, stopAt);
+                          vm.count("profile") > 0, stopAt, stopAtStep);
   }
   if (scenePath.empty()) throw InputError("simulate: no scene file given (see --help)");
   if (!(stopAt > 0.0)) throw InputError("--stop-at: must be > 0 seconds of shear");
   if (stopAt < std::numeric_limits<double>::infinity() && out.empty())
     throw InputError("--stop-at: needs --out (the checkpoint goes beside the run file)");
+  if (vm.count("stop-at-step") && out.empty())
+    throw InputError("--stop-at-step: needs --out (the checkpoint goes beside the run file)");
 
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
@@ -546,9 +620,7 @@ int runSimulate(int argc, char** argv) {
   wo.threads = threads;
   wo.profile = vm.count("profile") > 0;
   Progress progress(quiet);
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
-  std::signal(SIGHUP, onStopSignal);  // a closed terminal or ssh session: as SIGTERM
+  installStopSignals();
   const Clock::time_point start = Clock::now();
 
   std::unique_ptr<sim::World> world;
@@ -569,30 +641,15 @@ int runSimulate(int argc, char** argv) {
                    p.grains.size());
   } else {
     world = std::make_unique<sim::World>(scene, sim::generateLoosePacking(scene), wo);
-    progress.reset(0);
-    const sim::CompactionResult c = sim::compact(*world, [&](const sim::World& w, double) {
-      progress.update("compaction", w.time(), scene.shear.compaction_max_time, w.stepCount(),
-                      w.grainCount());
-    });
-    progress.done();
-    if (!quiet || !c.settled)
-      std::fprintf(stderr,
-                   "compaction: %s after %.4g s (%llu steps), porosity %.4f, height %.4g m\n",
-                   c.settled ? "settled" : "WARNING: not settled", c.time,
-                   static_cast<unsigned long long>(c.steps), c.porosity, c.wallHeight);
-    if (!scene.output.packing.empty()) {
-      std::ofstream os(scene.output.packing, std::ios::binary);
-      os << sim::formatPacking(world->packing());
-      if (!os) throw InputError("output.packing " + scene.output.packing + ": cannot write");
-    }
   }
-  if (gStopSignal) {
-    std::fprintf(stderr, "simulate: stopped by %s during the preparation; no run file written\n",
-                 signalName(gStopSignal));
-    return 128 + gStopSignal;
-  }
-  ShearSetup setup{scene,      sceneText,          *world, out,   quiet,
-                   wo.profile, checkpointInterval, start,  stopAt};
+  // The run's id from the start: a checkpoint of the compaction carries it before the run file
+  // exists, and the run file gets it when the shear starts.
+  const std::string runId = out.empty() ? std::string() : sim::makeRunId(out, sceneText);
+  ShearSetup setup{scene, sceneText, *world,     out,  quiet, wo.profile, checkpointInterval,
+                   start, stopAt,    stopAtStep, runId};
+  if (scene.grains.packing.empty())
+    if (const std::optional<int> stopped = compactionPhase(setup, progress, nullptr))
+      return *stopped;
   return shearOnDisk(setup, nullptr, progress);
 }
 

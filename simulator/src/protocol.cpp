@@ -1,11 +1,18 @@
 // Compaction and shear protocol; triggers for series and frame output.
 #include "liqcrit/sim/protocol.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace liqcrit::sim {
 
-CompactionResult compact(World& world, const std::function<void(const World&, double)>& onWindow) {
+CompactionResult compact(World& world) {
+  CompactionObserver none;
+  return compact(world, none);
+}
+
+CompactionResult compact(World& world, CompactionObserver& observer,
+                         const CompactionCursor* resume) {
   const ShearDef& sh = world.scene().shear;
   world.setPhase(Phase::kCompaction);
   const double dt = world.timeStep();
@@ -13,22 +20,37 @@ CompactionResult compact(World& world, const std::function<void(const World&, do
       1, static_cast<std::uint64_t>(std::llround(sh.compaction_window / dt)));
   const std::uint64_t maxWindows =
       static_cast<std::uint64_t>(std::ceil(sh.compaction_max_time / sh.compaction_window));
+  CompactionCursor c;
+  if (resume) {
+    c = *resume;
+  } else {
+    c.startTime = world.time();
+    c.previous = world.diagnostics().porosity;
+  }
   CompactionResult r;
-  const double t0 = world.time();
-  double previous = world.diagnostics().porosity;
-  for (std::uint64_t w = 1; w <= maxWindows; ++w) {
-    for (std::uint64_t k = 0; k < perWindow; ++k) world.step();
-    r.steps += perWindow;
+  // A stop is checked after a step and before the window's end is judged, so that a cursor
+  // with inWindow == perWindow resumes with that judgement.
+  for (; c.window <= maxWindows; ++c.window, c.inWindow = 0) {
+    while (c.inWindow < perWindow) {
+      world.step();
+      ++c.inWindow;
+      ++c.steps;
+      if (c.steps % 256 == 0 && !observer.progress(world, c)) {
+        r.stopped = true;
+        break;
+      }
+    }
+    if (r.stopped) break;
     const double now = world.diagnostics().porosity;
-    if (onWindow) onWindow(world, now);
-    if (w >= 2 && std::abs(now - previous) < sh.compaction_tolerance) {
+    if (c.window >= 2 && std::abs(now - c.previous) < sh.compaction_tolerance) {
       r.settled = true;
       break;
     }
-    previous = now;
+    c.previous = now;
   }
   const LayerDiagnostics d = world.diagnostics();
-  r.time = world.time() - t0;
+  r.steps = c.steps;
+  r.time = world.time() - c.startTime;
   r.porosity = d.porosity;
   r.wallHeight = d.wallHeight;
   return r;

@@ -239,15 +239,18 @@ TEST(Reliability, IsolateGivesTheSameResultsAndEnforcesItsLimits) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
-// A small dry layer stopped early, so that RUN.nc.checkpoint is left beside RUN.nc.
-const std::string kSmallStopped =
+// A small dry layer stopped early, so that RUN.nc.checkpoint is left beside RUN.nc; or stopped
+// during its compaction (kInCompaction), so that the checkpoint is one of the compaction's.
+const std::string kSmallScene =
     " --set grains.columns=8 --set grains.rows=4 --set shear.compaction_max_time=0.002"
-    " --set shear.duration=2e-3 --set output.frame_interval=1e-3 -q --stop-at 5e-4";
+    " --set shear.duration=2e-3 --set output.frame_interval=1e-3 -q";
+const std::string kSmallStopped = kSmallScene + " --stop-at 5e-4";
+const std::string kInCompaction = kSmallScene + " --stop-at-step 1024";
 
-void stoppedRun(const std::filesystem::path& dir, const std::string& out) {
-  const auto r = liqcrit(
-      "simulate " + sourceDir() + "/datasets/scenes/dry.ini" + kSmallStopped + " --out " + out,
-      dir);
+void stoppedRun(const std::filesystem::path& dir, const std::string& out,
+                const std::string& stop = kSmallStopped) {
+  const auto r =
+      liqcrit("simulate " + sourceDir() + "/datasets/scenes/dry.ini" + stop + " --out " + out, dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_TRUE(std::filesystem::exists(dir / (out + ".checkpoint")));
 }
@@ -258,7 +261,7 @@ const char* kPatchCheckpoint =
     "import struct, sys\n"
     "path, name, value = sys.argv[1], sys.argv[2].encode(), int(sys.argv[3])\n"
     "b = bytearray(open(path, 'rb').read())\n"
-    "at = len(b'liqcrit-checkpoint 2\\n')\n"
+    "at = len(b'liqcrit-checkpoint 3\\n')\n"
     "while True:\n"
     "    n = struct.unpack_from('<I', b, at)[0]; key = bytes(b[at + 4:at + 4 + n]); at += 4 + n\n"
     "    size, count = struct.unpack_from('<IQ', b, at); at += 12\n"
@@ -274,46 +277,55 @@ const char* kPatchCheckpoint =
 // Checkpoints were read as trusted: a bit flipped in an array was resumed from silently.
 TEST(Reliability, ACheckpointWithAFlippedBitIsRefused) {
   auto d = scratchDir("checkpoint-bitflip");
-  stoppedRun(d, "run.nc");
-  {
-    std::fstream f(d / "run.nc.checkpoint", std::ios::in | std::ios::out | std::ios::binary);
-    f.seekg(0, std::ios::end);
-    const auto size = static_cast<std::streamoff>(f.tellg());
-    f.seekg(size / 2);
-    char c = 0;
-    f.get(c);
-    f.seekp(size / 2);
-    f.put(static_cast<char>(c ^ 0x10));
+  for (const std::string& stop : {kSmallStopped, kInCompaction}) {
+    stoppedRun(d, "run.nc", stop);
+    {
+      std::fstream f(d / "run.nc.checkpoint", std::ios::in | std::ios::out | std::ios::binary);
+      f.seekg(0, std::ios::end);
+      const auto size = static_cast<std::streamoff>(f.tellg());
+      f.seekg(size / 2);
+      char c = 0;
+      f.get(c);
+      f.seekp(size / 2);
+      f.put(static_cast<char>(c ^ 0x10));
+    }
+    expectOneLineError(liqcrit("simulate --resume run.nc", d),
+                       "run.nc.checkpoint: checksum mismatch (damaged file?)");
+    std::filesystem::remove(d / "run.nc");
   }
-  expectOneLineError(liqcrit("simulate --resume run.nc", d),
-                     "run.nc.checkpoint: checksum mismatch (damaged file?)");
 }
 
-// An out-of-range pair or grain index in a checkpoint was a write out of bounds on --resume.
+// An out-of-range pair or grain index in a checkpoint was a write out of bounds on --resume
+// (checkpoints of the shear and of the compaction alike).
 TEST(Reliability, ACheckpointWithAnOutOfRangeIndexIsRefused) {
   auto d = scratchDir("checkpoint-index");
-  stoppedRun(d, "run.nc");
   std::ofstream(d / "patch.py") << kPatchCheckpoint;
-  std::filesystem::copy(d / "run.nc.checkpoint", d / "good.checkpoint");
-  const struct {
-    const char* block;
-    const char* value;
-    const char* needle;
-  } cases[] = {{"pair_i", "4000000000", "pair_i, pair_j: pair 0 has grain indices out of range"},
-               {"pair_j", "123456", "pair_i, pair_j: pair 0 has grain indices out of range"},
-               {"pair_second", "99999", "pair_second: pair index 99999 out of range"},
-               {"id", "77777", "id: grain id 77777 out of range"},
-               {"pair_first_begin", "5", "pair_first_begin: does not span the pair list"},
-               {"n_free", "1", "n_free + n_bottom + n_top is not the grain count"}};
-  for (const auto& c : cases) {
-    std::filesystem::copy_file(d / "good.checkpoint", d / "run.nc.checkpoint",
+  for (const std::string& stop : {kSmallStopped, kInCompaction}) {
+    std::filesystem::remove(d / "run.nc");
+    stoppedRun(d, "run.nc", stop);
+    std::filesystem::copy_file(d / "run.nc.checkpoint", d / "good.checkpoint",
                                std::filesystem::copy_options::overwrite_existing);
-    ASSERT_EQ(runShell(std::string("/usr/bin/python3 patch.py run.nc.checkpoint ") + c.block + " " +
-                           c.value,
-                       d)
-                  .exitCode,
-              0);
-    expectOneLineError(liqcrit("simulate --resume run.nc", d), c.needle);
+    const struct {
+      const char* block;
+      const char* value;
+      const char* needle;
+    } cases[] = {{"pair_i", "4000000000", "pair_i, pair_j: pair 0 has grain indices out of range"},
+                 {"pair_j", "123456", "pair_i, pair_j: pair 0 has grain indices out of range"},
+                 {"pair_second", "99999", "pair_second: pair index 99999 out of range"},
+                 {"id", "77777", "id: grain id 77777 out of range"},
+                 {"pair_first_begin", "5", "pair_first_begin: does not span the pair list"},
+                 {"n_free", "1", "n_free + n_bottom + n_top is not the grain count"},
+                 {"run_phase", "7", "block run_phase: unknown phase 7"}};
+    for (const auto& c : cases) {
+      std::filesystem::copy_file(d / "good.checkpoint", d / "run.nc.checkpoint",
+                                 std::filesystem::copy_options::overwrite_existing);
+      ASSERT_EQ(runShell(std::string("/usr/bin/python3 patch.py run.nc.checkpoint ") + c.block +
+                             " " + c.value,
+                         d)
+                    .exitCode,
+                0);
+      expectOneLineError(liqcrit("simulate --resume run.nc", d), c.needle);
+    }
   }
 }
 

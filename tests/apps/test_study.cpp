@@ -1,5 +1,6 @@
 // Checkpoints, resume and studies, end to end: a stopped and resumed run equals the uninterrupted
-// one bit for bit (dry and with the grid fluid); a study with a failing variant completes the
+// one bit for bit (dry and with the grid fluid, stopped in the shear or in the compaction; a
+// study stopped in a variant's compaction); a study with a failing variant completes the
 // others; the same study on a local pool and under mpirun -n 2 gives identical runs; every bad
 // study key gives one line; the index opens in xarray.
 #include <gtest/gtest.h>
@@ -68,6 +69,59 @@ TEST(Checkpoint, StoppedAndResumedRunEqualsTheUninterruptedOne) {
             .exitCode,
         0);
     EXPECT_NE(a, dataOf(dir, "c.nc"));
+  }
+}
+
+// The same, stopped during the compaction (--stop-at-step counts the compaction's steps and
+// the shear's together; this scene compacts in 15477 steps): twice in the compaction, before
+// any run file exists, once in the shear, then to the end. A compaction checkpoint left beside
+// the finished run (a kill after the shear started, before its first checkpoint) resumes it
+// again to the same file; beside another run's file it is refused.
+TEST(Checkpoint, StoppedDuringTheCompactionAndResumedEqualsTheUninterruptedOne) {
+  const auto dir = scratchDir("checkpoint-compaction");
+  writeSmallScene(dir);
+  for (const char* fluid : {"grid", "none"}) {
+    const std::string set = std::string(" --set fluid.model=") + fluid;
+    ASSERT_EQ(
+        runShell(kExe + " simulate small.ini -q" + set + " -o a.nc --overwrite", dir).exitCode, 0);
+    std::filesystem::remove_all(dir / "run");
+    std::filesystem::create_directory(dir / "run");
+    CommandResult r = runShell(kExe + " simulate small.ini" + set +
+                                   " -o run/b.nc --stop-at-step 5000 --checkpoint-interval 1e-9",
+                               dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("stopped at step 5120 (--stop-at-step) during the compaction"),
+              std::string::npos)
+        << r.err;
+    ASSERT_TRUE(std::filesystem::exists(dir / "run/b.nc.checkpoint"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "run/b.nc"));  // no run file before the shear
+    std::filesystem::copy_file(dir / "run/b.nc.checkpoint", dir / "compaction.checkpoint",
+                               std::filesystem::copy_options::overwrite_existing);
+    r = runShell(kExe + " simulate --resume run/b.nc --stop-at-step 10000", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("resuming run/b.nc in the compaction at time"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "run/b.nc"));
+    r = runShell(kExe + " simulate --resume run/b.nc -q --stop-at-step 20000", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "run/b.nc"));  // stopped in the shear
+    r = runShell(kExe + " simulate --resume run/b.nc -q", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "run/b.nc.checkpoint"));
+    const std::string a = dataOf(dir, "a.nc");
+    EXPECT_TRUE(a == dataOf(dir / "run", "b.nc")) << fluid << ": the resumed run differs";
+    // A compaction checkpoint beside its own finished run: resumed again, to the same data.
+    std::filesystem::copy_file(dir / "compaction.checkpoint", dir / "run/b.nc.checkpoint");
+    r = runShell(kExe + " simulate --resume run/b.nc -q", dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(a == dataOf(dir / "run", "b.nc")) << fluid << ": resumed again, the run differs";
+    // Beside another run of the same name: refused, and that run is left as it was.
+    std::filesystem::copy_file(dir / "a.nc", dir / "run/c.nc",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(dir / "compaction.checkpoint", dir / "run/c.nc.checkpoint",
+                               std::filesystem::copy_options::overwrite_existing);
+    expectOneLineError(runShell(kExe + " simulate --resume run/c.nc", dir),
+                       "checkpoint run/c.nc.checkpoint belongs to another run: its run_id");
   }
 }
 
@@ -173,6 +227,37 @@ TEST(Study, SignalToTheStudyStopsItsRunningVariant) {
   EXPECT_TRUE(std::filesystem::exists(dir / "s" / "variant_0000.nc.checkpoint")) << r.err;
   EXPECT_NE(r.err.find("continue with --resume"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("efficiency"), std::string::npos) << r.err;  // not for a stopped study
+}
+
+// A study stopped during a variant's compaction: the variant checkpoints its compaction, and
+// `study --resume` continues it from there (its log says so) to the same run as a study that
+// was never stopped.
+TEST(Study, StoppedDuringAVariantsCompactionResumesItFromItsCheckpoint) {
+  const auto dir = scratchDir("study-compaction");
+  writeSmallScene(dir);
+  // A compaction of about 200,000 steps that never settles (a few seconds), a short shear.
+  writeStudy(dir, "s.ini",
+             "[study]\nscene = small.ini\n[vary]\nseed = 1\n[set]\n"
+             "shear.compaction_max_time = 0.05\nshear.compaction_tolerance = 1e-300\n"
+             "shear.duration = 5e-4\nfluid.model = none\n");
+  const CommandResult r = runShell(
+      "(" + kExe +
+          " study s.ini --checkpoint-interval 0.05 & pid=$!; "
+          "for i in $(seq 600); do [ -e s/variant_0000.nc.checkpoint ] && break; sleep 0.05; "
+          "done; kill -TERM $pid; wait $pid; echo exit=$?)",
+      dir);
+  EXPECT_NE(r.out.find("exit=143"), std::string::npos) << r.out << r.err;
+  ASSERT_TRUE(std::filesystem::exists(dir / "s" / "variant_0000.nc.checkpoint")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "s" / "variant_0000.nc")) << "stopped in the shear";
+  EXPECT_NE(slurp(dir / "s" / "variant_0000.log").find("during the compaction"), std::string::npos)
+      << slurp(dir / "s" / "variant_0000.log");
+  const CommandResult again = runShell(kExe + " study s.ini --resume", dir);
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.err.find("1 done, 0 failed, 0 pending"), std::string::npos) << again.err;
+  EXPECT_NE(slurp(dir / "s" / "variant_0000.log").find("resuming"), std::string::npos)
+      << slurp(dir / "s" / "variant_0000.log");
+  ASSERT_EQ(runShell(kExe + " study s.ini --out whole -q", dir).exitCode, 0);
+  EXPECT_TRUE(dataOf(dir, "s/variant_0000.nc") == dataOf(dir, "whole/variant_0000.nc"));
 }
 
 TEST(Study, MpiRanksGiveTheSameRunsAsTheLocalPool) {

@@ -1,6 +1,8 @@
 // libFuzzer target over checkpoint loading, as `simulate --resume` reads a checkpoint: the
-// blocks before the World (scene, run_id, records_in, counters, cursor, has_fluid), the World's
-// state, the fluid stage's, then a few steps and a snapshot over what was loaded (an index that
+// run's blocks before the World (run_checkpoint.hpp: scene, run_id, records_in, run_phase,
+// compaction, counters, cursor, has_fluid), the World's state, the fluid stage's (at a shear
+// checkpoint), then a few steps (of the compaction loop at a compaction checkpoint) and a
+// snapshot over what was loaded (an index that
 // passed the checks must be safe to use). A clean InputError (or the run's own "unstable"
 // runtime_error) is the expected outcome for a bad checkpoint.
 //
@@ -22,17 +24,12 @@
 #include "liqcrit/sim/fluid_stage.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/protocol.hpp"
+#include "liqcrit/sim/run_checkpoint.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
 
 namespace {
 liqcrit::fuzz::Tally gTally;
-
-// simulate.cpp's RunCounters, as the checkpoint holds them.
-struct RunCounters {
-  std::uint64_t series = 0, frames = 0, startSteps = 0, muCount = 0;
-  double muSum = 0.0, lastTime = 0.0;
-};
 
 std::string sealed(std::string bytes) {
   constexpr std::size_t kTrailer = 32;
@@ -51,25 +48,27 @@ std::string sealed(std::string bytes) {
 
 void resume(liqcrit::sim::CheckpointReader& in) {
   using namespace liqcrit;
-  const std::string sceneText = in.getText("scene");
-  in.getText("run_id");
-  in.getText("records_in");
-  RunCounters counters;
-  sim::ShearCursor cursor;
-  bool hasFluid = false;
-  in.get("counters", counters);
-  in.get("cursor", cursor);
-  in.get("has_fluid", hasFluid);
-  const sim::SceneDef scene = sim::loadScene(sceneText, {}, "fuzz.checkpoint");
+  const sim::RunCheckpoint run = sim::readRunCheckpoint(in);
+  const sim::SceneDef scene = sim::loadScene(run.scene, {}, "fuzz.checkpoint");
   const sim::SceneCost cost = sim::estimateCost(scene);
   if (cost.grains > 400 || cost.memoryBytes > 64e6) throw InputError("too large to fuzz");
   sim::World world(scene, sim::generateLoosePacking(scene), {});
   world.loadState(in);
-  if (hasFluid != (scene.fluid.model != sim::FluidModel::kNone)) throw InputError("fluid");
-  std::unique_ptr<sim::FluidCoupling> fluid = sim::makeFluidStage(scene, world);
-  if (fluid) fluid->load(in);
-  world.setFluidCoupling(std::move(fluid));
-  for (int k = 0; k < 3; ++k) world.step();
+  if (run.phase == sim::RunPhase::kCompaction) {
+    // As --resume continues a compaction: a few more of its steps (observer stops at once).
+    struct StopAtOnce : sim::CompactionObserver {
+      bool progress(const sim::World&, const sim::CompactionCursor&) override { return false; }
+    } stop;
+    sim::CompactionCursor c = run.compaction;
+    c.steps = c.steps / 256 * 256 + 253;  // the observer's next call after 3 steps
+    (void)sim::compact(world, stop, &c);
+  } else {
+    if (run.hasFluid != (scene.fluid.model != sim::FluidModel::kNone)) throw InputError("fluid");
+    std::unique_ptr<sim::FluidCoupling> fluid = sim::makeFluidStage(scene, world);
+    if (fluid) fluid->load(in);
+    world.setFluidCoupling(std::move(fluid));
+    for (int k = 0; k < 3; ++k) world.step();
+  }
   (void)world.snapshot();
   (void)world.diagnostics();
 }

@@ -1,4 +1,5 @@
-// Checkpoint files (checkpoint.hpp): "liqcrit-checkpoint 2\n", then blocks of
+// Checkpoint files (checkpoint.hpp): "liqcrit-checkpoint 3\n" (2: written before the compaction
+// had checkpoints; still read, see run_checkpoint.hpp), then blocks of
 // [name length u32][name][element size u32][count u64][bytes], then a last block "checksum"
 // holding the FNV-1a 64 hash of every byte before it (magic included), so that a damaged file
 // is refused before any of it is used.
@@ -21,7 +22,9 @@
 namespace liqcrit::sim {
 
 namespace {
-const std::string kMagic = "liqcrit-checkpoint 2\n";
+const std::string kMagic = "liqcrit-checkpoint 3\n";
+// Older versions this build still reads (their blocks are a subset of this version's).
+const std::string kMagicV2 = "liqcrit-checkpoint 2\n";
 const std::string kChecksumName = "checksum";
 // The checksum block: [u32 8]["checksum"][u32 8][u64 1][u64 hash].
 constexpr std::size_t kTrailerSize = 4 + 8 + 4 + 8 + 8;
@@ -104,7 +107,10 @@ CheckpointReader CheckpointReader::fromBytes(const std::string& name, std::strin
 void CheckpointReader::setBytes(std::string bytes) {
   bytes_ = std::move(bytes);
   const std::string kOld = "liqcrit-checkpoint ";
-  if (bytes_.compare(0, kMagic.size(), kMagic) != 0)
+  version_ = bytes_.compare(0, kMagic.size(), kMagic) == 0       ? 3
+             : bytes_.compare(0, kMagicV2.size(), kMagicV2) == 0 ? 2
+                                                                 : 0;
+  if (version_ == 0)
     throw InputError("checkpoint " + path_ +
                      (bytes_.compare(0, kOld.size(), kOld) == 0
                           ? ": written by another version of liqcrit"

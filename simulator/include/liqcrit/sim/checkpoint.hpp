@@ -1,12 +1,13 @@
 // Checkpoints: the whole state of a run in one binary file, written to NAME.partial and renamed,
 // so a checkpoint on disk is always complete. A checkpoint holds named blocks in a fixed order
-// (the World's grains, pair list and walls, the fluid stage, the shear loop's cursor and the
-// app's counters); the reader checks every name and size and names the file and block in its
-// one-line error. A last block holds a checksum (FNV-1a 64) of everything before it, checked
-// when the file is opened: a damaged checkpoint is refused before any block is read. The format is
-// this build's memory layout (little-endian doubles, the structs as they are): a checkpoint is for
-// continuing a run with the same liqcrit, not an archive. There is no random generator to save: the
-// run draws random numbers only when it generates the packing, before the first checkpoint.
+// (the run's phase and loop cursors and counters, run_checkpoint.hpp; the World's grains, pair
+// list and walls; the fluid stage); the reader checks every name and size and names the file and
+// block in its one-line error. A last block holds a checksum (FNV-1a 64) of everything before it,
+// checked when the file is opened: a damaged checkpoint is refused before any block is read. The
+// format is this build's memory layout (little-endian doubles, the structs as they are): a
+// checkpoint is for continuing a run with the same liqcrit, not an archive. There is no random
+// generator to save: the run draws random numbers only when it generates the packing, before the
+// first checkpoint.
 #pragma once
 
 #include <cstdint>
@@ -77,6 +78,8 @@ class CheckpointReader {
   }
   std::string getText(const std::string& name) { return block(name, 1, true); }
   const std::string& path() const { return path_; }
+  // The format version in the file's first line: 3 (this build's), or 2 (read for old runs).
+  int version() const { return version_; }
 
  private:
   CheckpointReader() = default;
@@ -85,6 +88,7 @@ class CheckpointReader {
   const std::string& block(const std::string& name, std::size_t size, bool array);
   std::string path_, bytes_, current_;
   std::size_t at_ = 0;
+  int version_ = 0;
 };
 
 }  // namespace liqcrit::sim

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 
 #include "liqcrit/sim/world.hpp"
 
@@ -15,13 +14,35 @@ namespace liqcrit::sim {
 // shear.compaction_max_time. The top wall does not move in x; its vertical speed is capped.
 struct CompactionResult {
   bool settled = false;
+  bool stopped = false;   // the observer asked to stop (the cursor continues it)
   double time = 0.0;      // simulated compaction time (s)
   double porosity = 0.0;  // at the end
   double wallHeight = 0.0;
   std::uint64_t steps = 0;
 };
-CompactionResult compact(World& world,
-                         const std::function<void(const World&, double porosity)>& onWindow = {});
+
+// Where the compaction loop stands: with the World's state, enough to continue it from a
+// checkpoint bit for bit. `window` is the window being run (1-based) and `inWindow` the steps
+// of it done; `previous` is the porosity at the end of the window before (or at the start).
+struct CompactionCursor {
+  std::uint64_t window = 1, inWindow = 0;
+  std::uint64_t steps = 0;  // compaction steps done
+  double previous = 0.0;
+  double startTime = 0.0;  // the World's time at the start of compaction (s)
+};
+
+class CompactionObserver {
+ public:
+  virtual ~CompactionObserver() = default;
+  // Called every 256 compaction steps, for progress displays and checkpoints. Return false to
+  // stop; `cursor` is the loop's state after the current step.
+  virtual bool progress(const World& /*world*/, const CompactionCursor& /*cursor*/) { return true; }
+};
+
+CompactionResult compact(World& world);
+// With `resume` (a cursor saved with the World's state), continues that loop instead.
+CompactionResult compact(World& world, CompactionObserver& observer,
+                         const CompactionCursor* resume = nullptr);
 
 // One time-series record (the names of docs/simulator.md "Run file").
 struct SeriesRecord {
