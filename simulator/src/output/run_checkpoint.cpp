@@ -23,7 +23,7 @@ void saveRunCheckpoint(const std::string& path, const RunCheckpoint& run, const 
   w.put("compaction", run.compaction);
   w.put("counters", run.counters);
   w.put("cursor", run.cursor);
-  w.put("has_fluid", fluid != nullptr);
+  w.put("has_fluid", static_cast<std::uint8_t>(fluid != nullptr));
   world.saveState(w);
   if (fluid) fluid->save(w);
   w.save(path);
@@ -46,7 +46,13 @@ RunCheckpoint readRunCheckpoint(CheckpointReader& in) {
   }  // version 2: a shear checkpoint, without the compaction's cursor
   in.get("counters", run.counters);
   in.get("cursor", run.cursor);
-  in.get("has_fluid", run.hasFluid);
+  // A byte, not a bool: any other value than 0 or 1 in an untrusted file is no bool at all.
+  std::uint8_t hasFluid = 0;
+  in.get("has_fluid", hasFluid);
+  if (hasFluid > 1)
+    throw InputError("checkpoint " + in.path() + ": block has_fluid: " + std::to_string(hasFluid) +
+                     " is not 0 or 1");
+  run.hasFluid = hasFluid == 1;
   if (run.phase == RunPhase::kCompaction && (run.hasFluid || !run.recordsIn.empty()))
     throw InputError("checkpoint " + in.path() +
                      ": block run_phase: a compaction checkpoint with records or a fluid");
