@@ -125,6 +125,36 @@ TEST(Checkpoint, StoppedDuringTheCompactionAndResumedEqualsTheUninterruptedOne) 
   }
 }
 
+// A shear checkpoint in the format before the compaction had checkpoints (version 2: no
+// run_phase or compaction block; rewritten here from a version-3 one) still resumes, bit for bit.
+TEST(Checkpoint, AVersion2CheckpointStillResumes) {
+  const auto dir = scratchDir("checkpoint-v2");
+  writeSmallScene(dir);
+  ASSERT_EQ(runShell(kExe + " simulate small.ini -q -o a.nc", dir).exitCode, 0);
+  ASSERT_EQ(runShell(kExe + " simulate small.ini -q -o b.nc --stop-at 1e-3", dir).exitCode, 0);
+  std::ofstream(dir / "v2.py")
+      << "import struct\n"
+         "b = open('b.nc.checkpoint', 'rb').read()\n"
+         "assert b.startswith(b'liqcrit-checkpoint 3\\n')\n"
+         "out = bytearray(b'liqcrit-checkpoint 2\\n'); at = len(out)\n"
+         "while at < len(b) - 32:\n"
+         "    n = struct.unpack_from('<I', b, at)[0]; key = b[at + 4:at + 4 + n]\n"
+         "    size, count = struct.unpack_from('<IQ', b, at + 4 + n)\n"
+         "    end = at + 4 + n + 12 + size * count\n"
+         "    if key not in (b'run_phase', b'compaction'): out += b[at:end]\n"
+         "    at = end\n"
+         "h = 1469598103934665603\n"
+         "for c in out: h = ((h ^ c) * 1099511628211) % (1 << 64)\n"
+         "out += struct.pack('<I', 8) + b'checksum' + struct.pack('<IQQ', 8, 1, h)\n"
+         "open('b.nc.checkpoint', 'wb').write(out)\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 v2.py", dir).exitCode, 0);
+  ASSERT_EQ(slurp(dir / "b.nc.checkpoint").rfind("liqcrit-checkpoint 2\n", 0), 0u);
+  const CommandResult r = runShell(kExe + " simulate --resume b.nc", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming b.nc at shear time"), std::string::npos) << r.err;
+  EXPECT_TRUE(dataOf(dir, "a.nc") == dataOf(dir, "b.nc"));
+}
+
 TEST(Checkpoint, BadResumeGivesOneLine) {
   const auto dir = scratchDir("checkpoint-bad");
   expectOneLineError(runShell(kExe + " simulate --resume none.nc", dir), "no checkpoint");
