@@ -551,7 +551,7 @@ def simulate(scene, overrides=None, out=None, *, quiet=True):
 
 def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None,
              inertial_ratio=10.0, boot=1000, null="time-shift", null_draws=200,
-             shuffle_draws=20, seed=1):
+             shuffle_draws=20, seed=1, roc=False, sensitivity=False):
     """The in-run criteria of simulator runs scored against their friction drops, as
     ``liqcrit validate`` scores them (the same C++ library), as an ``xarray.Dataset``.
 
@@ -559,6 +559,20 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
     ``liqcrit validate --out`` over ``criterion`` (recall, precision, lift, ... with their 95%
     intervals) and ``event`` (onset, duration, the criteria that explain it), and the layer's
     statements as attributes.
+
+    roc=True (``validate --roc``): the equal-alarm-rate comparison, as in ``--out``:
+    ``roc_level`` over ``level`` (the threshold as a fraction of sigma_n), ``roc_recall`` and
+    ``roc_base_rate`` over (``criterion``, ``level``), ``roc_partial_area`` over ``criterion``,
+    and the matched comparison as attributes ``roc_surface_recall``,
+    ``roc_surface_base_rate``, ``roc_plane_recall_at_surface_base_rate``,
+    ``roc_surface_minus_plane`` (with ``_lo``, ``_hi``: its 95% interval) and
+    ``roc_max_base_rate``.
+
+    sensitivity=True (``validate --sensitivity``): the headline scores with one option changed
+    at a time, over a ``sensitivity`` dimension: ``sensitivity_option`` (window,
+    mu_threshold, tolerance, decluster), ``sensitivity_value``, ``sensitivity_events`` and
+    ``sensitivity_{planar,surface}_{recall,base_rate,lift}`` (point values; the names of
+    ``--json``'s ``sensitivity`` array).
     """
     import xarray as xr
     if isinstance(runs, (str, os.PathLike)):
@@ -567,7 +581,7 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
                            float(block),
                            DEFAULT_TOLERANCE if tolerance is None else float(tolerance),
                            float(inertial_ratio), int(boot), int(null_draws), int(shuffle_draws),
-                           str(null), int(seed))
+                           str(null), int(seed), bool(roc), bool(sensitivity))
     data = {}
     for dim, key in (("criterion", "criterion_columns"), ("event", "event_columns")):
         for c in r[key]:
@@ -575,6 +589,10 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
             if c["units"]:
                 attrs["units"] = c["units"]
             data[c["name"]] = (dim, np.asarray(c["values"], dtype=float), attrs)
+    if "roc" in r:
+        data.update(_roc_variables(r["roc"]))
+    if "sensitivity" in r:
+        data.update(_sensitivity_variables(r["sensitivity"]))
     ds = xr.Dataset(data, coords={"criterion": ("criterion", list(r["criteria"]))})
     ds.attrs.update({
         "liqcrit_schema": "validation", "runs": " ".join(r["runs"]), "seconds": r["seconds"],
@@ -587,4 +605,56 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
         "share_mean_p_above_sigma_n": r["share_mean_p_above_sigma_n"],
         "inertial_events": int(r["inertial_events"]),
     })
+    if "roc" in r:
+        roc_r = r["roc"]
+        diff = roc_r["surface_minus_plane"]
+        ds.attrs.update({
+            "roc_surface_recall": roc_r["surface_recall"],
+            "roc_surface_base_rate": roc_r["surface_base_rate"],
+            "roc_plane_recall_at_surface_base_rate": roc_r["plane_recall_at_surface_base_rate"],
+            "roc_surface_minus_plane": diff[0], "roc_surface_minus_plane_lo": diff[1],
+            "roc_surface_minus_plane_hi": diff[2],
+            "roc_max_base_rate": roc_r["max_base_rate"],
+        })
     return ds
+
+
+def _roc_variables(roc):
+    """validate --roc's curves as the variables of validate --out (report.cpp defineRoc)."""
+    curves = roc["curves"]
+    return {
+        "roc_level": ("level", np.asarray(roc["levels"], dtype=float),
+                      {"units": "1",
+                       "long_name": "alarm level: peak >= level sigma_n (within round-off)"}),
+        "roc_recall": (("criterion", "level"),
+                       np.asarray([c["recall"] for c in curves], dtype=float),
+                       {"units": "1", "long_name": "recall"}),
+        "roc_base_rate": (("criterion", "level"),
+                          np.asarray([c["base_rate"] for c in curves], dtype=float),
+                          {"units": "1", "long_name": "share of time in an alarm window"}),
+        "roc_partial_area": ("criterion", np.asarray([c["partial_area"] for c in curves],
+                                                     dtype=float),
+                             {"units": "1", "long_name": "area under recall against base rate, "
+                                                         "base rate 0 to max_base_rate"}),
+    }
+
+
+def _sensitivity_variables(rows):
+    """validate --sensitivity's rows over a ``sensitivity`` dimension (--json's names)."""
+    dim = "sensitivity"
+    data = {
+        "sensitivity_option": (dim, np.asarray([s["option"] for s in rows], dtype=object),
+                               {"long_name": "the option changed (the others as given)"}),
+        "sensitivity_value": (dim, np.asarray([s["value"] for s in rows], dtype=float),
+                              {"long_name": "its value (s for window and decluster, else 1)"}),
+        "sensitivity_events": (dim, np.asarray([s["events"] for s in rows], dtype=float),
+                               {"units": "1", "long_name": "events"}),
+    }
+    names = {"recall": "recall", "base_rate": "share of time in an alarm window",
+             "lift": "recall / base rate"}
+    for crit in ("planar", "surface"):
+        for key, long_name in names.items():
+            data[f"sensitivity_{crit}_{key}"] = (
+                dim, np.asarray([s[crit][key] for s in rows], dtype=float),
+                {"units": "1", "long_name": f"{crit}: {long_name}"})
+    return data

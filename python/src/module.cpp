@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "liqcrit/analysis/plausibility.hpp"
@@ -493,8 +494,52 @@ py::list criteriaTable() {
   return out;
 }
 
+// validate --roc (roc.hpp) as plain containers: the names of its JSON output.
+py::dict rocDict(const validation::RocResult& roc, const validation::ValidationOptions& o) {
+  py::dict d;
+  d["levels"] = roc.levels;
+  d["max_base_rate"] = o.rocOptions.maxBaseRate;
+  py::list curves;
+  for (const validation::RocCurve& c : roc.curves) {
+    py::dict cd;
+    cd["name"] = c.name;
+    cd["recall"] = c.recall;
+    cd["base_rate"] = c.baseRate;
+    cd["partial_area"] = c.partialArea;
+    curves.append(cd);
+  }
+  d["curves"] = curves;
+  d["surface_recall"] = roc.surfaceRecall;
+  d["surface_base_rate"] = roc.surfaceBaseRate;
+  d["plane_recall_at_surface_base_rate"] = roc.planeRecallAtSurfaceBaseRate;
+  d["surface_minus_plane"] =
+      std::vector<double>{roc.difference.value, roc.difference.lo, roc.difference.hi};
+  return d;
+}
+
+// validate --sensitivity (sensitivity.hpp): one dict a row, the names of its JSON output.
+py::list sensitivityList(const std::vector<validation::SensitivityRow>& rows) {
+  py::list out;
+  for (const validation::SensitivityRow& s : rows) {
+    py::dict d;
+    d["option"] = s.parameter;
+    d["value"] = s.value;
+    d["events"] = s.events;
+    for (const auto& [key, h] : {std::pair{"planar", s.plane}, std::pair{"surface", s.surface}}) {
+      py::dict hd;
+      hd["recall"] = h.recall;
+      hd["base_rate"] = h.baseRate;
+      hd["lift"] = h.lift;
+      d[key] = hd;
+    }
+    out.append(d);
+  }
+  return out;
+}
+
 // liqcrit.validate(): the validation library's result as plain containers (the package builds
-// the xarray Dataset), with the netCDF output's columns.
+// the xarray Dataset), with the netCDF output's columns, and the ROC and sensitivity tables
+// when asked for.
 py::dict validateRuns(const std::vector<std::string>& runs,
                       const validation::ValidationOptions& o) {
   o.validate();
@@ -530,6 +575,8 @@ py::dict validateRuns(const std::vector<std::string>& runs,
   d["largest_mean_p_over_sigma_n"] = r.largestMeanOverSigmaN;
   d["share_mean_p_above_sigma_n"] = r.shareMeanAbove;
   d["inertial_events"] = r.inertialEvents;
+  if (r.roc.computed()) d["roc"] = rocDict(r.roc, o);
+  if (!r.sensitivity.empty()) d["sensitivity"] = sensitivityList(r.sensitivity);
   return d;
 }
 
@@ -616,16 +663,18 @@ PYBIND11_MODULE(_liqcrit, m) {
       "_validate",
       [](const std::vector<std::string>& runs, double muThreshold, double window, double block,
          double tolerance, double inertialRatio, int boot, int nullDraws, int shuffleDraws,
-         const std::string& null, std::uint64_t seed) {
+         const std::string& null, std::uint64_t seed, bool roc, bool sensitivity) {
         validation::ValidationOptions o;
         o.muThreshold = muThreshold, o.window = window, o.block = block;
         o.tolerance = tolerance, o.inertialRatio = inertialRatio, o.boot = boot;
         o.nullDraws = nullDraws, o.shuffleDraws = shuffleDraws, o.null = null, o.seed = seed;
+        o.roc = roc, o.sensitivity = sensitivity;
         return validateRuns(runs, o);
       },
       py::arg("runs"), py::arg("mu_threshold"), py::arg("window"), py::arg("block"),
       py::arg("tolerance"), py::arg("inertial_ratio"), py::arg("boot"), py::arg("null_draws"),
-      py::arg("shuffle_draws"), py::arg("null"), py::arg("seed"));
+      py::arg("shuffle_draws"), py::arg("null"), py::arg("seed"), py::arg("roc") = false,
+      py::arg("sensitivity") = false);
   m.def("_sigma_n_from_attrs", &sigmaNFromAttrs, py::arg("value"), py::arg("units"),
         py::arg("frames"), py::arg("where"));
   m.def("_periodic_from_attr", &periodicFromAttr);

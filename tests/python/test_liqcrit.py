@@ -182,16 +182,21 @@ def test_dask_local_cluster_equals_the_serial_call():
         assert np.array_equal(np.nan_to_num(a, nan=-7.0), np.nan_to_num(b, nan=-7.0)), name
 
 
-def test_validate_equals_the_command_line(tmp_path):
-    """liqcrit.validate() is the validation library behind `liqcrit validate`: the same
-    per-criterion and per-event variables as its --out file, at the same options."""
+def _small_drained_run(tmp_path):
+    """A small drained run (20 x 6 grains, 0.01 s of shear, about a second) in tmp_path."""
     (tmp_path / "small.ini").write_text(
         "seed = 3\n[grains]\ncolumns = 20\nrows = 6\n[shear]\nduration = 0.01\n"
         "compaction_window = 5e-4\ncompaction_max_time = 0.01\ncompaction_speed = 3\n"
         "[fluid]\nmodel = grid\nboundary = drained\npermeability = 1e-14\n"
         "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n")
     assert cli("simulate", "small.ini", "-q", "-o", "run.nc", cwd=tmp_path).returncode == 0
-    run = str(tmp_path / "run.nc")
+    return str(tmp_path / "run.nc")
+
+
+def test_validate_equals_the_command_line(tmp_path):
+    """liqcrit.validate() is the validation library behind `liqcrit validate`: the same
+    per-criterion and per-event variables as its --out file, at the same options."""
+    run = _small_drained_run(tmp_path)
     opts = ["--mu-threshold", "0.2", "--boot", "100", "--null-draws", "20", "--seed", "3"]
     p = cli("validate", run, *opts, "-q", "--out", tmp_path / "v.nc", cwd=tmp_path)
     assert p.returncode == 0, p.stderr
@@ -212,6 +217,74 @@ def test_validate_equals_the_command_line(tmp_path):
         assert np.array_equal(a[~both_nan], b[~both_nan]), name
     with pytest.raises(ValueError, match="--boot: expected 10 to 1000000"):
         liqcrit.validate(run, boot=1)
+
+
+def _same(a, b, what):
+    """Equal values, NaN (JSON null) where the other is NaN."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray([np.nan if v is None else v for v in np.ravel(b)], dtype=float).reshape(
+        np.shape(a))
+    both_nan = np.isnan(a) & np.isnan(b)
+    assert np.array_equal(a[~both_nan], b[~both_nan]) and np.array_equal(
+        np.isnan(a), np.isnan(b)), what
+
+
+def test_validate_roc_and_sensitivity_equal_the_command_line(tmp_path):
+    """liqcrit.validate(roc=True, sensitivity=True) gives the tables of `liqcrit validate
+    --roc --sensitivity`: every number of its --json output, and the ROC variables and
+    attributes of its --out file, exactly; without the options neither table is there."""
+    import json
+    run = _small_drained_run(tmp_path)
+    opts = ["--mu-threshold", "0.2", "--boot", "100", "--null-draws", "20", "--seed", "3"]
+    p = cli("validate", run, *opts, "--roc", "--sensitivity", "-q", "--json",
+            tmp_path / "v.json", "--out", tmp_path / "v.nc", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    ref = json.loads((tmp_path / "v.json").read_text())
+    ds = liqcrit.validate(run, mu_threshold=0.2, boot=100, null_draws=20, seed=3, roc=True,
+                          sensitivity=True)
+    roc = ref["roc"]
+    _same(ds.roc_level.values, roc["levels"], "levels")
+    assert [c["name"] for c in roc["curves"]] == list(ds.criterion.values)
+    assert ds.roc_recall.dims == ("criterion", "level")
+    _same(ds.roc_recall.values, [c["recall"] for c in roc["curves"]], "recall")
+    _same(ds.roc_base_rate.values, [c["base_rate"] for c in roc["curves"]], "base_rate")
+    _same(ds.roc_partial_area.values, [c["partial_area"] for c in roc["curves"]], "area")
+    band = roc["surface_minus_plane"]
+    for attr, value in (("roc_surface_recall", roc["surface_recall"]),
+                        ("roc_surface_base_rate", roc["surface_base_rate"]),
+                        ("roc_plane_recall_at_surface_base_rate",
+                         roc["plane_recall_at_surface_base_rate"]),
+                        ("roc_surface_minus_plane", band["value"]),
+                        ("roc_surface_minus_plane_lo", band["lo"]),
+                        ("roc_surface_minus_plane_hi", band["hi"]),
+                        ("roc_max_base_rate", roc["max_base_rate"])):
+        _same([ds.attrs[attr]], [value], attr)
+    assert np.isfinite(ds.roc_recall.values).any()  # not vacuous
+    rows = ref["sensitivity"]
+    assert ds.sizes["sensitivity"] == len(rows) == 16
+    assert list(ds.sensitivity_option.values) == [r["option"] for r in rows]
+    _same(ds.sensitivity_value.values, [r["value"] for r in rows], "value")
+    _same(ds.sensitivity_events.values, [r["events"] for r in rows], "events")
+    for crit in ("planar", "surface"):
+        for key in ("recall", "base_rate", "lift"):
+            _same(ds[f"sensitivity_{crit}_{key}"].values, [r[crit][key] for r in rows],
+                  f"{crit} {key}")
+    assert np.isfinite(ds.sensitivity_surface_recall.values).any()
+    # The ROC as validate --out writes it: the same variables, dimensions and attributes.
+    out = xr.open_dataset(tmp_path / "v.nc")
+    for name in ("roc_level", "roc_recall", "roc_base_rate", "roc_partial_area"):
+        assert ds[name].dims == out[name].dims, name
+        for key in ("units", "long_name"):
+            assert ds[name].attrs.get(key) == out[name].attrs.get(key), (name, key)
+        _same(ds[name].values, out[name].values.tolist(), name)
+    for attr in [a for a in out.attrs if a.startswith("roc_")]:
+        _same([ds.attrs[attr]], [float(out.attrs[attr])], attr)
+    # The other scores do not change with the options.
+    plain = liqcrit.validate(run, mu_threshold=0.2, boot=100, null_draws=20, seed=3)
+    assert "roc_recall" not in plain and "sensitivity_option" not in plain
+    assert "roc_surface_recall" not in plain.attrs
+    for name in plain.data_vars:
+        _same(ds[name].values, plain[name].values.tolist(), name)
 
 
 def _kpa_file(tmp_path):
