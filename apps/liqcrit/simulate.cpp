@@ -432,7 +432,7 @@ std::optional<int> compactionPhase(ShearSetup& su, Progress& progress,
     }
     return gStopSignal ? 128 + gStopSignal : 0;
   }
-  su.compaction = watch.cursor_;
+  su.compaction = c.cursor;
   if (!su.quiet || !c.settled)
     std::fprintf(stderr, "compaction: %s after %.4g s (%llu steps), porosity %.4f, height %.4g m\n",
                  c.settled ? "settled" : "WARNING: not settled", c.time,

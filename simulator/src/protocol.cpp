@@ -50,6 +50,7 @@ CompactionResult compact(World& world, CompactionObserver& observer,
   }
   const LayerDiagnostics d = world.diagnostics();
   r.steps = c.steps;
+  r.cursor = c;
   r.time = world.time() - c.startTime;
   r.porosity = d.porosity;
   r.wallHeight = d.wallHeight;

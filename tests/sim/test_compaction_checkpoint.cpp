@@ -68,6 +68,7 @@ TEST(CompactionCheckpoint, StoppedSavedAndResumedEqualsTheUninterruptedCompactio
     EXPECT_EQ(stop.cursor.steps, at);
     EXPECT_EQ(stop.cursor.window, 2u);
     EXPECT_EQ(stop.cursor.inWindow, at - 512);
+    EXPECT_EQ(part.cursor.steps, at);  // the result carries the cursor where it stopped
     RunCheckpoint ck;
     ck.scene = formatScene(scene);
     ck.runId = "0123456789abcdef";
@@ -95,6 +96,7 @@ TEST(CompactionCheckpoint, StoppedSavedAndResumedEqualsTheUninterruptedCompactio
     EXPECT_EQ(rest.porosity, full.porosity) << at;
     EXPECT_EQ(resumed.stateHash(), whole.stateHash()) << at;
     EXPECT_EQ(resumed.stepCount(), whole.stepCount()) << at;
+    EXPECT_EQ(rest.cursor.window, full.cursor.window) << at;
   }
   // Not vacuous: the stopped World, had it not been continued, differs.
   World early(scene, generateLoosePacking(scene));

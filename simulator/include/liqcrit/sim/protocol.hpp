@@ -8,19 +8,6 @@
 
 namespace liqcrit::sim {
 
-// Compaction criterion: every shear.compaction_window of simulated time the porosity is
-// compared with its value one window earlier; the packing has settled when the change is below
-// shear.compaction_tolerance (after at least two windows). Stops unsettled after
-// shear.compaction_max_time. The top wall does not move in x; its vertical speed is capped.
-struct CompactionResult {
-  bool settled = false;
-  bool stopped = false;   // the observer asked to stop (the cursor continues it)
-  double time = 0.0;      // simulated compaction time (s)
-  double porosity = 0.0;  // at the end
-  double wallHeight = 0.0;
-  std::uint64_t steps = 0;
-};
-
 // Where the compaction loop stands: with the World's state, enough to continue it from a
 // checkpoint bit for bit. `window` is the window being run (1-based) and `inWindow` the steps
 // of it done; `previous` is the porosity at the end of the window before (or at the start).
@@ -31,6 +18,16 @@ struct CompactionCursor {
   double startTime = 0.0;  // the World's time at the start of compaction (s)
 };
 
+struct CompactionResult {
+  bool settled = false;
+  bool stopped = false;   // the observer asked to stop (the cursor continues it)
+  double time = 0.0;      // simulated compaction time (s)
+  double porosity = 0.0;  // at the end
+  double wallHeight = 0.0;
+  std::uint64_t steps = 0;
+  CompactionCursor cursor;  // the loop's state where it ended (or stopped)
+};
+
 class CompactionObserver {
  public:
   virtual ~CompactionObserver() = default;
@@ -39,6 +36,10 @@ class CompactionObserver {
   virtual bool progress(const World& /*world*/, const CompactionCursor& /*cursor*/) { return true; }
 };
 
+// Compaction criterion: every shear.compaction_window of simulated time the porosity is
+// compared with its value one window earlier; the packing has settled when the change is below
+// shear.compaction_tolerance (after at least two windows). Stops unsettled after
+// shear.compaction_max_time. The top wall does not move in x; its vertical speed is capped.
 CompactionResult compact(World& world);
 // With `resume` (a cursor saved with the World's state), continues that loop instead.
 CompactionResult compact(World& world, CompactionObserver& observer,
