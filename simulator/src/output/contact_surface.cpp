@@ -1,0 +1,269 @@
+// The weakest surface of the contact network (contact_surface.hpp): the exact dynamic programme
+// over the columns and its reference by enumeration.
+#include "contact_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "surface_traction.hpp"
+
+namespace liqcrit::sim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void checkFamily(const ContactSurfaceFamily& f) {
+  if (f.columns == 0 || f.levels.empty() || !(f.dx > 0.0) || f.slope < 0) {
+    throw std::invalid_argument(
+        "contact surface: the family needs columns, levels, dx > 0, K >= 0");
+  }
+}
+
+// Where a grain sits between the column centres, computed as surfaceHeight does, so that both
+// paths put every grain on the same side: between columns a and (a + 1) mod n, at weight w.
+struct Place {
+  std::size_t a = 0;
+  double w = 0.0;
+};
+
+Place place(double x, double dx, std::size_t n) {
+  double u = x / dx - 0.5;
+  u -= static_cast<double>(n) * std::floor(u / static_cast<double>(n));
+  const double c = std::floor(u);
+  return {static_cast<std::size_t>(c) % n, u - c};
+}
+
+// One touching pair's term: F_z on grain i, and each grain's offsets in its window of columns.
+struct Term {
+  std::size_t offI = 0, offJ = 0;  // the grain lies between window columns off and off + 1
+  double wI = 0.0, wJ = 0.0, zI = 0.0, zJ = 0.0, fz = 0.0;
+};
+
+// The shortest run of consecutive columns (cyclic) that holds every element of `cols`: its first
+// column and its length.
+std::pair<std::size_t, std::size_t> coveringWindow(const std::size_t (&cols)[4], std::size_t n) {
+  std::size_t bestStart = cols[0], bestLen = n + 1;
+  for (std::size_t s : cols) {
+    std::size_t len = 0;
+    for (std::size_t e : cols) len = std::max(len, (e + n - s) % n + 1);
+    if (len < bestLen || (len == bestLen && s < bestStart)) bestStart = s, bestLen = len;
+  }
+  return {bestStart, bestLen};
+}
+
+// Heights of a window code: t_0 B^(m-1) + sum_q (t_q - t_(q-1) + K) B^(m-1-q), B = 2K + 1.
+// Returns false when a height leaves [0, levels).
+bool decode(std::size_t code, std::size_t len, int k, std::size_t levels, int* out) {
+  const auto b = static_cast<std::size_t>(2 * k + 1);
+  std::vector<int> d(len, 0);
+  for (std::size_t q = len; q-- > 1;) {
+    d[q] = static_cast<int>(code % b) - k;
+    code /= b;
+  }
+  if (code >= levels) return false;
+  out[0] = static_cast<int>(code);
+  for (std::size_t q = 1; q < len; ++q) {
+    out[q] = out[q - 1] + d[q];
+    if (out[q] < 0 || out[q] >= static_cast<int>(levels)) return false;
+  }
+  return true;
+}
+
+std::size_t encode(const int* h, std::size_t len, int k) {
+  const auto b = static_cast<std::size_t>(2 * k + 1);
+  std::size_t code = static_cast<std::size_t>(h[0]);
+  for (std::size_t q = 1; q < len; ++q)
+    code = code * b + static_cast<std::size_t>(h[q] - h[q - 1] + k);
+  return code;
+}
+
+std::size_t power(std::size_t b, std::size_t e) {
+  std::size_t r = 1;
+  while (e-- > 0) r *= b;
+  return r;
+}
+
+WeakestContactSurface finish(const ContactSurfaceFamily& f, const ContactForcesView& c,
+                             std::vector<int> rows, int window) {
+  WeakestContactSurface out;
+  out.window = window;
+  if (rows.empty()) {
+    out.normal = kInf;
+    return out;
+  }
+  SurfaceLine line{f.dx, std::vector<double>(f.columns), true};
+  for (std::size_t col = 0; col < f.columns; ++col) line.h[col] = f.levels[rows[col]];
+  const ContactTraction t = contactTraction(line, c);
+  out.normal = t.normal;
+  out.pairs = t.pairs;
+  out.rows = std::move(rows);
+  return out;
+}
+
+}  // namespace
+
+WeakestContactSurface weakestContactSurfaceByEnumeration(const ContactSurfaceFamily& f,
+                                                         const ContactForcesView& c) {
+  checkFamily(f);
+  const std::size_t n = f.columns, nz = f.levels.size();
+  const auto b = static_cast<std::size_t>(2 * f.slope + 1);
+  double surfaces = static_cast<double>(nz);
+  for (std::size_t col = 1; col < n; ++col) surfaces *= static_cast<double>(std::min(b, nz));
+  if (surfaces > 1e6)
+    throw std::invalid_argument("contact surface enumeration: over 10^6 surfaces");
+  std::vector<int> h(n, 0), best;
+  double bestValue = kInf;
+  SurfaceLine line{f.dx, std::vector<double>(n), true};
+  // Odometer over the first height and the steps; infeasible surfaces are skipped.
+  std::vector<int> step(n, -f.slope);
+  for (std::size_t first = 0; first < nz; ++first) {
+    std::fill(step.begin(), step.end(), -f.slope);
+    while (true) {
+      h[0] = static_cast<int>(first);
+      bool ok = true;
+      for (std::size_t col = 1; col < n && ok; ++col) {
+        h[col] = h[col - 1] + step[col];
+        ok = h[col] >= 0 && h[col] < static_cast<int>(nz);
+      }
+      ok = ok && std::abs(h[0] - h[n - 1]) <= f.slope;
+      if (ok) {
+        for (std::size_t col = 0; col < n; ++col) line.h[col] = f.levels[h[col]];
+        const double v = contactTraction(line, c).normal;
+        if (v < bestValue) bestValue = v, best = h;
+      }
+      std::size_t q = n;
+      while (q-- > 1) {
+        if (++step[q] <= f.slope) break;
+        step[q] = -f.slope;
+      }
+      if (q == 0) break;
+    }
+  }
+  return finish(f, c, best, 0);
+}
+
+WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
+                                            const ContactForcesView& c) {
+  checkFamily(f);
+  const std::size_t n = f.columns, nz = f.levels.size();
+  const int k = f.slope;
+  const auto b = static_cast<std::size_t>(2 * k + 1);
+
+  // The pairs' terms, grouped by the first column of their window; m is the longest window.
+  std::vector<Place> at(c.grains);
+  for (std::size_t g = 0; g < c.grains; ++g) at[g] = place(c.x[g], f.dx, n);
+  struct Pending {
+    std::size_t pair, start;
+  };
+  std::vector<Pending> pending;
+  std::size_t m = 2;
+  for (std::size_t p = 0; p < c.pairs; ++p) {
+    if (c.fz[p] == 0.0) continue;
+    const Place& pi = at[c.i[p]];
+    const Place& pj = at[c.j[p]];
+    const std::size_t cols[4] = {pi.a, (pi.a + 1) % n, pj.a, (pj.a + 1) % n};
+    const auto [start, len] = coveringWindow(cols, n);
+    m = std::max(m, len);
+    pending.push_back({p, start});
+  }
+  if (n < 2 * m - 2 || m > n) return weakestContactSurfaceByEnumeration(f, c);
+  const std::size_t windows = nz * power(b, m - 1), states = nz * power(b, m - 2);
+  const double work = static_cast<double>(states) * static_cast<double>(states) *
+                      static_cast<double>(b) * static_cast<double>(n);
+  if (work > 1e10) {
+    throw std::invalid_argument(
+        "contact surface: the exact search would take over 10^10 steps (K = " + std::to_string(k) +
+        ", pairs spanning " + std::to_string(m) + " columns)");
+  }
+  std::vector<std::vector<Term>> terms(n);
+  for (const Pending& q : pending) {
+    const Place& pi = at[c.i[q.pair]];
+    const Place& pj = at[c.j[q.pair]];
+    terms[q.start].push_back({(pi.a + n - q.start) % n, (pj.a + n - q.start) % n, pi.w, pj.w,
+                              c.z[c.i[q.pair]], c.z[c.j[q.pair]], c.fz[q.pair]});
+  }
+
+  // The windows: feasibility, the state they lead to, and each column's cost (sum of F_z on the
+  // upper block from its pairs).
+  std::vector<char> feasible(windows, 0);
+  std::vector<std::size_t> next(windows, 0);
+  std::vector<int> heights(windows * m, 0);
+  for (std::size_t w = 0; w < windows; ++w) {
+    int* h = heights.data() + w * m;
+    feasible[w] = decode(w, m, k, nz, h) ? 1 : 0;
+    if (feasible[w]) next[w] = encode(h + 1, m - 1, k);
+  }
+  std::vector<double> cost(n * windows, 0.0);
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t w = 0; w < windows; ++w) {
+      if (!feasible[w]) continue;
+      const int* h = heights.data() + w * m;
+      double sum = 0.0;
+      for (const Term& t : terms[s]) {
+        const double hi = (1.0 - t.wI) * f.levels[h[t.offI]] + t.wI * f.levels[h[t.offI + 1]];
+        const double hj = (1.0 - t.wJ) * f.levels[h[t.offJ]] + t.wJ * f.levels[h[t.offJ + 1]];
+        const bool ai = t.zI > hi, aj = t.zJ > hj;
+        if (ai != aj) sum += ai ? t.fz : -t.fz;
+      }
+      cost[s * windows + w] = sum;
+    }
+  }
+
+  // Around the cycle: the first m - 1 heights fixed in turn, the last m - 1 as the state.
+  std::vector<double> cur(states), nxt(states);
+  std::vector<std::size_t> back(n * states, 0);
+  std::vector<int> start(m - 1), tail(2 * m - 2), best;
+  double bestValue = kInf;
+  for (std::size_t s0 = 0; s0 < states; ++s0) {
+    if (!decode(s0, m - 1, k, nz, start.data())) continue;
+    std::fill(cur.begin(), cur.end(), kInf);
+    cur[s0] = 0.0;
+    for (std::size_t col = m - 1; col < n; ++col) {
+      std::fill(nxt.begin(), nxt.end(), kInf);
+      const double* cs = cost.data() + (col - (m - 1)) * windows;
+      for (std::size_t st = 0; st < states; ++st) {
+        if (cur[st] == kInf) continue;
+        for (std::size_t d = 0; d < b; ++d) {
+          const std::size_t w = st * b + d;
+          if (w >= windows || !feasible[w]) continue;
+          const double v = cur[st] + cs[w];
+          if (v < nxt[next[w]]) {
+            nxt[next[w]] = v;
+            back[col * states + next[w]] = st;
+          }
+        }
+      }
+      cur.swap(nxt);
+    }
+    // The windows that wrap across x = 0, and the closing step.
+    for (std::size_t st = 0; st < states; ++st) {
+      if (cur[st] == kInf) continue;
+      decode(st, m - 1, k, nz, tail.data());
+      std::copy(start.begin(), start.end(), tail.begin() + static_cast<std::ptrdiff_t>(m - 1));
+      if (std::abs(tail[m - 2] - tail[m - 1]) > k) continue;  // h(Nx - 1) against h(0)
+      double v = cur[st];
+      bool ok = true;
+      for (std::size_t q = 0; q + 1 < m && ok; ++q) {  // windows starting at Nx - m + 1 + q
+        for (std::size_t r = q + 1; r < q + m; ++r) ok = ok && std::abs(tail[r] - tail[r - 1]) <= k;
+        if (ok) v += cost[(n - m + 1 + q) * windows + encode(tail.data() + q, m, k)];
+      }
+      if (!ok || !(v < bestValue)) continue;
+      bestValue = v;
+      best.assign(n, 0);
+      std::size_t state = st;
+      std::vector<int> h(m - 1);
+      for (std::size_t col = n; col-- > m - 1;) {
+        decode(state, m - 1, k, nz, h.data());
+        best[col] = h[m - 2];
+        if (col > m - 1) state = back[col * states + state];
+      }
+      for (std::size_t q = 0; q + 1 < m; ++q) best[q] = start[q];
+    }
+  }
+  return finish(f, c, best, static_cast<int>(m));
+}
+
+}  // namespace liqcrit::sim
