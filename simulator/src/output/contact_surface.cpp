@@ -58,15 +58,14 @@ std::pair<std::size_t, std::size_t> coveringWindow(const std::size_t (&cols)[4],
 // Returns false when a height leaves [0, levels).
 bool decode(std::size_t code, std::size_t len, int k, std::size_t levels, int* out) {
   const auto b = static_cast<std::size_t>(2 * k + 1);
-  std::vector<int> d(len, 0);
-  for (std::size_t q = len; q-- > 1;) {
-    d[q] = static_cast<int>(code % b) - k;
+  for (std::size_t q = len; q-- > 1;) {  // the steps first, in place
+    out[q] = static_cast<int>(code % b) - k;
     code /= b;
   }
   if (code >= levels) return false;
   out[0] = static_cast<int>(code);
   for (std::size_t q = 1; q < len; ++q) {
-    out[q] = out[q - 1] + d[q];
+    out[q] += out[q - 1];
     if (out[q] < 0 || out[q] >= static_cast<int>(levels)) return false;
   }
   return true;
@@ -179,12 +178,26 @@ WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
         ", pairs spanning " + std::to_string(m) + " columns)");
   }
   std::vector<std::vector<Term>> terms(n);
+  double extent = 0.0, scale = 0.0;  // the tallest pair (m); sum of |F_z| (N/m)
   for (const Pending& q : pending) {
     const Place& pi = at[c.i[q.pair]];
     const Place& pj = at[c.j[q.pair]];
-    terms[q.start].push_back({(pi.a + n - q.start) % n, (pj.a + n - q.start) % n, pi.w, pj.w,
-                              c.z[c.i[q.pair]], c.z[c.j[q.pair]], c.fz[q.pair]});
+    const double zi = c.z[c.i[q.pair]], zj = c.z[c.j[q.pair]];
+    terms[q.start].push_back(
+        {(pi.a + n - q.start) % n, (pj.a + n - q.start) % n, pi.w, pj.w, zi, zj, c.fz[q.pair]});
+    extent = std::max(extent, std::abs(zi - zj));
+    scale += std::abs(c.fz[q.pair]);
   }
+  // Sorted by their lower grain, so that a window's surfaces scan only the pairs whose heights
+  // overlap the levels they pass through.
+  const auto lower = [](const Term& t) { return std::min(t.zI, t.zJ); };
+  for (auto& list : terms) {
+    std::stable_sort(list.begin(), list.end(),
+                     [&](const Term& x, const Term& y) { return lower(x) < lower(y); });
+  }
+  // Widens the scanned band so that rounding in the interpolated heights cannot leave out a pair
+  // the exact test counts (the scan only decides which pairs are tested).
+  const double slack = 1e-9 * (std::abs(f.levels.front()) + std::abs(f.levels.back()) + extent);
 
   // The windows: feasibility, the state they lead to, and each column's cost (sum of F_z on the
   // upper block from its pairs).
@@ -198,27 +211,83 @@ WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
   }
   std::vector<double> cost(n * windows, 0.0);
   for (std::size_t s = 0; s < n; ++s) {
+    const std::vector<Term>& list = terms[s];
     for (std::size_t w = 0; w < windows; ++w) {
       if (!feasible[w]) continue;
       const int* h = heights.data() + w * m;
+      const auto [lo, hi] = std::minmax_element(h, h + m);
+      const double bandLow = f.levels[*lo] - extent - slack, bandHigh = f.levels[*hi] + slack;
+      auto t = std::lower_bound(list.begin(), list.end(), bandLow,
+                                [&](const Term& x, double z) { return lower(x) < z; });
       double sum = 0.0;
-      for (const Term& t : terms[s]) {
-        const double hi = (1.0 - t.wI) * f.levels[h[t.offI]] + t.wI * f.levels[h[t.offI + 1]];
-        const double hj = (1.0 - t.wJ) * f.levels[h[t.offJ]] + t.wJ * f.levels[h[t.offJ + 1]];
-        const bool ai = t.zI > hi, aj = t.zJ > hj;
-        if (ai != aj) sum += ai ? t.fz : -t.fz;
+      for (; t != list.end() && lower(*t) <= bandHigh; ++t) {
+        const double hI = (1.0 - t->wI) * f.levels[h[t->offI]] + t->wI * f.levels[h[t->offI + 1]];
+        const double hJ = (1.0 - t->wJ) * f.levels[h[t->offJ]] + t->wJ * f.levels[h[t->offJ + 1]];
+        const bool ai = t->zI > hI, aj = t->zJ > hJ;
+        if (ai != aj) sum += ai ? t->fz : -t->fz;
       }
       cost[s * windows + w] = sum;
     }
   }
 
-  // Around the cycle: the first m - 1 heights fixed in turn, the last m - 1 as the state.
+  // The cost of the windows that wrap across x = 0, for the last m - 1 heights `tail` followed by
+  // the first m - 1; +inf when the closing step from h(Nx - 1) to h(0) exceeds K.
+  const auto wrapCost = [&](std::vector<int>& tail) {
+    if (std::abs(tail[m - 2] - tail[m - 1]) > k) return kInf;
+    double v = 0.0;
+    for (std::size_t q = 0; q + 1 < m; ++q) {  // windows starting at Nx - m + 1 + q
+      v += cost[(n - m + 1 + q) * windows + encode(tail.data() + q, m, k)];
+    }
+    return v;
+  };
+
+  // A lower bound for each start (the first m - 1 heights): the best path from it with a free
+  // end (one backward pass for all starts) plus its cheapest wrap over every end. The exact
+  // programme then runs for the starts in increasing bound, until the bound reaches the best.
+  std::vector<double> ahead(states, 0.0), behind(states);
+  for (std::size_t col = n - 1; col-- > m - 2;) {
+    std::fill(behind.begin(), behind.end(), kInf);
+    const double* cs = cost.data() + (col + 1 - (m - 1)) * windows;
+    for (std::size_t st = 0; st < states; ++st) {
+      for (std::size_t d = 0; d < b; ++d) {
+        const std::size_t w = st * b + d;
+        if (!feasible[w]) continue;
+        behind[st] = std::min(behind[st], cs[w] + ahead[next[w]]);
+      }
+    }
+    ahead.swap(behind);
+  }
+  std::vector<int> start(m - 1), tail(2 * m - 2), best;
+  std::vector<std::pair<double, std::size_t>> order;
+  // Each state's heights, decoded once.
+  std::vector<char> endFeasible(states, 0);
+  std::vector<int> stateHeights(states * (m - 1), 0);
+  for (std::size_t st = 0; st < states; ++st) {
+    endFeasible[st] = decode(st, m - 1, k, nz, stateHeights.data() + st * (m - 1)) ? 1 : 0;
+  }
+  const auto heightsOf = [&](std::size_t st) { return stateHeights.data() + st * (m - 1); };
+  for (std::size_t s0 = 0; s0 < states; ++s0) {
+    if (!endFeasible[s0] || ahead[s0] == kInf) continue;
+    std::copy(heightsOf(s0), heightsOf(s0) + (m - 1),
+              tail.begin() + static_cast<std::ptrdiff_t>(m - 1));
+    double wrap = kInf;
+    for (std::size_t st = 0; st < states; ++st) {
+      if (!endFeasible[st]) continue;
+      std::copy(heightsOf(st), heightsOf(st) + (m - 1), tail.begin());
+      wrap = std::min(wrap, wrapCost(tail));
+    }
+    if (wrap < kInf) order.emplace_back(ahead[s0] + wrap, s0);
+  }
+  std::sort(order.begin(), order.end());
+  const double tolerance = 1e-12 * scale;  // rounding between the bound's sums and the path's
+
+  // Around the cycle: the first m - 1 heights fixed, the last m - 1 as the state.
   std::vector<double> cur(states), nxt(states);
   std::vector<std::size_t> back(n * states, 0);
-  std::vector<int> start(m - 1), tail(2 * m - 2), best;
   double bestValue = kInf;
-  for (std::size_t s0 = 0; s0 < states; ++s0) {
-    if (!decode(s0, m - 1, k, nz, start.data())) continue;
+  for (const auto& [bound, s0] : order) {
+    if (bound > bestValue + tolerance) break;
+    std::copy(heightsOf(s0), heightsOf(s0) + (m - 1), start.begin());
     std::fill(cur.begin(), cur.end(), kInf);
     cur[s0] = 0.0;
     for (std::size_t col = m - 1; col < n; ++col) {
@@ -228,7 +297,7 @@ WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
         if (cur[st] == kInf) continue;
         for (std::size_t d = 0; d < b; ++d) {
           const std::size_t w = st * b + d;
-          if (w >= windows || !feasible[w]) continue;
+          if (!feasible[w]) continue;
           const double v = cur[st] + cs[w];
           if (v < nxt[next[w]]) {
             nxt[next[w]] = v;
@@ -238,26 +307,17 @@ WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
       }
       cur.swap(nxt);
     }
-    // The windows that wrap across x = 0, and the closing step.
     for (std::size_t st = 0; st < states; ++st) {
       if (cur[st] == kInf) continue;
-      decode(st, m - 1, k, nz, tail.data());
+      std::copy(heightsOf(st), heightsOf(st) + (m - 1), tail.begin());
       std::copy(start.begin(), start.end(), tail.begin() + static_cast<std::ptrdiff_t>(m - 1));
-      if (std::abs(tail[m - 2] - tail[m - 1]) > k) continue;  // h(Nx - 1) against h(0)
-      double v = cur[st];
-      bool ok = true;
-      for (std::size_t q = 0; q + 1 < m && ok; ++q) {  // windows starting at Nx - m + 1 + q
-        for (std::size_t r = q + 1; r < q + m; ++r) ok = ok && std::abs(tail[r] - tail[r - 1]) <= k;
-        if (ok) v += cost[(n - m + 1 + q) * windows + encode(tail.data() + q, m, k)];
-      }
-      if (!ok || !(v < bestValue)) continue;
+      const double v = cur[st] + wrapCost(tail);
+      if (!(v < bestValue)) continue;
       bestValue = v;
       best.assign(n, 0);
       std::size_t state = st;
-      std::vector<int> h(m - 1);
       for (std::size_t col = n; col-- > m - 1;) {
-        decode(state, m - 1, k, nz, h.data());
-        best[col] = h[m - 2];
+        best[col] = heightsOf(state)[m - 2];
         if (col > m - 1) state = back[col * states + state];
       }
       for (std::size_t q = 0; q + 1 < m; ++q) best[q] = start[q];
