@@ -279,6 +279,11 @@ const std::vector<Key>& keys() {
            [](SceneDef& s) -> double& { return s.fluid.coefficient_tolerance; }),
       integer("criterion.interval", [](SceneDef& s) -> int& { return s.criterion.interval; }),
       integer("criterion.slope", [](SceneDef& s) -> int& { return s.criterion.slope; }),
+      choice<bool>("criterion.contact_surface",
+                   [](SceneDef& s) -> bool& { return s.criterion.contact_surface; },
+                   {{"true", true}, {"false", false}}),
+      integer("criterion.contact_interval",
+              [](SceneDef& s) -> int& { return s.criterion.contact_interval; }),
       coarseGrainKey(),
       duration("output.series_interval",
                [](SceneDef& s) -> double& { return s.output.series_interval; }),
@@ -515,6 +520,9 @@ void checkCriterionAndLimits(const SceneDef& s, SceneProblems& p) {
          std::to_string(s.criterion.interval), "must be in [0, 1000000] (0: only at the records)");
   p.need(s.criterion.slope >= 0 && s.criterion.slope <= 1000, "criterion.slope",
          std::to_string(s.criterion.slope), "must be in [0, 1000]");
+  p.need(s.criterion.contact_interval >= 0 && s.criterion.contact_interval <= 1000000,
+         "criterion.contact_interval", std::to_string(s.criterion.contact_interval),
+         "must be in [0, 1000000] (0: only at the records)");
   p.need(s.limits.max_steps > 0.0, "limits.max_steps", sig6(s.limits.max_steps), "must be > 0");
   p.need(s.limits.max_memory >= 0.0, "limits.max_memory", sig6(s.limits.max_memory),
          "must be >= 0 (0: half of the physical memory)");

@@ -73,5 +73,52 @@ TEST(InRunCriteria, EqualAnalyzeAtFrameTimesAndPeaksBoundThem) {
   EXPECT_NE(py.out.find("matched 4"), std::string::npos) << py.out << py.err;
 }
 
+// The contact network's weakest surface at every record: its low (searched every 3 fluid steps
+// and at the record) is never above it, some records see a lower low between them, its rows are
+// admissible surfaces of slope K, and at records that are frames it is no stronger than the
+// frame's best plane, best surface and middle plane, which belong to the same family. A scene
+// with criterion.contact_surface = false writes none of it.
+TEST(InRunCriteria, ContactWeakestSurfaceIsTheFamilysMinimumAndItsLowBoundsIt) {
+  if (!havePython("netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("in-run-contact");
+  std::ofstream(dir / "small.ini") << "seed = 3\n[grains]\ncolumns = 20\nrows = 6\n"
+                                      "[shear]\nduration = 4e-3\ncompaction_window = 5e-4\n"
+                                      "compaction_max_time = 0.01\ncompaction_speed = 3\n"
+                                      "[fluid]\nmodel = grid\nboundary = drained\n"
+                                      "permeability = 1e-14\n[criterion]\ninterval = 3\n"
+                                      "contact_interval = 3\n"
+                                      "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
+  ASSERT_EQ(runShell(kExe + " simulate small.ini -q -o r.nc", dir).exitCode, 0);
+  ASSERT_EQ(
+      runShell(kExe + " simulate small.ini -q -o off.nc --set criterion.contact_surface=false", dir)
+          .exitCode,
+      0);
+  std::ofstream(dir / "check.py")
+      << "import netCDF4, numpy as np\n"
+         "r = netCDF4.Dataset('r.nc'); t = r['time'][:]; ft = r['frame_time'][:]\n"
+         "w = r['contact_weakest_normal'][:]; low = r['contact_weakest_normal_low'][:]\n"
+         "rows = r['contact_weakest_rows'][:]; K = int(r.criterion_slope)\n"
+         "assert int(r.criterion_contact_interval) == 3\n"
+         "assert np.all(np.isfinite(w)) and np.all(low <= w), 'low above the record value'\n"
+         "assert np.any(low < w), 'no search between records found a weaker surface'\n"
+         "assert np.all(rows >= 0) and np.all(rows < len(r.dimensions['z']))\n"
+         "assert np.all(abs(rows - np.roll(rows, -1, axis=1)) <= K), 'rows not of slope K'\n"
+         "matched = 0\n"
+         "for i in range(1, len(ft)):\n"
+         "    k = np.nonzero(t == ft[i])[0]\n"
+         "    if len(k) == 0: continue\n"
+         "    k = k[0]; matched += 1\n"
+         "    for n in ['planar_contact_normal', 'surface_contact_normal', "
+         "'middle_contact_normal']:\n"
+         "        assert w[k] <= float(r[n][i]) + 1e-9, (n, i, w[k], float(r[n][i]))\n"
+         "print('matched', matched)\n"
+         "off = netCDF4.Dataset('off.nc')\n"
+         "assert 'contact_weakest_normal' not in off.variables\n"
+         "assert np.array_equal(off['mu_a'][:], r['mu_a'][:]), 'the search changed the run'\n";
+  const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
+  EXPECT_EQ(py.exitCode, 0) << py.out << py.err;
+  EXPECT_NE(py.out.find("matched 4"), std::string::npos) << py.out << py.err;
+}
+
 }  // namespace
 }  // namespace liqcrit::test

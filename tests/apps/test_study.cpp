@@ -125,6 +125,28 @@ TEST(Checkpoint, StoppedDuringTheCompactionAndResumedEqualsTheUninterruptedOne) 
   }
 }
 
+// With the contact surface searched between records (criterion.contact_interval), its low since
+// the last record is in the checkpoint: a run stopped in the shear and resumed equals the
+// uninterrupted one. The stop (shear step 2048; records every 442 steps) falls where the low of
+// the next record lies before the stop, so a checkpoint without it would change that record.
+TEST(Checkpoint, ContactSurfaceLowSurvivesAResume) {
+  const auto dir = scratchDir("checkpoint-contact-low");
+  writeSmallScene(dir);
+  const std::string set = " --set criterion.contact_interval=1";
+  ASSERT_EQ(runShell(kExe + " simulate small.ini -q" + set + " -o a.nc", dir).exitCode, 0);
+  std::filesystem::create_directory(dir / "run");
+  CommandResult r = runShell(kExe + " simulate small.ini -q" + set +
+                                 " -o run/b.nc --stop-at-step 17400 --checkpoint-interval 1e-9",
+                             dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(dir / "run/b.nc"));  // stopped in the shear
+  r = runShell(kExe + " simulate --resume run/b.nc -q", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string a = dataOf(dir, "a.nc");
+  EXPECT_NE(a.find("contact_weakest_normal_low"), std::string::npos);
+  EXPECT_TRUE(a == dataOf(dir / "run", "b.nc")) << "the resumed run differs";
+}
+
 // A shear checkpoint in the format before the compaction had checkpoints (version 2: no
 // run_phase or compaction block; rewritten here from a version-3 one) still resumes, bit for bit.
 TEST(Checkpoint, AVersion2CheckpointStillResumes) {

@@ -26,6 +26,11 @@ void WorldFluidStage::archiveCounters(Archive& a, Self& s) {
   a.io("fluid_top_force", s.topForce_);
   a.io("criterion_since", s.sinceCriterion_);
   a.io("criterion_peaks", s.peak_);
+  // Only in runs that search between records (the scene, which the checkpoint is tied to, says).
+  if (s.contactSurface_ && s.contactInterval_ > 0) {
+    a.io("contact_since", s.sinceContact_);
+    a.io("contact_low", s.contactLow_);
+  }
 }
 
 void WorldFluidStage::save(CheckpointWriter& out) const {

@@ -98,6 +98,7 @@ void WorldFluidStage::update(FluidStepContext& ctx) {
   lastTopZ_ = walls.zTop;
   sinceUpdate_ = 0;
   noteCriteria();
+  noteContactSurface();
 }
 
 void WorldFluidStage::noteCriteria() {

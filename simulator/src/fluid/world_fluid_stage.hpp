@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../output/contact_surface.hpp"
 #include "../output/in_run_criteria.hpp"
 #include "liqcrit/sim/fluid/fluid_options.hpp"
 #include "liqcrit/sim/fluid/pore_pressure_model.hpp"
@@ -52,6 +53,11 @@ class WorldFluidStage final : public FluidCoupling {
                       const std::vector<double>& map);
   // The in-run criteria every criterion.interval fluid steps: their peaks since the last record.
   void noteCriteria();
+  // The weakest contact surface of the world now, over the criterion's family on the current
+  // pressure grid (stage_contact_surface.cpp); its low since the last record.
+  WeakestContactSurface weakestContact(const World& world) const;
+  void noteContactSurface();
+  void addContactOutputs(RunFile& file);
   void remember(const GrainView& g, const WallsState& walls);
   // The fluid's view of the grains: radii reduced to the area inside [zBottom, zTop].
   void view(const GrainView& g, const WallsState& walls, const double* vx, const double* vz);
@@ -62,6 +68,11 @@ class WorldFluidStage final : public FluidCoupling {
   std::unique_ptr<InRunCriteria> criteria_;
   int criterionInterval_ = 0, criterionSlope_ = 1, sinceCriterion_ = 0;
   CoarseGrain criterionCoarseGrain_;
+  // The contact network's weakest surface (stage_contact_surface.cpp): at every record, and
+  // every contactInterval_ fluid steps for its low since the last record.
+  bool contactSurface_ = true;
+  int contactInterval_ = 0, sinceContact_ = 0;
+  double contactLow_ = std::numeric_limits<double>::infinity();  // Pa
   double sigmaN_ = 0.0;
   std::array<double, InRunCriteria::kCount> peak_ = lowestPeaks();
   std::vector<double> criterionMap_;

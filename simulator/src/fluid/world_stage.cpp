@@ -48,6 +48,8 @@ WorldFluidStage::WorldFluidStage(const SceneDef& scene, const FluidOptions& opti
       criterionInterval_(scene.criterion.interval),
       criterionSlope_(scene.criterion.slope),
       criterionCoarseGrain_(scene.criterion.coarse_grain),
+      contactSurface_(scene.criterion.contact_surface),
+      contactInterval_(scene.criterion.contact_interval),
       sigmaN_(scene.shear.normal_stress) {
   const FluidStepContext ctx = world.fluidContext();
   const WallsState walls{ctx.bottomZ, ctx.topZ, 0.0, ctx.topVz};

@@ -160,6 +160,13 @@ struct CriterionDef {
   /// criterion.coarse_grain: none | model | LENGTH (m, or "4 mm"): the map is coarse-grained in
   /// z before the criteria read it, as `analyze --coarse-grain` (liqcrit/coarse_grain.hpp).
   CoarseGrain coarse_grain;
+  /// criterion.contact_surface: write the contact network's weakest surface at every record
+  /// (contact_weakest_normal, its rows and its low; simulator/src/output/contact_surface.hpp).
+  bool contact_surface = true;
+  /// criterion.contact_interval: also search it every this many fluid steps between the
+  /// records, for contact_weakest_normal_low (0: only at the records; about 0.1 ms a search on
+  /// the drained scene's grid, against about 20 ms of steps between two records).
+  int contact_interval = 0;
 };
 
 struct OutputDef {
