@@ -568,7 +568,9 @@ py::dict validateRuns(const std::vector<std::string>& runs,
     return out;
   };
   py::dict d;
-  d["criteria"] = validation::scoredCriteria();
+  std::vector<std::string> scored;  // what these runs were scored on (scoredNames)
+  for (const validation::CriterionResult& c : r.criteria) scored.push_back(c.name);
+  d["criteria"] = scored;
   d["criterion_columns"] = columns(validation::criterionColumns(r));
   d["event_columns"] = columns(validation::eventColumns(r));
   d["runs"] = r.runs;

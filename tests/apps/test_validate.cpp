@@ -197,6 +197,48 @@ TEST(Validate, SyntheticRunMatchesHandValuesAndAnIndependentImplementation) {
   EXPECT_EQ(nc.out, "True True\n") << nc.err;
 }
 
+// The contact truth is scored like a criterion whose episodes are the records where
+// contact_weakest_normal_low <= tolerance: here [1495, 1500) at 0.02 (explains the third event,
+// lead 5e-4 s) and [1800, 1802) at 0.03 (a false alarm); 0.05 at record 100 is above the
+// tolerance. A run without the series is scored without it, and so is a mix.
+TEST(Validate, ContactTruthIsScoredLikeACriterionWhenEveryRunCarriesIt) {
+  if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
+  const auto dir = scratchDir("validate-contact");
+  std::ofstream(dir / "make.py") << kMakeRun;
+  std::ofstream(dir / "contact.py")
+      << "import netCDF4, numpy as np\n"
+         "d = netCDF4.Dataset('run.nc', 'a'); low = np.full(2000, 0.8)\n"
+         "low[1495:1500] = 0.02; low[1800:1802] = 0.03; low[100] = 0.05\n"
+         "d.createVariable('contact_weakest_normal_low', 'f8', ('time',))[:] = low\n"
+         "d.close()\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py && cp run.nc plain.nc && /usr/bin/python3 "
+                     "contact.py",
+                     dir)
+                .exitCode,
+            0);
+  ASSERT_EQ(runShell(kExe + " validate run.nc --leads --json v.json", dir).exitCode, 0);
+  ASSERT_EQ(runShell(kExe + " validate plain.nc --json plain.json", dir).exitCode, 0);
+  ASSERT_EQ(runShell(kExe + " validate run.nc plain.nc --json mixed.json", dir).exitCode, 0);
+  std::ofstream(dir / "check.py")
+      << "import json\n"
+         "v = json.load(open('v.json'))\n"
+         "c = {x['name']: x for x in v['criteria']}['contact_weakest']\n"
+         "print('contact', c['episodes'], c['recall']['value'], c['precision']['value'])\n"
+         "e = v['events'][2]\n"
+         "print('third', 'contact_weakest' in e['explained_by'], e['lead']['contact_weakest'])\n"
+         "print('first', 'contact_weakest' in v['events'][0]['explained_by'])\n"
+         "for f in ['plain.json', 'mixed.json']:\n"
+         "    names = [x['name'] for x in json.load(open(f))['criteria']]\n"
+         "    print(f, 'contact_weakest' in names, len(names))\n";
+  const CommandResult py = runShell("/usr/bin/python3 check.py", dir);
+  ASSERT_EQ(py.exitCode, 0) << py.out << py.err;
+  EXPECT_NE(py.out.find("contact 2 0.3333333333333333 0.5"), std::string::npos) << py.out;
+  EXPECT_NE(py.out.find("third True 0.0005"), std::string::npos) << py.out;
+  EXPECT_NE(py.out.find("first False"), std::string::npos) << py.out;
+  EXPECT_NE(py.out.find("plain.json False 4"), std::string::npos) << py.out;
+  EXPECT_NE(py.out.find("mixed.json False 4"), std::string::npos) << py.out;
+}
+
 // The start of a script that adds three pore_pressure frames of nz x nx cells (1 mm) to run.nc:
 // the coordinates, frame_time and the variable `p`; the caller fills p[:] and closes d.
 std::string mapsPreamble(int nz, int nx) {

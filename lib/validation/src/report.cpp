@@ -80,7 +80,15 @@ void tractionsJson(io::JsonWriter& js, const ValidationResult& r) {
   js.endObject();
 }
 
-void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads) {
+// The names of the criteria `r` scored, in its order (scoredNames of its runs).
+std::vector<std::string> criterionNames(const ValidationResult& r) {
+  std::vector<std::string> names;
+  for (const CriterionResult& c : r.criteria) names.push_back(c.name);
+  return names;
+}
+
+void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads,
+               const std::vector<std::string>& names) {
   js.beginObject();
   js.key("run").value(static_cast<long long>(e.run));
   js.key("onset").value(e.onset);
@@ -98,13 +106,12 @@ void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads) {
     js.endObject();
   }
   js.key("explained_by").beginArray();
-  for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
-    if (e.explained[c]) js.value(scoredCriteria()[c]);
+  for (std::size_t c = 0; c < names.size(); ++c)
+    if (e.explained[c]) js.value(names[c]);
   js.endArray();
   if (leads) {  // s; null: not explained
     js.key("lead").beginObject();
-    for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
-      js.key(scoredCriteria()[c]).value(e.lead[c]);
+    for (std::size_t c = 0; c < names.size(); ++c) js.key(names[c]).value(e.lead[c]);
     js.endObject();
   }
   js.endObject();
@@ -264,11 +271,11 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                "<P> / sigma_n %s, share of time with <P> >= sigma_n %s\n",
                band(r.eventsPerSecond).c_str(), band(r.maxAboveShare).c_str(),
                fmt(r.largestMeanOverSigmaN, 4).c_str(), fmt(r.shareMeanAbove).c_str());
-  std::fprintf(out, "%-8s %8s %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", "criterion", "episodes",
-               "recall", "precision", "false alarms / s", "base rate", "lead (s)", "lift",
-               "null recall", "skill");
+  std::fprintf(out, "%-15s %8s %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", "criterion",
+               "episodes", "recall", "precision", "false alarms / s", "base rate", "lead (s)",
+               "lift", "null recall", "skill");
   for (const CriterionResult& c : r.criteria)
-    std::fprintf(out, "%-8s %8.0f %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", c.name.c_str(),
+    std::fprintf(out, "%-15s %8.0f %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", c.name.c_str(),
                  c.episodes, band(c.recall).c_str(), band(c.precision).c_str(),
                  band(c.falseAlarms).c_str(), fmt(c.baseRate).c_str(), fmt(c.medianLead).c_str(),
                  band(c.lift).c_str(), band(c.nullRecall).c_str(), fmt(c.skill).c_str());
@@ -363,7 +370,7 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
   if (!r.sensitivity.empty()) sensitivityJson(js, r);
   if (r.haveTractions()) tractionsJson(js, r);
   js.key("events").beginArray();
-  for (const EventInfo& e : r.events) eventJson(js, e, r.leads);
+  for (const EventInfo& e : r.events) eventJson(js, e, r.leads, criterionNames(r));
   js.endArray();
   if (controls) {
     js.key("controls").beginObject();
@@ -377,7 +384,8 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
       criterionJson(js, c, controls->leads, controls->runBootstrap);
     js.endArray();
     js.key("events").beginArray();
-    for (const EventInfo& e : controls->events) eventJson(js, e, controls->leads);
+    for (const EventInfo& e : controls->events)
+      eventJson(js, e, controls->leads, criterionNames(*controls));
     js.endArray();
     js.endObject();
   }
@@ -551,14 +559,15 @@ std::vector<Column> eventColumns(const ValidationResult& r) {
       eventColumn(r, "event_inertial", "", "1: inertial", T::kFlag, [](const EventInfo& e) {
         return !e.inertialKnown() ? kNaN : e.inertial ? 1.0 : 0.0;
       }));
-  for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
-    out.push_back(eventColumn(r, "event_explained_" + scoredCriteria()[c], "",
-                              "1: explained by " + scoredCriteria()[c], T::kFlag,
+  const std::vector<std::string> names = criterionNames(r);
+  for (std::size_t c = 0; c < names.size(); ++c)
+    out.push_back(eventColumn(r, "event_explained_" + names[c], "", "1: explained by " + names[c],
+                              T::kFlag,
                               [c](const EventInfo& e) { return e.explained[c] ? 1.0 : 0.0; }));
-  for (std::size_t c = 0; r.leads && c < scoredCriteria().size(); ++c)
-    out.push_back(eventColumn(r, "event_lead_" + scoredCriteria()[c], "s",
-                              "lead time of " + scoredCriteria()[c] + " (NaN: not explained)",
-                              T::kDouble, [c](const EventInfo& e) { return e.lead[c]; }));
+  for (std::size_t c = 0; r.leads && c < names.size(); ++c)
+    out.push_back(eventColumn(r, "event_lead_" + names[c], "s",
+                              "lead time of " + names[c] + " (NaN: not explained)", T::kDouble,
+                              [c](const EventInfo& e) { return e.lead[c]; }));
   out.push_back(eventColumn(r, "event_traction_time", "s",
                             "time of the last frame before the onset (tractions)", T::kDouble,
                             [](const EventInfo& e) { return e.tractionTime; }));
@@ -574,7 +583,7 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
   const std::string tmp = path + ".partial";
   {
     io::RunWriter w(tmp, "validation");
-    w.addDimension("criterion", scoredCriteria().size());
+    w.addDimension("criterion", r.criteria.size());
     w.addDimension("event", std::max<std::size_t>(1, r.events.size()));
     if (r.roc.computed()) defineRoc(w, r.roc);
     w.addVariable(spec("criterion", "criterion", io::VarType::kString, "", "criterion name"));
@@ -599,8 +608,8 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     if (o.decluster > 0) w.setAttribute("decluster", o.decluster);
     surrogateAttributes(w, "phase", r.phaseNull);
     surrogateAttributes(w, "iaaft", r.iaaftNull);
-    for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
-      w.writeText("criterion", c, scoredCriteria()[c]);
+    for (std::size_t c = 0; c < r.criteria.size(); ++c)
+      w.writeText("criterion", c, r.criteria[c].name);
     for (const Column& c : perCriterion) w.write(c.name, c.values);
     if (r.roc.computed()) writeRoc(w, r.roc);
     // A run without events still has an event dimension of length 1 (netCDF-4 needs no empty

@@ -105,7 +105,7 @@ RocResult rocOf(const std::vector<RunSeries>& rs, const std::vector<std::vector<
                 const ValidationOptions& o, const RocOptions& roc, Rng& rng) {
   RocResult out;
   out.levels = rocLevels(roc);
-  const std::vector<std::string>& names = scoredCriteria();
+  const std::vector<std::string> names = scoredNames(rs);
   std::vector<std::vector<std::vector<Counts>>> units(names.size());  // [criterion][level]
   for (std::size_t c = 0; c < names.size(); ++c) {
     RocCurve curve;

@@ -15,6 +15,19 @@ const std::vector<std::string>& scoredCriteria() {
   return names;
 }
 
+const std::string& contactTruthName() {
+  static const std::string name = "contact_weakest";
+  return name;
+}
+
+std::vector<std::string> scoredNames(const std::vector<RunSeries>& runs) {
+  std::vector<std::string> names = scoredCriteria();
+  bool all = !runs.empty();
+  for (const RunSeries& r : runs) all = all && r.hasContactTruth();
+  if (all) names.push_back(contactTruthName());
+  return names;
+}
+
 const std::vector<std::string>& tractionNames() {
   static const std::vector<std::string> names = {"planar_contact_normal", "planar_contact_shear",
                                                  "surface_contact_normal", "surface_contact_shear",
@@ -98,6 +111,20 @@ RunSeries readRunSeries(const std::string& path, double tolerance) {
     std::vector<char> l(peak.size());
     for (std::size_t k = 0; k < peak.size(); ++k)
       l[k] = std::isfinite(peak[k]) && verdict(peak[k], r.sigmaN, tolerance).liquefied;
+    r.liquefied.push_back(std::move(l));
+    r.peak.push_back(std::move(peak));
+  }
+  if (std::vector<double> low = optional(f, "contact_weakest_normal_low"); !low.empty() && !r.dry) {
+    if (low.size() != r.t.size())
+      throw InputError("run " + path + ": contact_weakest_normal_low has " +
+                       std::to_string(low.size()) + " records, time has " +
+                       std::to_string(r.t.size()));
+    std::vector<double> peak(low.size());
+    std::vector<char> l(low.size());
+    for (std::size_t k = 0; k < low.size(); ++k) {
+      peak[k] = std::isfinite(low[k]) ? r.sigmaN * (1.0 - low[k]) : kNaN;
+      l[k] = std::isfinite(peak[k]) && verdict(peak[k], r.sigmaN, tolerance).liquefied;
+    }
     r.liquefied.push_back(std::move(l));
     r.peak.push_back(std::move(peak));
   }

@@ -34,7 +34,7 @@ std::vector<EventInfo> describeEvents(const std::vector<RunSeries>& rs,
                                       const std::vector<std::vector<Interval>>& events,
                                       const ValidationOptions& o) {
   std::vector<EventInfo> info;
-  const std::size_t nc = scoredCriteria().size(), nq = tractionNames().size();
+  const std::size_t nc = scoredNames(rs).size(), nq = tractionNames().size();
   for (std::size_t r = 0; r < rs.size(); ++r) {
     const double median = quantileOf(rs[r].ke, 0.5);
     for (const Interval& e : events[r]) {
@@ -173,7 +173,7 @@ CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
                                const ValidationOptions& o, Rng& rng, Rng* runRng,
                                std::vector<EventInfo>& info) {
   CriterionResult res;
-  res.name = scoredCriteria()[c];
+  res.name = scoredNames(rs)[c];
   std::vector<Counts> units, perRun(rs.size());
   std::vector<double> leads;
   std::size_t eventBase = 0;
@@ -334,7 +334,7 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   layerStatements(rs, events, o, rng, out);
   Rng runRng(o.seed, 0x72756e73);  // "runs": the block bootstrap's draws stay as they were
   out.runBootstrap = o.runBootstrap;
-  for (std::size_t c = 0; c < scoredCriteria().size(); ++c)
+  for (std::size_t c = 0; c < scoredNames(rs).size(); ++c)
     out.criteria.push_back(
         scoreCriterion(rs, events, c, o, rng, o.runBootstrap ? &runRng : nullptr, out.events));
   for (const EventInfo& e : out.events)

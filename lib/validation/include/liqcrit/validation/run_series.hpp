@@ -14,6 +14,17 @@ namespace liqcrit::validation {
 // with a runSeries), in list order.
 const std::vector<std::string>& scoredCriteria();
 
+// The contact truth (simulator/src/output/contact_surface.hpp): the contact network's weakest
+// surface, scored like a criterion whose episodes are the records where its low since the
+// previous record, contact_weakest_normal_low, is <= tolerance (over sigma_n). Its name in
+// validate's outputs, after scoredCriteria().
+const std::string& contactTruthName();
+
+struct RunSeries;
+// What validateRuns scores for these runs: scoredCriteria(), then the contact truth when every
+// run carries it (a dry run or a run simulated before it has none).
+std::vector<std::string> scoredNames(const std::vector<RunSeries>& runs);
+
 // Per frame, what crosses the frame's best plane and best surface (over sigma_n; simulate writes
 // them with a grid fluid: simulator/src/output/surface_traction.hpp). Optional in a run.
 const std::vector<std::string>& tractionNames();
@@ -23,8 +34,12 @@ struct RunSeries {
   std::vector<double> t, mu, ke, pMean, pMax;  // ke: NaN where the file has none
   double sigmaN = 0.0;                         // Pa
   double dt = 0.0;                             // the series interval (s)
-  std::vector<std::vector<char>> liquefied;    // per scored criterion, per record
-  std::vector<std::vector<double>> peak;       // per scored criterion, per record (Pa; dry: 0)
+  // Per scored criterion, per record; then, when the run carries it, the contact truth, with
+  // peak = sigma_n (1 - contact_weakest_normal_low): the pressure that would leave the weakest
+  // contact surface's load, so that one verdict rule serves both.
+  std::vector<std::vector<char>> liquefied;
+  std::vector<std::vector<double>> peak;  // Pa; dry: 0
+  bool hasContactTruth() const { return peak.size() > scoredCriteria().size(); }
   bool dry = false;                            // no fluid (no p_mean series): P = 0
   std::vector<double> frameTime;               // s (empty without tractions)
   std::vector<std::vector<double>> tractions;  // per tractionNames() entry, per frame
