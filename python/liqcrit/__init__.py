@@ -74,10 +74,17 @@ def _source_metadata(da):
         return None
 
 
+def _require_real(dtype, where):
+    """TypeError naming the dtype unless it is an integer or floating one (the C++ check, on an
+    empty array of that dtype, so that a dask array is not computed for it)."""
+    _liqcrit._require_real(np.empty(0, dtype=dtype), where)
+
+
 def _from_dataarray(da, dims, units, periodic):
     """Frames of a DataArray: (values (nt, nz, [ny,] nx), axes, times, sigma_n, ...)."""
     name = da.name if da.name is not None else "values"
     where = f"DataArray '{name}'"
+    _require_real(da.dtype, where)
     roles = {}
     if dims is not None:
         dims = list(dims)
@@ -183,6 +190,7 @@ def _from_dataarray(da, dims, units, periodic):
 
 def _from_numpy(a, spacing, periodic):
     a = np.asarray(a)
+    _require_real(a.dtype, "values")
     if a.ndim not in (2, 3):
         raise ValueError(f"values: a numpy array is one frame, (z, x) or (z, y, x); got "
                          f"{a.ndim} dimensions (use an xarray.DataArray for a series)")
@@ -253,7 +261,11 @@ def _frames(obj, *, spacing=None, dims=None, variable=None, units=None, periodic
 def _sigma(r, sigma_n):
     nt = r["values"].shape[0]
     if sigma_n is not None:
-        s = _liqcrit._parse_pressure(sigma_n) if isinstance(sigma_n, str) else sigma_n
+        if isinstance(sigma_n, str):
+            s = _liqcrit._parse_pressure(sigma_n)
+        else:
+            s = np.asarray(sigma_n)
+            _require_real(s.dtype, "sigma_n")
         return np.ascontiguousarray(np.broadcast_to(np.asarray(s, dtype=float), (nt,)))
     if r["sigma_n"] is None or len(r["sigma_n"]) == 0:
         src = r["path"] or r["variable"]
@@ -379,6 +391,7 @@ def _analyze_dask(da, **kw):
     """A lazy Dataset over the frames of a chunked DataArray: xarray.map_blocks calls the
     criteria once per chunk of frames, on whatever Dask scheduler is active."""
     import xarray as xr
+    _require_real(da.dtype, f"DataArray '{da.name if da.name is not None else 'values'}'")
     tdim = da.dims[0]
     role = (kw["dims"][0].lower() if kw["dims"] is not None else
             _role(tdim, da.coords[tdim] if tdim in da.coords else None))
@@ -452,6 +465,7 @@ def _single(name, obj, sigma_n, spacing, frame, slope, tolerance, periodic, unit
                              "a numpy array")
         if sigma_n is None:
             raise ValueError("values: no sigma_n for a numpy array; give sigma_n=")
+        _require_real(obj.dtype, "values")
         axes = _axes(obj.shape, tuple(np.atleast_1d(spacing).tolist()))
         factor = 1.0 if units is None else _liqcrit._pressure_factor(units)
         values = obj if units is None else obj * factor

@@ -5,13 +5,15 @@
 //            slope_y, max_angle, mask, decide) -> dict: names, specs, records
 //   _read(path, variable, dims, periodic, units, begin, end) -> dict: values, axes, times, ...
 //   _zero_copy(array) -> bool: whether _analyze reads `array` in place
+//   _require_real(array, where): TypeError naming the dtype unless it is integer or floating
 //   _cpp_seconds_per_call(values2d, z, x, repeats, criteria) -> float: the C++ loop alone
 //   _sigma_n_from_attrs, _periodic_from_attr, _file_metadata: sigma_n and periodicity as the
 //            file readers resolve them (one place for every input path)
 //   _plausibility(values, sigma_n, index, units, unit_factor, where) -> analyze's warnings
 //
 // Float64 C-contiguous input is read in place (no copy); other dtypes and layouts are converted
-// once. The GIL is released while the criteria run. liqcrit::InputError becomes ValueError
+// once; complex, datetime, string, object and boolean arrays are refused with a TypeError naming
+// the dtype. The GIL is released while the criteria run. liqcrit::InputError becomes ValueError
 // with the command line's one-line message.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -41,6 +43,20 @@ using namespace liqcrit;
 namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// Pressures are real numbers. Array's forcecast would take complex values (dropping the
+// imaginary part), datetimes and timedeltas (as their integer counts), strings ("1.5") and
+// object or boolean arrays without a word: only integer and floating dtypes are pressures.
+void requireRealNumbers(const py::object& obj, const std::string& where) {
+  const py::array a = py::array::ensure(obj);
+  if (!a) throw py::type_error(where + ": expected an array of numbers");
+  const char kind = a.dtype().kind();
+  if (kind == 'i' || kind == 'u' || kind == 'f') return;
+  throw py::type_error(where + ": dtype " + py::str(a.dtype()).cast<std::string>() +
+                       " is not a pressure; pressures must be integer or floating-point "
+                       "numbers (convert with .astype(float), or take .real of a complex "
+                       "array)");
+}
 
 Axis makeAxis(const char* name, const Array& c, bool periodic) {
   Axis a;
@@ -164,6 +180,7 @@ py::dict analyze(py::object valuesObj, Array z, std::optional<Array> y, Array x,
                  bool periodicY, Array sigmaN, double tolerance, const std::string& criteriaList,
                  int slope, std::optional<int> slopeY, std::optional<double> maxAngle,
                  const std::string& mask, bool decideMode) {
+  requireRealNumbers(valuesObj, "values");
   const Array values = Array::ensure(valuesObj);
   if (!values) throw InputError("values: expected an array of numbers");
   Grid grid;
@@ -348,6 +365,7 @@ py::dict record(py::object valuesObj, Array z, std::optional<Array> y, Array x, 
                 bool periodicY, double sigmaN, double tolerance, const std::string& name, int slope,
                 std::optional<int> slopeY, std::optional<double> maxAngle, const std::string& mask,
                 bool decideMode) {
+  requireRealNumbers(valuesObj, "values");
   const Array values = Array::ensure(valuesObj);
   if (!values) throw InputError("values: expected an array of numbers");
   struct Cached {
@@ -601,6 +619,7 @@ PYBIND11_MODULE(_liqcrit, m) {
   m.def("_read", &readFrames, py::arg("path"), py::arg("variable"), py::arg("dims"),
         py::arg("periodic"), py::arg("units"), py::arg("begin"), py::arg("end"));
   m.def("_zero_copy", &zeroCopy);
+  m.def("_require_real", &requireRealNumbers, py::arg("values"), py::arg("where"));
   m.def("_record", &record);
   m.def("_field_specs", &fieldSpecs);
   m.def("_cpp_seconds_per_call", &cppSecondsPerCall);

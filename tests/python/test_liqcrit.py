@@ -1,5 +1,6 @@
 """The Python module against the command line, on the shipped maps and on random maps."""
 import os
+import re
 import subprocess
 import warnings
 
@@ -294,3 +295,40 @@ def test_plausibility_warnings():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         liqcrit.analyze(p, units="kPa", sigma_n="100 kPa", spacing=(1, 1))
+
+
+BAD_DTYPES = [("complex128", lambda p: p + 1j),
+              ("datetime64[s]", lambda p: p.astype("datetime64[s]")),
+              ("timedelta64[s]", lambda p: p.astype("timedelta64[s]")),
+              ("<U32", lambda p: p.astype(str)), ("|S32", lambda p: p.astype("S32")),
+              ("object", lambda p: p.astype(object)), ("bool", lambda p: p > 1)]
+
+
+@pytest.mark.parametrize("dtype, make", BAD_DTYPES, ids=[d for d, _ in BAD_DTYPES])
+def test_complex_datetime_and_string_pressures_are_refused_naming_the_dtype(dtype, make):
+    p = make(np.arange(1.0, 13.0).reshape(3, 4))
+    assert str(p.dtype) == dtype
+    # (xarray stores datetimes and timedeltas in ns, whatever unit they came in)
+    match = rf"dtype {re.escape(dtype.split('[')[0])}(\[[a-z]+\])? is not a pressure"
+    da = xr.DataArray(p[np.newaxis], dims=("time", "z", "x"), name="p", attrs={"units": "Pa"})
+    calls = [lambda: liqcrit.surface(p, sigma_n=1.0, spacing=(1, 1)),
+             lambda: liqcrit.planar(p, sigma_n=1.0, spacing=(1, 1), units="kPa"),
+             lambda: liqcrit.analyze(p, sigma_n=1.0, spacing=(1, 1)),
+             lambda: liqcrit.analyze(da, sigma_n=1.0),
+             lambda: liqcrit.analyze(da.to_dataset(), sigma_n=1.0),
+             lambda: liqcrit.surface(da, sigma_n=1.0),
+             lambda: liqcrit.analyze(da.chunk({"time": 1}), sigma_n=1.0),
+             lambda: liqcrit._liqcrit._analyze(p[np.newaxis], np.arange(3.0), None,
+                                               np.arange(4.0), False, False, np.ones(1), 0.04,
+                                               "", 1, None, None, "impassable", False)]
+    for call in calls:
+        with pytest.raises(TypeError, match=match) as e:
+            call()
+        assert "\n" not in str(e.value)
+    with pytest.raises(TypeError, match="sigma_n: dtype complex128 is not a pressure"):
+        liqcrit.analyze(np.ones((3, 4)), sigma_n=np.array([1.0 + 1j]), spacing=(1, 1))
+    # Integer and floating pressures stay accepted.
+    for ok in (np.int16, np.uint8, np.float32):
+        rec = liqcrit.surface(np.arange(1, 13).reshape(3, 4).astype(ok), sigma_n=12.0,
+                              spacing=(1, 1))
+        assert rec["best_average"] > 0
