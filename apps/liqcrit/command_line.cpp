@@ -65,6 +65,27 @@ std::vector<std::string> nearestOptions(const std::string& given,
   return out;
 }
 
+std::string shortenedArguments(std::string message, int argc, char** argv) {
+  std::vector<std::string> values;
+  for (int a = 0; a < argc; ++a) {
+    const std::string arg = argv[a];
+    values.push_back(arg);
+    const std::size_t eq = arg.find('=');
+    if (arg.rfind("--", 0) == 0 && eq != std::string::npos) values.push_back(arg.substr(eq + 1));
+  }
+  // Longest first, so that a value containing another is cut whole.
+  std::sort(values.begin(), values.end(),
+            [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  for (const std::string& v : values) {
+    const std::string cut = shortened(v);
+    if (cut.size() >= v.size()) continue;
+    for (std::size_t at = message.find(v); at != std::string::npos;
+         at = message.find(v, at + cut.size()))
+      message.replace(at, v.size(), cut);
+  }
+  return message;
+}
+
 po::variables_map parseCommandLine(int argc, char** argv, const po::options_description& visible,
                                    const char* positionalName, std::string& positionalValue,
                                    const std::string& command) {
@@ -82,10 +103,11 @@ po::variables_map parseCommandLine(int argc, char** argv, const po::options_desc
     std::string hint;
     for (const std::string& n : nearestOptions(e.get_option_name(), visible))
       hint += (hint.empty() ? "; did you mean " : " or ") + n;
-    throw InputError(command + ": " + e.what() + (hint.empty() ? "" : hint + "?") +
-                     " (see liqcrit " + command + " --help)");
+    throw InputError(command + ": " + shortenedArguments(e.what(), argc, argv) +
+                     (hint.empty() ? "" : hint + "?") + " (see liqcrit " + command + " --help)");
   } catch (const po::error& e) {
-    throw InputError(command + ": " + e.what() + " (see liqcrit " + command + " --help)");
+    throw InputError(command + ": " + shortenedArguments(e.what(), argc, argv) + " (see liqcrit " +
+                     command + " --help)");
   }
   return vm;
 }

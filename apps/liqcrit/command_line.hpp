@@ -23,6 +23,11 @@ boost::program_options::variables_map parseCommandLine(
 std::vector<std::string> nearestOptions(const std::string& given,
                                         const boost::program_options::options_description& options);
 
+// `message` with every long command-line value in it (an argument, or the VALUE of
+// --option=VALUE, longer than liqcrit::shortened keeps) cut by liqcrit::shortened: Boost's
+// messages, and any the library did not cut, echo a 5,000-character value whole otherwise.
+std::string shortenedArguments(std::string message, int argc, char** argv);
+
 // A command-line time: seconds, or a number with a unit ("0.02 s", "20 ms", "2 min";
 // io::parseDuration). po::value<Seconds>() reads it.
 struct Seconds {

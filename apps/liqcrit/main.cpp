@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
@@ -44,14 +45,15 @@ int main(int argc, char** argv) {
 #ifdef LIQCRIT_HAVE_SIMULATOR
     if (command == "study") return liqcrit::app::runStudy(argc - 1, argv + 1);
 #endif
-    std::cerr << "liqcrit: unknown command '" << command
+    std::cerr << "liqcrit: unknown command '" << liqcrit::shortened(command)
               << "' (expected analyze, simulate, study or validate)\n";
     return 2;
   } catch (const liqcrit::InputError& e) {
-    std::cerr << "liqcrit: " << e.what() << "\n";
+    std::cerr << "liqcrit: " << liqcrit::app::shortenedArguments(e.what(), argc, argv) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "liqcrit: " << command << ": " << e.what() << "\n";
+    std::cerr << "liqcrit: " << liqcrit::shortened(command) << ": "
+              << liqcrit::app::shortenedArguments(e.what(), argc, argv) << "\n";
     return 1;
   }
 }

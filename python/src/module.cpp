@@ -137,10 +137,10 @@ SurfaceOptions surfaceOptions(int slope, std::optional<int> slopeY, std::optiona
     try {
       so.fillValue = std::stod(mask.substr(5));
     } catch (const std::exception&) {
-      throw InputError("mask '" + mask + "': expected fill:VALUE with VALUE in Pa");
+      throw InputError("mask '" + shortened(mask) + "': expected fill:VALUE with VALUE in Pa");
     }
   } else {
-    throw InputError("mask '" + mask + "': expected impassable, row-mean or fill:VALUE");
+    throw InputError("mask '" + shortened(mask) + "': expected impassable, row-mean or fill:VALUE");
   }
   so.validate();
   return so;

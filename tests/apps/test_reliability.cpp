@@ -530,5 +530,48 @@ TEST(Reliability, LongValuesAreCutInMessages) {
   EXPECT_LT(r.err.size(), 400u) << r.err.size();
 }
 
+// A 5,000-character --var (and every other option value of analyze, validate and study) was
+// echoed whole in the error line: by the library's messages and by Boost's.
+TEST(Reliability, LongOptionValuesAreCutInAnalyzeMessages) {
+  auto d = scratchDir("long-options");
+  const std::string map = sourceDir() + "/datasets/maps/band_series.nc";
+  const std::string csv = sourceDir() + "/datasets/maps/small_grid.csv";
+  const std::string huge(5000, 'y');
+  const std::pair<std::string, std::string> cases[] = {
+      {"analyze " + map + " --var " + huge, "no variable 'yyy"},
+      {"analyze " + map + " --var=" + huge, "no variable 'yyy"},
+      {"analyze " + map + " --sigma-n " + huge, "--sigma-n: 'yyy"},
+      {"analyze " + map + " --sigma-n '2.4 " + huge + "'", "--sigma-n"},
+      {"analyze " + map + " --units " + huge, "--units"},
+      {"analyze " + map + " --frames " + huge + ":3", "--frames 'yyy"},
+      {"analyze " + map + " --frames " + huge, "--frames 'yyy"},
+      {"analyze " + map + " --criteria p_mean," + huge, "unknown criterion 'yyy"},
+      {"analyze " + map + " --mask " + huge, "--mask 'yyy"},
+      {"analyze " + map + " --periodic " + huge, "--periodic 'yyy"},
+      {"analyze " + map + " --dims time,z," + huge, "yyy"},
+      {"analyze " + map + " --tolerance " + huge, "for option '--tolerance' is invalid"},
+      {"analyze " + map + " --slope " + huge, "for option '--slope' is invalid"},
+      {"analyze " + map + " --isolate-seconds " + huge, "for option '--isolate-seconds'"},
+      {"analyze " + map + " --figure " + huge, "--figure yyy"},
+      {"analyze " + map + " --" + huge, "unrecognised option '--yyy"},
+      {"analyze " + csv + " --sigma-n " + huge, "--sigma-n: 'yyy"},
+      {"analyze " + huge, "yyy"},
+      {huge, "unknown command 'yyy"},
+      {"validate " + sourceDir() + "/datasets/runs/undrained_seed1.nc --null " + huge,
+       "--null yyy"},
+      {"validate " + sourceDir() + "/datasets/runs/undrained_seed1.nc --window " + huge,
+       "for option '--window'"},
+      {"study " + sourceDir() + "/datasets/studies/drained_seeds.ini --dry-run --jobs " + huge,
+       "--jobs"},
+  };
+  for (const auto& [args, needle] : cases) {
+    SCOPED_TRACE(args.substr(0, 120));
+    const auto r = liqcrit(args, d);
+    expectOneLineError(r, needle);
+    EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 300);
+    EXPECT_NE(r.err.find("..."), std::string::npos) << r.err.substr(0, 300);
+  }
+}
+
 }  // namespace
 }  // namespace liqcrit::test

@@ -180,9 +180,10 @@ void AnalysisOptions::validate() const {
     throw InputError("--tolerance " + fmt(tolerance) +
                      ": must be in [0, 1) (a fraction of sigma_n)");
   if (!periodic.empty() && periodic != "yes" && periodic != "no")
-    throw InputError("--periodic '" + periodic + "': expected yes or no");
+    throw InputError("--periodic '" + shortened(periodic) + "': expected yes or no");
   if (!figure.empty() && (figure.size() < 4 || figure.substr(figure.size() - 4) != ".svg"))
-    throw InputError("--figure " + figure + ": only .svg figures are written (name it FILE.svg)");
+    throw InputError("--figure " + shortened(figure) +
+                     ": only .svg figures are written (name it FILE.svg)");
   const std::pair<const char*, const std::string*> outputs[] = {
       {"--json", &json}, {"--out", &out}, {"--figure", &figure}};
   for (const auto& [option, path] : outputs)
@@ -207,10 +208,11 @@ SurfaceOptions surfaceOptions(const AnalysisOptions& o) {
       so.fillValue = std::stod(o.mask.substr(5), &used);
       if (used != o.mask.size() - 5) throw std::invalid_argument("trailing");
     } catch (const std::exception&) {
-      throw InputError("--mask '" + o.mask + "': expected fill:VALUE with VALUE in Pa");
+      throw InputError("--mask '" + shortened(o.mask) + "': expected fill:VALUE with VALUE in Pa");
     }
   } else {
-    throw InputError("--mask '" + o.mask + "': expected impassable, row-mean or fill:VALUE");
+    throw InputError("--mask '" + shortened(o.mask) +
+                     "': expected impassable, row-mean or fill:VALUE");
   }
   so.validate();
   return so;

@@ -15,7 +15,7 @@ long long parseBound(const std::string& s, long long fallback, std::size_t count
   long long v = 0;
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || ptr != s.data() + s.size())
-    throw InputError("--frames '" + text + "': '" + s +
+    throw InputError("--frames '" + shortened(text) + "': '" + shortened(s) +
                      "' is not an integer (use A:B, A:, :B or N)");
   if (v < 0) v += static_cast<long long>(count);
   return v;
@@ -31,8 +31,8 @@ FrameRange parseFrameRange(const std::string& text, std::size_t count) {
     b = parseBound(text, 0, count, text);
     if (text.empty()) throw InputError("--frames is empty (use A:B, A:, :B or N)");
     if (b < 0 || b >= n)
-      throw InputError("--frames '" + text + "': frame " + text + " is outside 0.." +
-                       std::to_string(n - 1));
+      throw InputError("--frames '" + shortened(text) + "': frame " + shortened(text) +
+                       " is outside 0.." + std::to_string(n - 1));
     e = b + 1;
   } else {
     b = parseBound(text.substr(0, colon), 0, count, text);
@@ -41,8 +41,8 @@ FrameRange parseFrameRange(const std::string& text, std::size_t count) {
     if (e > n) e = n;
   }
   if (b >= e)
-    throw InputError("--frames '" + text + "' selects no frame of the " + std::to_string(n) +
-                     " in the file");
+    throw InputError("--frames '" + shortened(text) + "' selects no frame of the " +
+                     std::to_string(n) + " in the file");
   return {static_cast<std::size_t>(b), static_cast<std::size_t>(e)};
 }
 

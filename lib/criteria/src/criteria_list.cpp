@@ -49,7 +49,7 @@ const CriterionEntry& criterionEntry(const std::string& name) {
   const auto& all = criterionList();
   const auto it =
       std::find_if(all.begin(), all.end(), [&](const CriterionEntry& e) { return e.name == name; });
-  if (it == all.end()) throw InputError("unknown criterion '" + name + "'");
+  if (it == all.end()) throw InputError("unknown criterion '" + shortened(name) + "'");
   return *it;
 }
 
@@ -80,12 +80,12 @@ std::vector<std::string> selectCriteria(const std::string& list, int rank) {
     if (it == all.end()) {
       std::string names;
       for (const auto& e : all) names += e.name + ", ";
-      throw InputError("--criteria: unknown criterion '" + item + "' (expected " + names +
-                       "or all)");
+      throw InputError("--criteria: unknown criterion '" + shortened(item) + "' (expected " +
+                       names + "or all)");
     }
     if (it->rank != 0 && it->rank != rank)
-      throw InputError("--criteria " + item + ": defined for " + std::to_string(it->rank) +
-                       "D maps only");
+      throw InputError("--criteria " + shortened(item) + ": defined for " +
+                       std::to_string(it->rank) + "D maps only");
     on[static_cast<std::size_t>(it - all.begin())] = true;
   }
   std::vector<std::string> names;

@@ -163,18 +163,20 @@ class CsvSource final : public FrameSource {
     if (colon == std::string::npos) return;
     const std::string key = lower(trim(text.substr(0, colon)));
     const std::string value = trim(text.substr(colon + 1));
-    const std::string where = path_ + ": line " + std::to_string(lineNo) + ": '# " + key + "'";
+    const std::string where =
+        path_ + ": line " + std::to_string(lineNo) + ": '# " + shortened(key) + "'";
     auto length = [&](double& out) {
       const std::string v = trim(value);
       std::size_t i = 0;
       while (i < v.size() && !std::isspace(static_cast<unsigned char>(v[i]))) ++i;
       double x = 0.0;
       if (!parseNumber(v.substr(0, i), x))
-        throw InputError(where + ": '" + value + "' is not a positive length");
+        throw InputError(where + ": '" + shortened(value) + "' is not a positive length");
       // Units first: '5e-324 mm' is a positive number but no positive length in metres.
       x *= lengthUnitFactor(v.substr(i), where);
       if (!(x > 0.0) || !std::isfinite(x))
-        throw InputError(where + ": '" + value + "' is not a positive finite length in metres");
+        throw InputError(where + ": '" + shortened(value) +
+                         "' is not a positive finite length in metres");
       out = x;
     };
     if (key == "units") {
@@ -187,12 +189,12 @@ class CsvSource final : public FrameSource {
       sigmaN_ = {parsePressureText(value, where)};
     } else if (key == "periodic") {
       periodic = parseYesNo(value);
-      if (!periodic) throw InputError(where + ": '" + value + "' is not yes or no");
+      if (!periodic) throw InputError(where + ": '" + shortened(value) + "' is not yes or no");
     } else if (!key.empty() && key.find_first_of(" \t") == std::string::npos) {
       // A one-word key looks like a setting: refuse it rather than ignore it (a mistyped
       // "# unit: kPa" would otherwise read kPa values as Pa). Prose comments have spaces.
-      throw InputError(path_ + ": line " + std::to_string(lineNo) + ": unknown header key '" + key +
-                       "' (known: units, dx, dz, sigma_n, periodic)");
+      throw InputError(path_ + ": line " + std::to_string(lineNo) + ": unknown header key '" +
+                       shortened(key) + "' (known: units, dx, dz, sigma_n, periodic)");
     }
   }
 

@@ -275,11 +275,11 @@ class Hdf5Source final : public LayoutSource {
       std::string p = options.variable;
       if (p[0] != '/') p = "/" + p;
       if (H5LTpath_valid(file_.get(), p.c_str(), 1) <= 0)
-        throw InputError(path_ + ": no dataset '" + options.variable + "'; candidates: " +
-                         (described.empty()
-                              ? "none (datasets: " +
-                                    (st.all.empty() ? std::string("none") : joinList(st.all)) + ")"
-                              : joinList(described)));
+        throw InputError(
+            path_ + ": no dataset '" + shortened(options.variable) + "'; candidates: " +
+            (described.empty() ? "none (datasets: " +
+                                     (st.all.empty() ? std::string("none") : joinList(st.all)) + ")"
+                               : joinList(described)));
       variable_ = p;
     } else {
       if (st.candidates.empty())

@@ -306,8 +306,8 @@ class NetcdfSource final : public LayoutSource {
       if (group != "/") {
         int g = -1;
         if (nc_inq_grp_full_ncid(ncid_, group.c_str(), &g) != NC_NOERR)
-          throw InputError(path_ + ": no group '" + group + "' for variable '" + options.variable +
-                           "'");
+          throw InputError(path_ + ": no group '" + shortened(group) + "' for variable '" +
+                           shortened(options.variable) + "'");
         gid_ = g;
       }
     }
@@ -338,7 +338,7 @@ class NetcdfSource final : public LayoutSource {
     }
     if (!name.empty())
       throw InputError(
-          path_ + ": no variable '" + options.variable + "'; candidates: " +
+          path_ + ": no variable '" + shortened(options.variable) + "'; candidates: " +
           (described.empty() ? "none (variables: " + joinList(all) + ")" : joinList(described)));
     if (ids.empty())
       throw InputError(path_ +

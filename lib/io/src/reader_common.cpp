@@ -41,7 +41,7 @@ std::string trim(std::string_view s) {
 }
 
 std::string shortText(const std::string& s) {
-  return s.size() <= 40 ? s : s.substr(0, 37) + "...";
+  return liqcrit::shortened(s, 37);
 }
 
 std::optional<bool> parseYesNo(std::string_view s) {
@@ -105,7 +105,7 @@ Role roleFromOption(const std::string& s, const std::string& where) {
   if (l == "z") return Role::kZ;
   if (l == "y") return Role::kY;
   if (l == "x") return Role::kX;
-  throw InputError(where + ": dimension role '" + s + "' is not one of time, z, y, x");
+  throw InputError(where + ": dimension role '" + shortened(s) + "' is not one of time, z, y, x");
 }
 
 double lengthUnitFactor(const std::string& units, const std::string& where) {
@@ -152,7 +152,7 @@ double parsePressureText(const std::string& text, const std::string& where) {
   if (first != last && *first == '+') ++first;
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || !std::isfinite(v))
-    throw InputError(where + ": '" + text + "' is not a number");
+    throw InputError(where + ": '" + shortened(text) + "' is not a number");
   const std::string rest = trim(std::string_view(ptr, static_cast<std::size_t>(last - ptr)));
   return v * pressureUnitFactor(rest, where);
 }
