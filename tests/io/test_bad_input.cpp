@@ -4,7 +4,11 @@
 // reader passes sigma_n through and returns an all-missing frame as it is.)
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "io_test_util.hpp"
 #include "liqcrit/io/frames.hpp"
@@ -109,6 +113,83 @@ TEST_F(BadInput, CorruptHeaders) {
   const std::string bad3 = dir.file("bad3.nc");
   writeText(bad3, std::string("CDF\x01", 4) + std::string(60, '\xff'));
   expectMessage(inputErrorOf([&] { openAndReadAll(bad3); }), bad3, {"netCDF"});
+}
+
+// A CDF5 header written byte by byte: dimensions (name, length; length 0 is the record
+// dimension), one double variable p over dimension ids `pDims`, `numrecs` records, and
+// `padding` zero bytes of data after the header. A variable's vsize is written as stored
+// (wrapped to 64 bits for absurd lengths), its begin right after the header.
+std::string cdf5(std::uint64_t numrecs,
+                 const std::vector<std::pair<std::string, std::uint64_t>>& dims,
+                 const std::vector<std::uint64_t>& pDims, std::size_t padding = 64) {
+  auto be = [](std::uint64_t v, int bytes) {
+    std::string s;
+    for (int b = bytes - 1; b >= 0; --b) s += static_cast<char>((v >> (8 * b)) & 0xff);
+    return s;
+  };
+  auto name = [&](const std::string& n) {
+    return be(n.size(), 8) + n + std::string((4 - n.size() % 4) % 4, '\0');
+  };
+  std::string h = std::string("CDF\x05", 4) + be(numrecs, 8);
+  h += be(0x0A, 4) + be(dims.size(), 8);
+  for (const auto& [n, len] : dims) h += name(n) + be(len, 8);
+  h += be(0, 4) + be(0, 8);  // no global attributes
+  h += be(0x0B, 4) + be(1, 8);
+  std::uint64_t vsize = 8;
+  for (std::uint64_t id : pDims)
+    if (dims[id].second != 0) vsize *= dims[id].second;  // wraps, as a careless writer's would
+  std::string v = name("p") + be(pDims.size(), 8);
+  for (std::uint64_t id : pDims) v += be(id, 8);
+  v += be(0, 4) + be(0, 8) + be(6, 4);  // no attributes; NC_DOUBLE
+  const std::uint64_t begin = h.size() + v.size() + 16;
+  return h + v + be(vsize, 8) + be(begin, 8) + std::string(padding, '\0');
+}
+
+// A CDF5 dimension (or record count) of 2^64 - 1 made analyze exit 1 with a C++ message
+// ("cannot create std::vector larger than max_size()"), a record count of 2^62 read frames
+// past the end of the file as zeros, and 2^63 crashed inside libnetcdf (SIGFPE): the header's
+// sizes overflowed 64 bits and the file looked long enough.
+TEST_F(BadInput, Cdf5DimensionOf2To64Minus1IsAOneLineError) {
+  const std::uint64_t kMax = ~0ull;
+  const std::string valid = dir.file("valid.nc");
+  writeText(valid, cdf5(0, {{"z", 4}, {"x", 2}}, {0, 1}));
+  io::ReadOptions o;
+  o.dims = {"z", "x"};
+  EXPECT_NO_THROW(openAndReadAll(valid, o));
+  const std::pair<const char*, std::string> damaged[] = {
+      {"z.nc", cdf5(0, {{"z", kMax}, {"x", 2}}, {0, 1})},
+      {"x.nc", cdf5(0, {{"z", 2}, {"x", kMax}}, {0, 1})},
+      {"half.nc", cdf5(0, {{"z", 1ull << 63}, {"x", 2}}, {0, 1})},
+      {"records.nc", cdf5(kMax, {{"time", 0}, {"z", 2}, {"x", 2}}, {0, 1, 2})},
+      {"records62.nc", cdf5(1ull << 62, {{"time", 0}, {"z", 2}, {"x", 2}}, {0, 1, 2})},
+  };
+  for (const auto& [file, bytes] : damaged) {
+    SCOPED_TRACE(file);
+    const std::string path = dir.file(file);
+    writeText(path, bytes);
+    expectMessage(inputErrorOf([&] { openAndReadAll(path); }), path,
+                  {"truncated netCDF file", "2^64 or more bytes"});
+  }
+}
+
+// A netCDF-4 file with a sparse time dimension of 2^33 frames (11 kB on disk) made the reader
+// allocate its time coordinate (64 GiB): std::bad_alloc, exit 1.
+TEST_F(BadInput, HugeTimeDimensionIsRefusedBeforeAllocating) {
+  if (!havePythonModule("netCDF4")) GTEST_SKIP() << "/usr/bin/python3 lacks netCDF4";
+  ASSERT_EQ(runPython(dir, "make", R"(
+import netCDF4, numpy as np
+ds = netCDF4.Dataset("sparse.nc", "w")
+ds.createDimension("time", None); ds.createDimension("z", 2); ds.createDimension("x", 2)
+ds.createVariable("time", "f8", ("time",), chunksizes=(1024,))
+p = ds.createVariable("p", "f8", ("time", "z", "x"), chunksizes=(1, 2, 2))
+p.units = "Pa"; ds.sigma_n = 1.0
+p[2**33, :, :] = np.ones((2, 2))
+ds.close()
+)"),
+            0);
+  const std::string path = dir.file("sparse.nc");
+  expectMessage(inputErrorOf([&] { io::openFrames(path); }), path,
+                {"dimension 'time' has length 8589934593", "more than this machine can read"});
 }
 
 const char* kTwoMaps = R"(netcdf two {

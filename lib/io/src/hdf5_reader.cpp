@@ -452,6 +452,7 @@ class Hdf5Source final : public LayoutSource {
   void readCoordinate(hid_t coord, Role role, DimSpec& spec) {
     const std::string where =
         path_ + ": dataset '" + variable_ + "': coordinate dataset '" + objectPath(coord) + "'";
+    refuseHugeDimension(spec, where);
     std::vector<double> c(spec.length);
     if (H5Dread(coord, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.data()) < 0)
       throw InputError(where + ": cannot read it (truncated or corrupt?)");

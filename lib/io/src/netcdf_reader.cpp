@@ -388,6 +388,7 @@ class NetcdfSource final : public LayoutSource {
     const std::string cname = nc_.varName(cv.gid, cv.varid);
     const std::string where =
         path_ + ": variable '" + variable_ + "': coordinate variable '" + cname + "'";
+    refuseHugeDimension(spec, where);
     std::vector<double> c(spec.length);
     nc_.check(nc_get_var_double(cv.gid, cv.varid, c.data()),
               "cannot read coordinate variable '" + cname + "'");
@@ -483,6 +484,22 @@ std::uint64_t pad4(std::uint64_t n) {
   return (n + 3) / 4 * 4;
 }
 
+// Sizes from a classic header, saturating at 2^64 - 1 (kBeyond): a CDF5 dimension or record
+// count of 2^64 - 1 describes more bytes than 64 bits count, and a wrapped product would make
+// the file look long enough.
+constexpr std::uint64_t kBeyond = ~0ull;
+std::uint64_t timesSat(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t r = 0;
+  return __builtin_mul_overflow(a, b, &r) ? kBeyond : r;
+}
+std::uint64_t plusSat(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t r = 0;
+  return __builtin_add_overflow(a, b, &r) ? kBeyond : r;
+}
+std::uint64_t pad4Sat(std::uint64_t n) {
+  return n > kBeyond - 3 ? kBeyond : pad4(n);
+}
+
 int classicTypeSize(std::uint64_t t) {
   switch (t) {
     case NC_BYTE:
@@ -522,10 +539,9 @@ void checkClassicSize(const std::string& path) {
   h.pos = 4;
   const int w = version == 5 ? 8 : 4;    // counts and lengths
   const int off = version == 1 ? 4 : 8;  // begin offsets
+  // (The classic formats' "streaming" record count, all ones, is no exception: libnetcdf reads
+  // it as that many records, 2^32 - 1 or 2^64 - 1, and the file is checked against it.)
   const std::uint64_t numrecs = h.get(w);
-  // Streaming files do not know their record count: the header is still checked (a damaged
-  // name length makes libnetcdf allocate it whole), the file size is not.
-  const bool streaming = numrecs == (w == 8 ? ~0ull : 0xffffffffull);
   // A header that runs past the end of the file, or holds impossible values, is corrupt; only
   // judged when the whole file was read (a header beyond 16 MiB is left to netCDF).
   const bool whole = keep == fileSize;
@@ -577,25 +593,24 @@ void checkClassicSize(const std::string& path) {
         if (d == 0 && dimLen[id] == 0) {
           var.record = true;
         } else {
-          var.size *= dimLen[id];
+          var.size = timesSat(var.size, dimLen[id]);
         }
       }
       skipAttrs();
       const int size = classicTypeSize(h.get(4));
       if (size == 0) return corrupt("bad variable type");
-      var.size *= static_cast<std::uint64_t>(size);
+      var.size = timesSat(var.size, static_cast<std::uint64_t>(size));
       h.get(w);  // vsize (may be clipped for huge variables; recomputed above)
       var.begin = h.get(off);
       vars.push_back(var);
     }
   }
   if (!h.ok) return corrupt("header runs past the end of the file");
-  if (streaming) return;
   std::uint64_t recsize = 0;
   int recordVars = 0;
   for (const Var& v : vars) {
     if (v.record) {
-      recsize += pad4(v.size);
+      recsize = plusSat(recsize, pad4Sat(v.size));
       ++recordVars;
     }
   }
@@ -607,14 +622,17 @@ void checkClassicSize(const std::string& path) {
   std::uint64_t end = h.pos;
   for (const Var& v : vars) {
     if (v.record) {
-      if (numrecs > 0) end = std::max(end, v.begin + (numrecs - 1) * recsize + v.size);
+      if (numrecs > 0)
+        end = std::max(end, plusSat(plusSat(v.begin, timesSat(numrecs - 1, recsize)), v.size));
     } else {
-      end = std::max(end, v.begin + v.size);
+      end = std::max(end, plusSat(v.begin, v.size));
     }
   }
   if (fileSize < end)
     throw InputError(path + ": truncated netCDF file (" + std::to_string(fileSize) +
-                     " bytes; its header describes " + std::to_string(end) + " bytes)");
+                     " bytes; its header describes " +
+                     (end == kBeyond ? std::string("2^64 or more") : std::to_string(end)) +
+                     " bytes)");
 }
 
 }  // namespace liqcrit::io::detail

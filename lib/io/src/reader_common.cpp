@@ -240,19 +240,29 @@ void finishCoordinate(Role role, const ValueDecoder& decoder, const CoordinateAt
   }
 }
 
-namespace {
-
-// A small or corrupt file can declare absurd sizes; refuse before allocating. A frame costs
-// about 32 bytes a cell (the stored values, the decoded frame, the criteria's workspaces), so
-// the limit is a 32nd of the physical memory, and never above 2^31 cells.
-void refuseHugeFrames(const std::vector<std::size_t>& lengths, int timeDim,
-                      const std::string& where) {
-  const std::size_t rank = lengths.size();
+std::size_t maxFrameCells() {
   const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
   const double memory =
       pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize) : 8e9;
-  const std::size_t maxCells =
-      static_cast<std::size_t>(std::min(static_cast<double>(std::size_t{1} << 31), memory / 32.0));
+  return static_cast<std::size_t>(
+      std::min(static_cast<double>(std::size_t{1} << 31), memory / 32.0));
+}
+
+void refuseHugeDimension(const DimSpec& spec, const std::string& where) {
+  const std::size_t most = maxFrameCells();
+  if (spec.length > most)
+    throw InputError(where + ": dimension '" + shortened(spec.name) + "' has length " +
+                     std::to_string(spec.length) + ", more than this machine can read (at most " +
+                     std::to_string(most) + "; a damaged header?)");
+}
+
+namespace {
+
+// A small or corrupt file can declare absurd sizes; refuse before allocating (maxFrameCells).
+void refuseHugeFrames(const std::vector<std::size_t>& lengths, int timeDim,
+                      const std::string& where) {
+  const std::size_t rank = lengths.size();
+  const std::size_t maxCells = maxFrameCells();
   std::size_t cells = 1;
   for (std::size_t d = 0; d < rank; ++d) {
     if (static_cast<int>(d) == timeDim) continue;
@@ -358,6 +368,7 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
 
   lengths_.resize(rank);
   for (std::size_t d = 0; d < rank; ++d) {
+    refuseHugeDimension(dims[d], where);
     lengths_[d] = dims[d].length;
     if (dims[d].length == 0)
       throw InputError(where + ": dimension '" + dims[d].name + "' has length 0 (" +

@@ -66,6 +66,15 @@ struct DimSpec {
   std::optional<bool> periodic;               // from a `periodic` attribute on the coordinate
 };
 
+// The most cells one frame may have: a frame costs about 32 bytes a cell (the stored values,
+// the decoded frame, the criteria's workspaces), so a 32nd of the physical memory, and never
+// above 2^31 cells.
+std::size_t maxFrameCells();
+// A small or damaged file can declare a dimension of 2^64 - 1: one longer than maxFrameCells()
+// (an axis, or a time series with one value a frame) is refused, naming it, before anything of
+// its length is allocated.
+void refuseHugeDimension(const DimSpec& spec, const std::string& where);
+
 // Turns stored numbers into Pa: missing markers, valid range, packing and units (CF rules:
 // markers and the valid range are compared against the stored, packed value).
 struct ValueDecoder {
