@@ -456,6 +456,25 @@ TEST(Reliability, AKilledStudyLeavesNoVariantRunningAndAKilledVariantIsRetried) 
       << slurp(d / "out/variant_0000.result");
 }
 
+// A study written before kills were retried recorded a variant killed by a signal as
+// "status failed" / "error killed by signal 9": --resume left it failed for good.
+TEST(Reliability, AnOldStudyVariantKilledBySignalIsRetriedOnResume) {
+  auto d = scratchDir("study-old-killed");
+  writeTinyStudy(d);
+  auto r = liqcrit("study s.ini --out out -q", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::string text = slurp(d / "out/variant_0000.result");
+  ASSERT_NE(text.find("status done"), std::string::npos) << text;
+  text.replace(text.find("status done"), 11, "status failed");
+  text.replace(text.find("error "), std::string::npos, "error killed by signal 9\n");
+  std::ofstream(d / "out/variant_0000.result") << text;
+  r = liqcrit("study s.ini --out out --resume", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("variant 0 (seed=1) done"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(d / "out/variant_0000.result").find("status done"), std::string::npos)
+      << slurp(d / "out/variant_0000.result");
+}
+
 // [vary] seed = A:INT64_MAX stepped past the end and wrapped around (an endless loop).
 TEST(Reliability, AVaryRangeEndingAtTheLargestIntegerEnds) {
   auto d = scratchDir("vary-max");

@@ -90,6 +90,21 @@ TEST(StudyResults, MalformedResultTextIsRefused) {
   EXPECT_TRUE(study::parseResult(good, r));
 }
 
+// Studies before kills were retried wrote a variant killed by a signal as failed; --resume
+// never ran it again.
+TEST(StudyResults, AnOldResultKilledBySignalReadsAsPending) {
+  VariantResult killed = sampleResult();
+  killed.error = "killed by signal 9";
+  VariantResult r;
+  ASSERT_TRUE(study::parseResult(study::formatResult(killed), r));
+  EXPECT_EQ(r.status, VariantStatus::kPending);
+  EXPECT_EQ(r.error, "killed by signal 9");
+  // A variant that failed on its own stays failed, whatever its message mentions.
+  killed.error = "scene: a line that says killed by signal 9";
+  ASSERT_TRUE(study::parseResult(study::formatResult(killed), r));
+  EXPECT_EQ(r.status, VariantStatus::kFailed);
+}
+
 // A run file with series only (no pressure maps): time, mu_a and, unless dry, p_max.
 void writeRun(const std::string& path, const std::vector<double>& mu,
               const std::vector<double>& pmax, double sigmaN, const std::string& sigmaNUnits) {

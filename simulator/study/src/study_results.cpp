@@ -179,6 +179,11 @@ bool parseResult(const std::string& text, VariantResult& r) {
       return false;
     }
   }
+  // Studies before signal kills became resumable recorded them as "failed" with the error
+  // "killed by signal N" (the OOM killer, a node's reaper, SIGKILL): not the variant's fault,
+  // so such a variant is pending, and --resume runs it again as it would a new one.
+  if (r.status == VariantStatus::kFailed && r.error.rfind("killed by signal ", 0) == 0)
+    r.status = VariantStatus::kPending;
   return status && planar == 3 && surface == 3;
 }
 

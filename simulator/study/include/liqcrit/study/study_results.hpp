@@ -39,7 +39,8 @@ RunSummary summariseRun(const std::string& runPath);
 
 // Result text: decimal numbers with 17 significant digits (they read back to the same double;
 // the hexadecimal floats of older studies are still read); parse returns false on anything
-// malformed.
+// malformed. An older study's "failed" variant whose error is "killed by signal N" reads as
+// pending (a kill is retried on --resume).
 std::string formatResult(const VariantResult& r);
 bool parseResult(const std::string& text, VariantResult& r);
 void writeResult(const std::string& path, const VariantResult& r);
