@@ -440,8 +440,8 @@ void refuseExisting(const std::string& option, const std::string& path, bool ove
   throw InputError(option + " " + shortened(path) + ": exists (--overwrite replaces it)");
 }
 
-// A path that a scene file (not the command line) names for writing stays inside the folder the
-// command runs in: no absolute path, no "..".
+// A path that a scene file (not the command line) names for writing stays inside the scene
+// file's folder, which it is relative to: no absolute path, no "..".
 void confineFilePath(const std::string& key, const std::string& path, const std::string& file) {
   const std::filesystem::path p(path);
   bool escapes = p.is_absolute() || p.has_root_name() || p.has_root_directory();
@@ -452,12 +452,41 @@ void confineFilePath(const std::string& key, const std::string& path, const std:
                      "command line to write elsewhere)");
 }
 
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t");
+  return a == std::string::npos ? "" : s.substr(a, s.find_last_not_of(" \t") - a + 1);
+}
+
+// Whether `key` (grains.packing, output.packing) was given on the command line (--set, and
+// --packing / --save-packing, which become --set overrides) rather than by the scene file.
+bool onCommandLine(const std::vector<std::string>& sets, const std::string& key) {
+  return std::any_of(sets.begin(), sets.end(), [&](const std::string& s) {
+    const auto eq = s.find('=');
+    return eq != std::string::npos && trimmed(s.substr(0, eq)) == key;
+  });
+}
+
+// A relative path that the scene file names is relative to the scene file's folder (as a
+// study's scene path is to the study file's), not to the folder the command runs in; one given
+// on the command line stays relative to the current folder. The scene text that the run file
+// and its checkpoint keep holds the resolved paths.
+void resolveFromSceneFolder(sim::SceneDef& scene, const std::string& scenePath,
+                            const std::vector<std::string>& sets) {
+  const std::filesystem::path folder = std::filesystem::path(scenePath).parent_path();
+  const std::pair<const char*, std::string*> paths[] = {{"grains.packing", &scene.grains.packing},
+                                                        {"output.packing", &scene.output.packing}};
+  for (const auto& [key, path] : paths) {
+    if (path->empty() || onCommandLine(sets, key) || std::filesystem::path(*path).is_absolute())
+      continue;
+    *path = (folder / *path).lexically_normal().string();
+  }
+}
+
 // The run's outputs, checked before any work (a run must not fail at its end because it cannot
-// write): not an input, writable, not an existing file unless --overwrite, a packing path from
-// the scene file inside its folder; the run file locked for this process.
+// write): not an input, writable, not an existing file unless --overwrite; the run file locked
+// for this process.
 void checkOutputs(const sim::SceneDef& scene, const std::string& scenePath, const std::string& out,
-                  const std::string& savePacking, const std::vector<std::string>& sets,
-                  bool overwrite) {
+                  const std::string& savePacking, bool overwrite) {
   io::refuseOverwritingInput("--out", out, scenePath);
   if (!scene.grains.packing.empty()) io::refuseOverwritingInput("--out", out, scene.grains.packing);
   // Output paths before any work: a run must not fail at its end because it cannot write.
@@ -466,12 +495,6 @@ void checkOutputs(const sim::SceneDef& scene, const std::string& scenePath, cons
   refuseExisting("--out", out, overwrite);
   refuseExisting(savePacking.empty() ? "output.packing" : "--save-packing", scene.output.packing,
                  overwrite);
-  const bool packingOnCommandLine =
-      !savePacking.empty() || std::any_of(sets.begin(), sets.end(), [](const std::string& s) {
-        return s.rfind("output.packing=", 0) == 0;
-      });
-  if (!scene.output.packing.empty() && !packingOnCommandLine)
-    confineFilePath("output.packing", scene.output.packing, "scene " + scenePath);
   if (!out.empty() && out.rfind("/dev/", 0) != 0)
     sim::lockForThisProcess(out + ".lock", "--out " + out);  // last: no lock file for a refused run
 }
@@ -538,8 +561,12 @@ int runSimulate(int argc, char** argv) {
 
   if (!packing.empty()) sets.push_back("grains.packing=" + packing);
   if (!savePacking.empty()) sets.push_back("output.packing=" + savePacking);
-  const sim::SceneDef scene = sim::loadScene(io::readTextFile(scenePath, "scene"), sets, scenePath);
-  checkOutputs(scene, scenePath, out, savePacking, sets, vm.count("overwrite") > 0);
+  sim::SceneDef scene = sim::loadScene(io::readTextFile(scenePath, "scene"), sets, scenePath);
+  // A packing path the scene file names for writing stays inside the scene's folder.
+  if (!scene.output.packing.empty() && !onCommandLine(sets, "output.packing"))
+    confineFilePath("output.packing", scene.output.packing, "scene " + scenePath);
+  resolveFromSceneFolder(scene, scenePath, sets);
+  checkOutputs(scene, scenePath, out, savePacking, vm.count("overwrite") > 0);
   const std::string sceneText = sim::formatScene(scene);
   const bool quiet = vm.count("quiet") > 0;
   sim::WorldOptions wo;

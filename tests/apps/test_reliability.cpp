@@ -400,6 +400,57 @@ void writeTinyStudy(const std::filesystem::path& d, const std::string& extra = "
                              << extra << "[vary]\nseed = 1:1\n";
 }
 
+// A relative packing path in a scene file, and a study's output folder or packing paths, were
+// taken relative to the folder the command ran in, not to the file that named them.
+TEST(Reliability, RelativePathsInSceneAndStudyFilesResolveFromTheirFolder) {
+  auto d = scratchDir("file-relative");
+  std::filesystem::create_directories(d / "scenes");
+  std::filesystem::create_directories(d / "studies");
+  const std::string dry = sourceDir() + "/datasets/scenes/dry.ini";
+  const std::string small =
+      " --set grains.columns=8 --set grains.rows=4 --set shear.compaction_max_time=0.002"
+      " --set shear.duration=1e-3 -q";
+  std::ofstream(d / "scenes/save.ini") << slurp(dry) << "\n[output]\npacking = p.txt\n";
+  std::ofstream(d / "scenes/load.ini") << slurp(dry) << "\n[grains]\npacking = p.txt\n";
+  // The scene's output.packing goes beside the scene; its grains.packing is read from there.
+  auto r = liqcrit("simulate scenes/save.ini" + small, d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "scenes/p.txt"));
+  EXPECT_FALSE(std::filesystem::exists(d / "p.txt"));
+  r = liqcrit("simulate scenes/load.ini" + small + " --out run.nc", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "run.nc"));  // the command line's paths: from here
+  // A path on the command line stays relative to the current folder.
+  r = liqcrit("simulate scenes/save.ini" + small + " --save-packing here.txt", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "here.txt"));
+  // A study's output folder and its [set] packing paths: from the study file's folder.
+  const std::string sizes =
+      "grains.columns = 8\ngrains.rows = 4\nshear.compaction_max_time = 0.002\n"
+      "shear.duration = 1e-3\n";
+  std::ofstream(d / "studies/a.ini") << "[study]\nscene = ../scenes/load.ini\noutput = out\n[set]\n"
+                                     << sizes << "[vary]\nseed = 1:1\n";
+  r = liqcrit("study studies/a.ini -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "studies/out/variant_0000.nc"));
+  EXPECT_FALSE(std::filesystem::exists(d / "out"));
+  std::filesystem::copy_file(d / "scenes/p.txt", d / "studies/mine.txt");
+  std::ofstream(d / "studies/b.ini") << "[study]\nscene = " << dry << "\n[set]\n"
+                                     << sizes << "output.packing = saved.txt\n[vary]\nseed = 1:1\n";
+  std::ofstream(d / "studies/c.ini") << "[study]\nscene = " << dry << "\noutput = c_out\n[set]\n"
+                                     << sizes << "[vary]\ngrains.packing = mine.txt\n";
+  r = liqcrit("study studies/b.ini -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "studies/saved.txt"));
+  EXPECT_FALSE(std::filesystem::exists(d / "saved.txt"));
+  // Without an output key, the folder is the study's stem in the current folder (as --out).
+  EXPECT_TRUE(std::filesystem::exists(d / "b/variant_0000.nc"));
+  r = liqcrit("study studies/c.ini -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "studies/c_out/variant_0000.nc"))
+      << slurp(d / "studies/c_out/variant_0000.log");
+}
+
 // study --resume continued a study whose file had changed: its variants were mislabelled.
 TEST(Reliability, AStudyResumedAfterItsFileChangedIsRefused) {
   auto d = scratchDir("study-changed");

@@ -95,6 +95,22 @@ bool escapesFolder(const std::string& path) {
   return false;
 }
 
+// The scene keys whose values are file paths. A relative one that a study file gives ([set],
+// [vary]) is relative to the study file's folder: the variants get it resolved, as --set
+// overrides (which `liqcrit simulate` takes relative to the folder it runs in).
+bool isPathKey(const std::string& key) {
+  return key == "grains.packing" || key == "output.packing";
+}
+
+std::string resolvedFrom(const fs::path& folder, const std::string& path) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (folder / path).lexically_normal().string();
+}
+
+std::string overrideFor(const fs::path& folder, const std::string& key, const std::string& value) {
+  return key + "=" + (isPathKey(key) ? resolvedFrom(folder, value) : value);
+}
+
 }  // namespace
 
 std::string Variant::label() const {
@@ -119,6 +135,7 @@ StudyDef parseStudy(const std::string& path) {
   std::vector<std::string> problems;
   std::set<std::string> seen;
   std::string scene, output, combine = "product";
+  std::vector<std::string> setValues;  // the [set] values as written, beside st.sets
   const fs::path folder = fs::path(path).parent_path();
   for (const po::option& o : parsed.options) {
     const std::string& k = o.string_key;
@@ -147,6 +164,7 @@ StudyDef parseStudy(const std::string& path) {
                            "--help lists them)");
       } else if (section == "set") {
         st.sets.push_back(name + "=" + v);
+        setValues.push_back(v);
       } else {
         StudyAxis a{name, parseValues(name, v, problems)};
         if (!a.values.empty()) st.axes.push_back(std::move(a));
@@ -182,14 +200,22 @@ StudyDef parseStudy(const std::string& path) {
       problems.push_back(std::string("[study] scene: ") + e.what());
     }
   }
-  if (output.empty()) output = fs::path(path).stem().string();
-  st.output = output;  // relative to the current folder, like --out
-  // Paths a study file names for writing stay below the folder the study runs in.
-  if (escapesFolder(output))
+  // Paths a study file names for writing stay below the study file's folder, which they are
+  // relative to; without an output the folder is the study file's stem in the current folder
+  // (as --out, a name given on the command line, would be).
+  if (output.empty()) {
+    st.output = fs::path(path).stem().string();
+  } else if (escapesFolder(output)) {
     problems.push_back("[study] output = " + shortened(output) + ": " + kConfined);
-  for (const std::string& s : st.sets)
-    if (s.rfind("output.packing=", 0) == 0 && escapesFolder(s.substr(15)))
-      problems.push_back("[set] output.packing = " + shortened(s.substr(15)) + ": " + kConfined);
+  } else {
+    st.output = resolvedFrom(folder, output);
+  }
+  for (std::size_t i = 0; i < st.sets.size(); ++i) {
+    const std::string key = st.sets[i].substr(0, st.sets[i].find('='));
+    if (key == "output.packing" && escapesFolder(setValues[i]))
+      problems.push_back("[set] output.packing = " + shortened(setValues[i]) + ": " + kConfined);
+    st.sets[i] = overrideFor(folder, key, setValues[i]);
+  }
   for (const StudyAxis& a : st.axes)
     for (const std::string& v : a.values)
       if (a.key == "output.packing" && escapesFolder(v))
@@ -215,6 +241,7 @@ std::vector<Variant> expandStudy(const StudyDef& st) {
     }
   }
   std::vector<Variant> out(n);
+  const fs::path folder = fs::path(st.path).parent_path();
   // Problems grouped by their text, so that one bad [set] value is told once, not per variant.
   std::vector<std::pair<std::string, std::vector<std::size_t>>> problems;
   std::size_t invalid = 0;
@@ -231,7 +258,7 @@ std::vector<Variant> expandStudy(const StudyDef& st) {
     var.overrides = st.sets;
     for (std::size_t a = 0; a < st.axes.size(); ++a) {
       var.params.emplace_back(st.axes[a].key, st.axes[a].values[pick[a]]);
-      var.overrides.push_back(st.axes[a].key + "=" + st.axes[a].values[pick[a]]);
+      var.overrides.push_back(overrideFor(folder, st.axes[a].key, st.axes[a].values[pick[a]]));
     }
     try {
       var.scene = sim::loadScene(st.sceneText, var.overrides, st.scenePath);

@@ -21,9 +21,10 @@ struct StudyDef {
   std::string path;       // the study file
   std::string scenePath;  // [study] scene, resolved against the study file's folder
   std::string sceneText;
-  std::string output;  // [study] output, relative to the current folder (default: the stem)
+  std::string output;  // [study] output, resolved against the study file's folder (default:
+                       // the file's stem, in the current folder)
   bool zip = false;    // [study] combine = product | zip
-  std::vector<std::string> sets;  // [set] key = value, as --set overrides
+  std::vector<std::string> sets;  // [set] key = value, as --set overrides (paths resolved)
   std::vector<StudyAxis> axes;    // [vary], in file order
 };
 
