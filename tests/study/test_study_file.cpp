@@ -75,12 +75,13 @@ TEST(StudyFile, ZipPairsTheIthValues) {
                 "[study]\nscene = small.ini\ncombine = zip\noutput = out/z\n[vary]\nseed = 7:9\n"
                 "output.packing = a.pack, b.pack, c.pack\n"));
   EXPECT_TRUE(st.zip);
-  EXPECT_EQ(st.output, "out/z");
+  // Paths in the study file are relative to its folder; the labels keep them as written.
+  EXPECT_EQ(st.output, dir.file("out/z"));
   const std::vector<study::Variant> v = expandStudy(st);
   ASSERT_EQ(v.size(), 3u);
   EXPECT_EQ(v[1].label(), "seed=8 output.packing=b.pack");
   EXPECT_EQ(v[2].scene.seed, 9u);
-  EXPECT_EQ(v[2].scene.output.packing, "c.pack");
+  EXPECT_EQ(v[2].scene.output.packing, dir.file("c.pack"));
 }
 
 TEST(StudyFile, NoAxesIsOneBaseVariant) {
