@@ -114,6 +114,37 @@ TEST(Reliability, Hdf5DataOutsideTheFileIsRefused) {
   expectOneLineError(liqcrit("analyze virtual.h5 --dims z,x", d), "virtual dataset");
 }
 
+// validate's run reader opened run files with none of the map reader's checks: a classic
+// header whose name length said 23 GB reached libnetcdf's allocator (out of memory under the
+// fuzzer), and an HDF5 external link in a netCDF-4 run was open to follow (found by fuzz_run).
+TEST(Reliability, ValidateChecksARunFileBeforeLibnetcdfOpensIt) {
+  auto d = scratchDir("run-header");
+  {
+    std::string h("CDF\x05", 4);
+    h += std::string(8, '\0');                             // numrecs
+    h += std::string("\0\0\0\x0A", 4);                     // NC_DIMENSION
+    h += std::string("\0\0\0\0\0\0\0\x01", 8);             // one dimension
+    h += std::string("\0\0\0\x05\x74\0\0\0", 8) + "time";  // its name: 23,420,600,320 bytes
+    h += std::string(64, '\0');
+    std::ofstream(d / "damaged.nc", std::ios::binary) << h;
+  }
+  expectOneLineError(liqcrit("validate damaged.nc", d),
+                     "run damaged.nc: corrupt or truncated netCDF header");
+  if (!havePython("h5py, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with h5py";
+  std::ofstream(d / "make.py")
+      << "import h5py, netCDF4, numpy as np\n"
+         "with h5py.File('secret.h5', 'w') as f:\n"
+         "    f['x'] = np.arange(4.0)\n"
+         "ds = netCDF4.Dataset('linked.nc', 'w')\n"
+         "ds.createDimension('time', 4)\n"
+         "for n in ('time', 'mu_a'): ds.createVariable(n, 'f8', ('time',))[:] = np.arange(4.0)\n"
+         "ds.liqcrit_schema = 'run'; ds.sigma_n = 1.0; ds.close()\n"
+         "with h5py.File('linked.nc', 'a') as f:\n"
+         "    f['p_mean'] = h5py.ExternalLink('secret.h5', '/x')\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", d).exitCode, 0);
+  expectOneLineError(liqcrit("validate linked.nc", d), "external link");
+}
+
 // A full disk or a closed stdout gave exit 0 with a truncated result; --out segfaulted at exit.
 TEST(Reliability, FullDiskAndFullStdoutFailWithOneLine) {
   auto d = scratchDir("full");

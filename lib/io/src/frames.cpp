@@ -48,6 +48,31 @@ bool looksBinary(const std::vector<char>& head) {
 
 }  // namespace
 
+namespace detail {
+
+void checkNetcdfBeforeOpening(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // nc_open says why
+  std::array<char, 4> head{};
+  in.read(head.data(), 4);
+  const bool classic = in.gcount() == 4 && head[0] == 'C' && head[1] == 'D' && head[2] == 'F' &&
+                       (head[3] == 1 || head[3] == 2 || head[3] == 5);
+  try {
+    if (classic) {
+      checkClassicSize(path);
+      return;
+    }
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && hasHdf5Signature(in, size) && !isNetcdf4(path))
+      throw InputError(path + ": an HDF5 file without netCDF-4 metadata, not a netCDF file");
+  } catch (const std::bad_alloc&) {
+    throw InputError(path + ": not enough memory to open it (corrupt dimensions?)");
+  }
+}
+
+}  // namespace detail
+
 void prepareLibraries(bool readsOnlyFinishedFiles) {
   // HDF5 file locking refuses to open a file another process is writing (a run in progress):
   // a reader turns it off for itself, so that a run's records can be analysed as they come.

@@ -26,4 +26,11 @@ void prepareHdf5();
 // InputError for a truncated file; silently accepts a header it cannot parse (netCDF decides).
 void checkClassicSize(const std::string& path);
 
+// What openFrames checks before libnetcdf sees a file, for the readers that open netCDF files
+// themselves (RunReader): a classic header against the file's size (checkClassicSize: a damaged
+// name length or dimension otherwise reaches libnetcdf's allocator), and an HDF5 file's data
+// outside itself (isNetcdf4). Throws InputError naming the path; a file of another kind is left
+// to nc_open to refuse.
+void checkNetcdfBeforeOpening(const std::string& path);
+
 }  // namespace liqcrit::io::detail

@@ -4,10 +4,19 @@
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
+#include "reader_common.hpp"
+#include "readers.hpp"
 
 namespace liqcrit::io {
 
 RunReader::RunReader(const std::string& path) : path_(path) {
+  // The map reader's checks first: a damaged header must not reach libnetcdf's allocator, and
+  // a run file must not make validate read other files.
+  try {
+    detail::checkNetcdfBeforeOpening(path);
+  } catch (const InputError& e) {
+    throw InputError("run " + std::string(e.what()));
+  }
   if (nc_open(path.c_str(), NC_NOWRITE, &ncid_) != NC_NOERR) {
     ncid_ = -1;
     throw InputError("run " + path + ": cannot open (not a netCDF run file?)");
@@ -32,6 +41,11 @@ std::optional<std::vector<double>> RunReader::series(const std::string& name) co
   std::size_t n = 0;
   if (nc_inq_vardimid(ncid_, id, &dim) != NC_NOERR || nc_inq_dimlen(ncid_, dim, &n) != NC_NOERR)
     throw InputError("run " + path_ + ": cannot read the dimension of " + name);
+  // A netCDF-4 file can declare a sparse record dimension of 2^33 in a few kB.
+  if (n > detail::maxFrameCells())
+    throw InputError("run " + path_ + ": variable " + shortened(name) + " has " +
+                     std::to_string(n) + " values, more than this machine can read (at most " +
+                     std::to_string(detail::maxFrameCells()) + "; a damaged header?)");
   std::vector<double> v(n);
   if (n && nc_get_var_double(ncid_, id, v.data()) != NC_NOERR)
     throw InputError("run " + path_ + ": cannot read " + name);
