@@ -1,5 +1,6 @@
-# libFuzzer targets (clang only; the `fuzz` preset): one per reader and one over scene
-# validation. Run them with scripts/fuzz.sh; the seed corpus is tests/fuzz/corpus/.
+# libFuzzer targets (clang only; the `fuzz` preset): one per reader, one over scene validation,
+# one over checkpoint loading, one over study files and one over validate's run reader. Run
+# them with scripts/fuzz.sh; the seed corpus is tests/fuzz/corpus/TARGET.
 foreach(format csv netcdf hdf5)
   set(ext ${format})
   if(format STREQUAL "netcdf")
@@ -26,3 +27,17 @@ if(TARGET liqcrit_sim)
   target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
   liqcrit_setup_target(fuzz_checkpoint)
 endif()
+if(TARGET liqcrit_study)
+  # Study files as `study --dry-run` reads them: parse, expand, validate, list (fuzz_study.cpp).
+  add_executable(fuzz_study fuzz_study.cpp)
+  target_compile_definitions(fuzz_study PRIVATE
+                             LIQCRIT_FUZZ_SCENES="${PROJECT_SOURCE_DIR}/datasets/scenes")
+  target_link_libraries(fuzz_study PRIVATE liqcrit::study)
+  target_link_options(fuzz_study PRIVATE -fsanitize=fuzzer)
+  liqcrit_setup_target(fuzz_study)
+endif()
+# validate's run reader and scores on a run file (fuzz_run.cpp).
+add_executable(fuzz_run fuzz_run.cpp)
+target_link_libraries(fuzz_run PRIVATE liqcrit::validation liqcrit::io liqcrit::core)
+target_link_options(fuzz_run PRIVATE -fsanitize=fuzzer)
+liqcrit_setup_target(fuzz_run)

@@ -76,7 +76,7 @@ void resume(liqcrit::sim::CheckpointReader& in) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  ++gTally.inputs;
+  gTally.started();
   using namespace liqcrit;
   std::string bytes(reinterpret_cast<const char*>(data), size);
   try {

@@ -76,7 +76,7 @@ liqcrit::fuzz::Tally gTally;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  ++gTally.inputs;
+  gTally.started();
   const std::string& path = scratchPath();
   if (FILE* f = std::fopen(path.c_str(), "wb")) {
     if (size > 0) std::fwrite(data, 1, size, f);

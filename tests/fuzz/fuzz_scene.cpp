@@ -16,7 +16,7 @@ liqcrit::fuzz::Tally gTally;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  ++gTally.inputs;
+  gTally.started();
   using namespace liqcrit;
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {

@@ -143,7 +143,7 @@ void timeShiftNull(const std::vector<RunSeries>& rs,
     double m = 0, count = 0;
     for (double x : v)
       if (std::isfinite(x)) m += x, count += 1;
-    return count ? m / count : kNaN;
+    return count > 0 ? m / count : kNaN;
   };
   res.nullRecall = {meanOf(nr), quantileOf(nr, 0.025), quantileOf(nr, 0.975)};
   res.nullLift = {meanOf(nl), quantileOf(nl, 0.025), quantileOf(nl, 0.975)};
