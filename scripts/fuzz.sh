@@ -7,11 +7,17 @@
 # exactly, repeatable: the libraries' own state changes which paths an input takes.
 #   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene checkpoint study run)
 #   scripts/fuzz.sh 0 netcdf                 (replay the seed corpus only)
+#   scripts/fuzz.sh study run                (20000 runs each of those targets)
 # Longer campaigns: LIQCRIT_FUZZ_SECONDS=3600 scripts/fuzz.sh (time-limited, random seed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-runs=${1:-20000}
-shift || true
+# RUNS is optional: a first argument that is not a number is a target
+# (LIQCRIT_FUZZ_SECONDS=240 scripts/fuzz.sh study run ran only `run`, for RUNS = "study").
+runs=20000
+if [[ $# -gt 0 && $1 =~ ^[0-9]+$ ]]; then
+  runs=$1
+  shift
+fi
 targets=("$@")
 [[ ${#targets[@]} -gt 0 ]] || targets=(csv netcdf hdf5 scene checkpoint study run)
 scripts/install_packages.sh clang libclang-rt-dev  # libFuzzer and the sanitizer runtimes
