@@ -172,6 +172,19 @@ TEST_F(BadInput, Cdf5DimensionOf2To64Minus1IsAOneLineError) {
   }
 }
 
+// A CDF5 name length of 2^64 - 1 passed the header check (its padding to 4 bytes wrapped to
+// 0), and libnetcdf copied -1 bytes: heap corruption, analyze and validate aborted
+// (fuzz_run finding).
+TEST_F(BadInput, Cdf5NameLengthOf2To64Minus1IsAOneLineError) {
+  std::string bytes = std::string("CDF\x05", 4) + std::string(8, '\0');   // no records
+  bytes += std::string("\0\0\0\x0A", 4) + std::string(7, '\0') + "\x01";  // one dimension
+  bytes += std::string(8, '\xff') + "grain" + std::string(64, '\0');      // named 2^64 - 1
+  const std::string path = dir.file("name.nc");
+  writeText(path, bytes);
+  expectMessage(inputErrorOf([&] { openAndReadAll(path); }), path,
+                {"corrupt or truncated netCDF header"});
+}
+
 // A netCDF-4 file with a sparse time dimension of 2^33 frames (11 kB on disk) made the reader
 // allocate its time coordinate (64 GiB): std::bad_alloc, exit 1.
 TEST_F(BadInput, HugeTimeDimensionIsRefusedBeforeAllocating) {

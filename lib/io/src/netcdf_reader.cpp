@@ -480,14 +480,16 @@ struct ClassicHeader {
   }
 };
 
-std::uint64_t pad4(std::uint64_t n) {
-  return (n + 3) / 4 * 4;
-}
-
 // Sizes from a classic header, saturating at 2^64 - 1 (kBeyond): a CDF5 dimension or record
 // count of 2^64 - 1 describes more bytes than 64 bits count, and a wrapped product would make
 // the file look long enough.
 constexpr std::uint64_t kBeyond = ~0ull;
+
+// n rounded up to a multiple of 4. Saturating: a CDF5 name length of 2^64 - 1 wrapped to 0, the
+// header passed, and libnetcdf copied -1 bytes (heap corruption; fuzz_run finding).
+std::uint64_t pad4(std::uint64_t n) {
+  return n > kBeyond - 3 ? kBeyond : (n + 3) / 4 * 4;
+}
 std::uint64_t timesSat(std::uint64_t a, std::uint64_t b) {
   std::uint64_t r = 0;
   return __builtin_mul_overflow(a, b, &r) ? kBeyond : r;
@@ -495,9 +497,6 @@ std::uint64_t timesSat(std::uint64_t a, std::uint64_t b) {
 std::uint64_t plusSat(std::uint64_t a, std::uint64_t b) {
   std::uint64_t r = 0;
   return __builtin_add_overflow(a, b, &r) ? kBeyond : r;
-}
-std::uint64_t pad4Sat(std::uint64_t n) {
-  return n > kBeyond - 3 ? kBeyond : pad4(n);
 }
 
 int classicTypeSize(std::uint64_t t) {
@@ -610,7 +609,7 @@ void checkClassicSize(const std::string& path) {
   int recordVars = 0;
   for (const Var& v : vars) {
     if (v.record) {
-      recsize = plusSat(recsize, pad4Sat(v.size));
+      recsize = plusSat(recsize, pad4(v.size));
       ++recordVars;
     }
   }
