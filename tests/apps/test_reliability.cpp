@@ -114,6 +114,37 @@ TEST(Reliability, Hdf5DataOutsideTheFileIsRefused) {
   expectOneLineError(liqcrit("analyze virtual.h5 --dims z,x", d), "virtual dataset");
 }
 
+// validate's run reader opened run files with none of the map reader's checks: a classic
+// header whose name length said 23 GB reached libnetcdf's allocator (out of memory under the
+// fuzzer), and an HDF5 external link in a netCDF-4 run was open to follow (found by fuzz_run).
+TEST(Reliability, ValidateChecksARunFileBeforeLibnetcdfOpensIt) {
+  auto d = scratchDir("run-header");
+  {
+    std::string h("CDF\x05", 4);
+    h += std::string(8, '\0');                             // numrecs
+    h += std::string("\0\0\0\x0A", 4);                     // NC_DIMENSION
+    h += std::string("\0\0\0\0\0\0\0\x01", 8);             // one dimension
+    h += std::string("\0\0\0\x05\x74\0\0\0", 8) + "time";  // its name: 23,420,600,320 bytes
+    h += std::string(64, '\0');
+    std::ofstream(d / "damaged.nc", std::ios::binary) << h;
+  }
+  expectOneLineError(liqcrit("validate damaged.nc", d),
+                     "run damaged.nc: corrupt or truncated netCDF header");
+  if (!havePython("h5py, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with h5py";
+  std::ofstream(d / "make.py")
+      << "import h5py, netCDF4, numpy as np\n"
+         "with h5py.File('secret.h5', 'w') as f:\n"
+         "    f['x'] = np.arange(4.0)\n"
+         "ds = netCDF4.Dataset('linked.nc', 'w')\n"
+         "ds.createDimension('time', 4)\n"
+         "for n in ('time', 'mu_a'): ds.createVariable(n, 'f8', ('time',))[:] = np.arange(4.0)\n"
+         "ds.liqcrit_schema = 'run'; ds.sigma_n = 1.0; ds.close()\n"
+         "with h5py.File('linked.nc', 'a') as f:\n"
+         "    f['p_mean'] = h5py.ExternalLink('secret.h5', '/x')\n";
+  ASSERT_EQ(runShell("/usr/bin/python3 make.py", d).exitCode, 0);
+  expectOneLineError(liqcrit("validate linked.nc", d), "external link");
+}
+
 // A full disk or a closed stdout gave exit 0 with a truncated result; --out segfaulted at exit.
 TEST(Reliability, FullDiskAndFullStdoutFailWithOneLine) {
   auto d = scratchDir("full");
@@ -412,6 +443,57 @@ void writeTinyStudy(const std::filesystem::path& d, const std::string& extra = "
                              << extra << "[vary]\nseed = 1:1\n";
 }
 
+// A relative packing path in a scene file, and a study's output folder or packing paths, were
+// taken relative to the folder the command ran in, not to the file that named them.
+TEST(Reliability, RelativePathsInSceneAndStudyFilesResolveFromTheirFolder) {
+  auto d = scratchDir("file-relative");
+  std::filesystem::create_directories(d / "scenes");
+  std::filesystem::create_directories(d / "studies");
+  const std::string dry = sourceDir() + "/datasets/scenes/dry.ini";
+  const std::string small =
+      " --set grains.columns=8 --set grains.rows=4 --set shear.compaction_max_time=0.002"
+      " --set shear.duration=1e-3 -q";
+  std::ofstream(d / "scenes/save.ini") << slurp(dry) << "\n[output]\npacking = p.txt\n";
+  std::ofstream(d / "scenes/load.ini") << slurp(dry) << "\n[grains]\npacking = p.txt\n";
+  // The scene's output.packing goes beside the scene; its grains.packing is read from there.
+  auto r = liqcrit("simulate scenes/save.ini" + small, d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "scenes/p.txt"));
+  EXPECT_FALSE(std::filesystem::exists(d / "p.txt"));
+  r = liqcrit("simulate scenes/load.ini" + small + " --out run.nc", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "run.nc"));  // the command line's paths: from here
+  // A path on the command line stays relative to the current folder.
+  r = liqcrit("simulate scenes/save.ini" + small + " --save-packing here.txt", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "here.txt"));
+  // A study's output folder and its [set] packing paths: from the study file's folder.
+  const std::string sizes =
+      "grains.columns = 8\ngrains.rows = 4\nshear.compaction_max_time = 0.002\n"
+      "shear.duration = 1e-3\n";
+  std::ofstream(d / "studies/a.ini") << "[study]\nscene = ../scenes/load.ini\noutput = out\n[set]\n"
+                                     << sizes << "[vary]\nseed = 1:1\n";
+  r = liqcrit("study studies/a.ini -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "studies/out/variant_0000.nc"));
+  EXPECT_FALSE(std::filesystem::exists(d / "out"));
+  std::filesystem::copy_file(d / "scenes/p.txt", d / "studies/mine.txt");
+  std::ofstream(d / "studies/b.ini") << "[study]\nscene = " << dry << "\n[set]\n"
+                                     << sizes << "output.packing = saved.txt\n[vary]\nseed = 1:1\n";
+  std::ofstream(d / "studies/c.ini") << "[study]\nscene = " << dry << "\noutput = c_out\n[set]\n"
+                                     << sizes << "[vary]\ngrains.packing = mine.txt\n";
+  r = liqcrit("study studies/b.ini -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "studies/saved.txt"));
+  EXPECT_FALSE(std::filesystem::exists(d / "saved.txt"));
+  // Without an output key, the folder is the study's stem in the current folder (as --out).
+  EXPECT_TRUE(std::filesystem::exists(d / "b/variant_0000.nc"));
+  r = liqcrit("study studies/c.ini -q", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d / "studies/c_out/variant_0000.nc"))
+      << slurp(d / "studies/c_out/variant_0000.log");
+}
+
 // study --resume continued a study whose file had changed: its variants were mislabelled.
 TEST(Reliability, AStudyResumedAfterItsFileChangedIsRefused) {
   auto d = scratchDir("study-changed");
@@ -465,6 +547,25 @@ TEST(Reliability, AKilledStudyLeavesNoVariantRunningAndAKilledVariantIsRetried) 
   r = runShell("bash -c '" + script + "'", d);
   EXPECT_NE(r.err.find("0 failed, 1 pending"), std::string::npos) << r.err;
   EXPECT_NE(slurp(d / "out/variant_0000.result").find("status pending"), std::string::npos)
+      << slurp(d / "out/variant_0000.result");
+}
+
+// A study written before kills were retried recorded a variant killed by a signal as
+// "status failed" / "error killed by signal 9": --resume left it failed for good.
+TEST(Reliability, AnOldStudyVariantKilledBySignalIsRetriedOnResume) {
+  auto d = scratchDir("study-old-killed");
+  writeTinyStudy(d);
+  auto r = liqcrit("study s.ini --out out -q", d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::string text = slurp(d / "out/variant_0000.result");
+  ASSERT_NE(text.find("status done"), std::string::npos) << text;
+  text.replace(text.find("status done"), 11, "status failed");
+  text.replace(text.find("error "), std::string::npos, "error killed by signal 9\n");
+  std::ofstream(d / "out/variant_0000.result") << text;
+  r = liqcrit("study s.ini --out out --resume", d);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("variant 0 (seed=1) done"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(d / "out/variant_0000.result").find("status done"), std::string::npos)
       << slurp(d / "out/variant_0000.result");
 }
 
@@ -540,6 +641,49 @@ TEST(Reliability, LongValuesAreCutInMessages) {
   r = liqcrit("simulate " + scene + " --set " + huge, d);
   expectOneLineError(r, "--set '777");
   EXPECT_LT(r.err.size(), 400u) << r.err.size();
+}
+
+// A 5,000-character --var (and every other option value of analyze, validate and study) was
+// echoed whole in the error line: by the library's messages and by Boost's.
+TEST(Reliability, LongOptionValuesAreCutInAnalyzeMessages) {
+  auto d = scratchDir("long-options");
+  const std::string map = sourceDir() + "/datasets/maps/band_series.nc";
+  const std::string csv = sourceDir() + "/datasets/maps/small_grid.csv";
+  const std::string huge(5000, 'y');
+  const std::pair<std::string, std::string> cases[] = {
+      {"analyze " + map + " --var " + huge, "no variable 'yyy"},
+      {"analyze " + map + " --var=" + huge, "no variable 'yyy"},
+      {"analyze " + map + " --sigma-n " + huge, "--sigma-n: 'yyy"},
+      {"analyze " + map + " --sigma-n '2.4 " + huge + "'", "--sigma-n"},
+      {"analyze " + map + " --units " + huge, "--units"},
+      {"analyze " + map + " --frames " + huge + ":3", "--frames 'yyy"},
+      {"analyze " + map + " --frames " + huge, "--frames 'yyy"},
+      {"analyze " + map + " --criteria p_mean," + huge, "unknown criterion 'yyy"},
+      {"analyze " + map + " --mask " + huge, "--mask 'yyy"},
+      {"analyze " + map + " --periodic " + huge, "--periodic 'yyy"},
+      {"analyze " + map + " --dims time,z," + huge, "yyy"},
+      {"analyze " + map + " --tolerance " + huge, "for option '--tolerance' is invalid"},
+      {"analyze " + map + " --slope " + huge, "for option '--slope' is invalid"},
+      {"analyze " + map + " --isolate-seconds " + huge, "for option '--isolate-seconds'"},
+      {"analyze " + map + " --figure " + huge, "--figure yyy"},
+      {"analyze " + map + " --" + huge, "unrecognised option '--yyy"},
+      {"analyze " + csv + " --sigma-n " + huge, "--sigma-n: 'yyy"},
+      {"analyze " + huge, "yyy"},
+      {huge, "unknown command 'yyy"},
+      {"validate " + sourceDir() + "/datasets/runs/undrained_seed1.nc --null " + huge,
+       "--null yyy"},
+      {"validate " + sourceDir() + "/datasets/runs/undrained_seed1.nc --window " + huge,
+       "for option '--window'"},
+      {"study " + sourceDir() + "/datasets/studies/drained_seeds.ini --dry-run --jobs " + huge,
+       "--jobs"},
+  };
+  for (const auto& [args, needle] : cases) {
+    SCOPED_TRACE(args.substr(0, 120));
+    const auto r = liqcrit(args, d);
+    expectOneLineError(r, needle);
+    EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 300);
+    EXPECT_NE(r.err.find("..."), std::string::npos) << r.err.substr(0, 300);
+  }
 }
 
 }  // namespace
