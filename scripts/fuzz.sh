@@ -3,7 +3,7 @@
 # corpus (tests/fuzz/corpus/TARGET) for RUNS inputs with a fixed seed, so that a run is
 # repeatable. New inputs go to a scratch corpus under build/fuzz/corpus, never into the tree; a
 # finding is written to build/fuzz/findings/ and fails the script, unless it lies inside a
-# third-party reader library (see below). libFuzzer runs with one seed are close to, not
+# HDF5 library (see below). libFuzzer runs with one seed are close to, not
 # exactly, repeatable: the libraries' own state changes which paths an input takes.
 #   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene checkpoint study run)
 #   scripts/fuzz.sh 0 netcdf                 (replay the seed corpus only)
@@ -28,7 +28,7 @@ for t in "${targets[@]}"; do build_targets+=(--target "fuzz_$t"); done
 cmake --build --preset fuzz -j "$jobs" "${build_targets[@]}"
 mkdir -p build/fuzz/findings/upstream
 status=0
-# A finding inside a third-party reader library (HDF5, netCDF-C) on a corrupt file is that
+# A finding inside libhdf5 (or a compression library it calls) on a corrupt file is that
 # library's defect, not one liqcrit can guard against: it is kept under findings/upstream/ and
 # named in the log, and the campaign goes on with the next seed for the inputs still to run
 # (at most 4 restarts; a time-limited campaign restarts for the time still left, at most 49

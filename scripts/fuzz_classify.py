@@ -4,8 +4,8 @@
 Prints one word, then the frame it rests on:
   liqcrit   the first frame below the sanitizer and fuzzer runtime is in liqcrit's own code
             (or the log has no stack to tell): a defect of this project;
-  upstream  it is inside a third-party reader library (HDF5, netCDF-C and what they link):
-            a defect of that library on a corrupt file, which liqcrit cannot guard against.
+  upstream  it is inside libhdf5 (or a compression library it calls): a defect of that library
+            on a corrupt HDF5 file, which liqcrit cannot guard against (docs/io.md, known limits).
 Used by scripts/fuzz.sh:  scripts/fuzz_classify.py build/fuzz/fuzz_netcdf.log
 """
 import re
@@ -17,8 +17,9 @@ RUNTIME = re.compile(
     r"operator delete|mem(cpy|move|set|cmp)|str[a-z]*$|__memcpy|__memmove|__strlen|"
     r"std::|__gnu_cxx::|__cxa_|_Unwind|LLVMFuzzerTestOneInput$)")
 RUNTIME_MODULES = re.compile(r"/(libc\.so|libstdc\+\+\.so|libgcc_s\.so|libm\.so|ld-linux)")
-UPSTREAM_MODULES = re.compile(
-    r"/lib(hdf5[^/ ]*|netcdf[^/ ]*|sz|aec|z|curl|xml2|bz2|zstd|blosc)\.so")
+# libnetcdf is not among them: liqcrit checks a classic (CDF-1/2/5) header before libnetcdf
+# parses it, so a crash there is a gap in that check (as a CDF5 name length of 2^64 - 1 was).
+UPSTREAM_MODULES = re.compile(r"/lib(hdf5[^/ ]*|sz|aec|z|bz2|zstd|blosc)\.so")
 FRAME = re.compile(r"^\s+#\d+ 0x[0-9a-f]+(?: in (?P<fn>.+?))? \((?P<mod>[^)+]*)(?:\+0x[0-9a-f]+)?\)")
 FRAME_SRC = re.compile(r"^\s+#\d+ 0x[0-9a-f]+ in (?P<fn>.+?) (?P<src>/\S+):\d+")
 
