@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang, ASan + UBSan; the `fuzz` preset) and runs each on its seed
 # corpus (tests/fuzz/corpus/TARGET) for RUNS inputs with a fixed seed, so that a run is
 # repeatable. New inputs go to a scratch corpus under build/fuzz/corpus, never into the tree; a
-# finding is written to build/fuzz/findings/ and fails the script, unless it lies inside a
+# finding is written to build/fuzz/findings/ and fails the script, unless it lies inside the
 # HDF5 library (see below). libFuzzer runs with one seed are close to, not
 # exactly, repeatable: the libraries' own state changes which paths an input takes.
 #   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene checkpoint study run)
