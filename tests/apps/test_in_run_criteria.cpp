@@ -15,15 +15,19 @@ namespace {
 
 const std::string kExe = LIQCRIT_EXE;
 
+// A small drained layer with the grid fluid; the in-run criteria every 3 fluid steps.
+const char* kSmallGridScene =
+    "seed = 3\n[grains]\ncolumns = 20\nrows = 6\n"
+    "[shear]\nduration = 4e-3\ncompaction_window = 5e-4\n"
+    "compaction_max_time = 0.01\ncompaction_speed = 3\n"
+    "[fluid]\nmodel = grid\nboundary = drained\n"
+    "permeability = 1e-14\n[criterion]\ninterval = 3\n"
+    "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
+
 TEST(InRunCriteria, EqualAnalyzeAtFrameTimesAndPeaksBoundThem) {
   if (!havePython("json, netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   const auto dir = scratchDir("in-run-criteria");
-  std::ofstream(dir / "small.ini") << "seed = 3\n[grains]\ncolumns = 20\nrows = 6\n"
-                                      "[shear]\nduration = 4e-3\ncompaction_window = 5e-4\n"
-                                      "compaction_max_time = 0.01\ncompaction_speed = 3\n"
-                                      "[fluid]\nmodel = grid\nboundary = drained\n"
-                                      "permeability = 1e-14\n[criterion]\ninterval = 3\n"
-                                      "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
+  std::ofstream(dir / "small.ini") << kSmallGridScene;
   ASSERT_EQ(runShell(kExe + " simulate small.ini -q -o r.nc", dir).exitCode, 0);
   ASSERT_EQ(
       runShell(kExe + " analyze r.nc --criteria p_mean,p_max,planar,surface --json a.json", dir)
@@ -81,16 +85,15 @@ TEST(InRunCriteria, EqualAnalyzeAtFrameTimesAndPeaksBoundThem) {
 TEST(InRunCriteria, ContactWeakestSurfaceIsTheFamilysMinimumAndItsLowBoundsIt) {
   if (!havePython("netCDF4, numpy")) GTEST_SKIP() << "no /usr/bin/python3 with netCDF4";
   const auto dir = scratchDir("in-run-contact");
-  std::ofstream(dir / "small.ini") << "seed = 3\n[grains]\ncolumns = 20\nrows = 6\n"
-                                      "[shear]\nduration = 4e-3\ncompaction_window = 5e-4\n"
-                                      "compaction_max_time = 0.01\ncompaction_speed = 3\n"
-                                      "[fluid]\nmodel = grid\nboundary = drained\n"
-                                      "permeability = 1e-14\n[criterion]\ninterval = 3\n"
-                                      "contact_interval = 3\n"
-                                      "[output]\nseries_interval = 1e-4\nframe_interval = 1e-3\n";
-  ASSERT_EQ(runShell(kExe + " simulate small.ini -q -o r.nc", dir).exitCode, 0);
+  std::ofstream(dir / "small.ini") << kSmallGridScene;
   ASSERT_EQ(
-      runShell(kExe + " simulate small.ini -q -o off.nc --set criterion.contact_surface=false", dir)
+      runShell(kExe + " simulate small.ini -q -o r.nc --set criterion.contact_interval=3", dir)
+          .exitCode,
+      0);
+  ASSERT_EQ(
+      runShell(kExe + " simulate small.ini -q -o off.nc --set criterion.contact_interval=3 --set "
+                      "criterion.contact_surface=false",
+               dir)
           .exitCode,
       0);
   std::ofstream(dir / "check.py")

@@ -11,6 +11,7 @@
 #include "../../simulator/src/output/contact_surface.hpp"
 #include "../../simulator/src/output/surface_traction.hpp"
 #include "../../simulator/src/world_state.hpp"
+#include "contacts_support.hpp"
 #include "dem_support.hpp"
 #include "liqcrit/rng.hpp"
 #include "liqcrit/sim/protocol.hpp"
@@ -24,14 +25,7 @@ constexpr double kSumOrder = 1e-12;
 // is left is the upper block's acceleration, averaged over the steps (as test_surface_traction).
 constexpr double kSettledBalance = 0.02;
 
-struct Contacts {
-  std::vector<double> x, z, shift, fx, fz;
-  std::vector<std::uint32_t> i, j;
-  ContactForcesView view() const {
-    return {i.size(),  x.size(),  i.data(), j.data(), shift.data(),
-            fx.data(), fz.data(), x.data(), z.data()};
-  }
-};
+using test::Contacts;
 
 // Grains scattered over [0, L) x [0, H), each touching up to three neighbours closer than
 // `reach` (in x, across x = 0 too), with random forces of both signs.

@@ -10,6 +10,7 @@
 
 #include "../../simulator/src/output/surface_traction.hpp"
 #include "../../simulator/src/world_state.hpp"
+#include "contacts_support.hpp"
 #include "dem_support.hpp"
 #include "liqcrit/sim/protocol.hpp"
 
@@ -21,15 +22,7 @@ constexpr double kExact = 1e-12;  // relative: sums of a few terms
 // same steps of a settled layer (what is left is the upper block's acceleration).
 constexpr double kSettledBalance = 0.02;
 
-// Grains at (x, z) with the pairs (i, j, force on i).
-struct Contacts {
-  std::vector<double> x, z, shift, fx, fz;
-  std::vector<std::uint32_t> i, j;
-  ContactForcesView view() const {
-    return {i.size(),  x.size(),  i.data(), j.data(), shift.data(),
-            fx.data(), fz.data(), x.data(), z.data()};
-  }
-};
+using test::Contacts;
 
 TEST(SurfaceTraction, HeightIsLinearBetweenColumnCentresAndPeriodic) {
   const SurfaceLine s{1.0, {0.0, 2.0, 4.0, 2.0}, true};
