@@ -666,6 +666,13 @@ TEST(Reliability, LongOptionValuesAreCutInAnalyzeMessages) {
       {"analyze " + map + " --slope " + huge, "for option '--slope' is invalid"},
       {"analyze " + map + " --isolate-seconds " + huge, "for option '--isolate-seconds'"},
       {"analyze " + map + " --figure " + huge, "--figure yyy"},
+      // An output name longer than the file system allows: named as such, not libnetcdf's
+      // "Permission denied".
+      {"analyze " + map + " --out " + huge, "a file name of 5000 characters is longer"},
+      {"analyze " + map + " --json " + huge, "a file name of 5000 characters is longer"},
+      {"analyze " + map + " --out " + huge + "/x.nc", "a folder name of 5000 characters"},
+      {"validate " + sourceDir() + "/datasets/runs/undrained_seed1.nc --out " + huge,
+       "a file name of 5000 characters is longer"},
       {"analyze " + map + " --" + huge, "unrecognised option '--yyy"},
       {"analyze " + csv + " --sigma-n " + huge, "--sigma-n: 'yyy"},
       {"analyze " + huge, "yyy"},
