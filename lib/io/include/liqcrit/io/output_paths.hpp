@@ -1,6 +1,7 @@
 // Output paths are checked before any work, so that a long run never fails at its end because
-// its file cannot be written: the directory exists, the path is not a directory, and both allow
-// writing. One-line InputErrors name the option and the path.
+// its file cannot be written: the directory exists, the path is not a directory, both allow
+// writing, and the names fit the file system (the file's with room for its .partial suffix).
+// One-line InputErrors name the option and the path (cut to 80 characters).
 #pragma once
 
 #include <string>
