@@ -43,7 +43,14 @@ std::optional<bool> periodicFromText(const std::string& text) {
   return detail::parseYesNo(text);
 }
 
-double parseDuration(const std::string& text, const std::string& where) {
+namespace {
+
+// A number with an optional unit: `factor` turns the unit into SI (throwing InputError for one
+// it does not know). `expected` and `units` complete the one-line refusals; `sinceRefused`
+// refuses CF time axes ("days since ...").
+double parseQuantity(const std::string& text, const std::string& where, const char* expected,
+                     const char* units, double (*factor)(const std::string&, const std::string&),
+                     bool sinceRefused) {
   const std::string t = detail::trim(text);
   const char* begin = t.c_str();
   char* end = nullptr;
@@ -51,33 +58,26 @@ double parseDuration(const std::string& text, const std::string& where) {
   const double v = std::strtod(begin, &end);
   const std::string unit = detail::trim(std::string(end));
   const bool number = end != begin && errno == 0 && std::isfinite(v);
-  if (!number || unit.find("since") != std::string::npos)
-    throw InputError(where + " '" + detail::shortText(text) +
-                     "': expected a time in seconds or with a unit ('0.02 s', '20 ms')");
+  if (!number || (sinceRefused && unit.find("since") != std::string::npos))
+    throw InputError(where + " '" + detail::shortText(text) + "': expected " + expected);
   try {
-    return v * detail::timeUnitFactor(unit, where);
+    return v * factor(unit, where);
   } catch (const InputError&) {
     throw InputError(where + " '" + detail::shortText(text) + "': '" + detail::shortText(unit) +
-                     "' is not a time unit (s, ms, us, min, h, d)");
+                     "' is not " + units);
   }
 }
 
+}  // namespace
+
+double parseDuration(const std::string& text, const std::string& where) {
+  return parseQuantity(text, where, "a time in seconds or with a unit ('0.02 s', '20 ms')",
+                       "a time unit (s, ms, us, min, h, d)", detail::timeUnitFactor, true);
+}
+
 double parseLength(const std::string& text, const std::string& where) {
-  const std::string t = detail::trim(text);
-  const char* begin = t.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  const std::string unit = detail::trim(std::string(end));
-  if (end == begin || errno != 0 || !std::isfinite(v))
-    throw InputError(where + " '" + detail::shortText(text) +
-                     "': expected a length in metres or with a unit ('0.004', '4 mm')");
-  try {
-    return v * detail::lengthUnitFactor(unit, where);
-  } catch (const InputError&) {
-    throw InputError(where + " '" + detail::shortText(text) + "': '" + detail::shortText(unit) +
-                     "' is not a length unit (m, cm, mm, um)");
-  }
+  return parseQuantity(text, where, "a length in metres or with a unit ('0.004', '4 mm')",
+                       "a length unit (m, cm, mm, um)", detail::lengthUnitFactor, false);
 }
 
 CoarseGrain parseCoarseGrain(const std::string& text, const std::string& where) {
