@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "fuzz_scratch.hpp"
 #include "fuzz_tally.hpp"
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
@@ -21,28 +22,6 @@
 #endif
 
 namespace {
-
-// One scratch file per process. scripts/fuzz.sh names it (LIQCRIT_FUZZ_SCRATCH) so that a run is
-// repeatable: messages quote the path, and a path that changed from run to run would change the
-// code paths the fuzzer sees and so the inputs it tries. Otherwise a folder of its own in /tmp.
-const std::string& scratchPath() {
-  static const std::string p = [] {
-    if (const char* named = std::getenv("LIQCRIT_FUZZ_SCRATCH"); named != nullptr && *named) {
-      return std::string(named) + "." + LIQCRIT_FUZZ_EXTENSION;
-    }
-    char dir[] = "/tmp/liqcrit-fuzz-XXXXXX";
-    if (::mkdtemp(dir) == nullptr) {
-      return std::string("/tmp/liqcrit-fuzz-input.") + LIQCRIT_FUZZ_EXTENSION;
-    }
-    static std::string folder = dir;
-    std::atexit([] {
-      std::remove((folder + "/input." + LIQCRIT_FUZZ_EXTENSION).c_str());
-      ::rmdir(folder.c_str());
-    });
-    return folder + "/input." + LIQCRIT_FUZZ_EXTENSION;
-  }();
-  return p;
-}
 
 void analyse(const std::string& path) {
   using namespace liqcrit;
@@ -77,7 +56,7 @@ liqcrit::fuzz::Tally gTally;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   gTally.started();
-  const std::string& path = scratchPath();
+  const std::string& path = liqcrit::fuzz::scratchFile(LIQCRIT_FUZZ_EXTENSION);
   if (FILE* f = std::fopen(path.c_str(), "wb")) {
     if (size > 0) std::fwrite(data, 1, size, f);
     std::fclose(f);

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_scratch.hpp"
 #include "fuzz_tally.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/frames.hpp"
@@ -27,24 +28,6 @@ namespace {
 
 liqcrit::fuzz::Tally gTally;
 
-// One scratch file per process: the path scripts/fuzz.sh names (LIQCRIT_FUZZ_SCRATCH, so that
-// a run is repeatable: messages quote it), else a folder of its own in /tmp.
-const std::string& scratchPath() {
-  static const std::string p = [] {
-    if (const char* named = std::getenv("LIQCRIT_FUZZ_SCRATCH"); named != nullptr && *named)
-      return std::string(named) + ".nc";
-    char dir[] = "/tmp/liqcrit-fuzz-run-XXXXXX";
-    if (::mkdtemp(dir) == nullptr) return std::string("/tmp/liqcrit-fuzz-run.nc");
-    static std::string folder = dir;
-    std::atexit([] {
-      std::remove((folder + "/run.nc").c_str());
-      ::rmdir(folder.c_str());
-    });
-    return folder + "/run.nc";
-  }();
-  return p;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -55,7 +38,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   gTally.started();
   using namespace liqcrit;
-  const std::string& path = scratchPath();
+  const std::string& path = liqcrit::fuzz::scratchFile("nc");
   if (FILE* f = std::fopen(path.c_str(), "wb")) {
     if (size > 0) std::fwrite(data, 1, size, f);
     std::fclose(f);
