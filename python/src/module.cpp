@@ -586,9 +586,7 @@ py::dict validateRuns(const std::vector<std::string>& runs,
     return out;
   };
   py::dict d;
-  std::vector<std::string> scored;  // what these runs were scored on (scoredNames)
-  for (const validation::CriterionResult& c : r.criteria) scored.push_back(c.name);
-  d["criteria"] = scored;
+  d["criteria"] = validation::criterionNames(r);
   d["criterion_columns"] = columns(validation::criterionColumns(r));
   d["event_columns"] = columns(validation::eventColumns(r));
   d["runs"] = r.runs;

@@ -80,13 +80,6 @@ void tractionsJson(io::JsonWriter& js, const ValidationResult& r) {
   js.endObject();
 }
 
-// The names of the criteria `r` scored, in its order (scoredNames of its runs).
-std::vector<std::string> criterionNames(const ValidationResult& r) {
-  std::vector<std::string> names;
-  for (const CriterionResult& c : r.criteria) names.push_back(c.name);
-  return names;
-}
-
 void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads,
                const std::vector<std::string>& names) {
   js.beginObject();
@@ -250,6 +243,13 @@ std::string inertialCount(const ValidationResult& r) {
 }
 
 }  // namespace
+
+// The names of the criteria `r` scored, in its order (scoredNames of its runs).
+std::vector<std::string> criterionNames(const ValidationResult& r) {
+  std::vector<std::string> names;
+  for (const CriterionResult& c : r.criteria) names.push_back(c.name);
+  return names;
+}
 
 void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o) {
   const std::string dryNote = r.dryRuns == 0 ? ""

@@ -170,10 +170,10 @@ void runBootstrap(const std::vector<Counts>& perRun, const Scores& point, int bo
 // from `runRng` when given); fills the events' explained flags and lead times.
 CriterionResult scoreCriterion(const std::vector<RunSeries>& rs,
                                const std::vector<std::vector<Interval>>& events, std::size_t c,
-                               const ValidationOptions& o, Rng& rng, Rng* runRng,
-                               std::vector<EventInfo>& info) {
+                               const std::string& name, const ValidationOptions& o, Rng& rng,
+                               Rng* runRng, std::vector<EventInfo>& info) {
   CriterionResult res;
-  res.name = scoredNames(rs)[c];
+  res.name = name;
   std::vector<Counts> units, perRun(rs.size());
   std::vector<double> leads;
   std::size_t eventBase = 0;
@@ -334,9 +334,10 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   layerStatements(rs, events, o, rng, out);
   Rng runRng(o.seed, 0x72756e73);  // "runs": the block bootstrap's draws stay as they were
   out.runBootstrap = o.runBootstrap;
-  for (std::size_t c = 0; c < scoredNames(rs).size(); ++c)
-    out.criteria.push_back(
-        scoreCriterion(rs, events, c, o, rng, o.runBootstrap ? &runRng : nullptr, out.events));
+  const std::vector<std::string> names = scoredNames(rs);
+  for (std::size_t c = 0; c < names.size(); ++c)
+    out.criteria.push_back(scoreCriterion(rs, events, c, names[c], o, rng,
+                                          o.runBootstrap ? &runRng : nullptr, out.events));
   for (const EventInfo& e : out.events)
     out.inertialEvents += e.inertialKnown() && e.inertial, out.eventsWithKe += e.inertialKnown();
   // The tractions' quartiles at the events and over every frame (frame 0 excluded).

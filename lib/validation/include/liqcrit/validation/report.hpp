@@ -19,6 +19,8 @@ struct Column {
 };
 std::vector<Column> criterionColumns(const ValidationResult& r);  // one value per criterion
 std::vector<Column> eventColumns(const ValidationResult& r);      // one value per event
+// The names of the criteria `r` scored, in its order (scoredNames of its runs).
+std::vector<std::string> criterionNames(const ValidationResult& r);
 
 void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptions& o);
 // `controls`: the scores of the runs without fluid, scored apart (a `controls` object with its
