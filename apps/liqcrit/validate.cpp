@@ -58,7 +58,11 @@ po::options_description visibleOptions(ValidateCommand& c) {
      "bootstrap block length (and the null's smallest shift)")
     ("boot", po::value(&o.boot)->default_value(1000), "bootstrap replicates")
     ("inertial-ratio", po::value(&o.inertialRatio)->default_value(10.0),
-     "flag an event inertial when the kinetic energy at onset exceeds this x the run's median")
+     "runs without upper_momentum_x: flag an event inertial when the kinetic energy at onset "
+     "exceeds this x the run's median")
+    ("inertia-threshold", po::value(&o.inertiaThreshold)->default_value(0.1),
+     "flag an event inertial when the upper block's momentum rate across the onset, over "
+     "sigma_n L, reaches this")
     ("seed", po::value(&o.seed)->default_value(1), "seed of the bootstrap and null draws")
     ("shuffle-draws", po::value(&o.shuffleDraws)->default_value(20),
      "row-shuffled maps per frame (--null shuffle-rows)")

@@ -604,7 +604,7 @@ def simulate(scene, overrides=None, out=None, *, quiet=True):
 
 def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None,
              inertial_ratio=10.0, boot=1000, null="time-shift", null_draws=200,
-             shuffle_draws=20, seed=1, roc=False, sensitivity=False):
+             shuffle_draws=20, seed=1, roc=False, sensitivity=False, inertia_threshold=0.1):
     """The in-run criteria of simulator runs scored against their friction drops, as
     ``liqcrit validate`` scores them (the same C++ library), as an ``xarray.Dataset``.
 
@@ -612,6 +612,11 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
     ``liqcrit validate --out`` over ``criterion`` (recall, precision, lift, ... with their 95%
     intervals) and ``event`` (onset, duration, the criteria that explain it), and the layer's
     statements as attributes.
+
+    inertia_threshold (``--inertia-threshold``): an event is inertial when the upper block's
+    momentum rate across its onset, over sigma_n L (``event_block_inertia``), reaches it; runs
+    without the ``upper_momentum_x`` series fall back on ``inertial_ratio`` (kinetic energy).
+    ``recall_inertial`` and ``recall_quasi_static`` split each criterion's recall by that flag.
 
     roc=True (``validate --roc``): the equal-alarm-rate comparison, as in ``--out``:
     ``roc_level`` over ``level`` (the threshold as a fraction of sigma_n), ``roc_recall`` and
@@ -634,7 +639,8 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
                            float(block),
                            DEFAULT_TOLERANCE if tolerance is None else float(tolerance),
                            float(inertial_ratio), int(boot), int(null_draws), int(shuffle_draws),
-                           str(null), int(seed), bool(roc), bool(sensitivity))
+                           str(null), int(seed), bool(roc), bool(sensitivity),
+                           float(inertia_threshold))
     data = {}
     for dim, key in (("criterion", "criterion_columns"), ("event", "event_columns")):
         for c in r[key]:
@@ -657,6 +663,8 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
         "largest_mean_p_over_sigma_n": r["largest_mean_p_over_sigma_n"],
         "share_mean_p_above_sigma_n": r["share_mean_p_above_sigma_n"],
         "inertial_events": int(r["inertial_events"]),
+        "criterion_interval": r["criterion_interval"],
+        "runs_criteria_from_maps": r["runs_criteria_from_maps"],
         "coarse_grain": r["coarse_grain"]["method"],
         "coarse_grain_description": r["coarse_grain"]["description"],
     })

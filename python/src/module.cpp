@@ -598,6 +598,8 @@ py::dict validateRuns(const std::vector<std::string>& runs,
   d["largest_mean_p_over_sigma_n"] = r.largestMeanOverSigmaN;
   d["share_mean_p_above_sigma_n"] = r.shareMeanAbove;
   d["inertial_events"] = r.inertialEvents;
+  d["criterion_interval"] = r.criterionInterval;
+  d["runs_criteria_from_maps"] = r.runsCriteriaFromMaps;
   py::dict cg;  // the scale of the scored in-run criteria, as the runs state it
   cg["method"] = r.coarseGrain.method();
   cg["length"] = r.coarseGrain.kind == CoarseGrain::Kind::kLength
@@ -740,18 +742,19 @@ PYBIND11_MODULE(_liqcrit, m) {
       "_validate",
       [](const std::vector<std::string>& runs, double muThreshold, double window, double block,
          double tolerance, double inertialRatio, int boot, int nullDraws, int shuffleDraws,
-         const std::string& null, std::uint64_t seed, bool roc, bool sensitivity) {
+         const std::string& null, std::uint64_t seed, bool roc, bool sensitivity,
+         double inertiaThreshold) {
         validation::ValidationOptions o;
         o.muThreshold = muThreshold, o.window = window, o.block = block;
         o.tolerance = tolerance, o.inertialRatio = inertialRatio, o.boot = boot;
         o.nullDraws = nullDraws, o.shuffleDraws = shuffleDraws, o.null = null, o.seed = seed;
-        o.roc = roc, o.sensitivity = sensitivity;
+        o.roc = roc, o.sensitivity = sensitivity, o.inertiaThreshold = inertiaThreshold;
         return validateRuns(runs, o);
       },
       py::arg("runs"), py::arg("mu_threshold"), py::arg("window"), py::arg("block"),
       py::arg("tolerance"), py::arg("inertial_ratio"), py::arg("boot"), py::arg("null_draws"),
       py::arg("shuffle_draws"), py::arg("null"), py::arg("seed"), py::arg("roc") = false,
-      py::arg("sensitivity") = false);
+      py::arg("sensitivity") = false, py::arg("inertia_threshold") = 0.1);
   m.def("_sigma_n_from_attrs", &sigmaNFromAttrs, py::arg("value"), py::arg("units"),
         py::arg("frames"), py::arg("where"));
   m.def("_periodic_from_attr", &periodicFromAttr);

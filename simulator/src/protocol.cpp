@@ -94,6 +94,7 @@ std::uint64_t shear(World& world, ShearObserver& observer, const ShearCursor* re
       r.volumetric_strain = (d.wallHeight - h0) / h0;
       r.kinetic_energy = d.kineticEnergy;
       r.coordination_number = d.coordinationNumber;
+      r.upper_momentum_x = d.upperMomentumX;
       observer.series(world, r);
     }
     if (frameEvery > 0.0 &&

@@ -259,6 +259,11 @@ LayerDiagnostics World::diagnostics() const {
   }
   d.porosity = s.nTop > 0 ? 1.0 - solid / (s.lx * d.wallHeight) : 0.0;
   d.kineticEnergy = ke;
+  const double mid = 0.5 * (s.bottomZ + s.top.z);
+  double px = 0.0;
+  for (std::size_t k = 0; k < s.nFree; ++k)
+    if (s.g.z[k] > mid) px += s.g.mass[k] * s.g.vx[k];
+  d.upperMomentumX = px;
   std::size_t ends = 0;  // contact ends on free grains
   for (std::size_t k = 0; k < s.pairs.size(); ++k) {
     const std::uint32_t a = s.pairs.i[k], b = s.pairs.j[k];

@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "dem_support.hpp"
+#include "tolerances.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/sim/protocol.hpp"
@@ -247,13 +249,46 @@ TEST(Determinism, SameSeedGivesBitIdenticalStateForAnyThreadCount) {
       World(test::smallLayerScene(), generateLoosePacking(test::smallLayerScene())).stateHash());
 }
 
+// upper_momentum_x: the sum of m v_x over the free grains above the walls' mid-height, recomputed
+// from a snapshot of a sheared layer (masses rho pi r^2 per unit depth; wall grains sit on the
+// wall lines).
+TEST(LayerDiagnostics, UpperMomentumIsTheUpperFreeGrainsMomentum) {
+  SceneDef scene = test::smallLayerScene();
+  World w(scene, generateLoosePacking(scene));
+  compact(w);
+  scene.shear.duration = 5e-4;
+  World sheared(scene, w.packing());
+  ShearObserver none;
+  shear(sheared, none);
+  const GrainSnapshot g = sheared.snapshot();
+  double bottom = 0, top = 0;
+  for (std::size_t k = 0; k < g.kind.size(); ++k) {
+    if (g.kind[k] == 1) bottom = g.z[k];
+    if (g.kind[k] == 2) top = g.z[k];
+  }
+  const double mid = 0.5 * (bottom + top);
+  double px = 0, scale = 0, below = 0;
+  for (std::size_t k = 0; k < g.kind.size(); ++k) {
+    if (g.kind[k] != 0) continue;
+    const double m = scene.grains.density * std::numbers::pi * g.radius[k] * g.radius[k];
+    scale += std::abs(m * g.vx[k]);
+    if (g.z[k] > mid) px += m * g.vx[k];
+    else below += m * g.vx[k];
+  }
+  ASSERT_GT(scale, 0.0);
+  EXPECT_NEAR(sheared.diagnostics().upperMomentumX, px, liqcrit::test::kExactRel * scale);
+  // The shear drives the upper half along +x faster than the lower half.
+  EXPECT_GT(px, below);
+}
+
 TEST(RunFile, HoldsTheContractVariablesAndAttributes) {
   const std::string path = testing::TempDir() + "liqcrit_small_run.nc";
   runSmallScene(1, path);
   int nc;
   ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &nc), NC_NOERR);
   for (const char* v : {"time", "mu_a", "shear_stress", "normal_stress", "wall_height", "porosity",
-                        "volumetric_strain", "kinetic_energy", "coordination_number"})
+                        "volumetric_strain", "kinetic_energy", "coordination_number",
+                        "upper_momentum_x"})
     EXPECT_EQ(readVar(nc, v).size(), 20u) << v;
   EXPECT_EQ(readVar(nc, "frame_time").size(), 3u);
   const std::vector<double> mu = readVar(nc, "mu_a");

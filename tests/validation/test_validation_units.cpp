@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io_test_util.hpp"
+#include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/rng.hpp"
@@ -193,7 +194,7 @@ TEST(Scores, AgainstBruteForce) {
 // A run file: `n` records of 1e-3 s, mu_a dropping at records 20-21 and 60, the surface peak
 // liquefied at 15-18, sigma_n given as a number in `units`.
 std::string writeRun(const test::TempDir& dir, const std::string& units, bool fluid,
-                     std::size_t n = 100) {
+                     std::size_t n = 100, double step = 1e-3) {
   const std::string path = dir.file("run_" + units + (fluid ? "" : "_dry") + ".nc");
   io::RunWriter w(path, "run");
   w.addDimension("time", 0);
@@ -214,7 +215,7 @@ std::string writeRun(const test::TempDir& dir, const std::string& units, bool fl
       names.push_back(s);
   for (const std::string& s : names) add(s);
   for (std::size_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k + 1) * 1e-3;
+    const double t = static_cast<double>(k + 1) * step;
     const double mu = (k == 20 || k == 21 || k == 60) ? 0.0 : 0.3;
     const double surf = (k >= 15 && k < 19) ? sigma : 0.5 * sigma;
     for (const std::string& s : names) {
@@ -257,11 +258,125 @@ TEST(RunSeries, DryRunHasNoCriterionMet) {
 TEST(RunSeries, RefusesShortRunsAndMissingFiles) {
   test::TempDir dir;
   EXPECT_THROW(readRunSeries(writeRun(dir, "Pa", true, 5), 0.04), InputError);
+  // A time that stands still or runs backwards would make dt zero or negative.
+  for (const double step : {0.0, -1e-3}) try {
+      readRunSeries(writeRun(dir, "Pa", true, 100, step), 0.04);
+      FAIL() << step;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("time is not finite and strictly increasing"),
+                std::string::npos)
+          << e.what();
+    }
   try {
     readRunSeries(dir.file("none.nc"), 0.04);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("none.nc: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+// A run of another code: 100 records of 1e-3 s (mu_a drops at records 20-21 and 60) and ten
+// 4 x 6 pressure frames every 10 ms, but no in-run criterion series. Frame 2 (t = 20-30 ms) has a
+// row at sigma_n, every other cell 0.3 sigma_n. `pMean`: with a p_mean series; `maps`: with frames.
+std::string writeMapRun(const test::TempDir& dir, bool pMean, bool maps) {
+  const std::string path = dir.file(std::string("maps_") + (pMean ? "p" : "") + (maps ? "m" : "") +
+                                    ".nc");
+  const double sigma = 2.4e6;
+  const std::size_t nz = 4, nx = 6, frames = 10;
+  io::RunWriter w(path, "run");
+  w.addDimension("time", 0);
+  w.setAttribute("sigma_n", sigma);
+  auto add = [&](const std::string& name, std::vector<std::string> dims) {
+    io::VariableSpec v;
+    v.name = name;
+    v.dims = std::move(dims);
+    w.addVariable(v);
+  };
+  std::vector<std::string> names = {"time", "mu_a"};
+  if (pMean) names.push_back("p_mean");
+  for (const std::string& n : names) add(n, {"time"});
+  if (maps) {
+    w.addDimension("frame", 0);
+    w.addDimension("z", nz);
+    w.addDimension("x", nx);
+    add("z", {"z"});
+    add("x", {"x"});
+    add("frame_time", {"frame"});
+    add("pore_pressure", {"frame", "z", "x"});
+    std::vector<double> zs(nz), xs(nx);
+    for (std::size_t k = 0; k < nz; ++k) zs[k] = 1e-3 + 2e-3 * static_cast<double>(k);
+    for (std::size_t i = 0; i < nx; ++i) xs[i] = 1e-3 + 2e-3 * static_cast<double>(i);
+    w.write("z", zs);
+    w.write("x", xs);
+    for (std::size_t f = 0; f < frames; ++f) {
+      std::vector<double> map(nz * nx, 0.3 * sigma);
+      if (f == 2)
+        for (std::size_t i = 0; i < nx; ++i) map[1 * nx + i] = sigma;
+      w.writeRecord("pore_pressure", f, map);
+      w.writeRecord("frame_time", f, std::vector<double>{static_cast<double>(f) * 0.01});
+    }
+  }
+  for (std::size_t k = 0; k < 100; ++k) {
+    const double t = static_cast<double>(k + 1) * 1e-3;
+    w.writeRecord("time", k, std::vector<double>{t});
+    w.writeRecord("mu_a", k, std::vector<double>{(k == 20 || k == 21 || k == 60) ? 0.0 : 0.3});
+    if (pMean) w.writeRecord("p_mean", k, std::vector<double>{0.3 * sigma});
+  }
+  w.close();
+  return path;
+}
+
+// Without in-run series the criteria come from the frames, each frame's verdict held until the
+// next: the plane and the surface are liquefied exactly while frame 2 is the latest (records
+// 19-28: t = 20-29 ms); the layer mean never. The time resolution (10 ms) is stated; p_max,
+// which the file lacks, is missing, not 0.
+TEST(RunSeries, CriteriaFromTheMapsOfARunWithoutInRunSeries) {
+  test::TempDir dir;
+  const RunSeries r = readRunSeries(writeMapRun(dir, false, true), 0.04);
+  EXPECT_FALSE(r.dry);
+  EXPECT_TRUE(r.criteriaFromMaps);
+  EXPECT_NEAR(r.criterionInterval, 0.01, test::kExactRel * 0.01);
+  ASSERT_EQ(r.liquefied.size(), scoredCriteria().size());
+  for (std::size_t c = 0; c < scoredCriteria().size(); ++c) {
+    const std::string& name = scoredCriteria()[c];
+    const bool separating = name == "planar" || name == "surface";
+    const bool cell = criterionEntry(name).runSeries == "p_max";
+    for (std::size_t k = 0; k < r.records(); ++k)
+      EXPECT_EQ(r.liquefied[c][k] != 0, (separating || cell) && k >= 19 && k <= 28)
+          << name << " record " << k;
+  }
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 20;
+  o.null = "none";
+  const ValidationResult v = validateRuns({r}, o);
+  EXPECT_EQ(v.runsCriteriaFromMaps, 1u);
+  EXPECT_NEAR(v.criterionInterval, 0.01, test::kExactRel * 0.01);
+  EXPECT_TRUE(std::isnan(v.maxAboveShare.value));
+  ASSERT_FALSE(v.warnings.empty());
+  EXPECT_NE(v.warnings.back().find("from the pressure frames, known every 0.01 s"),
+            std::string::npos)
+      << v.warnings.back();
+  std::ostringstream js;
+  writeJson(js, v, o);
+  EXPECT_NE(js.str().find("\"runs_criteria_from_maps\": 1"), std::string::npos) << js.str();
+  // With the in-run series, the resolution is the record interval.
+  const ValidationResult inRun = validateRuns({readRunSeries(writeRun(dir, "Pa", true), 0.04)}, o);
+  EXPECT_EQ(inRun.runsCriteriaFromMaps, 0u);
+  EXPECT_NEAR(inRun.criterionInterval, 1e-3, test::kExactRel * 1e-3);
+}
+
+// A run with a fluid (p_mean) but neither in-run criteria nor frames is refused in one line.
+TEST(RunSeries, RefusesARunWithNeitherCriterionSeriesNorMaps) {
+  test::TempDir dir;
+  try {
+    readRunSeries(writeMapRun(dir, true, false), 0.04);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no in-run criterion series"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("no pore_pressure frames"), std::string::npos);
   }
 }
 
@@ -357,6 +472,45 @@ TEST(Validation, MissingKineticEnergyIsMissingNotZero) {
   std::ostringstream js2;
   writeJson(js2, w, o);
   EXPECT_NE(js2.str().find("\"inertial_events\": 1"), std::string::npos) << js2.str();
+}
+
+// The upper block's momentum: flat through the first drop (record 20), ramping over records
+// 58-63 through the second (60), at a rate of 0.5 sigma_n L. The first event is quasi-static and
+// explained by the surface, the second inertial and unexplained: the recall splits 1 | 0.
+TEST(Validation, InertiaFromTheUpperBlocksMomentum) {
+  test::TempDir dir;
+  RunSeries r = readRunSeries(writeRun(dir, "Pa", true), 0.04);
+  r.lx = 0.024;
+  const double step = 0.5 * r.sigmaN * r.lx * 1e-3;  // per record of 1 ms
+  r.upperMomentum.assign(r.records(), 0.0);
+  for (std::size_t k = 58; k < r.records(); ++k)
+    r.upperMomentum[k] = static_cast<double>(std::min<std::size_t>(k, 63) - 57) * step;
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 20;
+  o.null = "none";
+  const ValidationResult v = validateRuns({r}, o);
+  ASSERT_EQ(v.events.size(), 2u);
+  EXPECT_NEAR(v.events[0].blockInertia, 0.0, test::kExactRel);
+  EXPECT_NEAR(v.events[1].blockInertia, 0.5, test::kExactRel * 0.5);
+  EXPECT_FALSE(v.events[0].inertial);
+  EXPECT_TRUE(v.events[1].inertial);
+  EXPECT_EQ(v.inertialEvents, 1u);
+  EXPECT_EQ(v.eventsWithMomentum, 2u);
+  const CriterionResult& s = v.criteria.back();
+  ASSERT_EQ(s.name, "surface");
+  EXPECT_DOUBLE_EQ(s.recallQuasiStatic, 1.0);
+  EXPECT_DOUBLE_EQ(s.recallInertial, 0.0);
+  // Over every record the block is at rest but for the 9 records around the ramp.
+  EXPECT_EQ(v.blockInertiaAllRecords.n, static_cast<double>(r.records()));
+  EXPECT_DOUBLE_EQ(v.blockInertiaAllRecords.median, 0.0);
+  // A threshold above the ramp's rate calls both quasi-static.
+  o.inertiaThreshold = 0.6;
+  EXPECT_EQ(validateRuns({r}, o).inertialEvents, 0u);
+  std::ostringstream js;
+  writeJson(js, v, o);
+  EXPECT_NE(js.str().find("\"recall_inertial\": 0"), std::string::npos) << js.str();
 }
 
 // --sensitivity: 16 rows, one option changed at a time; a row equals the plain scoring at that

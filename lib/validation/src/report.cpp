@@ -55,6 +55,8 @@ void criterionJson(io::JsonWriter& js, const CriterionResult& r, bool leads, boo
   bandJson(js, "null_recall", r.nullRecall);
   bandJson(js, "null_lift", r.nullLift);
   js.key("skill").value(r.skill);
+  js.key("recall_inertial").value(r.recallInertial);
+  js.key("recall_quasi_static").value(r.recallQuasiStatic);
   if (runs) {
     js.key("run_bootstrap").beginObject();
     bandJson(js, "recall", r.runRecall);
@@ -87,6 +89,8 @@ void eventJson(io::JsonWriter& js, const EventInfo& e, bool leads,
   js.key("onset").value(e.onset);
   js.key("duration").value(e.duration);
   js.key("kinetic_energy_ratio").value(e.keRatio);
+  js.key("block_inertia").value(e.blockInertia);
+  js.key("inertial_number").value(e.inertialNumber);
   if (e.inertialKnown())
     js.key("inertial").value(e.inertial);
   else
@@ -233,6 +237,46 @@ void rocJson(io::JsonWriter& js, const RocResult& roc, const ValidationOptions& 
   js.endObject();
 }
 
+// How an event is called inertial: by the upper block's momentum where the runs carry it,
+// else by the kinetic-energy ratio (runs written before upper_momentum_x).
+std::string inertiaRule(const ValidationResult& r, const ValidationOptions& o) {
+  char b[200];
+  if (r.eventsWithMomentum == r.eventsWithKe)
+    std::snprintf(b, sizeof b, "|dP/dt| / (sigma_n L) >= %g across the onset", o.inertiaThreshold);
+  else if (r.eventsWithMomentum == 0)
+    std::snprintf(b, sizeof b, "KE > %g x median; no upper_momentum_x", o.inertialRatio);
+  else
+    std::snprintf(b, sizeof b, "|dP/dt| / (sigma_n L) >= %g; KE > %g x median for %zu events "
+                  "without upper_momentum_x", o.inertiaThreshold, o.inertialRatio,
+                  r.eventsWithKe - r.eventsWithMomentum);
+  return b;
+}
+
+// The inertia's distributions and the recall split by the inertial flag (when some event's
+// inertia is known).
+void inertiaTable(std::FILE* out, const ValidationResult& r) {
+  const auto q = [](const Quartiles& a) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%.3g [%.3g, %.3g] (n = %.0f)", a.median, a.q25, a.q75, a.n);
+    return std::string(b);
+  };
+  if (r.blockInertiaAllRecords.n > 0)
+    std::fprintf(out,
+                 "inertia |dP/dt| / (sigma_n L), median [25%%, 75%%]: at the events %s; over "
+                 "every record %s\n",
+                 q(r.blockInertiaAtEvents).c_str(), q(r.blockInertiaAllRecords).c_str());
+  if (r.inertialNumberAllRecords.n > 0)
+    std::fprintf(out, "inertial number, median [25%%, 75%%]: at the events %s; over every record %s\n",
+                 q(r.inertialNumberAtEvents).c_str(), q(r.inertialNumberAllRecords).c_str());
+  if (r.eventsWithKe == 0) return;
+  std::fprintf(out, "recall by inertia (%zu inertial, %zu quasi-static events):",
+               r.inertialEvents, r.eventsWithKe - r.inertialEvents);
+  for (const CriterionResult& c : r.criteria)
+    std::fprintf(out, " %s %s | %s;", c.name.c_str(), fmt(c.recallInertial).c_str(),
+                 fmt(c.recallQuasiStatic).c_str());
+  std::fprintf(out, "\n");
+}
+
 // The inertial count: "-" when no event has kinetic energy, "n (of m events with KE)" when
 // only some have.
 std::string inertialCount(const ValidationResult& r) {
@@ -257,12 +301,21 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                                   ? " (all without fluid: P = 0, the dry control)"
                                   : " (" + std::to_string(r.dryRuns) + " without fluid)";
   std::fprintf(out,
-               "%zu runs%s, %.4g s of shear, %zu events (mu_a < %g), %s inertial (KE > %g x "
-               "median); window %g s; tolerance %g; 95%% intervals from %d block-bootstrap "
+               "%zu runs%s, %.4g s of shear, %zu events (mu_a < %g), %s inertial (%s); window "
+               "%g s; tolerance %g; 95%% intervals from %d block-bootstrap "
                "replicates (blocks of %g s); null: %s (%d draws); coarse-graining: %s\n",
                r.runs.size(), dryNote.c_str(), r.seconds, r.events.size(), o.muThreshold,
-               inertialCount(r).c_str(), o.inertialRatio, o.window, o.tolerance, o.boot, o.block,
+               inertialCount(r).c_str(), inertiaRule(r, o).c_str(), o.window, o.tolerance, o.boot,
+               o.block,
                o.null.c_str(), o.nullDraws, r.coarseGrain.describe().c_str());
+  if (r.criterionInterval > 0)
+    std::fprintf(out, "criteria known every %.4g s (%s)\n", r.criterionInterval,
+                 r.runsCriteriaFromMaps == 0
+                     ? "in-run series, every record"
+                     : (std::to_string(r.runsCriteriaFromMaps) + " of " +
+                        std::to_string(r.runs.size() - r.dryRuns) +
+                        " runs from their pressure frames, held until the next frame")
+                           .c_str());
   if (o.decluster > 0)
     std::fprintf(out, "events declustered: onsets fewer than %g s after the previous merged\n",
                  o.decluster);
@@ -271,6 +324,7 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                "<P> / sigma_n %s, share of time with <P> >= sigma_n %s\n",
                band(r.eventsPerSecond).c_str(), band(r.maxAboveShare).c_str(),
                fmt(r.largestMeanOverSigmaN, 4).c_str(), fmt(r.shareMeanAbove).c_str());
+  inertiaTable(out, r);
   std::fprintf(out, "%-15s %8s %-24s %-24s %-24s %9s %9s %-24s %-24s %7s\n", "criterion",
                "episodes", "recall", "precision", "false alarms / s", "base rate", "lead (s)",
                "lift", "null recall", "skill");
@@ -336,6 +390,13 @@ void writeJson(std::ostream& os, const ValidationResult& r, const ValidationOpti
     js.null();
   js.key("description").value(r.coarseGrain.describe());
   js.endObject();
+  js.key("criterion_interval").value(r.criterionInterval);
+  js.key("inertia_threshold").value(o.inertiaThreshold);
+  quartilesJson(js, "block_inertia_at_events", r.blockInertiaAtEvents);
+  quartilesJson(js, "block_inertia_all_records", r.blockInertiaAllRecords);
+  quartilesJson(js, "inertial_number_at_events", r.inertialNumberAtEvents);
+  quartilesJson(js, "inertial_number_all_records", r.inertialNumberAllRecords);
+  js.key("runs_criteria_from_maps").value(static_cast<long long>(r.runsCriteriaFromMaps));
   js.key("null").value(o.null);
   if (o.decluster > 0) js.key("decluster").value(o.decluster);
   js.key("seconds").value(r.seconds);
@@ -436,6 +497,10 @@ const std::vector<CriterionGetter>& criterionGetters() {
     {"null_recall_hi", "null recall, 97.5%",
      [](const CriterionResult& r) { return r.nullRecall.hi; }},
     {"skill", "recall - null recall", [](const CriterionResult& r) { return r.skill; }},
+    {"recall_inertial", "recall over the inertial events",
+     [](const CriterionResult& r) { return r.recallInertial; }},
+    {"recall_quasi_static", "recall over the quasi-static events",
+     [](const CriterionResult& r) { return r.recallQuasiStatic; }},
   };
   // clang-format on
   return cols;
@@ -555,6 +620,11 @@ std::vector<Column> eventColumns(const ValidationResult& r) {
   out.push_back(eventColumn(r, "event_kinetic_energy_ratio", "1",
                             "kinetic energy at onset / the run's median", T::kDouble,
                             [](const EventInfo& e) { return e.keRatio; }));
+  out.push_back(eventColumn(r, "event_block_inertia", "1",
+                            "upper block's momentum rate across the onset / (sigma_n L)",
+                            T::kDouble, [](const EventInfo& e) { return e.blockInertia; }));
+  out.push_back(eventColumn(r, "event_inertial_number", "1", "bulk inertial number at the onset",
+                            T::kDouble, [](const EventInfo& e) { return e.inertialNumber; }));
   out.push_back(
       eventColumn(r, "event_inertial", "", "1: inertial", T::kFlag, [](const EventInfo& e) {
         return !e.inertialKnown() ? kNaN : e.inertial ? 1.0 : 0.0;
@@ -605,6 +675,9 @@ void writeNetcdf(const std::string& path, const ValidationResult& r, const Valid
     w.setAttribute("window", o.window);
     w.setAttribute("null", o.null);
     io::setCoarseGrainAttributes(w, "coarse_grain", r.coarseGrain);
+    w.setAttribute("criterion_interval", r.criterionInterval);
+    w.setAttribute("inertia_threshold", o.inertiaThreshold);
+    w.setAttribute("runs_criteria_from_maps", static_cast<long long>(r.runsCriteriaFromMaps));
     if (o.decluster > 0) w.setAttribute("decluster", o.decluster);
     surrogateAttributes(w, "phase", r.phaseNull);
     surrogateAttributes(w, "iaaft", r.iaaftNull);

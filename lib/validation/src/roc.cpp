@@ -22,10 +22,6 @@ std::vector<std::pair<double, double>> sortedCurve(const std::vector<double>& b,
   return p;
 }
 
-std::size_t recordsOf(double seconds, double dt) {
-  return static_cast<std::size_t>(std::llround(seconds / dt));
-}
-
 // Per unit (run, block) counts of one indicator over every run, in run order.
 template <class On>
 std::vector<Counts> unitsOf(const std::vector<RunSeries>& rs,
@@ -35,7 +31,7 @@ std::vector<Counts> unitsOf(const std::vector<RunSeries>& rs,
   for (std::size_t r = 0; r < rs.size(); ++r) {
     const std::vector<Counts> b =
         scoreRun(rs[r].dt, events[r], on(rs[r]), recordsOf(o.window, rs[r].dt),
-                 std::max<std::size_t>(1, recordsOf(o.block, rs[r].dt)));
+                 blockRecordsOf(o.block, rs[r].dt));
     units.insert(units.end(), b.begin(), b.end());
   }
   return units;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace liqcrit::validation {
 
@@ -18,11 +19,24 @@ Scores scoresOf(const Counts& c) {
   return s;
 }
 
+std::size_t recordsOf(double seconds, double dt) {
+  const double r = seconds / dt;
+  if (!(r > 0)) return 0;
+  constexpr double kMaxRecords = 1e15;  // no run holds this many records
+  return static_cast<std::size_t>(std::llround(std::min(r, kMaxRecords)));
+}
+std::size_t blockRecordsOf(double block, double dt) {
+  return std::max<std::size_t>(1, recordsOf(block, dt));
+}
+
 std::vector<Counts> scoreRun(double dt, const std::vector<Interval>& events,
                              const std::vector<char>& on, std::size_t windowRecords,
                              std::size_t blockRecords, std::vector<char>* explainedOut,
                              std::vector<double>* leadOut) {
   const std::size_t n = on.size();
+  if (blockRecords == 0) throw std::invalid_argument("scoreRun: blockRecords must be positive");
+  for (const Interval& ev : events)
+    if (ev.begin >= n) throw std::invalid_argument("scoreRun: an event starts after the last record");
   const std::size_t nb = (n + blockRecords - 1) / blockRecords;
   std::vector<Counts> blocks(nb);
   for (std::size_t b = 0; b < nb; ++b)

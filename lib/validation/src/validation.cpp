@@ -21,11 +21,17 @@ std::vector<std::string> nullModels(const std::string& list) {
   return out;
 }
 
-std::size_t recordsOf(double seconds, double dt) {
-  return static_cast<std::size_t>(std::llround(seconds / dt));
-}
-std::size_t blockRecordsOf(double block, double dt) {
-  return std::max<std::size_t>(1, recordsOf(block, dt));
+
+// The upper block's momentum rate across record k, over sigma_n L: a central difference over
+// w records each side (at least one; one-sided at the ends). NaN without the momentum (a series of
+// another length: a RunSeries built by hand) or lx.
+double blockInertiaAt(const RunSeries& r, std::size_t k, std::size_t w) {
+  const std::size_t n = r.records();
+  w = std::max<std::size_t>(1, w);
+  const std::size_t a = k > w ? k - w : 0, b = std::min(n - 1, k + w);
+  if (b <= a || !std::isfinite(r.lx) || r.upperMomentum.size() != n) return kNaN;
+  const double rate = (r.upperMomentum[b] - r.upperMomentum[a]) / (r.t[b] - r.t[a]);
+  return rate / (r.sigmaN * r.lx);
 }
 
 // Every event of every run, with its kinetic-energy ratio and the tractions of the last frame
@@ -48,7 +54,11 @@ std::vector<EventInfo> describeEvents(const std::vector<RunSeries>& rs,
       for (std::size_t k = e.begin > w ? e.begin - w : 0; k <= e.begin; ++k)
         keMax = std::max(keMax, rs[r].ke[k]);
       ev.keRatio = median > 0 ? keMax / median : kNaN;
-      ev.inertial = ev.keRatio > o.inertialRatio;
+      ev.blockInertia = blockInertiaAt(rs[r], e.begin, w);
+      ev.inertialNumber =
+          rs[r].inertialNumber.size() == rs[r].records() ? rs[r].inertialNumber[e.begin] : kNaN;
+      ev.inertial = std::isfinite(ev.blockInertia) ? std::abs(ev.blockInertia) >= o.inertiaThreshold
+                                                   : ev.keRatio > o.inertialRatio;
       ev.explained.assign(nc, 0);
       ev.lead.assign(nc, kNaN);
       ev.tractions.assign(nq, kNaN);
@@ -228,6 +238,8 @@ void ValidationOptions::validate() const {
   if (!(block > 0)) problems.push_back("--block: must be > 0 seconds");
   if (!(decluster >= 0)) problems.push_back("--decluster: must be >= 0 seconds");
   if (!(tolerance >= 0 && tolerance < 1)) problems.push_back("--tolerance: must be in [0, 1)");
+  if (!(inertiaThreshold > 0 && inertiaThreshold < 1e6))
+    problems.push_back("--inertia-threshold: must be in (0, 1e6)");
   if (boot < 10 || boot > 1000000) problems.push_back("--boot: expected 10 to 1000000");
   if (nullDraws < 1 || nullDraws > 100000) problems.push_back("--null-draws: expected 1 to 100000");
   for (const std::string& m : nullModels(null))
@@ -301,6 +313,40 @@ std::vector<std::string> warningsOf(const std::vector<RunSeries>& rs, const Vali
 }
 }  // namespace
 
+namespace {
+
+// The inertia's distributions (|blockInertia| and the inertial number at the events and over
+// every record) and each criterion's recall split by the events' inertial flag.
+void inertiaStatements(const std::vector<RunSeries>& rs, const ValidationOptions& o,
+                       ValidationResult& out) {
+  std::vector<double> atEvents, all, iEvents, iAll;
+  for (const EventInfo& e : out.events) {
+    atEvents.push_back(std::abs(e.blockInertia));
+    iEvents.push_back(e.inertialNumber);
+  }
+  for (const RunSeries& r : rs) {
+    const std::size_t w = recordsOf(o.window, r.dt);
+    for (std::size_t k = 0; k < r.records(); ++k) all.push_back(std::abs(blockInertiaAt(r, k, w)));
+    iAll.insert(iAll.end(), r.inertialNumber.begin(), r.inertialNumber.end());
+  }
+  out.blockInertiaAtEvents = quartilesOf(atEvents);
+  out.blockInertiaAllRecords = quartilesOf(all);
+  out.inertialNumberAtEvents = quartilesOf(iEvents);
+  out.inertialNumberAllRecords = quartilesOf(iAll);
+  for (std::size_t c = 0; c < out.criteria.size(); ++c) {
+    double in = 0, inHit = 0, qs = 0, qsHit = 0;
+    for (const EventInfo& e : out.events) {
+      if (!e.inertialKnown()) continue;
+      (e.inertial ? in : qs) += 1;
+      (e.inertial ? inHit : qsHit) += e.explained[c] ? 1 : 0;
+    }
+    out.criteria[c].recallInertial = in > 0 ? inHit / in : kNaN;
+    out.criteria[c].recallQuasiStatic = qs > 0 ? qsHit / qs : kNaN;
+  }
+}
+
+}  // namespace
+
 ValidationResult validateRuns(const std::vector<RunSeries>& rs, const ValidationOptions& o) {
   o.validate();
   ValidationResult out;
@@ -319,6 +365,23 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
                        "' (criterion_coarse_grain): validate runs of one scale together");
     }
   }
+  for (const RunSeries& r : rs) {
+    if (r.dry) continue;
+    out.criterionInterval = std::max(out.criterionInterval, r.criterionInterval);
+    out.runsCriteriaFromMaps += r.criteriaFromMaps ? 1 : 0;
+  }
+  std::string fromMapsNote;
+  if (out.runsCriteriaFromMaps > 0)
+    fromMapsNote = (
+        std::to_string(out.runsCriteriaFromMaps) +
+        " run(s) have no in-run criterion series: their criteria come from the pressure frames, "
+        "known every " +
+        [](double s) {
+          char b[32];
+          std::snprintf(b, sizeof b, "%.4g", s);
+          return std::string(b);
+        }(out.criterionInterval) +
+        " s (each frame's verdict held until the next)");
   out.leads = o.leads;
   std::vector<std::vector<Interval>> events(rs.size());
   for (std::size_t r = 0; r < rs.size(); ++r) {
@@ -338,8 +401,11 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   for (std::size_t c = 0; c < names.size(); ++c)
     out.criteria.push_back(scoreCriterion(rs, events, c, names[c], o, rng,
                                           o.runBootstrap ? &runRng : nullptr, out.events));
-  for (const EventInfo& e : out.events)
+  for (const EventInfo& e : out.events) {
     out.inertialEvents += e.inertialKnown() && e.inertial, out.eventsWithKe += e.inertialKnown();
+    out.eventsWithMomentum += std::isfinite(e.blockInertia);
+  }
+  inertiaStatements(rs, o, out);
   // The tractions' quartiles at the events and over every frame (frame 0 excluded).
   for (std::size_t q = 0; q < tractionNames().size(); ++q) {
     std::vector<double> atEvents, everyFrame;
@@ -355,6 +421,7 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   if (o.iaaft()) out.iaaftNull = surrogateNull(rs, o, surrogates::Method::kIaaft);
   if (o.sensitivity) out.sensitivity = sensitivityOf(rs, o);
   out.warnings = warningsOf(rs, out, o);
+  if (!fromMapsNote.empty()) out.warnings.push_back(fromMapsNote);
   if (o.roc) {
     Rng rocRng(o.seed, 0x726f63);  // "roc": the other draws stay as they were
     out.roc = rocOf(rs, events, o, o.rocOptions, rocRng);

@@ -34,6 +34,9 @@ const SeriesVar kSeries[] = {
     {"kinetic_energy", "J m-1", "kinetic energy of the free grains per unit depth",
      &SeriesRecord::kinetic_energy},
     {"coordination_number", "1", "contacts per free grain", &SeriesRecord::coordination_number},
+    {"upper_momentum_x", "kg s-1",
+     "x-momentum of the free grains above the walls' mid-height, per unit depth",
+     &SeriesRecord::upper_momentum_x},
 };
 
 struct FrameVar {

@@ -57,6 +57,7 @@ struct SeriesRecord {
       0.0;                      // (H - H0) / H0, H0 the wall height at shear start (> 0 dilation)
   double kinetic_energy = 0.0;  // J/m
   double coordination_number = 0.0;
+  double upper_momentum_x = 0.0;  // kg/s (per m of depth): free grains above mid-height, along x
 };
 
 // Where the shear loop stands: enough to continue it from a checkpoint.

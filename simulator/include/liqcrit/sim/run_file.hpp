@@ -3,7 +3,7 @@
 //
 // Layout (docs/simulator.md "Run file"): dimension `time` (records) with the series variables
 // time, mu_a, shear_stress, normal_stress, wall_height, porosity, volumetric_strain,
-// kinetic_energy, coordination_number; dimension `frame` (records) with coordinate frame_time and
+// kinetic_energy, coordination_number, upper_momentum_x; dimension `frame` (records) with coordinate frame_time and
 // grain snapshots grain_x, grain_z, grain_vx, grain_vz, grain_spin, grain_angle,
 // grain_contact_force over (frame, grain); grain_radius and grain_kind over (grain). Global
 // attributes: time_step, grain_count, seed, sigma_n, lx, scene (the resolved scene text), run_id

@@ -141,6 +141,10 @@ struct LayerDiagnostics {
   double porosity = 0.0;            // 1 - solid area fraction between the centre lines
   double kineticEnergy = 0.0;       // free grains, translation + rotation (J/m)
   double coordinationNumber = 0.0;  // contacts per free grain (wall contacts count)
+  // Sum of m v_x over the free grains whose centre lies above the walls' mid-height (kg/s per
+  // m of depth, as the masses are): the upper block's momentum. Its rate is the force that the
+  // quasi-static balance of that block drops (docs/validation.md "Inertia").
+  double upperMomentumX = 0.0;
 };
 
 // Forces on the top wall from the grains, averaged over the steps since the last take.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "liqcrit/coarse_grain.hpp"
+#include "liqcrit/validation/statistics.hpp"
 
 namespace liqcrit::validation {
 
@@ -32,6 +33,10 @@ const std::vector<std::string>& tractionNames();
 struct RunSeries {
   std::string path;
   std::vector<double> t, mu, ke, pMean, pMax;  // ke: NaN where the file has none
+  // The upper block's x-momentum (kg/s per m of depth; upper_momentum_x) and the bulk inertial
+  // number (inertial_number): NaN where the file has none. lx: the layer's length (m).
+  std::vector<double> upperMomentum, inertialNumber;
+  double lx = kNaN;
   double sigmaN = 0.0;                         // Pa
   double dt = 0.0;                             // the series interval (s)
   // Per scored criterion, per record; then, when the run carries it, the contact truth, with
@@ -46,11 +51,18 @@ struct RunSeries {
   // The scale of the in-run criteria (attributes criterion_coarse_grain*; none when absent, as
   // in runs written before them). The map nulls read the frames at the same scale.
   CoarseGrain coarseGrain;
+  // Where the criteria come from: the in-run series (known every record: criterionInterval =
+  // dt), or, for a run without them, the pressure frames (criteriaFromMaps; each frame's verdict
+  // held until the next, criterionInterval = the largest frame interval).
+  bool criteriaFromMaps = false;
+  double criterionInterval = 0.0;  // s
   std::size_t records() const { return t.size(); }
 };
 
 // Reads a run file through io::RunReader. A record is liquefied for a criterion when its peak
-// series is finite and sigma_n - peak <= tolerance sigma_n. Throws InputError naming the file
+// series is finite and sigma_n - peak <= tolerance sigma_n. A run with a fluid but none of the
+// in-run peak series has its criteria computed from its pore_pressure frames (criteriaFromMaps);
+// without frames either, it is refused. Throws InputError naming the file
 // and the variable for anything missing or inconsistent.
 RunSeries readRunSeries(const std::string& path, double tolerance);
 

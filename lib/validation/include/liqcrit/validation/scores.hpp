@@ -33,6 +33,11 @@ struct Scores {
 };
 Scores scoresOf(const Counts& c);
 
+// The number of records of dt seconds in `seconds` (rounded; 0 when the ratio is not positive,
+// capped far above any run's length); blockRecordsOf is at least one record.
+std::size_t recordsOf(double seconds, double dt);
+std::size_t blockRecordsOf(double block, double dt);
+
 // Scores the indicator `on` (one value per record, records dt seconds apart) against `events`,
 // in blocks of `blockRecords` records: events count in the block of their onset, episodes in
 // the block of their start. Optional outputs per event: explained, and the lead time (s; NaN

@@ -24,7 +24,10 @@ struct ValidationOptions {
   double window = 1e-3;       // s: an episode explains an event it overlaps within this window
   double block = 0.05;        // s: bootstrap block (and the time-shift null's smallest shift)
   double tolerance = kDefaultTolerance;  // liquefied: sigma_n - best <= tolerance sigma_n
-  double inertialRatio = 10.0;      // an event is inertial when its KE exceeds this x the median
+  double inertialRatio = 10.0;      // runs without upper_momentum_x: inertial when KE > this x median
+  // An event is inertial when |blockInertia| (EventInfo) reaches this: the upper block's
+  // momentum rate around the onset, over sigma_n L (docs/validation.md "Inertia").
+  double inertiaThreshold = 0.1;
   int boot = 1000;                  // bootstrap replicates
   int nullDraws = 200;              // draws of the time-shift null
   int shuffleDraws = 20;            // row-shuffled maps per frame
@@ -49,9 +52,15 @@ struct ValidationOptions {
 struct EventInfo {
   std::size_t run = 0;
   double onset = 0, duration = 0, keRatio = kNaN;
-  bool inertial = false;  // meaningful only when inertialKnown()
-  // False without a kinetic_energy series (or with a zero median): the outputs say missing.
-  bool inertialKnown() const { return std::isfinite(keRatio); }
+  // (P(t_on + w) - P(t_on - w)) / (2 w) / (sigma_n L): the upper block's momentum rate across
+  // the onset (w: the window) over the load, the term the quasi-static balance drops (NaN without
+  // upper_momentum_x); and the bulk inertial number at the onset record (NaN without it).
+  double blockInertia = kNaN, inertialNumber = kNaN;
+  // |blockInertia| >= inertiaThreshold where known, else keRatio > inertialRatio; meaningful
+  // only when inertialKnown().
+  bool inertial = false;
+  // False without either series (or with a zero KE median): the outputs say missing.
+  bool inertialKnown() const { return std::isfinite(blockInertia) || std::isfinite(keRatio); }
   std::vector<char> explained;  // per scored criterion
   std::vector<double> lead;     // per scored criterion (NaN: not explained)
   // At the last frame at or before the onset (not the prepared packing, frame 0): its time and
@@ -72,6 +81,8 @@ struct CriterionResult {
   Band runRecall, runPrecision, runLift;
   Band nullRecall, nullLift;  // value: the null's mean; lo, hi: its 2.5 and 97.5 percentiles
   double skill = kNaN;        // recall - null mean recall
+  // Recall over the inertial and over the quasi-static events (inertialKnown ones; NaN: none).
+  double recallInertial = kNaN, recallQuasiStatic = kNaN;
 };
 
 // A map null (shuffle-rows, phase) over every pressure frame but the first (the prepared
@@ -97,6 +108,11 @@ struct ValidationResult {
   // The scale the scored in-run criteria read the maps at (RunSeries::coarseGrain), one for
   // every run with a fluid (validateRuns refuses a mix).
   CoarseGrain coarseGrain;
+  // The time resolution of the scored criteria: the largest RunSeries::criterionInterval over
+  // the runs with a fluid (s; 0 without one), and how many of them had their criteria computed
+  // from their maps (no in-run series).
+  double criterionInterval = 0;
+  std::size_t runsCriteriaFromMaps = 0;
   bool leads = false;                   // options.leads: the outputs carry the lead times
   bool runBootstrap = false;            // options.runBootstrap: and the run-bootstrap bands
   double seconds = 0;                   // of shear, over all runs
@@ -105,7 +121,11 @@ struct ValidationResult {
   std::vector<CriterionResult> criteria;  // per scoredCriteria()
   std::vector<EventInfo> events;
   std::size_t inertialEvents = 0;
-  std::size_t eventsWithKe = 0;             // events whose runs have kinetic energy (inertialKnown)
+  std::size_t eventsWithKe = 0;             // events whose inertia is known (inertialKnown)
+  std::size_t eventsWithMomentum = 0;       // of which by the block's momentum (blockInertia)
+  // |blockInertia| at the events and at every record (the same rate around each record).
+  Quartiles blockInertiaAtEvents, blockInertiaAllRecords;
+  Quartiles inertialNumberAtEvents, inertialNumberAllRecords;
   RowShuffleResult rowShuffle;              // frames = 0: not computed
   SurrogateNullResult phaseNull;            // frames = 0: not computed
   SurrogateNullResult iaaftNull;            // frames = 0: not computed
