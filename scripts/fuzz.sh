@@ -5,7 +5,7 @@
 # finding is written to build/fuzz/findings/ and fails the script, unless it lies inside the
 # HDF5 library (see below). libFuzzer runs with one seed are close to, not
 # exactly, repeatable: the libraries' own state changes which paths an input takes.
-#   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene checkpoint study)
+#   scripts/fuzz.sh [RUNS] [TARGET...]      (default: 20000 runs each of csv netcdf hdf5 scene checkpoint study run)
 #   scripts/fuzz.sh 0 netcdf                 (replay the seed corpus only)
 #   scripts/fuzz.sh study run                (20000 runs each of those targets)
 # Longer campaigns: LIQCRIT_FUZZ_SECONDS=3600 scripts/fuzz.sh (time-limited, random seed).
@@ -19,9 +19,7 @@ if [[ $# -gt 0 && $1 =~ ^[0-9]+$ ]]; then
   shift
 fi
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(csv netcdf hdf5 scene checkpoint study)
-# fuzz_run is run by name (scripts/fuzz.sh run) until its open finding is fixed: UBSan,
-# "reference binding to null pointer of type Counts" in the validation scores on a damaged run.
+[[ ${#targets[@]} -gt 0 ]] || targets=(csv netcdf hdf5 scene checkpoint study run)
 scripts/install_packages.sh clang libclang-rt-dev  # libFuzzer and the sanitizer runtimes
 cmake --preset fuzz >/dev/null
 jobs=$(nproc 2>/dev/null || echo 2)
