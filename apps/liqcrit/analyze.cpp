@@ -14,6 +14,8 @@
 
 namespace po = boost::program_options;
 
+static_assert(liqcrit::kDefaultTolerance == 0.04, "--help prints the default tolerance as 0.04");
+
 namespace liqcrit::app {
 
 int runAnalyze(int argc, char** argv) {
@@ -52,7 +54,7 @@ int runAnalyze(int argc, char** argv) {
     ("dims", po::value(&opt.dims), "dimension roles in stored order, e.g. time,z,x (netCDF and HDF5), when the names do not tell")
     ("sigma-n", po::value(&sigmaNText), "applied normal stress: a number in Pa or with a unit ('2.4 MPa', '2400 kPa'); default: the file's sigma_n attribute or variable")
     ("units", po::value(&units), "units of the pressure values (Pa, kPa, MPa, bar, ...), overriding the file's; a variable without units is read as Pa with a warning")
-    ("tolerance", po::value(&opt.tolerance)->default_value(kDefaultTolerance), "liquefied when sigma_n - best <= tolerance * sigma_n (relative; 0 is the strict best >= sigma_n); the default is measured, see docs/physics.md")
+    ("tolerance", po::value(&opt.tolerance)->default_value(kDefaultTolerance, "0.04"), "liquefied when sigma_n - best <= tolerance * sigma_n (relative; 0 is the strict best >= sigma_n); the default is measured, see docs/physics.md")
     ("frames", po::value(&opt.frames), "frames to analyse: N, A:B (half-open), A: or :B; negative counts from the end")
     ("criteria", po::value(&opt.criteria), criteriaHelp.c_str())
     ("slope", po::value(&opt.slope)->default_value(1), "surface slope bound K: rows the surface may climb per column along x")

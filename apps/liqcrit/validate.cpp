@@ -16,6 +16,8 @@
 #include "liqcrit/validation/figure.hpp"
 #include "liqcrit/validation/report.hpp"
 
+static_assert(liqcrit::kDefaultTolerance == 0.04, "--help prints the default tolerance as 0.04");
+
 namespace liqcrit::app {
 
 namespace {
@@ -47,7 +49,7 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("window", po::value(&c.window)->default_value(Seconds{1e-3}, "1 ms"),
      "an episode explains an event when it overlaps this window before the onset (seconds, or "
      "with a unit: '1 ms')")
-    ("tolerance", po::value(&o.tolerance)->default_value(kDefaultTolerance),
+    ("tolerance", po::value(&o.tolerance)->default_value(kDefaultTolerance, "0.04"),
      "liquefied: sigma_n - best <= tolerance * sigma_n (as analyze)")
     ("null", po::value(&o.null)->default_value("time-shift"),
      "null models, a comma list: time-shift (episodes against shifted events), shuffle-rows "
@@ -60,7 +62,7 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("inertial-ratio", po::value(&o.inertialRatio)->default_value(10.0),
      "runs without upper_momentum_x: flag an event inertial when the kinetic energy at onset "
      "exceeds this x the run's median")
-    ("inertia-threshold", po::value(&o.inertiaThreshold)->default_value(0.1),
+    ("inertia-threshold", po::value(&o.inertiaThreshold)->default_value(0.1, "0.1"),
      "flag an event inertial when the upper block's momentum rate across the onset, over "
      "sigma_n L, reaches this")
     ("seed", po::value(&o.seed)->default_value(1), "seed of the bootstrap and null draws")
