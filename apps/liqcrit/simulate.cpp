@@ -29,11 +29,13 @@
 #include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/fluid/world_stage.hpp"
 #include "liqcrit/sim/fluid_stage.hpp"
+#include "liqcrit/sim/inertial_number.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/protocol.hpp"
 #include "liqcrit/sim/run_checkpoint.hpp"
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/scene_def.hpp"
+#include "liqcrit/sim/velocity_profile.hpp"
 #include "liqcrit/sim/world.hpp"
 
 namespace liqcrit::app {
@@ -104,6 +106,8 @@ class Observer : public sim::ShearObserver {
   Observer(sim::RunFile* file, Progress& progress, double duration)
       : file_(file), progress_(progress), duration_(duration) {}
   void series(const sim::World& w, const sim::SeriesRecord& r) override {
+    // The profile's sample first: the run file's inertial_number reads it.
+    if (profile_) profile_->sample(w, r.time >= 0.5 * duration_);
     if (file_) file_->series(w, r);
     if (r.time >= 0.5 * duration_) {
       muSum_ += r.mu_a;
@@ -140,6 +144,7 @@ class Observer : public sim::ShearObserver {
   double muSum_ = 0.0;
   std::size_t muCount_ = 0;
   sim::SeriesRecord last_;
+  sim::VelocityProfile* profile_ = nullptr;  // sampled at each series record
 
  private:
   sim::RunFile* file_;
@@ -253,6 +258,14 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
     file->writer().sync();
   }
   Observer obs(file.get(), progress, su.scene.shear.duration);
+  // The velocity profile (wall slip, inertial number): bands from the wall height at the shear
+  // start, so that a resumed run keeps the run's bands.
+  sim::VelocityProfile profile(world, resumed ? cursorIn.h0 : world.diagnostics().wallHeight);
+  obs.profile_ = &profile;
+  if (file) sim::addProfileOutputs(*file, profile, world);
+  const auto profileSummary = [&]() {
+    return sim::summarise(sim::meanOf(profile.run()), su.scene.shear.velocity);
+  };
   obs.startSteps_ = resumed ? before.startSteps : world.stepCount();
   obs.muSum_ = before.muSum;
   obs.muCount_ = before.muCount;
@@ -304,6 +317,8 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
                    su.out.c_str());
     return 0;
   }
+  if (file)
+    sim::writeProfileAttributes(file->writer(), profileSummary(), world, profile.run().samples);
   if (gStopSignal && file) {
     obs.checkpoint_();
     file->writer().setAttribute("stopped_early", std::string(signalName(gStopSignal)) +
@@ -337,6 +352,19 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
                  shearWall > 0 ? static_cast<double>(steps * world.grainCount()) / shearWall : 0.0,
                  obs.muCount_ ? obs.muSum_ / static_cast<double>(obs.muCount_) : 0.0,
                  obs.last_.porosity);
+    const sim::ProfileSummary ps = profileSummary();
+    const sim::SceneDef& sc = su.scene;
+    const auto inertial = [&](double rate) {
+      return sim::inertialNumber(rate, sc.grains.diameter_mean, sc.grains.density,
+                                 sc.shear.normal_stress);
+    };
+    std::fprintf(stderr,
+                 "inertial number over the second half: bulk %.3g, near the bottom wall %.3g, "
+                 "near the top wall %.3g, nominal (V/H) %.3g; wall slip (first free row / no "
+                 "slip) bottom %.3g, top %.3g\n",
+                 inertial(ps.shearRateBulk), inertial(ps.shearRateBottom),
+                 inertial(ps.shearRateTop), inertial(ps.shearRateNominal), ps.slipBottom,
+                 ps.slipTop);
     if (file) std::fprintf(stderr, "wrote %s\n", su.out.c_str());
   }
   if (su.profile) {
