@@ -249,20 +249,22 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
   const std::string resumePath = su.out + ".resume";
   const std::string target = targetOf(su.out, resumed != nullptr, recordsFrom);
   const std::string checkpointPath = su.out + ".checkpoint";
+  // The velocity profile (wall slip, inertial number): bands from the wall height at the shear
+  // start, so that a resumed run keeps the run's bands; its sums follow the fluid's blocks in a
+  // checkpoint. Declared before the file, whose writers it feeds.
+  sim::VelocityProfile profile(world, resumed ? cursorIn.h0 : world.diagnostics().wallHeight);
+  if (resumed) profile.load(*resumed);
   std::unique_ptr<sim::RunFile> file;
   if (!su.out.empty()) file = std::make_unique<sim::RunFile>(target, world, su.sceneText, su.runId);
   if (file && fluid) fluid->addOutputs(*file, world);
+  if (file) sim::addProfileOutputs(*file, profile, world);
   if (file && resumed) {
     io::copyRunData(recordsFrom, file->writer(), before.series, before.frames);
     file->setCounts(before.series, before.frames);
     file->writer().sync();
   }
   Observer obs(file.get(), progress, su.scene.shear.duration);
-  // The velocity profile (wall slip, inertial number): bands from the wall height at the shear
-  // start, so that a resumed run keeps the run's bands.
-  sim::VelocityProfile profile(world, resumed ? cursorIn.h0 : world.diagnostics().wallHeight);
   obs.profile_ = &profile;
-  if (file) sim::addProfileOutputs(*file, profile, world);
   const auto profileSummary = [&]() {
     return sim::summarise(sim::meanOf(profile.run()), su.scene.shear.velocity);
   };
@@ -296,7 +298,7 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
       ck.compaction = su.compaction;
       ck.counters = counters();
       ck.cursor = obs.cursor_;
-      sim::saveRunCheckpoint(checkpointPath, ck, world, fluid);
+      sim::saveRunCheckpoint(checkpointPath, ck, world, fluid, &profile);
       obs.checkpointSeconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
       ++obs.checkpointCount_;
     };

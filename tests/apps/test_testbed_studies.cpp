@@ -1,5 +1,7 @@
-// The test-bed studies of issue 26 (datasets/studies/testbed_*.ini) are valid study files:
-// `liqcrit study FILE --dry-run` parses, expands and validates every variant and lists them.
+// Issue 26's test bed from the command line: the studies (datasets/studies/testbed_*.ini) are
+// valid study files (`liqcrit study FILE --dry-run` parses, expands and validates every variant
+// and lists them), and `simulate` prints the inertial number and the walls' slip at the end of
+// the shear and records them in the run file.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -29,6 +31,24 @@ TEST(TestbedStudies, DryRunAcceptsEachStudyFile) {
     EXPECT_NE((r.out + r.err).find(c.lastVariant), std::string::npos) << r.out << r.err;
     EXPECT_NE((r.out + r.err).find("total estimated"), std::string::npos) << r.out << r.err;
   }
+}
+
+TEST(TestbedStudies, SimulatePrintsAndRecordsTheInertialNumber) {
+  const auto d = scratchDir("simulate_inertial");
+  const CommandResult r =
+      runShell(kExe + " simulate " + sourceDir() +
+                   "/datasets/scenes/dry.ini --set grains.columns=8 --set grains.rows=6"
+                   " --set shear.compaction_max_time=0.005 --set shear.duration=0.004 --out run.nc",
+               d);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("inertial number over the second half: bulk "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("wall slip (first free row / no slip) bottom "), std::string::npos) << r.err;
+  const CommandResult h = runShell("ncdump -h run.nc", d);
+  ASSERT_EQ(h.exitCode, 0) << h.err;
+  for (const char* name :
+       {"double inertial_number(time)", "double velocity_profile(frame, profile_z)",
+        ":inertial_number_bulk = ", ":inertial_number_nominal = ", ":wall_slip_bottom = "})
+    EXPECT_NE(h.out.find(name), std::string::npos) << name;
 }
 
 }  // namespace

@@ -7,12 +7,13 @@
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/run_reader.hpp"
+#include "liqcrit/sim/velocity_profile.hpp"
 #include "liqcrit/sim/world.hpp"
 
 namespace liqcrit::sim {
 
 void saveRunCheckpoint(const std::string& path, const RunCheckpoint& run, const World& world,
-                       const FluidCoupling* fluid) {
+                       const FluidCoupling* fluid, const VelocityProfile* profile) {
   CheckpointWriter w;
   w.putText("scene", run.scene);
   w.putText("run_id", run.runId);
@@ -26,6 +27,7 @@ void saveRunCheckpoint(const std::string& path, const RunCheckpoint& run, const 
   w.put("has_fluid", static_cast<std::uint8_t>(fluid != nullptr));
   world.saveState(w);
   if (fluid) fluid->save(w);
+  if (profile) profile->save(w);
   w.save(path);
 }
 

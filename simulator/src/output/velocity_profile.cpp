@@ -9,7 +9,9 @@
 #include <string>
 
 #include "../world_state.hpp"
+#include "liqcrit/error.hpp"
 #include "liqcrit/io/run_writer.hpp"
+#include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/inertial_number.hpp"
 #include "liqcrit/sim/run_file.hpp"
 
@@ -147,6 +149,44 @@ ProfileSums VelocityProfile::takeInterval() {
   return out;
 }
 
+namespace {
+
+void saveSums(CheckpointWriter& out, const std::string& name, const ProfileSums& s) {
+  out.put(name + "_vx", s.vx);
+  out.put(name + "_s", s.s);
+  out.put(name + "_count", s.count);
+  out.put(name + "_height", s.heightSum);
+  out.put(name + "_samples", static_cast<std::uint64_t>(s.samples));
+}
+
+void loadSums(CheckpointReader& in, const std::string& name, ProfileSums& s) {
+  const std::size_t bands = s.vx.size();
+  in.get(name + "_vx", s.vx);
+  in.get(name + "_s", s.s);
+  in.get(name + "_count", s.count);
+  if (s.vx.size() != bands || s.s.size() != bands || s.count.size() != bands)
+    throw InputError("checkpoint " + in.path() + ": block " + name + ": " +
+                     std::to_string(s.vx.size()) + " bands, not this run's " +
+                     std::to_string(bands));
+  in.get(name + "_height", s.heightSum);
+  std::uint64_t samples = 0;
+  in.get(name + "_samples", samples);
+  s.samples = static_cast<std::size_t>(samples);
+}
+
+}  // namespace
+
+void VelocityProfile::save(CheckpointWriter& out) const {
+  saveSums(out, "profile_interval", interval_);
+  saveSums(out, "profile_run", run_);
+}
+
+void VelocityProfile::load(CheckpointReader& in) {
+  if (in.atEnd()) return;
+  loadSums(in, "profile_interval", interval_);
+  loadSums(in, "profile_run", run_);
+}
+
 void addProfileOutputs(RunFile& file, VelocityProfile& profile, const World& world) {
   io::RunWriter& w = file.writer();
   const auto var = [](const std::string& name, std::vector<std::string> dims,
@@ -214,8 +254,7 @@ void writeProfileAttributes(io::RunWriter& w, const ProfileSummary& s, const Wor
   w.setAttribute("inertial_number_nominal", inertial(s.shearRateNominal));
   w.setAttribute("profile_samples", static_cast<long long>(samples));
   w.setAttribute("profile_window",
-                 std::string("the series records of the second half of the shear (since the "
-                             "resume for a resumed run)"));
+                 std::string("the series records of the second half of the shear"));
 }
 
 }  // namespace liqcrit::sim

@@ -80,6 +80,8 @@ class CheckpointReader {
   const std::string& path() const { return path_; }
   // The format version in the file's first line: 3 (this build's), or 2 (read for old runs).
   int version() const { return version_; }
+  // Whether every block has been read (optional blocks at the end: the velocity profile's).
+  bool atEnd() const { return at_ >= bytes_.size(); }
 
  private:
   CheckpointReader() = default;

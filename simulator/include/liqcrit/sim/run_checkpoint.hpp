@@ -11,6 +11,9 @@
 //   counters     the run file's record counts and the app's running sums
 //   cursor       the shear loop's cursor (zero during the compaction)
 //   has_fluid    whether a fluid stage's blocks follow the World's
+//   profile_*    at the end, after the fluid's blocks, at a shear checkpoint: the velocity
+//                profile's sums (interval and run; velocity_profile.hpp), so that a resumed run
+//                writes the same profile; absent in older files (the sums then restart at 0)
 //
 // Version 2 files (before the compaction had checkpoints) have no run_phase or compaction
 // blocks; they are read as shear checkpoints.
@@ -26,6 +29,7 @@ namespace liqcrit::sim {
 
 class World;
 class FluidCoupling;
+class VelocityProfile;
 
 enum class RunPhase : std::uint32_t { kCompaction = 0, kShear = 1 };
 
@@ -46,8 +50,9 @@ struct RunCheckpoint {
 
 // Writes the run's blocks, the World's state and (when `fluid` is given) the fluid stage's to
 // `path` (through path.partial; throws InputError naming the path).
+// With `profile`, its sums follow at the end.
 void saveRunCheckpoint(const std::string& path, const RunCheckpoint& run, const World& world,
-                       const FluidCoupling* fluid);
+                       const FluidCoupling* fluid, const VelocityProfile* profile = nullptr);
 
 // Reads the run's blocks (version 2 or 3); the World's and the fluid's blocks follow in `in`.
 // Throws InputError naming the file and block.

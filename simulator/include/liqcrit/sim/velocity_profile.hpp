@@ -36,6 +36,8 @@ namespace liqcrit::sim {
 
 class World;
 class RunFile;
+class CheckpointWriter;
+class CheckpointReader;
 
 // Sums over samples, per band: v_x (m/s), s, and the number of grains seen; the wall height
 // summed over the samples (m).
@@ -87,6 +89,13 @@ class VelocityProfile {
   // The sums since the previous take (then cleared).
   ProfileSums takeInterval();
   const ProfileSums& run() const { return run_; }
+
+  // The interval's and the run's sums, for checkpoints (run_checkpoint.hpp: blocks profile_*,
+  // at the end of the file). load() reads them when the reader has blocks left (an older
+  // checkpoint has none: the sums restart at 0); throws InputError on a band count that is not
+  // this profile's.
+  void save(CheckpointWriter& out) const;
+  void load(CheckpointReader& in);
 
  private:
   std::vector<double> edges_, centres_;
