@@ -68,7 +68,8 @@ void BandedPressureSolver::chooseOrdering(const FluidGrid& grid) {
 
 void BandedPressureSolver::factorise(const FluidGrid& grid,
                                      const std::vector<double>& storageDiagonal,
-                                     const FaceTransmissibilities& t) {
+                                     const FaceTransmissibilities& t,
+                                     const std::vector<char>* fixed) {
   if (grid.nx != nx_ || grid.nz != nz_ || position_.empty()) chooseOrdering(grid);
   const int b = band_;
   const auto w = static_cast<std::size_t>(b + 1);
@@ -82,15 +83,45 @@ void BandedPressureSolver::factorise(const FluidGrid& grid,
     at(e, e) += tf;
     at(std::max(c, e), std::min(c, e)) -= tf;
   };
-  for (int k = 0; k < nz_; ++k) {
-    for (int i = 0; i < nx_; ++i) {
-      const std::size_t c = grid.index(k, i);
-      const int pc = position_[c];
-      at(pc, pc) += storageDiagonal[c];
-      if (k == 0) at(pc, pc) += t.bottomWall[static_cast<std::size_t>(i)];
-      if (k == nz_ - 1) at(pc, pc) += t.topWall[static_cast<std::size_t>(i)];
-      if (nx_ > 1) face(pc, position_[grid.index(k, (i + 1) % nx_)], t.east[c]);
-      if (k + 1 < nz_) face(pc, position_[grid.index(k + 1, i)], t.north[c]);
+  if (!fixed) {
+    for (int k = 0; k < nz_; ++k) {
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t c = grid.index(k, i);
+        const int pc = position_[c];
+        at(pc, pc) += storageDiagonal[c];
+        if (k == 0) at(pc, pc) += t.bottomWall[static_cast<std::size_t>(i)];
+        if (k == nz_ - 1) at(pc, pc) += t.topWall[static_cast<std::size_t>(i)];
+        if (nx_ > 1) face(pc, position_[grid.index(k, (i + 1) % nx_)], t.east[c]);
+        if (k + 1 < nz_) face(pc, position_[grid.index(k + 1, i)], t.north[c]);
+      }
+    }
+  } else {
+    const std::vector<char>& f = *fixed;
+    // A face between a free and a fixed cell: the free one keeps T on its diagonal (the fixed
+    // value moves to the right-hand side); between two fixed cells: nothing.
+    const auto maskedFace = [&](std::size_t c, std::size_t e, double tf) {
+      if (!f[c] && !f[e]) {
+        face(position_[c], position_[e], tf);
+      } else if (!f[c]) {
+        at(position_[c], position_[c]) += tf;
+      } else if (!f[e]) {
+        at(position_[e], position_[e]) += tf;
+      }
+    };
+    for (int k = 0; k < nz_; ++k) {
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t c = grid.index(k, i);
+        const int pc = position_[c];
+        if (f[c]) {
+          at(pc, pc) += 1.0;
+        } else {
+          at(pc, pc) += storageDiagonal[c];
+          if (k == 0) at(pc, pc) += t.bottomWall[static_cast<std::size_t>(i)];
+          if (k == nz_ - 1) at(pc, pc) += t.topWall[static_cast<std::size_t>(i)];
+        }
+        if (nx_ > 1) maskedFace(c, grid.index(k, (i + 1) % nx_), t.east[c]);
+        if (k + 1 < nz_) maskedFace(c, grid.index(k + 1, i), t.north[c]);
+      }
     }
   }
   // Row-oriented band Cholesky: G(r, j) = (A(r, j) - sum_m G(r, m) G(j, m)) / G(j, j).

@@ -86,6 +86,19 @@ std::vector<std::string> FluidOptions::problems() const {
   requireRange(problems, "fluid.lumped_ratio_max", lumpedRatioMax, 0.0, 1e6, "dimensionless");
   if (!std::isfinite(bottomPressure) || !std::isfinite(topPressure))
     problems.push_back("fluid option bottom_pressure / top_pressure must be finite");
+  // Absolute pressures: the floor must lie below P = 0 (the saturation state and the drained
+  // walls' value), and a negative cavitation pressure is a tensile strength of the water.
+  requireRange(problems, "fluid.ambient_pressure", ambientPressure, 1.0, 1e9, "Pa, absolute");
+  requireRange(problems, "fluid.cavitation_pressure", cavitationPressure, -1e9, 1e9,
+               "Pa, absolute; negative: the water's tensile strength");
+  if (std::isfinite(ambientPressure) && std::isfinite(cavitationPressure) &&
+      cavitationPressure >= ambientPressure) {
+    std::ostringstream s;
+    s << std::setprecision(6) << "fluid.cavitation_pressure = " << cavitationPressure
+      << ": must be below fluid.ambient_pressure = " << ambientPressure
+      << " (P = 0, the saturation state, would already be below the floor)";
+    problems.push_back(s.str());
+  }
   if (model == FluidModel::kLumped &&
       (bottom == FluidBoundary::kDrained || top == FluidBoundary::kDrained))
     problems.push_back(

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "liqcrit/error.hpp"
+#include "liqcrit/sim/fluid/cavitation.hpp"
 #include "liqcrit/sim/fluid/permeability.hpp"
 #include "liqcrit/sim/fluid/solid_divergence.hpp"
 #include "liqcrit/sim/fluid/storage_porosity.hpp"
@@ -76,6 +77,7 @@ void GridPressureModel::save(CheckpointWriter& out) const {
   out.put("matrix_valid", matrixValid_);
   out.put("refreshes", refreshes_);
   out.put("non_converged", nonConverged_);
+  if (options_.cavitation) out.put("vapour", vapour_);
 }
 
 void GridPressureModel::load(CheckpointReader& in) {
@@ -92,11 +94,13 @@ void GridPressureModel::load(CheckpointReader& in) {
   in.get("matrix_valid", matrixValid_);
   in.get("refreshes", refreshes_);
   in.get("non_converged", nonConverged_);
+  if (options_.cavitation) in.get("vapour", vapour_);
   if (!sameGridShape(grid_, built) || (matrixValid_ && !sameGridShape(matrixGrid_, built)))
     throw InputError("checkpoint " + in.path() + ": grid: not the scene's fluid grid");
   const std::size_t n = grid_.cells();
   if (pressure_.size() != n || (!previous_.empty() && previous_.size() != n) ||
-      (matrixValid_ && (k_.size() != n || storage_.size() != n)))
+      (matrixValid_ && (k_.size() != n || storage_.size() != n)) ||
+      (!vapour_.empty() && vapour_.size() != n))
     throw InputError("checkpoint " + in.path() + ": fluid arrays do not match the grid");
   gx_.assign(n, 0.0);
   gz_.assign(n, 0.0);
@@ -153,6 +157,13 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
   // step length used is the refreshed one, within the tolerance of the true one.
   const double area = matrixGrid_.cellArea();
   const std::vector<double>* diagonal = &diagonal_;
+  // The cavitation floor (cavitation.hpp): vapour left by earlier steps must be filled first
+  // (b_eff = b - v^n / dt); the floor is imposed by the solve, below.
+  const bool cavitate = options_.cavitation;
+  const double floor = options_.cavitationFloor();
+  const bool vapourLeft =
+      cavitate && std::any_of(vapour_.begin(), vapour_.end(), [](double v) { return v > 0.0; });
+  const double* bEffective = nullptr;
   if (banded_) {
     if (refresh) {
       diagonal_.resize(n);
@@ -169,6 +180,9 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
       if (wp.drainedBottom) rhs_[grid_.index(0, i)] += faces_.bottomWall[ui] * wp.bottom;
       if (wp.drainedTop) rhs_[grid_.index(grid_.nz - 1, i)] += faces_.topWall[ui] * wp.top;
     }
+    if (vapourLeft)
+      for (std::size_t c = 0; c < n; ++c) rhs_[c] -= vapour_[c] / matrixDt_;
+    bEffective = rhs_.data();
     if (iterate_) {
       // Warm start: linear extrapolation 2 P^n - P^{n-1}, error O(dt^2) rather than O(dt).
       x_.resize(static_cast<Eigen::Index>(n));
@@ -176,18 +190,42 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
       for (std::size_t c = 0; c < n; ++c)
         x_[static_cast<Eigen::Index>(c)] =
             extrapolate ? 2.0 * pressure_[c] - previous_[c] : pressure_[c];
-      jacobiSolver_.solve(rhs_.data(), x_.data(), kJacobiRelTolerance);
+      // Projected Jacobi with the floor: the same sweeps, each cell held at or above it.
+      jacobiSolver_.solve(rhs_.data(), x_.data(), kJacobiRelTolerance, 200,
+                          cavitate ? &floor : nullptr);
       noteConvergence(jacobiSolver_.lastConverged());
     } else {
       x_.resize(static_cast<Eigen::Index>(n));
       bandedSolver_.solve(rhs_.data(), x_.data());
     }
   } else {
-    system_.assemble(matrixGrid_, storage_, faces_, divergence_, wp, matrixDt_, pressure_);
+    const std::vector<double>* source = &divergence_;
+    if (vapourLeft) {
+      // b - v^n / dt through the source: s_c + v_c / (dt A_c).
+      sourceEffective_.resize(n);
+      for (std::size_t c = 0; c < n; ++c)
+        sourceEffective_[c] = divergence_[c] + vapour_[c] / (matrixDt_ * area);
+      source = &sourceEffective_;
+    }
+    system_.assemble(matrixGrid_, storage_, faces_, *source, wp, matrixDt_, pressure_);
     x_ = Eigen::Map<const Eigen::VectorXd>(pressure_.data(), static_cast<Eigen::Index>(n));
     solver_.solve(system_, x_);
     noteConvergence(solver_.lastConverged());
     diagonal = &system_.storageDiagonal();
+    bEffective = system_.rhs().data();
+  }
+  std::vector<double> vapourBefore;
+  if (cavitate) {
+    const PressureOperator op{&matrixGrid_, diagonal, &faces_};
+    // Every path but Jacobi's: the unconstrained solution stands where it is above the floor
+    // everywhere (then w = 0: no vapour); otherwise the active-set solve from it.
+    if (!(banded_ && iterate_) && x_.size() > 0 && x_.minCoeff() < floor) {
+      cavitationSolver_.solve(op, bEffective, floor, x_.data());
+      noteConvergence(cavitationSolver_.lastConverged());
+    }
+    vapourBefore = vapour_;
+    if (vapourBefore.size() != n) vapourBefore.assign(n, 0.0);
+    updateVapour(op, bEffective, x_.data(), floor, matrixDt_, vapour_);
   }
 
   // Volume balance: storage change + source + wall outflow = 0 (the Laplacian sums to zero).
@@ -205,6 +243,14 @@ void GridPressureModel::solve(const WallsState& walls, double dt) {
         faces_.topWall[ui] * (x_[static_cast<Eigen::Index>(grid_.index(grid_.nz - 1, i))] - wp.top);
     residual += out0 + out1;
     scale += std::abs(out0) + std::abs(out1);
+  }
+  if (cavitate) {
+    // The vapour opened (or filled) this step closes the balance (cavitation.hpp).
+    for (std::size_t c = 0; c < n; ++c) {
+      const double opened = (vapour_[c] - vapourBefore[c]) / matrixDt_;
+      residual -= opened;
+      scale += std::abs(opened);
+    }
   }
   balanceResidual_ = residual;
   balanceScale_ = scale;
@@ -257,6 +303,16 @@ double GridPressureModel::meanPressure() const {
 
 double GridPressureModel::maxPressure() const {
   return pressure_.empty() ? 0.0 : *std::max_element(pressure_.begin(), pressure_.end());
+}
+
+double GridPressureModel::minPressure() const {
+  return pressure_.empty() ? 0.0 : *std::min_element(pressure_.begin(), pressure_.end());
+}
+
+double GridPressureModel::vapourArea() const {
+  double s = 0.0;
+  for (double v : vapour_) s += v;
+  return s;
 }
 
 void GridPressureModel::porosityMap(const GrainsView&, std::vector<double>& out) const {

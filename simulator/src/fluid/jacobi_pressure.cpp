@@ -60,7 +60,8 @@ inline double cellValue(const SweepRow& r, std::size_t c, std::size_t e, std::si
 
 }  // namespace
 
-int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance, int maxSweeps) {
+int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance, int maxSweeps,
+                                const double* floor) {
   const auto nx = static_cast<std::size_t>(nx_);
   const std::size_t n = nx * static_cast<std::size_t>(nz_);
   const double bound = ratio_ / (1.0 - ratio_);
@@ -87,6 +88,7 @@ int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance,
                        south_.data(),
                        inverseDiagonal_.data()};
       const auto put = [&](std::size_t c, double value) {
+        if (floor) value = std::max(value, *floor);
         change = std::max(change, std::abs(value - from[c]));
         size = std::max(size, std::abs(value));
         to[c] = value;

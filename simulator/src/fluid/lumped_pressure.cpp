@@ -3,6 +3,7 @@
 // Units: Pa. Reference: docs/physics.md section 4.3.
 #include "liqcrit/sim/fluid/lumped_pressure.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "liqcrit/sim/fluid/storage_porosity.hpp"
@@ -41,6 +42,18 @@ void LumpedPressureModel::advance(const GrainsView& grains, const WallsState& wa
     const double phi = phi3D_;
     pressure_ -= std::log(area1 / area0) / (beta * phi);
   }
+  if (options_.cavitation) {
+    // The one-cell obstacle problem (cavitation.hpp): Q = P - S follows the law above, the
+    // floor holds P, and the deficit S (the vapour, in Pa of liquid strain) is filled first.
+    const double q = pressure_ - deficit_;
+    pressure_ = std::max(q, options_.cavitationFloor());
+    deficit_ = pressure_ - q;
+  }
+}
+
+double LumpedPressureModel::vapourArea() const {
+  const double phi = options_.storage == FluidStorage::k2D ? porosity2D() : phi3D_;
+  return deficit_ * options_.compressibility * phi * grid_.lx * grid_.height();
 }
 
 void LumpedPressureModel::pressureMap(std::vector<double>& out) const {

@@ -27,6 +27,9 @@ FluidOptions fluidOptionsFromScene(const SceneDef& scene) {
   o.substeps = f.substeps;
   o.coefficientTolerance = f.coefficient_tolerance;
   o.solver = f.solver;
+  o.ambientPressure = f.ambient_pressure;
+  o.cavitation = f.cavitation;
+  o.cavitationPressure = f.cavitation_pressure;
   return o;
 }
 

@@ -117,6 +117,7 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
            "contact-force shear traction across the plane through the middle pressure row");
   ratioVar("surface_form_drag", "pressure form drag (1/L) integral of P dz along the best surface");
   s->addContactOutputs(file);
+  s->addCavitationOutputs(file);
   file.onFrame([s](io::RunWriter& wr, std::size_t k, const World& now) {
     std::vector<double> map;
     s->model().pressureMap(map);

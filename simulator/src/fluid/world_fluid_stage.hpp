@@ -4,6 +4,7 @@
 //   stage_update.cpp     the per-step work: addForces, the fluid update, the in-run criteria
 //   stage_outputs.cpp    the run-file variables and their writers at records and frames
 //   stage_tractions.cpp  per frame, the tractions across the best plane and surface
+//   stage_cavitation.cpp per record, the lowest pressure and the share of cells at the floor
 //   stage_checkpoint.cpp its state for checkpoints
 #pragma once
 
@@ -58,6 +59,8 @@ class WorldFluidStage final : public FluidCoupling {
   WeakestContactSurface weakestContact(const World& world) const;
   void noteContactSurface();
   void addContactOutputs(RunFile& file);
+  // p_min, cavitation_fraction and vapour_fraction at the records (stage_cavitation.cpp).
+  void addCavitationOutputs(RunFile& file);
   void remember(const GrainView& g, const WallsState& walls);
   // The fluid's view of the grains: radii reduced to the area inside [zBottom, zTop].
   void view(const GrainView& g, const WallsState& walls, const double* vx, const double* vz);

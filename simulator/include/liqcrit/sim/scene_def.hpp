@@ -146,6 +146,17 @@ struct FluidDef {
   /// fluid.coefficient_tolerance: relative change of k, beta Phi, dz or dt before the pressure
   /// matrix is refreshed and refactorised (0: every fluid step).
   double coefficient_tolerance = 1e-3;
+  /// fluid.ambient_pressure (Pa, absolute): the pressure at which the scene's P = 0, i.e. the
+  /// drained walls' reservoir and the saturation pressure (P is a gauge pressure about it).
+  /// Default one standard atmosphere (docs/fluid.md "Suction and cavitation").
+  double ambient_pressure = 101325.0;
+  /// fluid.cavitation: off | on. On: P >= fluid.cavitation_pressure - fluid.ambient_pressure in
+  /// every cell (simulator/src/fluid/cavitation.cpp); off: no floor (the run file still reports
+  /// the share of cells below it).
+  bool cavitation = false;
+  /// fluid.cavitation_pressure (Pa, absolute): the floor; default the vapour pressure of water
+  /// at 20 C.
+  double cavitation_pressure = 2339.0;
 };
 
 // The liquefaction criteria evaluated inside the run, on the fluid's pressure map (only with a

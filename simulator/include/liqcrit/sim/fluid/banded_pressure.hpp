@@ -26,8 +26,11 @@ class BandedPressureSolver {
  public:
   // Factorises A with diagonal storage term `storageDiagonal` (beta Phi A / dt per cell, m^2/(Pa
   // s)), the face transmissibilities and the wall conductances of `t` (zero where undrained).
+  // With `fixed` (one flag per cell, [z][x]), the fixed cells' rows and columns are those of
+  // the identity and a free cell keeps the conductance to a fixed neighbour on its diagonal:
+  // the matrix of the free cells with Dirichlet values at the fixed ones (cavitation.hpp).
   void factorise(const FluidGrid& grid, const std::vector<double>& storageDiagonal,
-                 const FaceTransmissibilities& t);
+                 const FaceTransmissibilities& t, const std::vector<char>* fixed = nullptr);
   // x = A^{-1} b, both in the grid's [z][x] order (x may alias b).
   void solve(const double* b, double* x);
 

@@ -58,6 +58,13 @@ struct FluidOptions {
   // Auto model choice: lumped when both walls are undrained and the slowest pressure mode
   // relaxes within this many time steps (ratio tau_1 / dt, see pore_pressure_model.hpp).
   double lumpedRatioMax = 1.0;
+  // The pressure scale and the cavitation limit (cavitation.hpp): P is a gauge pressure about
+  // ambientPressure (Pa, absolute); with `cavitation` every cell keeps P >= cavitationFloor().
+  double ambientPressure = 101325.0;   // Pa, absolute: one standard atmosphere
+  bool cavitation = false;             // off: no floor (existing results unchanged)
+  double cavitationPressure = 2339.0;  // Pa, absolute: vapour pressure of water at 20 C
+  // The floor as a gauge pressure, Pa (negative).
+  double cavitationFloor() const { return cavitationPressure - ambientPressure; }
 
   // Every problem, each naming the scene key it comes from ("fluid.grid_spacing = 0: ...";
   // options a scene cannot set are named "fluid option <name>"). Empty: valid.

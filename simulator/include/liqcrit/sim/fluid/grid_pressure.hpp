@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "liqcrit/sim/fluid/banded_pressure.hpp"
+#include "liqcrit/sim/fluid/cavitation.hpp"
 #include "liqcrit/sim/fluid/darcy_flux.hpp"
 #include "liqcrit/sim/fluid/fluid_force.hpp"
 #include "liqcrit/sim/fluid/jacobi_pressure.hpp"
@@ -32,6 +33,7 @@ class GridPressureModel final : public PorePressureModel {
   double topWallForce() const override;
   double meanPressure() const override;
   double maxPressure() const override;
+  double minPressure() const override;
   const FluidGrid& grid() const override { return grid_; }
   void pressureMap(std::vector<double>& out) const override { out = pressure_; }
   void porosityMap(const GrainsView& grains, std::vector<double>& out) const override;
@@ -74,6 +76,11 @@ class GridPressureModel final : public PorePressureModel {
   // minus the wall inflow; zero up to solver tolerance (mass conservation diagnostic).
   double lastBalanceResidual() const { return balanceResidual_; }
   double lastBalanceScale() const { return balanceScale_; }
+  // fluid.cavitation = on (cavitation.hpp): the vapour area per cell (m^2 per metre, [z][x];
+  // empty before the first step) and the active-set solver of the non-Jacobi paths.
+  const std::vector<double>& vapour() const { return vapour_; }
+  double vapourArea() const override;
+  const CavitationSolver& cavitationSolver() const { return cavitationSolver_; }
 
  private:
   void noteConvergence(bool converged);
@@ -101,6 +108,8 @@ class GridPressureModel final : public PorePressureModel {
   std::vector<double> diagonal_, rhs_;  // banded path: beta Phi A / dt per cell, right-hand side
   std::vector<double> previous_;        // P^{n-1}, for the Jacobi warm start
   Eigen::VectorXd x_;
+  std::vector<double> vapour_, sourceEffective_;
+  CavitationSolver cavitationSolver_;
   double balanceResidual_ = 0.0, balanceScale_ = 0.0;
 };
 

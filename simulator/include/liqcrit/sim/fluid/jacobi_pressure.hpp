@@ -30,7 +30,10 @@ class JacobiPressureSolver {
                const FaceTransmissibilities& t);
   // x holds the warm start on entry and the solution on return (b and x in [z][x] order).
   // Returns the number of sweeps.
-  int solve(const double* b, double* x, double relTolerance, int maxSweeps = 200);
+  // With `floor`, each sweep projects P_c = max(P_c, *floor): projected Jacobi for the
+  // cavitation limit (cavitation.hpp); the same contraction ratio and error bound hold.
+  int solve(const double* b, double* x, double relTolerance, int maxSweeps = 200,
+            const double* floor = nullptr);
 
   double ratio() const { return ratio_; }
   int setups() const { return setups_; }

@@ -35,6 +35,9 @@ class LumpedPressureModel final : public PorePressureModel {
   double topWallForce() const override { return grid_.lx * pressure_; }
   double meanPressure() const override { return pressure_; }
   double maxPressure() const override { return pressure_; }
+  double minPressure() const override { return pressure_; }
+  // The vapour area of the cavitation floor: S beta Phi A (cavitation.hpp).
+  double vapourArea() const override;
   const FluidGrid& grid() const override { return grid_; }
   void pressureMap(std::vector<double>& out) const override;
   void porosityMap(const GrainsView& grains, std::vector<double>& out) const override;
@@ -45,6 +48,7 @@ class LumpedPressureModel final : public PorePressureModel {
     out.put("lumped_phi3d_area", phi3DArea_);
     out.put("lumped_solid_area", solidArea_);
     out.put("lumped_pressure", pressure_);
+    if (options_.cavitation) out.put("lumped_deficit", deficit_);
   }
   void load(CheckpointReader& in) override {
     const FluidGrid built = grid_;  // the scene's grid: the checkpoint must have it
@@ -55,10 +59,12 @@ class LumpedPressureModel final : public PorePressureModel {
     in.get("lumped_phi3d_area", phi3DArea_);
     in.get("lumped_solid_area", solidArea_);
     in.get("lumped_pressure", pressure_);
+    if (options_.cavitation) in.get("lumped_deficit", deficit_);
   }
 
   double pressure() const { return pressure_; }
   void setPressure(double p) { pressure_ = p; }
+  double deficit() const { return deficit_; }
   double porosity2D() const { return 1.0 - solidArea_ / (grid_.lx * grid_.height()); }
 
  private:
@@ -68,6 +74,8 @@ class LumpedPressureModel final : public PorePressureModel {
   double phi3D_ = 0.0, phi3DArea_ = 0.0;
   double solidArea_ = 0.0;
   double pressure_ = 0.0;
+  // fluid.cavitation = on: S = P - Q >= 0 (Pa), Q the pressure without the floor.
+  double deficit_ = 0.0;
 };
 
 }  // namespace liqcrit::sim::fluid

@@ -53,6 +53,9 @@ class PorePressureModel {
 
   virtual double meanPressure() const = 0;  // Pa, area-weighted mean over the layer
   virtual double maxPressure() const = 0;   // Pa
+  virtual double minPressure() const = 0;   // Pa
+  // fluid.cavitation = on: the vapour area the floor has opened, m^2 per metre (cavitation.hpp).
+  virtual double vapourArea() const = 0;
   // Output maps on grid() (row-major [z][x]); porosity is the 2D porosity 1 - rho.
   virtual const FluidGrid& grid() const = 0;
   virtual void pressureMap(std::vector<double>& out) const = 0;
