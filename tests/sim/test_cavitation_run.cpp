@@ -45,7 +45,6 @@ const Packing& preparedPacking() {
 
 struct FluidRun {
   std::uint64_t hash = 0;
-  std::vector<double> pressure;  // the last map
 };
 
 // Shears the prepared small layer for `duration` with the scene's fluid; optionally writes the
@@ -64,9 +63,7 @@ FluidRun runFluid(const SceneDef& scene, const std::string& out = "") {
   shear(w, file ? static_cast<ShearObserver&>(*file) : none);
   file.reset();
   FluidRun r;
-  r.hash = w.stateHash();
-  // The pressure map through a run file would need netCDF here; the grains carry it (the fluid
-  // force), and the map itself is checked through the file in the tests below.
+  r.hash = w.stateHash();  // the pressure acts on the grains through the fluid force
   return r;
 }
 
@@ -93,6 +90,86 @@ TEST(CavitationRun, OffIsBitIdenticalToTheRunsBeforeTheLimit) {
   EXPECT_EQ(undrained, kUndrainedGoldenHash) << "undrained hash " << undrained;
   EXPECT_EQ(undrainedGrid, kUndrainedGridGoldenHash) << "undrained grid hash " << undrainedGrid;
   EXPECT_NE(drained, undrained);
+}
+
+// The floor on but never reached (a tensile strength of 1 GPa): the same bits as off.
+TEST(CavitationRun, AFloorNeverReachedIsBitIdenticalToOff) {
+  SceneDef drained = fluidScene(true);
+  drained.fluid.cavitation = true;
+  drained.fluid.cavitation_pressure = -1e9;
+  EXPECT_EQ(runFluid(drained).hash, kDrainedGoldenHash);
+  SceneDef undrained = fluidScene(false);
+  undrained.fluid.cavitation = true;
+  undrained.fluid.cavitation_pressure = -1e9;
+  EXPECT_EQ(runFluid(undrained).hash, kUndrainedGoldenHash);
+}
+
+std::vector<double> readSeries(int nc, const char* name) {
+  int id = -1;
+  EXPECT_EQ(nc_inq_varid(nc, name, &id), NC_NOERR) << name;
+  int dim = -1;
+  nc_inq_vardimid(nc, id, &dim);
+  std::size_t n = 0;
+  nc_inq_dimlen(nc, dim, &n);
+  std::vector<double> v(n);
+  if (n) nc_get_var_double(nc, id, v.data());
+  return v;
+}
+
+std::string textAttribute(int nc, const char* name) {
+  std::size_t n = 0;
+  if (nc_inq_attlen(nc, NC_GLOBAL, name, &n) != NC_NOERR) return "";
+  std::string s(n, '\0');
+  nc_get_att_text(nc, NC_GLOBAL, name, s.data());
+  return s;
+}
+
+// The series are written with the floor off (the cells it would hold) and on (none below it);
+// a floor 1 kPa under ambient, which the small drained layer's suction passes.
+TEST(CavitationRun, TheRunFileReportsTheShareOfCellsAtTheFloor) {
+  for (const bool on : {false, true}) {
+    SceneDef scene = fluidScene(true);
+    scene.fluid.cavitation = on;
+    scene.fluid.cavitation_pressure = scene.fluid.ambient_pressure - 1e3;
+    const double floor = scene.fluid.cavitation_pressure - scene.fluid.ambient_pressure;
+    const std::string path =
+        testing::TempDir() + "liqcrit_cavitation_" + (on ? "on" : "off") + ".nc";
+    runFluid(scene, path);
+    int nc = -1;
+    ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &nc), NC_NOERR);
+    const std::vector<double> pMin = readSeries(nc, "p_min"), pMean = readSeries(nc, "p_mean");
+    const std::vector<double> share = readSeries(nc, "cavitation_fraction");
+    const std::vector<double> vapour = readSeries(nc, "vapour_fraction");
+    ASSERT_EQ(pMin.size(), 20u);
+    ASSERT_EQ(share.size(), pMin.size());
+    ASSERT_EQ(vapour.size(), pMin.size());
+    EXPECT_EQ(textAttribute(nc, "cavitation"), on ? "on" : "off");
+    double attribute = 0.0;
+    EXPECT_EQ(nc_get_att_double(nc, NC_GLOBAL, "cavitation_floor", &attribute), NC_NOERR);
+    EXPECT_EQ(attribute, floor);
+    EXPECT_EQ(nc_get_att_double(nc, NC_GLOBAL, "ambient_pressure", &attribute), NC_NOERR);
+    EXPECT_EQ(attribute, 101325.0);
+    nc_close(nc);
+    int held = 0;
+    for (std::size_t k = 0; k < pMin.size(); ++k) {
+      EXPECT_LE(pMin[k], pMean[k]) << k;
+      EXPECT_GE(share[k], 0.0);
+      EXPECT_LE(share[k], 1.0);
+      // Some cell is at or below the floor exactly when the lowest one is.
+      EXPECT_EQ(share[k] > 0.0, pMin[k] <= floor) << k;
+      if (on) {
+        EXPECT_GE(pMin[k], floor) << k;
+        EXPECT_GE(vapour[k], 0.0);
+      } else {
+        EXPECT_EQ(vapour[k], 0.0);
+      }
+      held += share[k] > 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(held, 0) << "the floor is never reached: the test is blind";
+    if (on) {
+      EXPECT_GT(*std::max_element(vapour.begin(), vapour.end()), 0.0);
+    }
+  }
 }
 
 }  // namespace
