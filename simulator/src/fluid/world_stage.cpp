@@ -76,6 +76,9 @@ std::string WorldFluidStage::describe() const {
   std::ostringstream os;
   os << "fluid: " << toString(model_->kind()) << " model on " << g.nz << " x " << g.nx
      << " cells, updated every " << substeps_ << " step(s) (" << choice_.reason << ")";
+  if (options_.cavitation)
+    os << "; cavitation floor P >= " << options_.cavitationFloor() << " Pa (ambient "
+       << options_.ambientPressure << " Pa)";
   return os.str();
 }
 
