@@ -13,6 +13,7 @@
 #include "dem_support.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/rng.hpp"
+#include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/fluid/cavitation.hpp"
 #include "liqcrit/sim/fluid/grid_pressure.hpp"
 #include "liqcrit/sim/fluid/jacobi_pressure.hpp"
@@ -121,8 +122,8 @@ double quantileFloor(const PressureSystem& s, double q) {
   std::vector<double> v(x.data(), x.data() + x.size());
   std::sort(v.begin(), v.end());
   // Between two values, so that at least one cell is below it and one above.
-  const auto i = std::min(static_cast<std::size_t>(q * static_cast<double>(v.size() - 1)),
-                          v.size() - 2);
+  const auto i =
+      std::min(static_cast<std::size_t>(q * static_cast<double>(v.size() - 1)), v.size() - 2);
   return 0.5 * (v[i] + v[i + 1]);
 }
 
@@ -375,6 +376,35 @@ TEST(CavitationGrid, AFloorNeverReachedChangesNothing) {
       mb.advance(b.grains.view(), b.step(path.dt), path.dt);
     }
     EXPECT_EQ(ma.pressure(), mb.pressure()) << path.name;
+  }
+}
+
+// The vapour is part of the model's checkpoint: a stop and resume gives the same bits.
+TEST(CavitationGrid, CheckpointCarriesTheVapour) {
+  for (const PathCase& path : {paths()[0], paths()[1], paths()[2]}) {
+    const FluidOptions o = dilationOptions(path.solver, true, path.dt);
+    DilatingLayer whole, resumed;
+    GridPressureModel a(o, whole.grid);
+    for (int s = 0; s < 15; ++s) a.advance(whole.grains.view(), whole.step(path.dt), path.dt);
+    ASSERT_GT(a.vapourArea(), 0.0) << path.name;
+    const std::string file = testing::TempDir() + "liqcrit_cavitation_checkpoint.bin";
+    CheckpointWriter out;
+    a.save(out);
+    out.save(file);
+    for (int s = 0; s < 15; ++s) resumed.step(path.dt);
+    GridPressureModel b(o, resumed.grid), fresh(o, resumed.grid);
+    CheckpointReader in(file);
+    b.load(in);
+    for (int s = 0; s < 10; ++s) {
+      const WallsState w = whole.step(path.dt);
+      resumed.step(path.dt);
+      a.advance(whole.grains.view(), w, path.dt);
+      b.advance(resumed.grains.view(), w, path.dt);
+      fresh.advance(resumed.grains.view(), w, path.dt);
+    }
+    EXPECT_EQ(a.pressure(), b.pressure()) << path.name;
+    EXPECT_EQ(a.vapour(), b.vapour()) << path.name;
+    EXPECT_NE(a.vapour(), fresh.vapour()) << path.name;  // the state matters
   }
 }
 
