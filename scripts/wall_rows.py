@@ -25,10 +25,13 @@ frames after --skip seconds (frame 0, the prepared packing, is always left out):
   (1-2-1, wall rows 3-1; docs/physics.md section 3.7).
 
 One line per run, then the mean and the range (min - max) over the runs.
-With --profile, the rms of d_k per row (over the interior rms) and the sign-change share per
-pair, for the first run.
+With --profile, the rms of d_k per row (over the interior rms), with the row's distance from
+each wall in mm (mean dz of the run), and the sign-change share per pair, for the first run.
+Then, per band of distance from each wall (--bands, mm), the rms of d_k over the rows whose
+centre lies in the band, over the interior rms: a pattern set by the grid shrinks with the
+cells, one set by the grains keeps its width in mm.
 Usage: scripts/wall_rows.py [--skip 0.005] [--filter none|model] [--ghost dirichlet|none]
-                            [--profile] RUN.nc...
+                            [--bands 2,4,6,8,12,16] [--profile] RUN.nc...
 Needs /usr/bin/python3 with netCDF4 and numpy.
 """
 import argparse
@@ -83,6 +86,8 @@ def per_run(path, skip, filt, ghost):
         "change_bottom": float(change[b]), "change_top": float(change[t - 1]),
         "change_interior": float(np.mean(change[inner_pairs])),
         "profile_rms": rms / rms_int, "profile_change": change,
+        "z": np.asarray(d["z"][:], float),
+        "dd": dd, "rms_int": rms_int,
     }
     band = set([0, 1, 2, nz - 3, nz - 2, nz - 1])
     if "planar_frame_row" in d.variables:
@@ -105,6 +110,9 @@ def main():
     ap.add_argument("--filter", choices=["none", "model"], default="none")
     ap.add_argument("--ghost", choices=["dirichlet", "none"], default="dirichlet")
     ap.add_argument("--profile", action="store_true")
+    ap.add_argument("--bands", default="2,4,6,8,12,16",
+                    help="upper edges (mm) of the distance bands from each wall (default "
+                    "2,4,6,8,12,16)")
     a = ap.parse_args()
     keys = ["rms_bottom", "rms_top", "change_bottom", "change_top", "change_interior",
             "plane_band", "surface_band", "even_band"]
@@ -120,12 +128,33 @@ def main():
         for name, f in [("mean", np.nanmean), ("min", np.nanmin), ("max", np.nanmax)]:
             vals = " ".join(f"{f([r.get(k, np.nan) for r in res]):.3f}" for k in keys)
             print(f"{name} {sum(r['frames'] for r in res)} - {vals}")
+    edges = [0.0] + [float(v) for v in a.bands.split(",")]
+    print("# rms of d_k over the rows whose centre lies in each band of distance from the wall, "
+          "over the interior's (mean over runs; min - max)")
+    print("band_mm bottom top")
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        cols = {"bottom": [], "top": []}
+        for r in res:
+            z = r["z"]
+            nz = r["nz"]
+            dz = (z[-1] - z[0]) / (nz - 1)
+            zb = 1e3 * (np.arange(nz) + 0.5) * dz
+            for side, dist in (("bottom", zb), ("top", zb[::-1])):
+                rows = [k for k in range(nz) if lo <= dist[k] < hi and np.isfinite(r["dd"][0, k])]
+                cols[side].append(np.sqrt(np.mean(r["dd"][:, rows] ** 2)) / r["rms_int"]
+                                  if rows else np.nan)
+        txt = " ".join(f"{np.nanmean(v):.2f} ({np.nanmin(v):.2f}-{np.nanmax(v):.2f})"
+                       for v in cols.values())
+        print(f"{lo:g}-{hi:g} {txt}")
     if a.profile:
         r = res[0]
-        print("# row rms(d_k)/rms_interior sign_change(k,k+1)")
+        z = r["z"]
+        dz = (z[-1] - z[0]) / (len(z) - 1)
+        print("# row z_from_bottom_mm z_from_top_mm rms(d_k)/rms_interior sign_change(k,k+1)")
         for k in range(r["nz"]):
             ch = r["profile_change"][k] if k < r["nz"] - 1 else np.nan
-            print(f"{k} {r['profile_rms'][k]:.3f} {ch:.3f}")
+            zb, zt = 1e3 * (k + 0.5) * dz, 1e3 * (r["nz"] - k - 0.5) * dz
+            print(f"{k} {zb:.1f} {zt:.1f} {r['profile_rms'][k]:.3f} {ch:.3f}")
 
 
 if __name__ == "__main__":
