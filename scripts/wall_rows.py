@@ -30,8 +30,11 @@ each wall in mm (mean dz of the run), and the sign-change share per pair, for th
 Then, per band of distance from each wall (--bands, mm), the rms of d_k over the rows whose
 centre lies in the band, over the interior rms: a pattern set by the grid shrinks with the
 cells, one set by the grains keeps its width in mm.
+With --grains (runs with grain snapshots), the free grains' mean v_x / V and rms v_z per 4 mm
+band of height above the lowest wall grain: where the layer shears and how much the grains move
+vertically there.
 Usage: scripts/wall_rows.py [--skip 0.005] [--filter none|model] [--ghost dirichlet|none]
-                            [--bands 2,4,6,8,12,16] [--profile] RUN.nc...
+                            [--bands 2,4,6,8,12,16] [--profile] [--grains] RUN.nc...
 Needs /usr/bin/python3 with netCDF4 and numpy.
 """
 import argparse
@@ -102,6 +105,43 @@ def per_run(path, skip, filt, ghost):
     return out
 
 
+def shear_velocity(d):
+    """V from the run's scene text ([shear] velocity), or nan."""
+    section = ""
+    for line in str(getattr(d, "scene", "")).splitlines():
+        line = line.strip()
+        if line.startswith("["):
+            section = line
+        elif section == "[shear]" and line.startswith("velocity") and "=" in line:
+            return float(line.split("=", 1)[1])
+    return float("nan")
+
+
+def grain_bands(paths, skip):
+    print("# free grains per 4 mm band from the bottom wall: mean v_x / V, rms v_z (m/s), "
+          "over the frames after --skip")
+    for path in paths:
+        d = netCDF4.Dataset(path)
+        if "grain_vz" not in d.variables:
+            print(f"{path}: no grain snapshots")
+            continue
+        ft = np.asarray(d["frame_time"][:], float)
+        keep = [f for f in range(1, len(ft)) if ft[f] >= ft[0] + skip]
+        kind = np.asarray(d["grain_kind"][:])
+        free = kind == 0
+        z = np.asarray(d["grain_z"][:], float)[keep]
+        vx = np.asarray(d["grain_vx"][:], float)[keep]
+        vz = np.asarray(d["grain_vz"][:], float)[keep]
+        zz = 1e3 * (z - z[:, ~free].min(axis=1, keepdims=True))  # from the lowest wall grain
+        v = shear_velocity(d)
+        print(f"{path} ({len(keep)} frames, V = {v:g} m/s)")
+        print("band_mm vx/V rms_vz")
+        for lo in np.arange(0.0, zz[:, free].max(), 4.0):
+            sel = (zz >= lo) & (zz < lo + 4.0) & free[None, :]
+            if sel.any():
+                print(f"{lo:g}-{lo + 4:g} {vx[sel].mean() / v:.3f} {vz[sel].std():.4f}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+")
@@ -110,6 +150,9 @@ def main():
     ap.add_argument("--filter", choices=["none", "model"], default="none")
     ap.add_argument("--ghost", choices=["dirichlet", "none"], default="dirichlet")
     ap.add_argument("--profile", action="store_true")
+    ap.add_argument("--grains", action="store_true",
+                    help="also the free grains' mean v_x / V and rms v_z per 4 mm band from the "
+                    "bottom wall (runs with grain snapshots)")
     ap.add_argument("--bands", default="2,4,6,8,12,16",
                     help="upper edges (mm) of the distance bands from each wall (default "
                     "2,4,6,8,12,16)")
@@ -146,6 +189,8 @@ def main():
         txt = " ".join(f"{np.nanmean(v):.2f} ({np.nanmin(v):.2f}-{np.nanmax(v):.2f})"
                        for v in cols.values())
         print(f"{lo:g}-{hi:g} {txt}")
+    if a.grains:
+        grain_bands(a.runs, a.skip)
     if a.profile:
         r = res[0]
         z = r["z"]
