@@ -32,7 +32,8 @@ centre lies in the band, over the interior rms: a pattern set by the grid shrink
 cells, one set by the grains keeps its width in mm.
 With --grains (runs with grain snapshots), the free grains' mean v_x / V and rms v_z per 4 mm
 band of height above the lowest wall grain: where the layer shears and how much the grains move
-vertically there.
+vertically there. These come first, and runs without a map (fluid.model = none, the dry
+control) get only them.
 Usage: scripts/wall_rows.py [--skip 0.005] [--filter none|model] [--ghost dirichlet|none]
                             [--bands 2,4,6,8,12,16] [--profile] [--grains] RUN.nc...
 Needs /usr/bin/python3 with netCDF4 and numpy.
@@ -159,6 +160,12 @@ def main():
     a = ap.parse_args()
     keys = ["rms_bottom", "rms_top", "change_bottom", "change_top", "change_interior",
             "plane_band", "surface_band", "even_band"]
+    if a.grains:
+        grain_bands(a.runs, a.skip)
+        # A dry control (fluid.model = none) has grains but no map: the bands only.
+        a.runs = [p for p in a.runs if "pore_pressure" in netCDF4.Dataset(p).variables]
+        if not a.runs:
+            return
     res = [per_run(p, a.skip, a.filter, a.ghost) for p in a.runs]
     print(f"# filter {a.filter}, ghost {a.ghost}; rms of d_k near the wall over the interior's; sign-change share "
           f"of the first pair of rows; share of best planes / surface cells in the 3 rows next "
@@ -189,8 +196,6 @@ def main():
         txt = " ".join(f"{np.nanmean(v):.2f} ({np.nanmin(v):.2f}-{np.nanmax(v):.2f})"
                        for v in cols.values())
         print(f"{lo:g}-{hi:g} {txt}")
-    if a.grains:
-        grain_bands(a.runs, a.skip)
     if a.profile:
         r = res[0]
         z = r["z"]
