@@ -11,6 +11,8 @@ liqcrit_setup_target(liqcrit_test_map_writer)
 file(GLOB LIQCRIT_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 liqcrit_add_test(liqcrit_io_tests SOURCES ${LIQCRIT_IO_TESTS}
                  LIBS liqcrit_test_map_writer liqcrit::io LABELS unit)
+# test_frame_decode_fast_path.cpp compares the readers' internal fast path with its reference.
+target_include_directories(liqcrit_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/io/src)
 
 # Timing of one-frame reads against whole-series reads (run by hand; not a test).
 add_executable(liqcrit_io_bench_frame_read bench_frame_read.cpp)

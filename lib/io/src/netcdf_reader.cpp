@@ -197,6 +197,7 @@ class NetcdfSource final : public LayoutSource {
     pressureUnits_ = options.units.value_or(decoder_.unitsText.value_or(""));
     unitFactor_ = decoder_.unitFactor;
     readSigmaN();
+    skipChunkCacheForOneFrameChunks();
   }
   ~NetcdfSource() override {
     if (ncid_ >= 0) nc_close(ncid_);
@@ -215,6 +216,22 @@ class NetcdfSource final : public LayoutSource {
   }
 
  private:
+  // Chunks one frame deep along time are each read once (frames are read one at a time), so the
+  // chunk cache only adds a copy: without it HDF5 reads a whole chunk straight into the frame
+  // (on a 1024 x 1024 frame in one chunk, 8 MB less memory touched). Chunks that span several
+  // frames keep the cache, which saves rereading (and inflating) them frame after frame. Only a
+  // speed setting: a failure leaves the default cache.
+  void skipChunkCacheForOneFrameChunks() {
+    int storage = 0;
+    std::vector<std::size_t> chunks(layout_->rank(), 0);
+    if (nc_inq_var_chunking(gid_, varid_, &storage, chunks.data()) != NC_NOERR ||
+        storage != NC_CHUNKED)
+      return;
+    const int t = layout_->timeDim();
+    if (t < 0 || chunks[static_cast<std::size_t>(t)] == 1)
+      nc_set_var_chunk_cache(gid_, varid_, 0, 0, 0.75f);
+  }
+
   // The coordinate variable of a dimension: the 1-D variable of the same name over it; for a
   // time dimension also a lone 1-D variable over it named like time (e.g. frame_time).
   std::optional<CoordVar> coordinateOf(int dimid) const {

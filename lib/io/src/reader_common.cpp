@@ -169,6 +169,13 @@ double ValueDecoder::decode(double raw) const {
   return std::isfinite(v) ? v : kMissing;
 }
 
+bool ValueDecoder::arithmeticOnly() const {
+  // A NaN marker never equals a stored value (decode() maps NaN to missing anyway).
+  for (double m : missing)
+    if (!std::isnan(m)) return false;
+  return unsignedBits == 0 && !validMin && !validMax;
+}
+
 void checkRoleOptionCount(std::size_t rank, const ReadOptions& options, const std::string& where) {
   if (!options.dims.empty() && options.dims.size() != rank)
     throw InputError(where + " has " + std::to_string(rank) + " dimensions but " +
@@ -413,6 +420,15 @@ FrameLayout::FrameLayout(const std::vector<DimSpec>& dims, const ReadOptions& op
     }
     outStride_[d] = s;
   }
+  // Identity: no flip, and the dimensions longer than 1 (time is read one frame at a time) have
+  // the row-major strides of the output, last one fastest.
+  identity_ = outBase_ == 0;
+  std::ptrdiff_t expected = 1;
+  for (std::size_t d = rank; d-- > 0;) {
+    if (static_cast<int>(d) == timeDim_ || lengths_[d] == 1) continue;
+    if (outStride_[d] != expected) identity_ = false;
+    expected *= static_cast<std::ptrdiff_t>(lengths_[d]);
+  }
 }
 
 std::vector<std::size_t> FrameLayout::start(std::size_t index) const {
@@ -449,6 +465,19 @@ void FrameLayout::scatter(const double* raw, const ValueDecoder& decoder,
   }
 }
 
+void FrameLayout::decodeInPlace(const ValueDecoder& decoder, std::vector<double>& values) {
+  if (!decoder.arithmeticOnly()) {
+    for (double& v : values) v = decoder.decode(v);
+    return;
+  }
+  // decode() without the marker, range and unsigned tests (a loop the compiler vectorises).
+  const double scale = decoder.scale, offset = decoder.offset, factor = decoder.unitFactor;
+  for (double& v : values) {
+    const double d = (v * scale + offset) * factor;
+    v = std::isfinite(d) ? d : kMissing;
+  }
+}
+
 void LayoutSource::adopt(FrameLayout layout) {
   grid_ = layout.grid();
   frameCount_ = layout.frameCount();
@@ -463,15 +492,21 @@ Frame LayoutSource::read(std::size_t index) {
   const std::vector<std::size_t> cnt = layout_->count();
   std::size_t n = 1;
   for (std::size_t c : cnt) n *= c;
-  raw_.resize(n);
-  readRaw(layout_->start(index), cnt, raw_);
   Frame f;
   f.index = index;
   if (index < times_.size() && std::isfinite(times_[index])) f.time = times_[index];
   if (sigmaN_.size() == 1 && std::isfinite(sigmaN_[0])) f.sigmaN = sigmaN_[0];
   if (sigmaN_.size() == frameCount_ && frameCount_ > 1 && std::isfinite(sigmaN_[index]))
     f.sigmaN = sigmaN_[index];
-  layout_->scatter(raw_.data(), decoder_, f.values);
+  if (layout_->storedInOutputOrder()) {
+    f.values.resize(n);
+    readRaw(layout_->start(index), cnt, f.values);
+    FrameLayout::decodeInPlace(decoder_, f.values);
+  } else {
+    raw_.resize(n);
+    readRaw(layout_->start(index), cnt, raw_);
+    layout_->scatter(raw_.data(), decoder_, f.values);
+  }
   return f;
 }
 

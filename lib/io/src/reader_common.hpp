@@ -86,6 +86,10 @@ struct ValueDecoder {
   std::optional<std::string> unitsText;  // the `units` attribute as stored (nullopt: none)
 
   double decode(double raw) const;
+  // True when decode() is only the scale, offset and unit factor and the finiteness check (no
+  // missing marker that a number can equal, no valid range, no unsigned reinterpretation): the
+  // case decodeInPlace() runs without the per-value tests.
+  bool arithmeticOnly() const;
 };
 
 // Reads one attribute of the variable being decoded: its numbers, or its text.
@@ -143,7 +147,15 @@ class FrameLayout {
   std::vector<std::size_t> start(std::size_t index) const;
   std::vector<std::size_t> count() const;
   // Scatters one stored frame (count() values in stored order) into [z][y][x] and decodes it.
+  // The reference for the in-place path below.
   void scatter(const double* raw, const ValueDecoder& decoder, std::vector<double>& out) const;
+  // True when the stored order of one frame already is [z][y][x] (no transposed or flipped
+  // dimension): scatter() is then the identity and a frame can be read straight into its
+  // output and decoded there (one buffer instead of two; on a 1024 x 1024 map 8 MB less memory
+  // touched, which a one-shot run pays as page faults).
+  bool storedInOutputOrder() const { return identity_; }
+  // Decodes values in place: the same result as scatter() when storedInOutputOrder().
+  static void decodeInPlace(const ValueDecoder& decoder, std::vector<double>& values);
 
  private:
   Grid grid_;
@@ -153,6 +165,7 @@ class FrameLayout {
   std::vector<std::size_t> lengths_;
   std::vector<std::ptrdiff_t> outStride_;  // per stored dim; 0 for time
   std::ptrdiff_t outBase_ = 0;             // output offset of stored index (0, 0, ...)
+  bool identity_ = false;                  // scatter() maps stored index c to output index c
 };
 
 // A frame source whose frames come from a FrameLayout plus a format-specific hyperslab read.
