@@ -121,6 +121,38 @@ TEST(Surface2D, DivideAndConquerMatchesReferenceOnMediumGrids) {
   }
 }
 
+// A new fast projected search reads a frame without masked cells in place (strided columns); a
+// reused one, and the per-start reference always, read the column-major copy. Same rows and the
+// same average bit for bit, periodic and wall to wall, K = 1..4, on maps up to 90 x 110, for a
+// new search on each frame and for one search reused over in-place and masked frames.
+TEST(Surface2D, InPlaceFrameMatchesTheCopy) {
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    Rng rng(seed, 23);
+    const std::size_t nz = 20 + rng.below(71), nx = 20 + rng.below(91);
+    Grid g = Grid::uniform2D(nz, nx, 1.0, 1.0, seed % 3 != 0);
+    const std::vector<double> v = test::randomValues(seed + 77, g.cells(), 0.0, 3e6);
+    std::vector<double> masked = v;
+    masked[rng.below(masked.size())] = kMissing;
+    SurfaceOptions o;
+    o.slope = 1 + static_cast<int>(seed % 4);
+    o.mask = MaskPolicy::kFillValue;
+    o.fillValue = 1.5e6;
+    const FieldView f{&g, v.data()}, fm{&g, masked.data()};
+    const std::string label = "seed " + std::to_string(seed) + " " + std::to_string(nz) + " x " +
+                              std::to_string(nx) + " K " + std::to_string(o.slope);
+    GraphSurfaceSearch2D reused(o);
+    for (const FieldView& frame : {f, fm, f}) {
+      const SurfaceResult ref = searchSurface2DReference(frame, o);
+      for (const SurfaceResult& fast : {searchSurface2D(frame, o), reused.run(frame)}) {
+        ASSERT_TRUE(fast.admissible && ref.admissible) << label;
+        EXPECT_EQ(fast.rows, ref.rows) << label;
+        EXPECT_EQ(fast.average, ref.average) << label;
+        EXPECT_EQ(fast.filledCells, ref.filledCells) << label;
+      }
+    }
+  }
+}
+
 TEST(Surface2D, SlopeZeroReproducesPlanarExactly) {
   for (std::uint64_t seed = 0; seed < 50; ++seed) {
     Grid g = Grid::uniform2D(7 + seed % 13, 5 + seed % 17, 0.1, 0.2);

@@ -75,15 +75,35 @@ void checkAxis(const Axis& a, const char* role) {
 }
 }  // namespace
 
+double largestMagnitude(const FieldView& f) {
+  // Four running maxima (a chain of dependent comparisons is the bottleneck otherwise); max is
+  // exact in any order. A NaN (missing) cell fails `a > m` and is skipped.
+  double m[4] = {0.0, 0.0, 0.0, 0.0};
+  const std::size_t n = f.size();
+  std::size_t c = 0;
+  for (; c + 4 <= n; c += 4) {
+    for (std::size_t l = 0; l < 4; ++l) {
+      const double a = std::abs(f.values[c + l]);
+      m[l] = a > m[l] ? a : m[l];
+    }
+  }
+  for (; c < n; ++c) {
+    const double a = std::abs(f.values[c]);
+    m[0] = a > m[0] ? a : m[0];
+  }
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
 void checkFieldLimits(const FieldView& f) {
+  checkFieldLimits(f, largestMagnitude(f));
+}
+
+void checkFieldLimits(const FieldView& f, double largest) {
   const Grid& g = *f.grid;
   if (g.cells() == 0) throw InputError("the frame has no cells");
   checkAxis(g.z, "z");
   checkAxis(g.x, "x");
   if (g.rank() == 3) checkAxis(g.y, "y");
-  double largest = 0.0;
-  for (std::size_t c = 0; c < f.size(); ++c)
-    if (!isMissing(f.values[c])) largest = std::max(largest, std::abs(f.values[c]));
   if (!(largest <= kMaxPressureSum / static_cast<double>(g.cells())))
     throw InputError("pressure values up to " + shortNumber(largest) + " Pa over " +
                      std::to_string(g.cells()) +

@@ -88,5 +88,10 @@ inline constexpr double kMaxSpacing = 1e100;
 // Throws InputError (one line, naming the axis or the largest value) when the frame is outside
 // those limits; the criteria call it before any sum, so no overflow yields a wrong number.
 void checkFieldLimits(const FieldView& f);
+// The same with the largest |P| over the valid cells already known (a pass that reads every
+// value anyway computes it, e.g. the surface search's transpose), so that no second pass is made.
+void checkFieldLimits(const FieldView& f, double largestAbs);
+// The largest |P| over the valid cells (0 when none): what checkFieldLimits compares.
+double largestMagnitude(const FieldView& f);
 
 }  // namespace liqcrit

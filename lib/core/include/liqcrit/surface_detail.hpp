@@ -14,7 +14,11 @@ namespace liqcrit::detail {
 inline constexpr double kImpassable = -std::numeric_limits<double>::infinity();
 
 // A validated description turned into what the engines read. Values are stored column-major,
-// value[c * nz + k] with column c = j * nx + i, so that one column is contiguous.
+// value[c * nz + k] with column c = j * nx + i, so that one column is contiguous. The 2D fast
+// search may instead read the frame in place (resolveProblem with inPlace, a 2D frame without
+// masked cells): `value` is then empty and at(c, k) reads the frame's row-major values; a
+// one-shot search on a large map then touches no copy of it (on 1024 x 1024, 8 MB of first-touch
+// page faults and a transpose saved). Code that reads `value` directly needs the copy.
 struct SurfaceProblem {
   const Grid* grid = nullptr;
   std::size_t nz = 0, ny = 1, nx = 0;
@@ -24,13 +28,22 @@ struct SurfaceProblem {
   double dz = 1.0, dx = 1.0, dy = 1.0;  // m
   std::vector<double> value;            // Pa, kImpassable for impassable cells
   std::size_t filledCells = 0;
+  // What at() reads: value (colStride = nz, rowStride = 1) or the frame (1, nx).
+  const double* data = nullptr;
+  std::size_t colStride = 0, rowStride = 1;
+  double maxAbs = 0.0;  // the largest |value| over the passable cells
 
   std::size_t columns() const { return nx * ny; }
-  const double* column(std::size_t c) const { return value.data() + c * nz; }
+  bool inPlace() const { return value.empty(); }
+  const double* column(std::size_t c) const { return value.data() + c * nz; }  // copy only
+  double at(std::size_t c, std::size_t k) const { return data[c * colStride + k * rowStride]; }
 };
 
 // Resolves options against the frame (throws InputError for bad options or an empty grid).
-void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfaceProblem& out);
+// inPlace: a 2D frame without missing cells is read where it is (see SurfaceProblem); any other
+// frame, and every call without it, gets the column-major copy.
+void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfaceProblem& out,
+                    bool inPlace = false);
 
 // (1 / columns) * sum over columns in storage order (j outer, i inner) of value(rows[c], c);
 // kImpassable when the surface touches an impassable cell.

@@ -31,11 +31,12 @@ namespace {
 using detail::kImpassable;
 using detail::SurfaceProblem;
 
-// One DP column: cur[z] = v[z] + max_{|d| <= K} prev[z + d], keeping the lowest argmax d.
-// KC >= 0 fixes K at compile time (unrolled); KC = -1 reads it from k.
-template <int KC>
-inline void stepColumn(const double* prev, const double* v, double* cur, std::int16_t* bp, int l,
-                       int h, int k) {
+// One DP column: cur[z] = v[z rs] + max_{|d| <= K} prev[z + d], keeping the lowest argmax d.
+// KC >= 0 fixes K at compile time (unrolled); KC = -1 reads it from k. Contig: rs == 1 (the
+// column-major copy); otherwise the column is read with stride rs (the frame in place).
+template <int KC, bool Contig>
+inline void stepColumn(const double* prev, const double* v, std::size_t rs, double* cur,
+                       std::int16_t* bp, int l, int h, int k) {
   const int kk = KC >= 0 ? KC : k;
   for (int z = l; z <= h; ++z) {
     double m = prev[z - kk];
@@ -47,7 +48,7 @@ inline void stepColumn(const double* prev, const double* v, double* cur, std::in
         d = dd;
       }
     }
-    cur[z] = v[z] + m;
+    cur[z] = v[Contig ? static_cast<std::size_t>(z) : static_cast<std::size_t>(z) * rs] + m;
     bp[z] = static_cast<std::int16_t>(d);
   }
 }
@@ -69,9 +70,22 @@ struct BandDP {
   }
 
   // start < 0: free start (every row of column 0). close: end within K of start (periodic).
-  // Returns the best value (kImpassable when none) and writes the surface into out.
-  double run(const double* val, std::size_t nz, std::size_t nx, int k, int start, bool close,
-             const int* lo, const int* hi, int* out) {
+  // Returns the best value (kImpassable when none) and writes the surface into out. Cell (row
+  // z, column i) is val[i cs + z rs].
+  double run(const double* val, std::size_t cs, std::size_t rs, std::size_t nz, std::size_t nx,
+             int k, int start, bool close, const int* lo, const int* hi, int* out) {
+    return rs == 1 ? runStrided<true>(val, cs, rs, nz, nx, k, start, close, lo, hi, out)
+                   : runStrided<false>(val, cs, rs, nz, nx, k, start, close, lo, hi, out);
+  }
+  double run(const SurfaceProblem& p, int start, bool close, const int* lo, const int* hi,
+             int* out) {
+    return run(p.data, p.colStride, p.rowStride, p.nz, p.nx, p.kxEff, start, close, lo, hi, out);
+  }
+
+  template <bool Contig>
+  double runStrided(const double* val, std::size_t cs, std::size_t rs, std::size_t nz,
+                    std::size_t nx, int k, int start, bool close, const int* lo, const int* hi,
+                    int* out) {
     prepare(nz, k);
     off.resize(nx + 1);
     off[0] = 0;
@@ -87,31 +101,32 @@ struct BandDP {
       for (int r = h + 1; r <= limit; ++r) col[r] = kImpassable;
     };
     // Column 0.
-    for (int r = lo[0]; r <= hi[0]; ++r) prev[r] = (start < 0 || r == start) ? val[r] : kImpassable;
+    for (int r = lo[0]; r <= hi[0]; ++r)
+      prev[r] = (start < 0 || r == start) ? val[static_cast<std::size_t>(r) * rs] : kImpassable;
     padColumn(prev, lo[0], hi[0]);
 
     for (std::size_t i = 1; i < nx; ++i) {
-      const double* v = val + i * nz;
+      const double* v = val + i * cs;
       std::int16_t* bp = back.data() + off[i] - static_cast<std::size_t>(lo[i]);
       const int l = lo[i], h = hi[i];
       switch (k) {
         case 0:
-          stepColumn<0>(prev, v, cur, bp, l, h, 0);
+          stepColumn<0, Contig>(prev, v, rs, cur, bp, l, h, 0);
           break;
         case 1:
-          stepColumn<1>(prev, v, cur, bp, l, h, 1);
+          stepColumn<1, Contig>(prev, v, rs, cur, bp, l, h, 1);
           break;
         case 2:
-          stepColumn<2>(prev, v, cur, bp, l, h, 2);
+          stepColumn<2, Contig>(prev, v, rs, cur, bp, l, h, 2);
           break;
         case 3:
-          stepColumn<3>(prev, v, cur, bp, l, h, 3);
+          stepColumn<3, Contig>(prev, v, rs, cur, bp, l, h, 3);
           break;
         case 4:
-          stepColumn<4>(prev, v, cur, bp, l, h, 4);
+          stepColumn<4, Contig>(prev, v, rs, cur, bp, l, h, 4);
           break;
         default:
-          stepColumn<-1>(prev, v, cur, bp, l, h, k);
+          stepColumn<-1, Contig>(prev, v, rs, cur, bp, l, h, k);
           break;
       }
       padColumn(cur, l, h);
@@ -261,6 +276,7 @@ void dinkelbach(const SurfaceProblem& p, SurfaceResult& r, std::vector<double>& 
 
 struct GraphSurfaceSearch2D::Workspace {
   SurfaceProblem prob;
+  std::size_t runs = 0;  // frames searched with this workspace
   BandDP dp;
   std::vector<int> wallLow, wallHigh;
   std::vector<std::vector<int>> pool;  // one surface per recursion depth
@@ -287,33 +303,41 @@ struct GraphSurfaceSearch2D::Workspace {
   // left and gets a rigorous rounding margin 2 Nx eps sum|P| before it is trusted.
   std::vector<double> ub, fa, fb;
   void upperBounds() {
+    if (prob.rowStride == 1)
+      upperBoundsStrided<true>();
+    else
+      upperBoundsStrided<false>();
+  }
+  template <bool Contig>
+  void upperBoundsStrided() {
     const SurfaceProblem& p = prob;
-    const std::size_t nz = p.nz, nx = p.nx;
+    const std::size_t nz = p.nz, nx = p.nx, rs = p.rowStride;
     const int k = p.kxEff;
     ub.assign(nz, kImpassable);
-    double maxAbs = 0.0;
-    for (double v : p.value)
-      if (v != kImpassable) maxAbs = std::max(maxAbs, std::abs(v));
+    const double maxAbs = p.maxAbs;
     // fa/fb hold rows at index r + k, with k cells of kImpassable padding on either side.
     fa.assign(nz + 2 * static_cast<std::size_t>(k), kImpassable);
     fb.assign(nz + 2 * static_cast<std::size_t>(k), kImpassable);
     auto sweep = [&](bool forward) {
       const std::size_t first = forward ? 0 : nx - 1;
-      std::copy_n(p.column(first), nz, fa.data() + k);
+      for (std::size_t z = 0; z < nz; ++z) fa[z + static_cast<std::size_t>(k)] = p.at(first, z);
       for (std::size_t step = 1; step < nx; ++step) {
-        const double* v = p.column(forward ? step : nx - 1 - step);
+        const double* v = p.data + (forward ? step : nx - 1 - step) * p.colStride;
         const double* a = fa.data() + k;
         double* b = fb.data() + k;
         // Signed indices: a[z - d] reads the padding below row 0 (an unsigned z - d would wrap).
         const auto n = static_cast<std::ptrdiff_t>(nz);
+        const auto at = [&](std::ptrdiff_t z) {
+          return v[Contig ? static_cast<std::size_t>(z) : static_cast<std::size_t>(z) * rs];
+        };
         if (k == 1) {
           for (std::ptrdiff_t z = 0; z < n; ++z)
-            b[z] = v[z] + std::max(std::max(a[z - 1], a[z]), a[z + 1]);
+            b[z] = at(z) + std::max(std::max(a[z - 1], a[z]), a[z + 1]);
         } else {
           for (std::ptrdiff_t z = 0; z < n; ++z) {
             double m = a[z];
             for (int d = 1; d <= k; ++d) m = std::max(m, std::max(a[z - d], a[z + d]));
-            b[z] = v[z] + m;
+            b[z] = at(z) + m;
           }
         }
         std::swap(fa, fb);
@@ -357,8 +381,7 @@ struct GraphSurfaceSearch2D::Workspace {
     if (pool.size() <= depth) pool.resize(depth + 1);
     std::vector<int>& path = pool[depth];
     path.resize(prob.nx);
-    const double v =
-        dp.run(prob.value.data(), prob.nz, prob.nx, prob.kxEff, mid, true, A, B, path.data());
+    const double v = dp.run(prob, mid, true, A, B, path.data());
     const bool ok = v != kImpassable;
     if (ok) consider(v, mid, path);
     const int* midPath = ok ? path.data() : nullptr;
@@ -395,8 +418,7 @@ void projectedFast(GraphSurfaceSearch2D::Workspace& w, SurfaceResult& r) {
       if (w.pool.empty()) w.pool.resize(1);
       std::vector<int>& path = w.pool[0];
       path.resize(nx);
-      const double v = w.dp.run(p.value.data(), p.nz, nx, p.kxEff, first, true, w.wallLow.data(),
-                                w.wallHigh.data(), path.data());
+      const double v = w.dp.run(p, first, true, w.wallLow.data(), w.wallHigh.data(), path.data());
       const bool ok = v != kImpassable;
       if (ok) w.consider(v, first, path);
       const int* mid = ok ? path.data() : nullptr;
@@ -406,8 +428,7 @@ void projectedFast(GraphSurfaceSearch2D::Workspace& w, SurfaceResult& r) {
     r.algorithm = "divide-and-conquer";
   } else {
     w.bestRows.resize(nx);
-    w.bestValue = w.dp.run(p.value.data(), p.nz, nx, p.kxEff, -1, false, w.wallLow.data(),
-                           w.wallHigh.data(), w.bestRows.data());
+    w.bestValue = w.dp.run(p, -1, false, w.wallLow.data(), w.wallHigh.data(), w.bestRows.data());
     r.algorithm = "free-dp";
   }
   r.admissible = w.bestValue != kImpassable;
@@ -443,7 +464,14 @@ const SurfaceResult& GraphSurfaceSearch2D::run(const FieldView& f) {
   if (f.grid->rank() != 2)
     throw InputError("2D surface search: the frame is 3D (use searchSurface3D)");
   Workspace& w = *ws_;
-  detail::resolveProblem(f, options_, w.prob);
+  // The projected search reads only through SurfaceProblem::at(), so a new search reads the
+  // frame in place: a one-shot call then touches no copy of the map (the copy would be fresh
+  // memory, paid in page faults: on 1024 x 1024 it halves the cold search). A search that has
+  // run before transposes into its reused buffer instead, which is faster per frame than the
+  // strided reads (12 against 14.5 ms on 1024 x 1024). The arc-length code reads the copy.
+  const bool fresh = w.runs++ == 0;
+  detail::resolveProblem(f, options_, w.prob,
+                         fresh && options_.objective == SurfaceObjective::kProjected);
   SurfaceResult& r = result_;
   r.iterations = 0;
   r.admissible = false;
@@ -499,8 +527,7 @@ SurfaceResult searchSurface2DReference(const FieldView& f, const SurfaceOptions&
     std::vector<int> low(p.nx, 0), high(p.nx, static_cast<int>(p.nz) - 1), path(p.nx);
     double best = kImpassable;
     for (int s = 0; s < static_cast<int>(p.nz); ++s) {
-      const double v = dp.run(p.value.data(), p.nz, p.nx, p.kxEff, s, p.periodicX, low.data(),
-                              high.data(), path.data());
+      const double v = dp.run(p, s, p.periodicX, low.data(), high.data(), path.data());
       if (v > best) {
         best = v;
         r.rows = path;

@@ -43,12 +43,12 @@ double angleFromSlope(int k, double dAlong, double dz) {
 
 namespace detail {
 
-void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfaceProblem& p) {
+void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfaceProblem& p,
+                    bool inPlace) {
   options.validate();
   const Grid& g = *f.grid;
   if (g.nz() == 0 || g.nx() == 0 || (g.rank() == 3 && g.ny() == 0))
     throw InputError("surface search: the grid has no cells");
-  checkFieldLimits(f);
   p.grid = &g;
   p.nz = g.nz();
   p.ny = g.ny();
@@ -69,13 +69,38 @@ void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfacePr
   p.kxEff = std::min(p.kx, top);
   p.kyEff = std::min(p.ky, top);
 
+  const std::size_t nc = p.columns(), nz = p.nz;
+  if (inPlace && g.rank() == 2) {
+    // One pass for the limits and the missing cells; without any, the frame is read in place.
+    double largest = 0.0;
+    bool missing = false;
+    const std::size_t n = nc * nz;
+    for (std::size_t c = 0; c < n; ++c) {
+      const double v = f.values[c];
+      const double a = std::abs(v);
+      largest = a > largest ? a : largest;  // NaN (missing) fails the comparison
+      missing |= isMissing(v);
+    }
+    if (!missing) {
+      checkFieldLimits(f, largest);
+      p.value.clear();
+      p.data = f.values;
+      p.colStride = 1;
+      p.rowStride = nc;
+      p.filledCells = 0;
+      p.maxAbs = largest;
+      return;
+    }
+  }
   // Row means of the valid cells, for MaskPolicy::kFillRowMean.
   std::vector<double> rowMean;
   if (options.mask == MaskPolicy::kFillRowMean) rowMean = rowProfile(f);
-  const std::size_t nc = p.columns(), nz = p.nz;
   p.value.resize(nc * nz);
   p.filledCells = 0;
-  // Transpose [k][c] -> [c][k] in cache-sized tiles; masked cells take the policy's value.
+  // Transpose [k][c] -> [c][k] in cache-sized tiles; masked cells take the policy's value. The
+  // pass also finds the largest |P| for checkFieldLimits (checked after it: the same message,
+  // without a second pass over the map).
+  double largest = 0.0, passable = 0.0;
   constexpr std::size_t kTile = 32;
   for (std::size_t k0 = 0; k0 < nz; k0 += kTile) {
     const std::size_t k1 = std::min(nz, k0 + kTile);
@@ -86,6 +111,8 @@ void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfacePr
         double* dst = p.value.data() + k;
         for (std::size_t c = c0; c < c1; ++c) {
           double v = row[c];
+          const double a = std::abs(v);
+          largest = a > largest ? a : largest;  // NaN (missing) fails the comparison
           if (isMissing(v)) [[unlikely]] {
             switch (options.mask) {
               case MaskPolicy::kImpassable:
@@ -103,16 +130,22 @@ void resolveProblem(const FieldView& f, const SurfaceOptions& options, SurfacePr
             }
           }
           dst[c * nz] = v;
+          if (v != kImpassable) passable = std::max(passable, std::abs(v));
         }
       }
     }
   }
+  checkFieldLimits(f, largest);
+  p.data = p.value.data();
+  p.colStride = nz;
+  p.rowStride = 1;
+  p.maxAbs = passable;
 }
 
 double projectedAverage(const SurfaceProblem& p, const std::vector<int>& rows) {
   double sum = 0.0;
   const std::size_t nc = p.columns();
-  for (std::size_t c = 0; c < nc; ++c) sum += p.value[c * p.nz + static_cast<std::size_t>(rows[c])];
+  for (std::size_t c = 0; c < nc; ++c) sum += p.at(c, static_cast<std::size_t>(rows[c]));
   return sum / static_cast<double>(nc);
 }
 
