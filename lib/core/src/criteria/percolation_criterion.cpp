@@ -31,27 +31,47 @@ std::uint64_t orderBits(double v) {
   return (b & 0x8000000000000000ull) ? ~b : (b | 0x8000000000000000ull);
 }
 
-// A monotone priority queue of (key, cell): keys pushed are never below the last key popped.
+// A monotone priority queue of cells keyed by key[cell] (order bits): keys pushed are never below
+// the last key popped. It stores cells only (4 bytes, not a 16-byte (key, cell) pair: on a
+// 1024 x 1024 map a quarter of the memory, which a one-shot run pays in page faults) and reads
+// each cell's current key when it moves a bucket. A cell pushed again with a lower key has a
+// stale earlier entry; moved, it is placed by its current key (a duplicate of the fresh entry,
+// popped at the same key, then skipped as done), and entries of done cells are dropped. Ties
+// pop in any order; the popped keys are the same sequence as with (key, cell) pairs.
 class RadixHeap {
  public:
-  void push(std::uint64_t key, std::uint32_t cell) {
-    buckets_[bucket(key)].emplace_back(key, cell);
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  RadixHeap(const double* key, const unsigned char* done) : key_(key), done_(done) {}
+  void push(std::uint64_t bits, std::uint32_t cell) {
+    buckets_[bucket(bits)].push_back(cell);
     ++size_;
   }
   bool empty() const { return size_ == 0; }
-  // The smallest (key, cell); ties in any order.
-  std::pair<std::uint64_t, std::uint32_t> pop() {
-    if (buckets_[0].empty()) {
+  // A cell with the smallest key (kNone when only entries of done cells were left).
+  std::uint32_t pop() {
+    while (buckets_[0].empty()) {
       std::size_t b = 1;
       while (buckets_[b].empty()) ++b;
-      std::uint64_t smallest = buckets_[b].front().first;
-      for (const auto& e : buckets_[b]) smallest = std::min(smallest, e.first);
-      last_ = smallest;
-      std::vector<std::pair<std::uint64_t, std::uint32_t>> moving;
-      moving.swap(buckets_[b]);
-      for (const auto& e : moving) buckets_[bucket(e.first)].push_back(e);
+      std::uint64_t smallest = ~std::uint64_t{0};
+      bool live = false;
+      for (const std::uint32_t c : buckets_[b]) {
+        if (done_[c]) continue;
+        smallest = std::min(smallest, orderBits(key_[c]));
+        live = true;
+      }
+      moving_.swap(buckets_[b]);  // bucket b takes the empty buffer; moving_ keeps its capacity
+      if (live) last_ = smallest;
+      for (const std::uint32_t c : moving_) {
+        if (done_[c]) {
+          --size_;
+          continue;
+        }
+        buckets_[bucket(orderBits(key_[c]))].push_back(c);
+      }
+      moving_.clear();
+      if (size_ == 0) return kNone;
     }
-    const auto top = buckets_[0].back();
+    const std::uint32_t top = buckets_[0].back();
     buckets_[0].pop_back();
     --size_;
     return top;
@@ -61,7 +81,10 @@ class RadixHeap {
   std::size_t bucket(std::uint64_t key) const {
     return key == last_ ? 0 : 64 - static_cast<std::size_t>(std::countl_zero(key ^ last_));
   }
-  std::array<std::vector<std::pair<std::uint64_t, std::uint32_t>>, 65> buckets_;
+  const double* key_;
+  const unsigned char* done_;
+  std::array<std::vector<std::uint32_t>, 65> buckets_;
+  std::vector<std::uint32_t> moving_;
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
 };
@@ -81,7 +104,7 @@ double bottleneckLevel(const FieldView& f) {
   };
   std::vector<double> key(n, kInf);
   std::vector<unsigned char> done(n, 0);
-  Queue heap;
+  Queue heap(key.data(), done.data());
   const std::size_t plane = ny * nx;
   for (std::size_t c = 0; c < plane; ++c) {
     key[c] = cost(c);
@@ -95,7 +118,9 @@ double bottleneckLevel(const FieldView& f) {
     }
   };
   while (!heap.empty()) {
-    const std::size_t c = heap.pop().second;
+    const std::uint32_t popped = heap.pop();
+    if (popped == Queue::kNone) break;
+    const std::size_t c = popped;
     if (done[c]) continue;
     const double k = key[c];
     done[c] = 1;
@@ -128,12 +153,14 @@ double bottleneckLevel(const FieldView& f) {
 // A binary heap, for small maps (the radix heap's 65 buckets cost more than they save there).
 class BinaryHeap {
  public:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  BinaryHeap(const double*, const unsigned char*) {}
   void push(std::uint64_t key, std::uint32_t cell) { heap_.emplace(key, cell); }
   bool empty() const { return heap_.empty(); }
-  std::pair<std::uint64_t, std::uint32_t> pop() {
+  std::uint32_t pop() {
     const auto top = heap_.top();
     heap_.pop();
-    return top;
+    return top.second;
   }
 
  private:
