@@ -12,3 +12,12 @@ if(benchmark_FOUND AND TARGET liqcrit_sim)
   target_link_libraries(bench_fluid_kernels PRIVATE liqcrit::sim benchmark::benchmark)
   liqcrit_setup_target(bench_fluid_kernels)
 endif()
+
+# The one-shot analyze against the library's warm search (tests/bench/analyze_oneshot.sh writes
+# its map with `bench_analyze map` and times both; docs/surfaces.md, "One-shot analyze").
+if(benchmark_FOUND AND TARGET liqcrit_test_map_writer)
+  add_executable(bench_analyze bench_analyze.cpp)
+  target_link_libraries(bench_analyze PRIVATE liqcrit_test_map_writer liqcrit::analysis
+                        liqcrit::criteria liqcrit::surface3d benchmark::benchmark)
+  liqcrit_setup_target(bench_analyze)
+endif()
