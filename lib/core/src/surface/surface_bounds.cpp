@@ -41,9 +41,8 @@ void flatAndColumnBounds(const SurfaceProblem& p, SurfaceBounds& b) {
   b.admissible = true;
   double colSum = 0.0, maxP = kImpassable;
   for (std::size_t c = 0; c < nc; ++c) {
-    const double* col = p.column(c);
     double m = kImpassable;
-    for (std::size_t k = 0; k < p.nz; ++k) m = std::max(m, col[k]);
+    for (std::size_t k = 0; k < p.nz; ++k) m = std::max(m, p.at(c, k));
     if (m == kImpassable) b.admissible = false;
     colSum += m;
     maxP = std::max(maxP, m);
@@ -54,7 +53,7 @@ void flatAndColumnBounds(const SurfaceProblem& p, SurfaceBounds& b) {
   double best = kImpassable;
   for (std::size_t k = 0; k < p.nz; ++k) {
     double sum = 0.0;
-    for (std::size_t c = 0; c < nc; ++c) sum += p.value[c * p.nz + k];
+    for (std::size_t c = 0; c < nc; ++c) sum += p.at(c, k);
     best = std::max(best, sum / static_cast<double>(nc));
   }
   b.planarBest = best == kImpassable ? kMissing : best;
@@ -109,9 +108,11 @@ void threeDBounds(const SurfaceProblem& p, SurfaceBounds& b) {
 
 }  // namespace
 
+// flatAndColumnBounds reads through at(): a 2D frame without masked cells is read in place (no
+// copy of the map: on 1024 x 1024 the 8 MB copy cost more than the bounds); 3D takes the copy.
 SurfaceBounds surfaceBounds(const FieldView& f, const SurfaceOptions& options) {
   SurfaceProblem p;
-  detail::resolveProblem(f, options, p);
+  detail::resolveProblem(f, options, p, true);
   SurfaceBounds b;
   b.layerMean = computeBasicMetrics(f).mean;
   flatAndColumnBounds(p, b);
@@ -138,7 +139,7 @@ Decision decide(const FieldView& f, double sigmaN, const SurfaceOptions& options
     throw InputError("decide: sigma_n=" + std::to_string(sigmaN) + " must be > 0");
   Decision d;
   SurfaceProblem p;
-  detail::resolveProblem(f, options, p);
+  detail::resolveProblem(f, options, p, true);
   SurfaceBounds b;
   flatAndColumnBounds(p, b);
   d.decided = true;
