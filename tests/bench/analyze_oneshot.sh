@@ -83,11 +83,11 @@ EOF
 /usr/bin/python3 - "$csv" "$out/analyze_library.csv" << 'EOF'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
-library = []  # (name, real ms) of the Google Benchmark medians
+library = []  # (name, real ms, CPU ms) of the Google Benchmark medians
 for f in csv.reader(open(sys.argv[2])):
     if len(f) > 4 and f[0].endswith("_median"):
         scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[f[4]]
-        library.append((f[0][: -len("_median")], float(f[2]) * scale))
+        library.append((f[0][: -len("_median")], float(f[2]) * scale, float(f[3]) * scale))
 print("| case | old wall (median, min-max) | new wall | new/old wall | old CPU | new CPU | new/old CPU |")
 print("|---|---|---|---|---|---|---|")
 for case in ("planar", "surface", "default", "decide"):
@@ -102,6 +102,12 @@ for case in ("planar", "surface", "default", "decide"):
             cells.append(f"{1e3 * statistics.median(v):.0f} ms ({1e3 * min(v):.0f}-{1e3 * max(v):.0f})")
         cells.append(f"{med[('new', key)] / med[('old', key)]:.2f}")
     print(f"| {case} | " + " | ".join(cells) + " |")
-for name, ms in library:
-    print(f"library {name}: {ms:.1f} ms (median of 5 repetitions)")
+for name, wall, cpu in library:
+    print(f"library {name}: wall {wall:.1f} ms, CPU {cpu:.1f} ms (medians of 5 repetitions)")
+new_cpu = statistics.median(float(r["cpu_s"]) for r in rows
+                            if r["binary"] == "new" and r["case"] == "surface")
+for name, wall, cpu in library:
+    if name.startswith("BM_SurfaceWarm"):
+        print(f"process (--criteria surface, CPU) / library warm search (CPU): "
+              f"{1e3 * new_cpu / cpu:.1f}")
 EOF
