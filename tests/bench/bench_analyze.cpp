@@ -241,7 +241,7 @@ int atlas(const std::string& datasets) {
     for (int K = 0; K <= kmax; ++K) {
       SurfaceOptions o;
       o.slope = K;
-      const int reps = g.rank() == 2 ? 20 : 2;
+      const int reps = g.rank() == 2 ? 20 : 5;
       double te = 0.0, td = 0.0, gapSum = 0.0, gapMax = 0.0, bestSum = 0.0, changeSum = 0.0;
       int byBounds = 0, agree = 0;
       for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -299,11 +299,11 @@ int atlas(const std::string& datasets) {
       const FieldView f{&fine, v.data()};
       SurfaceOptions o;
       o.maxAngleDeg = 45.0;
-      const int reps = fine.cells() > 200000 ? 2 : 5;
-      const Run e = exact(f, o, fine.rank() == 3 && r > 2 ? 1 : reps);
+      const int reps = fine.cells() > 200000 ? 5 : 9;
+      const Run e = exact(f, o, fine.rank() == 3 && r > 2 ? 3 : reps);
       Decision d;
       const double td =
-          minSeconds([&] { d = decision(f, level, o); }, fine.rank() == 3 && r > 2 ? 1 : reps);
+          minSeconds([&] { d = decision(f, level, o); }, fine.rank() == 3 && r > 2 ? 3 : reps);
       std::string shape = std::to_string(fine.nz()) + "x" +
                           (fine.rank() == 3 ? std::to_string(fine.ny()) + "x" : "") +
                           std::to_string(fine.nx());
