@@ -1,6 +1,9 @@
 // `liqcrit analyze INPUT`: the command line of liqcrit::analysis (liqcrit/analysis/analysis.hpp):
 // reads pressure maps frame by frame and writes, for every criterion of the list, its record.
 #include <boost/program_options.hpp>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <iostream>
 #include <string>
 
@@ -95,6 +98,14 @@ int runAnalyze(int argc, char** argv) {
     if (code >= 0) return code;  // the parent: the child did the work
   }
 
+#if defined(__GLIBC__)
+  // Large blocks from the heap, kept there after they are freed: a criterion's workspace then
+  // reuses the pages an earlier one released (the percolation's search, the surface copy of the
+  // second frame) instead of faulting in fresh ones, which on a virtual machine costs several us
+  // a page (docs/surfaces.md, "One-shot analyze"). The live set, not this, bounds the memory.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
   return analysis::analyzeFile(opt);
 }
 
