@@ -548,7 +548,7 @@ void checkDerived(const SceneDef& s, SceneProblems& p) {
   const ContactScales sc = deriveScales(s);
   if (!(sc.timeStep <= sc.stabilityLimit)) {
     const std::string limit =
-        "the stability limit sqrt(m_min/k_max) = " + sig6(sc.stabilityLimit) + " s";
+        "the stability limit sqrt(2 m_min/(6 k_max)) = " + sig6(sc.stabilityLimit) + " s";
     if (c.time_step > 0.0)
       p.bad.push_back("contact.time_step = " + sig6(c.time_step) + " s: above " + limit);
     else

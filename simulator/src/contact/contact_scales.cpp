@@ -19,7 +19,7 @@ ContactScales deriveScales(const SceneDef& scene) {
       std::visit([&](const auto& law) { return law.collisionTime(0.5 * c.massMin); }, c.law);
   c.timeStep = k.time_step > 0.0 ? k.time_step : c.contactTime / k.steps_per_contact;
   const double kMax = std::visit([](const auto& law) { return law.maxStiffness(); }, c.law);
-  c.stabilityLimit = std::sqrt(c.massMin / kMax);
+  c.stabilityLimit = std::sqrt(2.0 * c.massMin / (kMaxContacts * kMax));
   return c;
 }
 
