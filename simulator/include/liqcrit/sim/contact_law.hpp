@@ -10,8 +10,8 @@
 //   static Law fromScene(const SceneDef&)      its parameters (the scene must be valid)
 //   double collisionTime(double reducedMass)   duration of the binary collision that sets the
 //                                              time step (s); see ContactScales
-//   double maxStiffness()                      k_max of the stability limit sqrt(m_min / k_max)
-//                                              (N/m^2)
+//   double maxStiffness()                      k_max of the stability limit
+//                                              sqrt(2 m_min / (6 k_max)) (N/m^2)
 //   struct PairState      carried from step to step and across neighbour rebuilds (trivially
 //                         copyable); PairState{} for a new contact, and evaluate() resets it
 //                         when the discs separate
