@@ -15,6 +15,9 @@ finest) on the same packing it measures, per variant:
             e_mu   rms of mu_a - mu_a_ref over the records in the window;
             e_P    rms of (P - P_ref) / sigma_n over the frames in the window (the whole map where
                    the grids agree, else the x-mean profiles on the coarser grid's heights);
+            e_peak rms of (surface_best_peak - its reference) / sigma_n over the records
+                   before t_div (the whole run when the runs never separate, as for the
+                   criterion interval, which does not touch the dynamics);
             t_div  the first record time at which |mu_a - mu_a_ref| exceeds half the rms
                    difference between two different packings at the reference setting (the level
                    of independent runs): the divergence time, mean over the packings;
@@ -65,7 +68,8 @@ STATS = [  # (key, column title, unit)
     ("episode_rate", "criterion episode rate", "1/s"),
     ("mean_surface", "mean surface_best / sigma_n", ""),
 ]
-TRAJ = [("e_mu", "trajectory mu_a (rms)", ""), ("e_P", "trajectory P / sigma_n (rms)", "")]
+TRAJ = [("e_mu", "trajectory mu_a (rms)", ""), ("e_P", "trajectory P / sigma_n (rms)", ""),
+        ("e_peak", "surface_best_peak / sigma_n (rms)", "")]
 
 
 def text(v):
@@ -178,7 +182,13 @@ def trajectory(a, ref, window, level):
     over = np.flatnonzero(np.abs(d) > level)
     t_div = float(t[over[0]]) if over.size else float(t[-1])
     e_p, how = field_error(a, ref, window)
-    return {"e_mu": e_mu, "e_P": e_p, "t_div": t_div, "field": how}
+    e_peak = float("nan")
+    if a.speak is not None and ref.speak is not None:
+        n2 = min(a.speak.size, ref.speak.size)
+        before = a.time[:n2] < t_div if over.size else np.ones(n2, bool)
+        dp = (a.speak[:n2] - ref.speak[:n2])[before] / a.sigma
+        e_peak = float(np.sqrt(np.mean(dp ** 2))) if dp.size else float("nan")
+    return {"e_mu": e_mu, "e_P": e_p, "t_div": t_div, "field": how, "e_peak": e_peak}
 
 
 def read_index(folder):
@@ -281,7 +291,7 @@ def score(folder, knob, reference, default, window):
                    "steps": float(np.mean([vrows[s]["steps"] for s in vrows])),
                    "choice": sorted({runs[id(vrows[s])].choice for s in vrows}),
                    "model": sorted({runs[id(vrows[s])].model for s in vrows})}
-            for k in ("e_mu", "e_P", "t_div"):
+            for k in ("e_mu", "e_P", "t_div", "e_peak"):
                 xs = [t[k] for t in tr if np.isfinite(t[k])]
                 res[k] = float(np.mean(xs)) if xs else float("nan")
             res["field"] = "/".join(sorted({t["field"] for t in tr if t["field"]}))
@@ -306,16 +316,17 @@ def label(r):
 
 def markdown(results, knob, window, failed):
     lines = []
-    lines.append(f"| {knob} | n | cost ratio (range) | t_div (s) | e_mu | e_P/sigma_n | "
+    lines.append(f"| {knob} | n | cost ratio (range) | t_div (s) | e_mu | e_P/sigma_n | e_peak | "
                  + " | ".join(f"d {t} (+-95%)" for _, t, _ in STATS) + " |")
-    lines.append("|" + "---|" * (6 + len(STATS)))
+    lines.append("|" + "---|" * (7 + len(STATS)))
     for r in results:
         tag = " (ref)" if r["is_ref"] else (" (default)" if r["is_default"] else "")
         cells = [label(r) + tag, str(r["n"]),
                  f"{fmt(r['cost'])} ({fmt(r['cost_lo'], 2)}-{fmt(r['cost_hi'], 2)})",
                  "-" if r["is_ref"] else fmt(r["t_div"], 2),
                  "-" if r["is_ref"] else fmt(r["e_mu"], 2),
-                 "-" if r["is_ref"] else fmt(r["e_P"], 2) + (" (profile)" if r["field"] == "profile" else "")]
+                 "-" if r["is_ref"] else fmt(r["e_P"], 2) + (" (profile)" if r["field"] == "profile" else ""),
+                 "-" if r["is_ref"] else fmt(r["e_peak"], 2)]
         for k, _, _ in STATS:
             if r["is_ref"]:
                 cells.append(fmt(r[k]) + " (value)")
@@ -412,7 +423,7 @@ def panel(x0, y0, w, h, title, pts, xr):
 def svg(results, knob, title, window):
     pts_by = []
     for k, t, u in TRAJ:
-        pts_by.append((t + f" over [0, {window:g}] s",
+        pts_by.append((t + (" before t_div" if k == "e_peak" else f" over [0, {window:g}] s"),
                        [(r["cost"], r[k], r["value"], True, r["is_default"]) for r in results if not r["is_ref"]]))
     for k, t, u in STATS:
         pts = []
