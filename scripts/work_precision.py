@@ -9,8 +9,8 @@ finest) on the same packing it measures, per variant:
 
   cost      CPU seconds per simulated second (from OUT/cpu_seconds.tsv, which
             scripts/work_precision_run.py writes; else the study's per-run wall time) over the
-            shear duration, as a ratio to the shipped default (--default) in the same group; mean over
-            the packings (the spread is printed beside it);
+            shear duration, as a ratio to the shipped default (--default) in the same group on the
+            same packing; mean of those ratios over the packings (their range beside it);
   (a) trajectory, over the window [0, --window] before the runs separate:
             e_mu   rms of mu_a - mu_a_ref over the records in the window;
             e_P    rms of (P - P_ref) / sigma_n over the frames in the window (the whole map where
@@ -279,14 +279,17 @@ def score(folder, knob, reference, default, window):
             vrows = {r[seedkey]: r for r in grows if same(r[knob], v)}
             common = [s for s in seeds if s in vrows and s in ref]
             costs = [vrows[s][cost_of] / runs[id(vrows[s])].duration for s in vrows]
+            # the cost ratio paired by packing (runs of one packing ran next to each other, so
+            # the machine's drift over a study cancels)
+            ratios = [vrows[s][cost_of] / dflt[s][cost_of] for s in vrows if s in dflt]
             tr = [trajectory(runs[id(vrows[s])], runs[id(ref[s])], window, level) for s in common]
             st = {s: runs[id(vrows[s])].stats() for s in vrows}
             rst = {s: runs[id(ref[s])].stats() for s in ref}
             res = {"group": dict(zip(groups, g)), "value": v, "n": len(vrows),
                    "is_ref": same(v, reference), "is_default": same(v, default),
-                   "cost": float(np.mean(costs)) / dcost if dcost == dcost else float("nan"),
-                   "cost_lo": min(costs) / dcost if costs else float("nan"),
-                   "cost_hi": max(costs) / dcost if costs else float("nan"),
+                   "cost": float(np.mean(ratios)) if ratios else float("nan"),
+                   "cost_lo": min(ratios) if ratios else float("nan"),
+                   "cost_hi": max(ratios) if ratios else float("nan"),
                    "wall_per_s": float(np.mean(costs)),
                    "steps": float(np.mean([vrows[s]["steps"] for s in vrows])),
                    "choice": sorted({runs[id(vrows[s])].choice for s in vrows}),
