@@ -313,7 +313,10 @@ def score(folder, knob, reference, default, window):
 
 
 def label(r):
-    g = ", ".join(f"{k}={v}" for k, v in r["group"].items())
+    g = ", ".join(f"{k.split('.')[-1]} {v}" for k, v in r["group"].items())
+    rs = [float(c.split("tau_1 / dt = ")[1].split(" ")[0]) for c in r["choice"] if "tau_1 / dt = " in c]
+    if r["group"] and rs:  # the lumped/grid study: R = tau_1 / dt tells the groups apart
+        g += f", R {np.mean(rs):.2g}"
     return (r["value"] + (f" ({g})" if g else ""))
 
 
@@ -351,8 +354,9 @@ def markdown(results, knob, window, failed):
     for r in failed:
         lines.append(f"- failed or pending variant: {r.get(knob)} ({r.get('grains.packing', '')}): status {r['status']}")
     if knob == "fluid.model":
-        for r in results:
-            lines.append(f"- {label(r)}: fluid_choice " + "; ".join(r["choice"]))
+        for r in results:  # R = tau_1 / dt from each run's fluid_choice attribute
+            rs = [c.split("tau_1 / dt = ")[1].split(" ")[0] for c in r["choice"] if "tau_1 / dt = " in c]
+            lines.append(f"- {label(r)}: R = tau_1 / dt = {', '.join(rs)} (the packings), model {', '.join(r['model'])}")
     return "\n".join(lines) + "\n"
 
 
@@ -377,7 +381,7 @@ def pareto(points):
     return sorted(front, key=lambda i: points[i][0])
 
 
-def panel(x0, y0, w, h, title, pts, xr):
+def panel(x0, y0, w, h, title, pts, xr, front_drawn=True):
     """pts: (cost, error, label, significant, is_default). Log-log axes."""
     s = [f'<g><rect x="{x0}" y="{y0}" width="{w}" height="{h}" fill="#fff" stroke="#999"/>',
          f'<text x="{x0 + w / 2}" y="{y0 - 6}" text-anchor="middle" font-size="13">{esc(title)}</text>']
@@ -403,9 +407,9 @@ def panel(x0, y0, w, h, title, pts, xr):
             s.append(f'<line x1="{X(t):.1f}" x2="{X(t):.1f}" y1="{y0}" y2="{y0 + h}" stroke="#eee"/>')
             s.append(f'<text x="{X(t):.1f}" y="{y0 + h + 13}" text-anchor="middle" font-size="10">{t:g}</text>')
     # the front over the settings whose error is resolved (filled points)
-    resolved = [i for i, p in enumerate(good) if p[3]]
+    resolved = [i for i, p in enumerate(good) if p[3]] if front_drawn else []
     front = [resolved[i] for i in pareto([(good[i][0], good[i][1]) for i in resolved])]
-    if not resolved:
+    if not resolved and front_drawn:
         s.append(f'<text x="{x0 + w - 4}" y="{y0 + 12}" text-anchor="end" font-size="10" '
                  f'fill="#666">no difference exceeds its interval</text>')
     if len(front) > 1:
@@ -418,7 +422,8 @@ def panel(x0, y0, w, h, title, pts, xr):
         r = 5 if dflt else 4
         s.append(f'<circle cx="{X(c):.1f}" cy="{Y(e):.1f}" r="{r}" fill="{fill}" stroke="{stroke}" '
                  f'stroke-width="1.5"><title>{esc(lab)}: cost {c:.3g}, error {e:.3g}</title></circle>')
-        s.append(f'<text x="{X(c) + 6:.1f}" y="{Y(e) - 5:.1f}" font-size="10">{esc(lab)}</text>')
+        dy = -5 if i % 2 == 0 else 13  # alternate above and below: close points stay legible
+        s.append(f'<text x="{X(c) + 6:.1f}" y="{Y(e) + dy:.1f}" font-size="10">{esc(lab)}</text>')
     s.append("</g>")
     return "\n".join(s)
 
@@ -427,7 +432,7 @@ def svg(results, knob, title, window):
     pts_by = []
     for k, t, u in TRAJ:
         pts_by.append((t + (" before t_div" if k == "e_peak" else f" over [0, {window:g}] s"),
-                       [(r["cost"], r[k], r["value"], True, r["is_default"]) for r in results if not r["is_ref"]]))
+                       [(r["cost"], r[k], label(r), True, r["is_default"]) for r in results if not r["is_ref"]]))
     for k, t, u in STATS:
         pts = []
         for r in results:
@@ -455,7 +460,9 @@ def svg(results, knob, title, window):
            f'closer)</text>']
     for i, (t, pts) in enumerate(pts_by):
         cx, cy = i % cols, i // cols
-        out.append(panel(60 + cx * (pw + 80), 110 + cy * (ph + 60), pw, ph, t, pts, xr))
+        # with groups (another [vary] key) the points are different problems: no common front
+        out.append(panel(60 + cx * (pw + 80), 110 + cy * (ph + 60), pw, ph, t, pts, xr,
+                         front_drawn=not any(r["group"] for r in results)))
     out.append("</svg>")
     return "\n".join(out) + "\n"
 
