@@ -188,7 +188,13 @@ def trajectory(a, ref, window, level):
         before = a.time[:n2] < t_div if over.size else np.ones(n2, bool)
         dp = (a.speak[:n2] - ref.speak[:n2])[before] / a.sigma
         e_peak = float(np.sqrt(np.mean(dp ** 2))) if dp.size else float("nan")
-    return {"e_mu": e_mu, "e_P": e_p, "t_div": t_div, "field": how, "e_peak": e_peak}
+        flags = (a.speak[:n2] >= a.sigma) != (ref.speak[:n2] >= ref.sigma)
+        flip = float(np.mean(flags[before])) if dp.size else float("nan")
+        short = float(-np.mean(dp)) if dp.size else float("nan")
+    else:
+        flip = short = float("nan")
+    return {"e_mu": e_mu, "e_P": e_p, "t_div": t_div, "field": how, "e_peak": e_peak,
+            "flip": flip, "short": short}
 
 
 def read_index(folder):
@@ -294,6 +300,8 @@ def score(folder, knob, reference, default, window):
                    "steps": float(np.mean([vrows[s]["steps"] for s in vrows])),
                    "choice": sorted({runs[id(vrows[s])].choice for s in vrows}),
                    "model": sorted({runs[id(vrows[s])].model for s in vrows})}
+            res["flip_range"] = [t["flip"] for t in tr]
+            res["short_range"] = [t["short"] for t in tr]
             for k in ("e_mu", "e_P", "t_div", "e_peak"):
                 xs = [t[k] for t in tr if np.isfinite(t[k])]
                 res[k] = float(np.mean(xs)) if xs else float("nan")
@@ -353,6 +361,14 @@ def markdown(results, knob, window, failed):
                  "paired by packing; 'within' = the mean difference lies inside its 95% t interval.")
     for r in failed:
         lines.append(f"- failed or pending variant: {r.get(knob)} ({r.get('grains.packing', '')}): status {r['status']}")
+    if knob == "criterion.interval":  # what the peaks lose: per packing, before t_div
+        for r in results:
+            if r["is_ref"]:
+                continue
+            f = ", ".join(f"{100 * x:.2g}%" for x in r["flip_range"])
+            m = ", ".join(fmt(x, 2) for x in r["short_range"])
+            lines.append(f"- {label(r)}: mean shortfall of surface_best_peak / sigma_n {m}; "
+                         f"records whose surface_best_peak >= sigma_n flag differs {f} (the packings)")
     if knob == "fluid.model":
         for r in results:  # R = tau_1 / dt from each run's fluid_choice attribute
             rs = [c.split("tau_1 / dt = ")[1].split(" ")[0] for c in r["choice"] if "tau_1 / dt = " in c]
