@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Scores a test-bed study (datasets/studies/testbed_walls_tight.ini and the other testbed_*.ini)
+# with the validation of docs/validation.md: one `liqcrit validate` per value of the walls'
+# grain diameter, with the time-shift and phase nulls, the equal-alarm-rate comparison, events
+# declustered at 5 ms, lead times, run-bootstrap intervals and the sensitivity table; then the
+# contact network's weakest surface at the events (its lowest value within one window of each
+# onset) against every record.
+# Usage: scripts/testbed_scores.sh STUDY_DIR   (writes STUDY_DIR/score_walls_VALUE.{txt,json})
+# LIQCRIT_EXE names the liqcrit to run (default: build/release/apps/liqcrit).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+dir=${1:?usage: scripts/testbed_scores.sh STUDY_DIR}
+exe=${LIQCRIT_EXE:-$root/build/release/apps/liqcrit}
+[[ -f $dir/study.nc ]] || { echo "testbed_scores.sh: $dir/study.nc: no study index" >&2; exit 2; }
+/usr/bin/python3 - "$dir" "$exe" <<'PY'
+import os, subprocess, sys
+import netCDF4
+import numpy as np
+out, exe = sys.argv[1], sys.argv[2]
+d = netCDF4.Dataset(os.path.join(out, "study.nc"))
+key = "walls.grain_diameter"
+groups = {}
+for i in range(len(d["status"])):
+    if d["status"][i] != 1:
+        continue
+    value = f"{float(d[key][i]):g}" if key in d.variables else "all"
+    groups.setdefault(value, []).append(os.path.join(out, str(d["run_file"][i])))
+for value, runs in sorted(groups.items()):
+    tag = os.path.join(out, f"score_walls_{value}")
+    args = [exe, "validate", *runs, "--null", "time-shift,phase", "--roc", "--decluster", "5 ms",
+            "--leads", "--run-bootstrap", "--sensitivity", "--json", tag + ".json"]
+    with open(tag + ".txt", "w") as f:
+        subprocess.run(args, stdout=f, stderr=subprocess.STDOUT, check=True)
+    # The contact truth around the events: mu_a < 0.01 onsets (not declustered), the lowest
+    # contact_weakest_normal_low within 1 ms of each.
+    at, every = [], []
+    for path in runs:
+        r = netCDF4.Dataset(path)
+        if "contact_weakest_normal_low" not in r.variables:
+            continue
+        mu = np.asarray(r["mu_a"][:], float)
+        cw = np.asarray(r["contact_weakest_normal_low"][:], float)
+        t = np.asarray(r["time"][:], float)
+        w = max(1, int(round(1e-3 / ((t[-1] - t[0]) / (len(t) - 1)))))
+        below = mu < 0.01
+        onsets = np.where(below & ~np.r_[False, below[:-1]])[0]
+        at += [np.nanmin(cw[max(0, k - w):k + w + 1]) for k in onsets]
+        every += list(cw[np.isfinite(cw)])
+    with open(tag + ".txt", "a") as f:
+        if at:
+            q = np.percentile(at, [0, 25, 50, 75, 100])
+            f.write(f"contact truth at {len(at)} events (lowest within 1 ms of the onset, "
+                    f"/ sigma_n): min {q[0]:.3f}, quartiles {q[1]:.3f} {q[2]:.3f} {q[3]:.3f}, "
+                    f"max {q[4]:.3f}\n")
+        if every:
+            e = np.asarray(every)
+            f.write(f"contact truth over {len(e)} records: median {np.median(e):.3f}, 1% "
+                    f"{np.percentile(e, 1):.3f}, share <= 0.04: {np.mean(e <= 0.04):.4f}\n")
+    print(f"walls.grain_diameter = {value}: {len(runs)} runs -> {tag}.txt")
+PY
