@@ -10,12 +10,12 @@
 #include <numbers>
 
 #include "dem_support.hpp"
-#include "tolerances.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/run_writer.hpp"
 #include "liqcrit/sim/protocol.hpp"
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "tolerances.hpp"
 
 namespace liqcrit::sim {
 namespace {
@@ -272,8 +272,10 @@ TEST(LayerDiagnostics, UpperMomentumIsTheUpperFreeGrainsMomentum) {
     if (g.kind[k] != 0) continue;
     const double m = scene.grains.density * std::numbers::pi * g.radius[k] * g.radius[k];
     scale += std::abs(m * g.vx[k]);
-    if (g.z[k] > mid) px += m * g.vx[k];
-    else below += m * g.vx[k];
+    if (g.z[k] > mid)
+      px += m * g.vx[k];
+    else
+      below += m * g.vx[k];
   }
   ASSERT_GT(scale, 0.0);
   EXPECT_NEAR(sheared.diagnostics().upperMomentumX, px, liqcrit::test::kExactRel * scale);
@@ -286,9 +288,9 @@ TEST(RunFile, HoldsTheContractVariablesAndAttributes) {
   runSmallScene(1, path);
   int nc;
   ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &nc), NC_NOERR);
-  for (const char* v : {"time", "mu_a", "shear_stress", "normal_stress", "wall_height", "porosity",
-                        "volumetric_strain", "kinetic_energy", "coordination_number",
-                        "upper_momentum_x"})
+  for (const char* v :
+       {"time", "mu_a", "shear_stress", "normal_stress", "wall_height", "porosity",
+        "volumetric_strain", "kinetic_energy", "coordination_number", "upper_momentum_x"})
     EXPECT_EQ(readVar(nc, v).size(), 20u) << v;
   EXPECT_EQ(readVar(nc, "frame_time").size(), 3u);
   const std::vector<double> mu = readVar(nc, "mu_a");

@@ -279,8 +279,8 @@ TEST(RunSeries, RefusesShortRunsAndMissingFiles) {
 // 4 x 6 pressure frames every 10 ms, but no in-run criterion series. Frame 2 (t = 20-30 ms) has a
 // row at sigma_n, every other cell 0.3 sigma_n. `pMean`: with a p_mean series; `maps`: with frames.
 std::string writeMapRun(const test::TempDir& dir, bool pMean, bool maps) {
-  const std::string path = dir.file(std::string("maps_") + (pMean ? "p" : "") + (maps ? "m" : "") +
-                                    ".nc");
+  const std::string path =
+      dir.file(std::string("maps_") + (pMean ? "p" : "") + (maps ? "m" : "") + ".nc");
   const double sigma = 2.4e6;
   const std::size_t nz = 4, nx = 6, frames = 10;
   io::RunWriter w(path, "run");

@@ -246,9 +246,10 @@ std::string inertiaRule(const ValidationResult& r, const ValidationOptions& o) {
   else if (r.eventsWithMomentum == 0)
     std::snprintf(b, sizeof b, "KE > %g x median; no upper_momentum_x", o.inertialRatio);
   else
-    std::snprintf(b, sizeof b, "|dP/dt| / (sigma_n L) >= %g; KE > %g x median for %zu events "
-                  "without upper_momentum_x", o.inertiaThreshold, o.inertialRatio,
-                  r.eventsWithKe - r.eventsWithMomentum);
+    std::snprintf(b, sizeof b,
+                  "|dP/dt| / (sigma_n L) >= %g; KE > %g x median for %zu events "
+                  "without upper_momentum_x",
+                  o.inertiaThreshold, o.inertialRatio, r.eventsWithKe - r.eventsWithMomentum);
   return b;
 }
 
@@ -266,11 +267,12 @@ void inertiaTable(std::FILE* out, const ValidationResult& r) {
                  "every record %s\n",
                  q(r.blockInertiaAtEvents).c_str(), q(r.blockInertiaAllRecords).c_str());
   if (r.inertialNumberAllRecords.n > 0)
-    std::fprintf(out, "inertial number, median [25%%, 75%%]: at the events %s; over every record %s\n",
+    std::fprintf(out,
+                 "inertial number, median [25%%, 75%%]: at the events %s; over every record %s\n",
                  q(r.inertialNumberAtEvents).c_str(), q(r.inertialNumberAllRecords).c_str());
   if (r.eventsWithKe == 0) return;
-  std::fprintf(out, "recall by inertia (%zu inertial, %zu quasi-static events):",
-               r.inertialEvents, r.eventsWithKe - r.inertialEvents);
+  std::fprintf(out, "recall by inertia (%zu inertial, %zu quasi-static events):", r.inertialEvents,
+               r.eventsWithKe - r.inertialEvents);
   for (const CriterionResult& c : r.criteria)
     std::fprintf(out, " %s %s | %s;", c.name.c_str(), fmt(c.recallInertial).c_str(),
                  fmt(c.recallQuasiStatic).c_str());
@@ -306,8 +308,7 @@ void writeTable(std::FILE* out, const ValidationResult& r, const ValidationOptio
                "replicates (blocks of %g s); null: %s (%d draws); coarse-graining: %s\n",
                r.runs.size(), dryNote.c_str(), r.seconds, r.events.size(), o.muThreshold,
                inertialCount(r).c_str(), inertiaRule(r, o).c_str(), o.window, o.tolerance, o.boot,
-               o.block,
-               o.null.c_str(), o.nullDraws, r.coarseGrain.describe().c_str());
+               o.block, o.null.c_str(), o.nullDraws, r.coarseGrain.describe().c_str());
   if (r.criterionInterval > 0)
     std::fprintf(out, "criteria known every %.4g s (%s)\n", r.criterionInterval,
                  r.runsCriteriaFromMaps == 0

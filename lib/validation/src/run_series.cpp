@@ -67,7 +67,6 @@ void readTractions(const io::RunReader& f, RunSeries& r) {
   if (r.tractions.size() != tractionNames().size()) r.tractions.clear(), r.frameTime.clear();
 }
 
-
 // A run without in-run criterion series (from another code, or written before them): the
 // scored criteria evaluated on each pore_pressure frame (at the run's criterion_slope and
 // coarse-graining), each frame's best held until the next frame, so the criteria are known every
@@ -93,13 +92,13 @@ void criteriaFromMaps(const io::RunReader& f, RunSeries& r, double tolerance) {
   const Grid& g = src->grid();
   if (g.rank() != 2) throw InputError("run " + r.path + ": pore_pressure is not 2D");
   if (src->frameCount() != frameTime.size())
-    throw InputError("run " + r.path + ": pore_pressure has " +
-                     std::to_string(src->frameCount()) + " frames, frame_time has " +
-                     std::to_string(frameTime.size()));
+    throw InputError("run " + r.path + ": pore_pressure has " + std::to_string(src->frameCount()) +
+                     " frames, frame_time has " + std::to_string(frameTime.size()));
   CriteriaOptions co;
   if (const std::optional<double> k = f.numberAttribute("criterion_slope")) {
     if (!(*k >= 0 && *k <= 1000 && *k == std::floor(*k)))
-      throw InputError("run " + r.path + ": attribute criterion_slope is not an integer in "
+      throw InputError("run " + r.path +
+                       ": attribute criterion_slope is not an integer in "
                        "[0, 1000]");
     co.surface.slope = static_cast<int>(*k);
   }
@@ -171,16 +170,15 @@ RunSeries readRunSeries(const std::string& path, double tolerance) {
   if (!sigmaN || !(*sigmaN > 0))
     throw InputError("run " + path + ": no positive sigma_n attribute");
   r.sigmaN = *sigmaN;
-  // A run without a fluid (no p_mean series, no pressure maps) has P = 0: no criterion is ever met, and its
-  // events count as unexplained (the dry control).
+  // A run without a fluid (no p_mean series, no pressure maps) has P = 0: no criterion is ever met,
+  // and its events count as unexplained (the dry control).
   r.dry = r.pMean.empty() && !f.hasVariable("pore_pressure");
   readTractions(f, r);
   r.coarseGrain = f.coarseGrain("criterion_coarse_grain").value_or(CoarseGrain::none());
   // The in-run series, or, when the run has none of them, the criteria from its maps.
-  const bool inRun = std::any_of(scoredCriteria().begin(), scoredCriteria().end(),
-                                 [&](const std::string& c) {
-                                   return f.hasVariable(criterionEntry(c).runSeries + "_peak");
-                                 });
+  const bool inRun = std::any_of(
+      scoredCriteria().begin(), scoredCriteria().end(),
+      [&](const std::string& c) { return f.hasVariable(criterionEntry(c).runSeries + "_peak"); });
   if (!r.dry && !inRun) criteriaFromMaps(f, r, tolerance);
   for (const std::string& c : scoredCriteria()) {
     if (r.criteriaFromMaps) break;

@@ -36,7 +36,8 @@ std::vector<Counts> scoreRun(double dt, const std::vector<Interval>& events,
   const std::size_t n = on.size();
   if (blockRecords == 0) throw std::invalid_argument("scoreRun: blockRecords must be positive");
   for (const Interval& ev : events)
-    if (ev.begin >= n) throw std::invalid_argument("scoreRun: an event starts after the last record");
+    if (ev.begin >= n)
+      throw std::invalid_argument("scoreRun: an event starts after the last record");
   const std::size_t nb = (n + blockRecords - 1) / blockRecords;
   std::vector<Counts> blocks(nb);
   for (std::size_t b = 0; b < nb; ++b)

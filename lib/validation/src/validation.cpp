@@ -21,7 +21,6 @@ std::vector<std::string> nullModels(const std::string& list) {
   return out;
 }
 
-
 // The upper block's momentum rate across record k, over sigma_n L: a central difference over
 // w records each side (at least one; one-sided at the ends). NaN without the momentum (a series of
 // another length: a RunSeries built by hand) or lx.
@@ -372,16 +371,16 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   }
   std::string fromMapsNote;
   if (out.runsCriteriaFromMaps > 0)
-    fromMapsNote = (
-        std::to_string(out.runsCriteriaFromMaps) +
-        " run(s) have no in-run criterion series: their criteria come from the pressure frames, "
-        "known every " +
-        [](double s) {
-          char b[32];
-          std::snprintf(b, sizeof b, "%.4g", s);
-          return std::string(b);
-        }(out.criterionInterval) +
-        " s (each frame's verdict held until the next)");
+    fromMapsNote =
+        (std::to_string(out.runsCriteriaFromMaps) +
+         " run(s) have no in-run criterion series: their criteria come from the pressure frames, "
+         "known every " +
+         [](double s) {
+           char b[32];
+           std::snprintf(b, sizeof b, "%.4g", s);
+           return std::string(b);
+         }(out.criterionInterval) +
+         " s (each frame's verdict held until the next)");
   out.leads = o.leads;
   std::vector<std::vector<Interval>> events(rs.size());
   for (std::size_t r = 0; r < rs.size(); ++r) {

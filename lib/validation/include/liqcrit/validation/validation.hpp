@@ -24,7 +24,7 @@ struct ValidationOptions {
   double window = 1e-3;       // s: an episode explains an event it overlaps within this window
   double block = 0.05;        // s: bootstrap block (and the time-shift null's smallest shift)
   double tolerance = kDefaultTolerance;  // liquefied: sigma_n - best <= tolerance sigma_n
-  double inertialRatio = 10.0;      // runs without upper_momentum_x: inertial when KE > this x median
+  double inertialRatio = 10.0;  // runs without upper_momentum_x: inertial when KE > this x median
   // An event is inertial when |blockInertia| (EventInfo) reaches this: the upper block's
   // momentum rate around the onset, over sigma_n L (docs/validation.md "Inertia").
   double inertiaThreshold = 0.1;
@@ -121,8 +121,8 @@ struct ValidationResult {
   std::vector<CriterionResult> criteria;  // per scoredCriteria()
   std::vector<EventInfo> events;
   std::size_t inertialEvents = 0;
-  std::size_t eventsWithKe = 0;             // events whose inertia is known (inertialKnown)
-  std::size_t eventsWithMomentum = 0;       // of which by the block's momentum (blockInertia)
+  std::size_t eventsWithKe = 0;        // events whose inertia is known (inertialKnown)
+  std::size_t eventsWithMomentum = 0;  // of which by the block's momentum (blockInertia)
   // |blockInertia| at the events and at every record (the same rate around each record).
   Quartiles blockInertiaAtEvents, blockInertiaAllRecords;
   Quartiles inertialNumberAtEvents, inertialNumberAllRecords;
