@@ -17,15 +17,7 @@ void WorldFluidStage::addOutputs(RunFile& file, const World& world) {
   const FluidGrid g0 = s->model().grid();
   w.addDimension("z", static_cast<std::size_t>(g0.nz));
   w.addDimension("x", static_cast<std::size_t>(g0.nx));
-  const auto var = [](const std::string& name, std::vector<std::string> dims,
-                      const std::string& units, const std::string& longName) {
-    io::VariableSpec v;
-    v.name = name;
-    v.dims = std::move(dims);
-    v.units = units;
-    v.longName = longName;
-    return v;
-  };
+  const auto var = io::doubleVariable;
   io::VariableSpec x = var("x", {"x"}, "m", "pressure cell centre along the layer (periodic)");
   x.attributes = {{"axis", "X"}};
   x.fill = false;

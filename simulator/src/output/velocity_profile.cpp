@@ -189,15 +189,7 @@ void VelocityProfile::load(CheckpointReader& in) {
 
 void addProfileOutputs(RunFile& file, VelocityProfile& profile, const World& world) {
   io::RunWriter& w = file.writer();
-  const auto var = [](const std::string& name, std::vector<std::string> dims,
-                      const std::string& units, const std::string& longName) {
-    io::VariableSpec v;
-    v.name = name;
-    v.dims = std::move(dims);
-    v.units = units;
-    v.longName = longName;
-    return v;
-  };
+  const auto var = io::doubleVariable;
   w.addDimension("profile_z", profile.bands());
   io::VariableSpec z = var("profile_z", {"profile_z"}, "1",
                            "velocity profile band centre: (z - z_bottom) / (z_top - z_bottom), "

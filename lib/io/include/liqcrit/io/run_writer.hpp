@@ -40,6 +40,17 @@ struct VariableSpec {
   std::optional<long long> integerFill;  // _FillValue of an integer variable (e.g. -1)
 };
 
+// A double variable with its CF units and long name, the rest as VariableSpec's defaults.
+inline VariableSpec doubleVariable(std::string name, std::vector<std::string> dims,
+                                   std::string units, std::string longName) {
+  VariableSpec v;
+  v.name = std::move(name);
+  v.dims = std::move(dims);
+  v.units = std::move(units);
+  v.longName = std::move(longName);
+  return v;
+}
+
 class RunWriter {
  public:
   // Creates (overwrites) a netCDF-4 file carrying liqcrit_schema = `schema` and its
