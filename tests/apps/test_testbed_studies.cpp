@@ -23,6 +23,7 @@ TEST(TestbedStudies, DryRunAcceptsEachStudyFile) {
       {"testbed_roughness.ini", "walls.grain_diameter=2.5e-3 seed=8"},
       {"testbed_quasistatic.ini", "seed=8"},
       {"testbed_walls_tight.ini", "seed=8 walls.grain_diameter=2.5e-3"},
+      {"testbed_shipped_k14.ini", "seed=8 walls.grain_diameter=0"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
