@@ -191,6 +191,17 @@ TEST(Scores, AgainstBruteForce) {
   }
 }
 
+// The scoring of the hand-made runs below: a 3-record window, 20-record blocks, 20 replicates,
+// no null.
+ValidationOptions quickOptions() {
+  ValidationOptions o;
+  o.window = 3e-3;
+  o.block = 0.02;
+  o.boot = 20;
+  o.null = "none";
+  return o;
+}
+
 // A run file: `n` records of 1e-3 s, mu_a dropping at records 20-21 and 60, the surface peak
 // liquefied at 15-18, sigma_n given as a number in `units`.
 std::string writeRun(const test::TempDir& dir, const std::string& units, bool fluid,
@@ -345,11 +356,7 @@ TEST(RunSeries, CriteriaFromTheMapsOfARunWithoutInRunSeries) {
       EXPECT_EQ(r.liquefied[c][k] != 0, (separating || cell) && k >= 19 && k <= 28)
           << name << " record " << k;
   }
-  ValidationOptions o;
-  o.window = 3e-3;
-  o.block = 0.02;
-  o.boot = 20;
-  o.null = "none";
+  ValidationOptions o = quickOptions();
   const ValidationResult v = validateRuns({r}, o);
   EXPECT_EQ(v.runsCriteriaFromMaps, 1u);
   EXPECT_NEAR(v.criterionInterval, 0.01, test::kExactRel * 0.01);
@@ -445,11 +452,7 @@ TEST(Validation, MissingKineticEnergyIsMissingNotZero) {
   test::TempDir dir;
   RunSeries r = readRunSeries(writeRun(dir, "Pa", true), 0.04);  // no kinetic_energy
   ASSERT_TRUE(std::isnan(r.ke[0]));
-  ValidationOptions o;
-  o.window = 3e-3;
-  o.block = 0.02;
-  o.boot = 20;
-  o.null = "none";
+  ValidationOptions o = quickOptions();
   const ValidationResult v = validateRuns({r}, o);
   ASSERT_EQ(v.events.size(), 2u);
   EXPECT_EQ(v.eventsWithKe, 0u);
@@ -485,11 +488,7 @@ TEST(Validation, InertiaFromTheUpperBlocksMomentum) {
   r.upperMomentum.assign(r.records(), 0.0);
   for (std::size_t k = 58; k < r.records(); ++k)
     r.upperMomentum[k] = static_cast<double>(std::min<std::size_t>(k, 63) - 57) * step;
-  ValidationOptions o;
-  o.window = 3e-3;
-  o.block = 0.02;
-  o.boot = 20;
-  o.null = "none";
+  ValidationOptions o = quickOptions();
   const ValidationResult v = validateRuns({r}, o);
   ASSERT_EQ(v.events.size(), 2u);
   EXPECT_NEAR(v.events[0].blockInertia, 0.0, test::kExactRel);
@@ -518,11 +517,7 @@ TEST(Validation, InertiaFromTheUpperBlocksMomentum) {
 TEST(Validation, SensitivityRowsEqualTheScoringAtThatOption) {
   test::TempDir dir;
   const std::string path = writeRun(dir, "Pa", true);
-  ValidationOptions o;
-  o.window = 3e-3;
-  o.block = 0.02;
-  o.boot = 20;
-  o.null = "none";
+  ValidationOptions o = quickOptions();
   o.sensitivity = true;
   const ValidationResult v = validateRuns({readRunSeries(path, 0.04)}, o);
   ASSERT_EQ(v.sensitivity.size(), 16u);

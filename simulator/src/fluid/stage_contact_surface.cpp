@@ -31,12 +31,7 @@ void WorldFluidStage::addContactOutputs(RunFile& file) {
   if (!contactSurface_) return;
   io::RunWriter& w = file.writer();
   const auto var = [](std::string name, std::vector<std::string> dims, std::string longName) {
-    io::VariableSpec v;
-    v.name = std::move(name);
-    v.dims = std::move(dims);
-    v.units = std::string(1, '1');
-    v.longName = std::move(longName);
-    return v;
+    return io::doubleVariable(std::move(name), std::move(dims), "1", std::move(longName));
   };
   w.addVariable(var("contact_weakest_normal", {"time"},
                     "least contact-force normal traction over the in-run criterion's surfaces "
