@@ -308,11 +308,13 @@ std::vector<std::string> warningsOf(const std::vector<RunSeries>& rs, const Vali
                   " s, less than the bootstrap block (--block " + shortNumber(o.block) +
                   " s): it is one block, and the intervals do not see its spread");
   }
+  if (r.runsCriteriaFromMaps > 0)
+    w.push_back(std::to_string(r.runsCriteriaFromMaps) +
+                " run(s) have no in-run criterion series: their criteria come from the pressure "
+                "frames, known every " +
+                shortNumber(r.criterionInterval) + " s (each frame's verdict held until the next)");
   return w;
 }
-}  // namespace
-
-namespace {
 
 // The inertia's distributions (|blockInertia| and the inertial number at the events and over
 // every record) and each criterion's recall split by the events' inertial flag.
@@ -369,18 +371,6 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
     out.criterionInterval = std::max(out.criterionInterval, r.criterionInterval);
     out.runsCriteriaFromMaps += r.criteriaFromMaps ? 1 : 0;
   }
-  std::string fromMapsNote;
-  if (out.runsCriteriaFromMaps > 0)
-    fromMapsNote =
-        (std::to_string(out.runsCriteriaFromMaps) +
-         " run(s) have no in-run criterion series: their criteria come from the pressure frames, "
-         "known every " +
-         [](double s) {
-           char b[32];
-           std::snprintf(b, sizeof b, "%.4g", s);
-           return std::string(b);
-         }(out.criterionInterval) +
-         " s (each frame's verdict held until the next)");
   out.leads = o.leads;
   std::vector<std::vector<Interval>> events(rs.size());
   for (std::size_t r = 0; r < rs.size(); ++r) {
@@ -420,7 +410,6 @@ ValidationResult validateRuns(const std::vector<RunSeries>& rs, const Validation
   if (o.iaaft()) out.iaaftNull = surrogateNull(rs, o, surrogates::Method::kIaaft);
   if (o.sensitivity) out.sensitivity = sensitivityOf(rs, o);
   out.warnings = warningsOf(rs, out, o);
-  if (!fromMapsNote.empty()) out.warnings.push_back(fromMapsNote);
   if (o.roc) {
     Rng rocRng(o.seed, 0x726f63);  // "roc": the other draws stay as they were
     out.roc = rocOf(rs, events, o, o.rocOptions, rocRng);
