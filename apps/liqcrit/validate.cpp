@@ -11,6 +11,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/io/frames.hpp"
 #include "liqcrit/io/output_file.hpp"
 #include "liqcrit/io/output_paths.hpp"
 #include "liqcrit/validation/figure.hpp"
@@ -27,7 +28,7 @@ namespace po = boost::program_options;
 struct ValidateCommand {
   validation::ValidationOptions o;
   Seconds window{1e-3}, block{0.05}, decluster{0.0};  // times with units, copied into o
-  std::string json, out, figure;
+  std::string json, out, figure, criteriaFromMaps;
   long figureRun = -1;  // -1: the first run with events
   long figureEvent = -1;
   bool quiet = false;
@@ -84,6 +85,10 @@ po::options_description visibleOptions(ValidateCommand& c) {
     ("roc", po::bool_switch(&o.roc),
      "the equal-alarm-rate comparison: each criterion's threshold swept from 0.8 to 1 sigma_n, "
      "recall against base rate, the plane at the surface's base rate (docs/validation.md)")
+    ("criteria-from-maps", po::value(&c.criteriaFromMaps),
+     "none|model|LENGTH: compute the criteria from each run's pressure frames at this scale "
+     "(known every frame interval), in place of its in-run series: to score two scales on the "
+     "same frames, or a scale the run did not use (docs/validation.md)")
     ("json", po::value(&c.json), "write the scores and events as JSON (FILE or -)")
     ("out,o", po::value(&c.out), "write the scores and events as CF netCDF")
     ("figure", po::value(&c.figure),
@@ -145,11 +150,14 @@ int runValidate(int argc, char** argv) {
     return 0;
   }
   c.o.window = c.window.value, c.o.block = c.block.value, c.o.decluster = c.decluster.value;
+  if (vm.count("criteria-from-maps"))
+    c.o.criteriaFromMaps = io::parseCoarseGrain(c.criteriaFromMaps, "--criteria-from-maps");
   checkCommand(c);
   c.quiet = vm.count("quiet") > 0 || c.json == "-";
 
   std::vector<validation::RunSeries> runs;
-  for (const std::string& p : c.runs) runs.push_back(validation::readRunSeries(p, c.o.tolerance));
+  for (const std::string& p : c.runs)
+    runs.push_back(validation::readRunSeries(p, c.o.tolerance, c.o.criteriaFromMaps));
   // Runs with and without fluid are scored apart (the dry runs are the controls), so that every
   // score has one denominator; runs of one kind are scored together as given.
   std::vector<std::size_t> index(runs.size());

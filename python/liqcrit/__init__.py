@@ -604,7 +604,8 @@ def simulate(scene, overrides=None, out=None, *, quiet=True):
 
 def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None,
              inertial_ratio=10.0, boot=1000, null="time-shift", null_draws=200,
-             shuffle_draws=20, seed=1, roc=False, sensitivity=False, inertia_threshold=0.1):
+             shuffle_draws=20, seed=1, roc=False, sensitivity=False, inertia_threshold=0.1,
+             criteria_from_maps=None):
     """The in-run criteria of simulator runs scored against their friction drops, as
     ``liqcrit validate`` scores them (the same C++ library), as an ``xarray.Dataset``.
 
@@ -617,6 +618,11 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
     momentum rate across its onset, over sigma_n L (``event_block_inertia``), reaches it; runs
     without the ``upper_momentum_x`` series fall back on ``inertial_ratio`` (kinetic energy).
     ``recall_inertial`` and ``recall_quasi_static`` split each criterion's recall by that flag.
+
+    criteria_from_maps (``--criteria-from-maps``): ``"none"``, ``"model"`` or a LENGTH (in m,
+    or a string with a unit, ``"4 mm"``): every run's criteria computed from its pressure
+    frames at that scale, in place of its in-run series (the attribute ``coarse_grain`` states
+    the scale); None: the in-run series.
 
     roc=True (``validate --roc``): the equal-alarm-rate comparison, as in ``--out``:
     ``roc_level`` over ``level`` (the threshold as a fraction of sigma_n), ``roc_recall`` and
@@ -640,7 +646,8 @@ def validate(runs, *, mu_threshold=0.01, window=1e-3, block=0.05, tolerance=None
                            DEFAULT_TOLERANCE if tolerance is None else float(tolerance),
                            float(inertial_ratio), int(boot), int(null_draws), int(shuffle_draws),
                            str(null), int(seed), bool(roc), bool(sensitivity),
-                           float(inertia_threshold))
+                           float(inertia_threshold),
+                           "" if criteria_from_maps is None else str(criteria_from_maps))
     data = {}
     for dim, key in (("criterion", "criterion_columns"), ("event", "event_columns")):
         for c in r[key]:

@@ -568,7 +568,8 @@ py::dict validateRuns(const std::vector<std::string>& runs,
   o.validate();
   if (runs.empty()) throw InputError("validate: no run files given");
   std::vector<validation::RunSeries> series;
-  for (const std::string& p : runs) series.push_back(validation::readRunSeries(p, o.tolerance));
+  for (const std::string& p : runs)
+    series.push_back(validation::readRunSeries(p, o.tolerance, o.criteriaFromMaps));
   const validation::ValidationResult r = validation::validateRuns(series, o);
   auto columns = [](const std::vector<validation::Column>& cols) {
     py::list out;
@@ -743,8 +744,10 @@ PYBIND11_MODULE(_liqcrit, m) {
       [](const std::vector<std::string>& runs, double muThreshold, double window, double block,
          double tolerance, double inertialRatio, int boot, int nullDraws, int shuffleDraws,
          const std::string& null, std::uint64_t seed, bool roc, bool sensitivity,
-         double inertiaThreshold) {
+         double inertiaThreshold, const std::string& criteriaFromMaps) {
         validation::ValidationOptions o;
+        if (!criteriaFromMaps.empty())
+          o.criteriaFromMaps = io::parseCoarseGrain(criteriaFromMaps, "criteria_from_maps");
         o.muThreshold = muThreshold, o.window = window, o.block = block;
         o.tolerance = tolerance, o.inertialRatio = inertialRatio, o.boot = boot;
         o.nullDraws = nullDraws, o.shuffleDraws = shuffleDraws, o.null = null, o.seed = seed;
@@ -754,7 +757,8 @@ PYBIND11_MODULE(_liqcrit, m) {
       py::arg("runs"), py::arg("mu_threshold"), py::arg("window"), py::arg("block"),
       py::arg("tolerance"), py::arg("inertial_ratio"), py::arg("boot"), py::arg("null_draws"),
       py::arg("shuffle_draws"), py::arg("null"), py::arg("seed"), py::arg("roc") = false,
-      py::arg("sensitivity") = false, py::arg("inertia_threshold") = 0.1);
+      py::arg("sensitivity") = false, py::arg("inertia_threshold") = 0.1,
+      py::arg("criteria_from_maps") = std::string());
   m.def("_sigma_n_from_attrs", &sigmaNFromAttrs, py::arg("value"), py::arg("units"),
         py::arg("frames"), py::arg("where"));
   m.def("_periodic_from_attr", &periodicFromAttr);

@@ -78,6 +78,25 @@ def test_validate_states_the_runs_scale(tmp_path):
     assert v.attrs["coarse_grain_description"] == "tent in z, FWHM 3 mm"
     ds = liqcrit.analyze(str(tmp_path / "r.nc"), coarse_grain="model")
     assert ds.attrs["coarse_grain"] == "model"
+    # criteria_from_maps= recomputes the criteria from the frames at the scale asked, as
+    # `liqcrit validate --criteria-from-maps` does, and states that scale.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = liqcrit.validate(str(tmp_path / "r.nc"), boot=10, null_draws=10,
+                             criteria_from_maps="model")
+    assert m.attrs["coarse_grain"] == "model"
+    assert m.attrs["runs_criteria_from_maps"] == 1
+    c = tmp_path / "cli.json"
+    p = subprocess.run([EXE, "validate", str(tmp_path / "r.nc"), "--boot", "10", "--null-draws",
+                        "10", "--criteria-from-maps", "model", "--json", str(c), "-q"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    import json
+    cli = json.loads(c.read_text())
+    assert cli["runs_criteria_from_maps"] == 1
+    assert [x["episodes"] for x in cli["criteria"]] == list(m["episodes"].values)
+    with pytest.raises(ValueError, match="criteria_from_maps"):
+        liqcrit.validate(str(tmp_path / "r.nc"), criteria_from_maps="smooth")
 
 
 def test_dask_blocks_keep_the_scale():

@@ -289,9 +289,10 @@ TEST(RunSeries, RefusesShortRunsAndMissingFiles) {
 // A run of another code: 100 records of 1e-3 s (mu_a drops at records 20-21 and 60) and ten
 // 4 x 6 pressure frames every 10 ms, but no in-run criterion series. Frame 2 (t = 20-30 ms) has a
 // row at sigma_n, every other cell 0.3 sigma_n. `pMean`: with a p_mean series; `maps`: with frames.
-std::string writeMapRun(const test::TempDir& dir, bool pMean, bool maps) {
-  const std::string path =
-      dir.file(std::string("maps_") + (pMean ? "p" : "") + (maps ? "m" : "") + ".nc");
+// `inRun`: with in-run peak series too, every record at 0 (never liquefied).
+std::string writeMapRun(const test::TempDir& dir, bool pMean, bool maps, bool inRun = false) {
+  const std::string path = dir.file(std::string("maps_") + (pMean ? "p" : "") + (maps ? "m" : "") +
+                                    (inRun ? "i" : "") + ".nc");
   const double sigma = 2.4e6;
   const std::size_t nz = 4, nx = 6, frames = 10;
   io::RunWriter w(path, "run");
@@ -305,6 +306,11 @@ std::string writeMapRun(const test::TempDir& dir, bool pMean, bool maps) {
   };
   std::vector<std::string> names = {"time", "mu_a"};
   if (pMean) names.push_back("p_mean");
+  std::vector<std::string> peaks;
+  if (inRun)
+    for (const std::string& c : scoredCriteria())
+      peaks.push_back(criterionEntry(c).runSeries + "_peak");
+  names.insert(names.end(), peaks.begin(), peaks.end());
   for (const std::string& n : names) add(n, {"time"});
   if (maps) {
     w.addDimension("frame", 0);
@@ -332,6 +338,7 @@ std::string writeMapRun(const test::TempDir& dir, bool pMean, bool maps) {
     w.writeRecord("time", k, std::vector<double>{t});
     w.writeRecord("mu_a", k, std::vector<double>{(k == 20 || k == 21 || k == 60) ? 0.0 : 0.3});
     if (pMean) w.writeRecord("p_mean", k, std::vector<double>{0.3 * sigma});
+    for (const std::string& n : peaks) w.writeRecord(n, k, std::vector<double>{0.0});
   }
   w.close();
   return path;
@@ -372,6 +379,52 @@ TEST(RunSeries, CriteriaFromTheMapsOfARunWithoutInRunSeries) {
   const ValidationResult inRun = validateRuns({readRunSeries(writeRun(dir, "Pa", true), 0.04)}, o);
   EXPECT_EQ(inRun.runsCriteriaFromMaps, 0u);
   EXPECT_NEAR(inRun.criterionInterval, 1e-3, test::kExactRel * 1e-3);
+}
+
+// --criteria-from-maps: a run whose in-run series never liquefy has its criteria recomputed from
+// its frames, which do (records 19-28, as without in-run series); at a 4 mm tent in z (1-2-1 on
+// the 2 mm rows) the one row at sigma_n reads 0.65 sigma_n and nothing liquefies, and the scale
+// is the one stated. `model` is refused on a map without the simulator's discretisation.
+TEST(RunSeries, CriteriaFromMapsReplaceTheInRunSeriesAtTheScaleAsked) {
+  test::TempDir dir;
+  const std::string path = writeMapRun(dir, true, true, true);
+  auto liquefiedRecords = [](const RunSeries& r) {
+    std::size_t n = 0;
+    for (const std::vector<char>& l : r.liquefied)
+      for (char v : l) n += v != 0;
+    return n;
+  };
+  const RunSeries inRun = readRunSeries(path, 0.04);
+  EXPECT_FALSE(inRun.criteriaFromMaps);
+  EXPECT_EQ(liquefiedRecords(inRun), 0u);
+  const RunSeries cell = readRunSeries(path, 0.04, CoarseGrain::none());
+  EXPECT_TRUE(cell.criteriaFromMaps);
+  EXPECT_TRUE(cell.coarseGrain.isNone());
+  const RunSeries noSeries = readRunSeries(writeMapRun(dir, true, true, false), 0.04);
+  ASSERT_EQ(cell.liquefied.size(), noSeries.liquefied.size());
+  for (std::size_t c = 0; c < cell.liquefied.size(); ++c)
+    EXPECT_EQ(cell.liquefied[c], noSeries.liquefied[c]) << scoredCriteria()[c];
+  EXPECT_GT(liquefiedRecords(cell), 0u);
+  const RunSeries tent = readRunSeries(path, 0.04, CoarseGrain::tent(4e-3));
+  EXPECT_TRUE(tent.criteriaFromMaps);
+  EXPECT_EQ(tent.coarseGrain.kind, CoarseGrain::Kind::kLength);
+  EXPECT_EQ(liquefiedRecords(tent), 0u);
+  for (std::size_t c = 0; c < tent.peak.size(); ++c)
+    EXPECT_LE(tent.peak[c][20], 0.66 * 2.4e6) << scoredCriteria()[c];
+  ValidationOptions o = quickOptions();
+  o.criteriaFromMaps = CoarseGrain::tent(4e-3);
+  const ValidationResult v = validateRuns({tent}, o);
+  EXPECT_EQ(v.runsCriteriaFromMaps, 1u);
+  ASSERT_FALSE(v.warnings.empty());
+  EXPECT_NE(v.warnings.back().find("--criteria-from-maps 0.004"), std::string::npos)
+      << v.warnings.back();
+  try {
+    readRunSeries(path, 0.04, CoarseGrain::model());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--criteria-from-maps model"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A run with a fluid (p_mean) but neither in-run criteria nor frames is refused in one line.

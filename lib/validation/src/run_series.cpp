@@ -148,7 +148,8 @@ std::string kindOf(const std::string& schema) {
 }
 }  // namespace
 
-RunSeries readRunSeries(const std::string& path, double tolerance) {
+RunSeries readRunSeries(const std::string& path, double tolerance,
+                        const std::optional<CoarseGrain>& fromMaps) {
   const io::RunReader f(path);
   if (const std::optional<std::string> schema = f.schema(); schema && *schema != "run")
     throw InputError("run " + path + ": " + kindOf(*schema) +
@@ -175,11 +176,17 @@ RunSeries readRunSeries(const std::string& path, double tolerance) {
   r.dry = r.pMean.empty() && !f.hasVariable("pore_pressure");
   readTractions(f, r);
   r.coarseGrain = f.coarseGrain("criterion_coarse_grain").value_or(CoarseGrain::none());
+  if (fromMaps && !r.dry) {
+    fromMaps->validate("--criteria-from-maps");
+    if (fromMaps->kind == CoarseGrain::Kind::kModel)
+      io::checkModelDiscretisation(path, "--criteria-from-maps model");
+    r.coarseGrain = *fromMaps;
+  }
   // The in-run series, or, when the run has none of them, the criteria from its maps.
   const bool inRun = std::any_of(
       scoredCriteria().begin(), scoredCriteria().end(),
       [&](const std::string& c) { return f.hasVariable(criterionEntry(c).runSeries + "_peak"); });
-  if (!r.dry && !inRun) criteriaFromMaps(f, r, tolerance);
+  if (!r.dry && (!inRun || fromMaps)) criteriaFromMaps(f, r, tolerance);
   for (const std::string& c : scoredCriteria()) {
     if (r.criteriaFromMaps) break;
     if (r.dry) {

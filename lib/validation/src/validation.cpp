@@ -251,6 +251,9 @@ void ValidationOptions::validate() const {
     problems.push_back("--shuffle-draws: expected 1 to 10000");
   if (phaseDraws < 1 || phaseDraws > 10000)
     problems.push_back("--phase-draws: expected 1 to 10000");
+  if (criteriaFromMaps && criteriaFromMaps->kind == CoarseGrain::Kind::kLength &&
+      !(criteriaFromMaps->length > 0 && std::isfinite(criteriaFromMaps->length)))
+    problems.push_back("--criteria-from-maps: a LENGTH must be a positive length");
   if (problems.empty()) return;
   std::string all = problems[0];
   for (std::size_t k = 1; k < problems.size(); ++k) all += "; " + problems[k];
@@ -310,8 +313,11 @@ std::vector<std::string> warningsOf(const std::vector<RunSeries>& rs, const Vali
   }
   if (r.runsCriteriaFromMaps > 0)
     w.push_back(std::to_string(r.runsCriteriaFromMaps) +
-                " run(s) have no in-run criterion series: their criteria come from the pressure "
-                "frames, known every " +
+                (o.criteriaFromMaps
+                     ? " run(s) have their criteria recomputed (--criteria-from-maps "
+                     : " run(s) have no in-run criterion series") +
+                (o.criteriaFromMaps ? o.criteriaFromMaps->value() + ")" : std::string()) +
+                ": their criteria come from the pressure frames, known every " +
                 shortNumber(r.criterionInterval) + " s (each frame's verdict held until the next)");
   return w;
 }

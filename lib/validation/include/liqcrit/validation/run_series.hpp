@@ -3,6 +3,7 @@
 // and, per frame, the tractions across the frame's best plane and surface.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,11 @@ struct RunSeries {
 // in-run peak series has its criteria computed from its pore_pressure frames (criteriaFromMaps);
 // without frames either, it is refused. Throws InputError naming the file
 // and the variable for anything missing or inconsistent.
-RunSeries readRunSeries(const std::string& path, double tolerance);
+// `fromMaps`: compute the scored criteria from the pore_pressure frames at this scale even when
+// the run carries in-run series (`validate --criteria-from-maps`), so that two scales, or a scale
+// other than the run's, are scored on the same frames; `model` needs the simulator's
+// discretisation (io::checkModelDiscretisation). The contact truth stays the in-run series.
+RunSeries readRunSeries(const std::string& path, double tolerance,
+                        const std::optional<CoarseGrain>& fromMaps = std::nullopt);
 
 }  // namespace liqcrit::validation

@@ -7,9 +7,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "liqcrit/coarse_grain.hpp"
 #include "liqcrit/criterion.hpp"
 #include "liqcrit/surrogates/surrogates.hpp"
 #include "liqcrit/validation/roc.hpp"
@@ -40,6 +42,9 @@ struct ValidationOptions {
   bool runBootstrap = false;  // intervals from resampling whole runs too (cluster bootstrap)
   bool sensitivity = false;   // the headline scores at other options (sensitivity.hpp)
   RocOptions rocOptions;
+  // --criteria-from-maps: every run's criteria computed from its pressure frames at this scale
+  // (readRunSeries' fromMaps), in place of its in-run series; unset: the in-run series.
+  std::optional<CoarseGrain> criteriaFromMaps;
 
   // Throws one InputError naming the option(s) when a value is out of range.
   void validate() const;
