@@ -1,6 +1,6 @@
-// Issue 26's test bed from the command line: the studies (datasets/studies/testbed_*.ini) are
-// valid study files (`liqcrit study FILE --dry-run` parses, expands and validates every variant
-// and lists them), and `simulate` prints the inertial number and the walls' slip at the end of
+// Issue 26's test bed from the command line: the studies (datasets/studies/testbed_*.ini, and
+// issue 21's grid_length.ini) are valid study files (`liqcrit study FILE --dry-run` parses,
+// expands and validates every variant and lists them), and `simulate` prints the inertial number and the walls' slip at the end of
 // the shear and records them in the run file.
 #include <gtest/gtest.h>
 
@@ -24,6 +24,7 @@ TEST(TestbedStudies, DryRunAcceptsEachStudyFile) {
       {"testbed_quasistatic.ini", "seed=8"},
       {"testbed_walls_tight.ini", "seed=8 walls.grain_diameter=2.5e-3"},
       {"testbed_shipped_k14.ini", "seed=8 walls.grain_diameter=0"},
+      {"grid_length.ini", "seed=4 fluid.grid_spacing=1e-3"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
