@@ -15,6 +15,10 @@ if(LIQCRIT_SIM_SOURCES)
   # compiler may evaluate both sides and vectorise (values are unchanged: no flags are read).
   set_source_files_properties(src/fluid/tent_kernel.cpp PROPERTIES COMPILE_OPTIONS
                               -fno-trapping-math)
+  # The batched pair kernel: the same, and sqrt without errno (its argument is a squared
+  # distance), so that its loop vectorises.
+  set_source_files_properties(src/contact/linear_batch.cpp PROPERTIES COMPILE_OPTIONS
+                              "-fno-trapping-math;-fno-math-errno")
   liqcrit_setup_target(liqcrit_sim)
   # Pore fluid (src/fluid): FFTW for the FFT-preconditioned pressure solve along periodic x.
   find_library(FFTW3_LIBRARY fftw3 REQUIRED)

@@ -89,6 +89,9 @@ struct World::State {
   std::vector<double> blockMax;       // per-thread part of it
   std::unique_ptr<FluidCoupling> fluid;
   StepProfile profile;
+  // The pair loop through the law's per-pair evaluate() even where a batched kernel exists (the
+  // reference the tests compare the kernels with; compute_contacts.cpp).
+  bool referencePairLoop = false;
   // Scratch reused across rebuilds (no allocation per step).
   std::vector<std::uint32_t> cellStart, cellGrains, cellOf, order, scratchId;
   std::vector<double> scratch;

@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include "../world_state.hpp"
+#include "linear_batch.hpp"
 #include "pair_law_data.hpp"
 
 namespace liqcrit::sim {
@@ -44,6 +45,10 @@ inline GrainForceSum sumPairForces(const PairList& p, std::size_t g, std::size_t
   }
   return f;
 }
+
+// Pairs per batch of the one-thread loop: the batch's forces are still in L1 when they are
+// scattered onto the grains.
+constexpr std::size_t kBatch = 128;
 
 }  // namespace
 
@@ -87,6 +92,18 @@ void computeContactsWith(World::State& s, const Law lawValue, const typename Law
     tj[k] = f.tj;
     return f;
   };
+  // Pairs [k0, k1): their forces and torques into the pair slots. The linear law has a batched
+  // kernel, the same bits as evaluate() (State::referencePairLoop: evaluate(), for the tests).
+  auto evaluateRange = [&](std::size_t k0, std::size_t k1) {
+    if constexpr (std::is_same_v<Law, LinearSpringDashpot>) {
+      if (!s.referencePairLoop) {
+        const LinearPairArrays arrays{pi, pj, sx, x, z, vx, vz, w, r, pc, st, fx, fz, ti, tj};
+        evaluateLinearPairs(law, dt, arrays, k0, k1);
+        return;
+      }
+    }
+    for (std::size_t k = k0; k < k1; ++k) evaluatePair(k);
+  };
   const int nt = threadsFor(s, p.size());
   if (nt == 1) {
     // One thread: scatter each pair force straight onto its two grains. For every grain this
@@ -98,15 +115,27 @@ void computeContactsWith(World::State& s, const Law lawValue, const typename Law
     std::fill(s.g.fx.begin(), s.g.fx.end(), 0.0);
     std::fill(s.g.fz.begin(), s.g.fz.end(), 0.0);
     std::fill(s.g.torque.begin(), s.g.torque.end(), 0.0);
-    for (long k = 0; k < np; ++k) {
-      const std::uint32_t a = pi[k], b = pj[k];
-      const ContactForce f = evaluatePair(static_cast<std::size_t>(k));
-      gfx[a] += f.fx;
-      gfz[a] += f.fz;
-      gtq[a] += f.ti;
-      gfx[b] -= f.fx;
-      gfz[b] -= f.fz;
-      gtq[b] += f.tj;
+    for (std::size_t b0 = 0; b0 < static_cast<std::size_t>(np); b0 += kBatch) {
+      const std::size_t b1 = std::min(b0 + kBatch, static_cast<std::size_t>(np));
+      evaluateRange(b0, b1);
+      // In runs of one first grain a (the list is built grain by grain), a's sums stay in
+      // registers: the same additions in the same order, without a store and reload per pair.
+      for (std::size_t k = b0; k < b1;) {
+        const std::uint32_t a = pi[k];
+        double ax = gfx[a], az = gfz[a], at = gtq[a];
+        for (; k < b1 && pi[k] == a; ++k) {
+          const std::uint32_t b = pj[k];
+          ax += fx[k];
+          az += fz[k];
+          at += ti[k];
+          gfx[b] -= fx[k];
+          gfz[b] -= fz[k];
+          gtq[b] += tj[k];
+        }
+        gfx[a] = ax;
+        gfz[a] = az;
+        gtq[a] = at;
+      }
     }
     return;
   }
@@ -123,7 +152,7 @@ void computeContactsWith(World::State& s, const Law lawValue, const typename Law
   {
     const int t = omp_get_thread_num();
     const std::size_t g0 = blockBegin(nFree, nt, t), g1 = blockBegin(nFree, nt, t + 1);
-    for (std::uint32_t k = fb[g0]; k < fb[g1]; ++k) evaluatePair(k);
+    evaluateRange(fb[g0], fb[g1]);
 #pragma omp barrier
     auto gather = [&](std::size_t g) {
       const GrainForceSum f = sumPairForces(p, g, nFree);
