@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "../world_state.hpp"
 
@@ -32,6 +33,47 @@ void kickTopWall(World::State& s, double h) {
   if (s.phase == Phase::kCompaction) {
     const double cap = s.scene.shear.compaction_speed;
     s.top.vz = std::clamp(s.top.vz, -cap, cap);
+  }
+}
+
+// Half kick and drift of grains [k0, k1). Returns the largest squared displacement since the
+// last rebuild, or NaN when one is NaN (a NaN position must trigger the rebuild, which stops
+// the run). The update is restrict-qualified so that its loop vectorises; the maximum is taken
+// in a second, branch-free pass (GCC vectorises no floating-point maximum without fast-math).
+// The values are those of one scalar loop: a maximum does not depend on its order.
+double kickDrift(long k0, long k1, double h, double dt, double* __restrict x, double* __restrict z,
+                 double* __restrict vx, double* __restrict vz, double* __restrict w,
+                 double* __restrict a, const double* __restrict fx, const double* __restrict fz,
+                 const double* __restrict tq, const double* __restrict im,
+                 const double* __restrict ii, const double* __restrict x0,
+                 const double* __restrict z0) {
+  for (long k = k0; k < k1; ++k) {
+    vx[k] += h * fx[k] * im[k];
+    vz[k] += h * fz[k] * im[k];
+    w[k] += h * tq[k] * ii[k];
+    x[k] += dt * vx[k];
+    z[k] += dt * vz[k];
+    a[k] += dt * w[k];
+  }
+  double maxD2 = 0.0;
+  bool nan = false;
+  for (long k = k0; k < k1; ++k) {
+    const double ex = x[k] - x0[k], ez = z[k] - z0[k];
+    const double d2 = ex * ex + ez * ez;
+    maxD2 = d2 > maxD2 ? d2 : maxD2;
+    nan |= d2 != d2;
+  }
+  return nan ? std::numeric_limits<double>::quiet_NaN() : maxD2;
+}
+
+// The second half kick of grains [k0, k1).
+void kick(long k0, long k1, double h, double* __restrict vx, double* __restrict vz,
+          double* __restrict w, const double* __restrict fx, const double* __restrict fz,
+          const double* __restrict tq, const double* __restrict im, const double* __restrict ii) {
+  for (long k = k0; k < k1; ++k) {
+    vx[k] += h * fx[k] * im[k];
+    vz[k] += h * fz[k] * im[k];
+    w[k] += h * tq[k] * ii[k];
   }
 }
 
@@ -61,19 +103,8 @@ void integratePositions(World::State& s) {
   {
     const int t = omp_get_thread_num();
     const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
-    double maxD2 = 0.0;  // displacement since the last rebuild, for the Verlet criterion
-    for (long k = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)); k < k1; ++k) {
-      vx[k] += h * fx[k] * im[k];
-      vz[k] += h * fz[k] * im[k];
-      w[k] += h * tq[k] * ii[k];
-      x[k] += dt * vx[k];
-      z[k] += dt * vz[k];
-      a[k] += dt * w[k];
-      const double ex = x[k] - x0[k], ez = z[k] - z0[k];
-      const double d2 = ex * ex + ez * ez;
-      // Sticky for NaN (a NaN position must trigger the rebuild, which stops the run).
-      maxD2 = (d2 > maxD2 || d2 != d2) ? d2 : maxD2;
-    }
+    const long k0 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t));
+    const double maxD2 = kickDrift(k0, k1, h, dt, x, z, vx, vz, w, a, fx, fz, tq, im, ii, x0, z0);
     blockMax[t] = maxD2;
   }
   s.freeMaxDisplacement2 = 0.0;
@@ -112,11 +143,8 @@ void integrateVelocities(World::State& s) {
   {
     const int t = omp_get_thread_num();
     const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
-    for (long k = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)); k < k1; ++k) {
-      vx[k] += h * fx[k] * im[k];
-      vz[k] += h * fz[k] * im[k];
-      w[k] += h * tq[k] * ii[k];
-    }
+    kick(static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)), k1, h, vx, vz, w, fx,
+         fz, tq, im, ii);
   }
   kickTopWall(s, h);
   const std::size_t topBegin = s.nFree + s.nBottom;
