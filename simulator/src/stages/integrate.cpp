@@ -17,6 +17,19 @@ namespace liqcrit::sim {
 
 namespace {
 
+// body(t) for every thread t of nt: in an OpenMP parallel region, or called directly when
+// nt == 1 (a region of one thread still costs a call into the runtime and its thread state:
+// about 3% of the drained scene's one-thread step, measured).
+template <class Body>
+void forEachThread(int nt, Body&& body) {
+  if (nt == 1) {
+    body(0);
+    return;
+  }
+#pragma omp parallel num_threads(nt)
+  body(omp_get_thread_num());
+}
+
 // Top wall: the vertical servo. The wall is a rigid body of mass M carrying the applied load:
 //   M dv_z/dt = F_z(grains) + F_z(fluid) - sigma_n lx - M g
 // so on average the grains push back with sigma_n lx. While compacting, |v_z| is capped so the
@@ -99,14 +112,11 @@ void integratePositions(World::State& s) {
   const int nt = stepThreads(s);  // each thread integrates the block it computes forces for
   s.blockMax.resize(static_cast<std::size_t>(nt));
   double* blockMax = s.blockMax.data();
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    const int t = omp_get_thread_num();
+  forEachThread(nt, [&](int t) {
     const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
     const long k0 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t));
-    const double maxD2 = kickDrift(k0, k1, h, dt, x, z, vx, vz, w, a, fx, fz, tq, im, ii, x0, z0);
-    blockMax[t] = maxD2;
-  }
+    blockMax[t] = kickDrift(k0, k1, h, dt, x, z, vx, vz, w, a, fx, fz, tq, im, ii, x0, z0);
+  });
   s.freeMaxDisplacement2 = 0.0;
   for (int t = 0; t < nt; ++t) {
     const double b = blockMax[t];
@@ -139,13 +149,11 @@ void integrateVelocities(World::State& s) {
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
   const int nt = stepThreads(s);
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    const int t = omp_get_thread_num();
+  forEachThread(nt, [&](int t) {
     const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
     kick(static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)), k1, h, vx, vz, w, fx,
          fz, tq, im, ii);
-  }
+  });
   kickTopWall(s, h);
   const std::size_t topBegin = s.nFree + s.nBottom;
   for (std::size_t k = topBegin; k < g.size(); ++k) g.vz[k] = s.top.vz;
