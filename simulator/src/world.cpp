@@ -497,6 +497,7 @@ void checkLoadedState(const World::State& s, const std::string& path) {
 void World::loadState(CheckpointReader& in) {
   archiveState(in, *s_);
   checkLoadedState(*s_, in.path());
+  balanceBlocks(*s_);
 }
 
 std::uint64_t World::stateHash() const {

@@ -87,6 +87,9 @@ struct World::State {
   double maxRadius = 0.0;             // m
   double freeMaxDisplacement2 = 0.0;  // max over free grains of |x - x0|^2, from the drift
   std::vector<double> blockMax;       // per-thread part of it
+  // Thread t's block of free grains is [freeBlocks[t], freeBlocks[t + 1]), balanced by work at
+  // each neighbour rebuild (balanceBlocks); empty or for another thread count: even blocks.
+  std::vector<std::size_t> freeBlocks;
   std::unique_ptr<FluidCoupling> fluid;
   StepProfile profile;
   // The pair loop through the law's per-pair evaluate() even where a batched kernel exists (the
@@ -120,6 +123,18 @@ inline int stepThreads(const World::State& s) {
 inline std::size_t blockBegin(std::size_t n, int nt, int t) {
   return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
 }
+
+// Start of thread t's block of free grains when the step runs on nt threads: the balanced
+// blocks of the last rebuild, or even ones. Results do not depend on the blocks (each pair and
+// each grain is computed alike wherever it runs; each grain sums its pairs in list order).
+inline std::size_t freeBlockBegin(const World::State& s, int nt, int t) {
+  if (s.freeBlocks.size() == static_cast<std::size_t>(nt) + 1)
+    return s.freeBlocks[static_cast<std::size_t>(t)];
+  return blockBegin(s.nFree, nt, t);
+}
+// Splits the free grains into stepThreads(s) contiguous blocks of about equal work (pairs as
+// first grain, pairs as second grain and the grain's own integration; neighbour rebuild).
+void balanceBlocks(World::State& s);
 
 // Stages (one file each under src/stages/ or src/contact/).
 void integratePositions(World::State& s);  // first half kick + drift; returns nothing

@@ -139,10 +139,10 @@ void computeContactsWith(World::State& s, const Law lawValue, const typename Law
     }
     return;
   }
-  // Threads: thread t owns the block of free grains [blockBegin(t), blockBegin(t + 1)) (the
-  // same block it integrates, so a grain's data stays in one core's cache), computes the pairs
-  // whose first grain is in it, then sums the forces of its grains (and a share of the wall
-  // grains) in list order.
+  // Threads: thread t owns the block of free grains [freeBlockBegin(t), freeBlockBegin(t + 1))
+  // (balanced by work at the rebuild; the same block it integrates, so a grain's data stays in one
+  // core's cache), computes the pairs whose first grain is in it, then sums the forces of its
+  // grains (and a share of the wall grains) in list order.
   const std::uint32_t* fb = p.firstBegin.data();
   double* gfx = s.g.fx.data();
   double* gfz = s.g.fz.data();
@@ -151,7 +151,7 @@ void computeContactsWith(World::State& s, const Law lawValue, const typename Law
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    const std::size_t g0 = blockBegin(nFree, nt, t), g1 = blockBegin(nFree, nt, t + 1);
+    const std::size_t g0 = freeBlockBegin(s, nt, t), g1 = freeBlockBegin(s, nt, t + 1);
     evaluateRange(fb[g0], fb[g1]);
 #pragma omp barrier
     auto gather = [&](std::size_t g) {

@@ -221,7 +221,34 @@ void rebuildNeighbours(World::State& s) {
   finishPairs(s, haveOld);             // 6.
   s.g.x0 = s.g.x;
   s.g.z0 = s.g.z;
+  balanceBlocks(s);
   s.profile.neighbourRebuilds += 1;
+}
+
+void balanceBlocks(World::State& s) {
+  const int nt = stepThreads(s);
+  s.freeBlocks.clear();
+  if (nt <= 1) return;
+  const PairList& p = s.pairs;
+  // Work of free grain g, in units of one grain's integration (about 1 ns): its pairs as first
+  // grain (the contact law, about 5 each, then the contiguous part of its sum) and as second
+  // grain (the indirect part of its sum, about 1 each); from the one-thread profile.
+  auto work = [&](std::size_t g) -> std::uint64_t {
+    return 1 + 5 * std::uint64_t{p.firstBegin[g + 1] - p.firstBegin[g]} +
+           std::uint64_t{p.secondBegin[g + 1] - p.secondBegin[g]};
+  };
+  std::uint64_t total = 0;
+  for (std::size_t g = 0; g < s.nFree; ++g) total += work(g);
+  s.freeBlocks.assign(static_cast<std::size_t>(nt) + 1, s.nFree);
+  s.freeBlocks[0] = 0;
+  std::uint64_t done = 0;
+  std::size_t g = 0;
+  for (int t = 1; t < nt; ++t) {
+    const std::uint64_t target =
+        total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(nt);
+    while (g < s.nFree && done < target) done += work(g++);
+    s.freeBlocks[static_cast<std::size_t>(t)] = g;
+  }
 }
 
 std::vector<PairKey> bruteForcePairs(const World::State& s) {

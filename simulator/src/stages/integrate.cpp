@@ -95,7 +95,6 @@ void kick(long k0, long k1, double h, double* __restrict vx, double* __restrict 
 void integratePositions(World::State& s) {
   const double dt = s.scales.timeStep, h = 0.5 * dt;
   GrainArrays& g = s.g;
-  const long n = static_cast<long>(s.nFree);
   double* x = g.x.data();
   double* z = g.z.data();
   double* vx = g.vx.data();
@@ -113,8 +112,8 @@ void integratePositions(World::State& s) {
   s.blockMax.resize(static_cast<std::size_t>(nt));
   double* blockMax = s.blockMax.data();
   forEachThread(nt, [&](int t) {
-    const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
-    const long k0 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t));
+    const long k1 = static_cast<long>(freeBlockBegin(s, nt, t + 1));
+    const long k0 = static_cast<long>(freeBlockBegin(s, nt, t));
     blockMax[t] = kickDrift(k0, k1, h, dt, x, z, vx, vz, w, a, fx, fz, tq, im, ii, x0, z0);
   });
   s.freeMaxDisplacement2 = 0.0;
@@ -139,7 +138,6 @@ void integratePositions(World::State& s) {
 void integrateVelocities(World::State& s) {
   const double h = 0.5 * s.scales.timeStep;
   GrainArrays& g = s.g;
-  const long n = static_cast<long>(s.nFree);
   double* vx = g.vx.data();
   double* vz = g.vz.data();
   double* w = g.spin.data();
@@ -150,9 +148,8 @@ void integrateVelocities(World::State& s) {
   const double* ii = g.invInertia.data();
   const int nt = stepThreads(s);
   forEachThread(nt, [&](int t) {
-    const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
-    kick(static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)), k1, h, vx, vz, w, fx,
-         fz, tq, im, ii);
+    kick(static_cast<long>(freeBlockBegin(s, nt, t)),
+         static_cast<long>(freeBlockBegin(s, nt, t + 1)), h, vx, vz, w, fx, fz, tq, im, ii);
   });
   kickTopWall(s, h);
   const std::size_t topBegin = s.nFree + s.nBottom;
