@@ -61,6 +61,12 @@ struct PairList {
   std::size_t size() const { return i.size(); }
 };
 
+// A thread's part of a neighbour rebuild's pair list (rebuildNeighbours).
+struct PairChunk {
+  std::vector<std::uint32_t> i, j;
+  std::vector<double> shiftX;
+};
+
 struct TopWall {
   double z = 0.0, vz = 0.0;                 // centre line and vertical velocity
   double vx = 0.0;                          // imposed horizontal velocity
@@ -102,6 +108,7 @@ struct World::State {
   std::vector<std::uint32_t> carriedFrom;  // per new pair, its index in the previous list
   std::vector<double> pairReducedMass;     // per new pair, m* (kg/m)
   PairList oldPairs;  // the previous list during a rebuild, to carry the contact history
+  std::vector<PairChunk> pairChunks;  // per thread, during a rebuild
 };
 
 // x wrapped into [0, lx) (floor rounding can leave x == lx).

@@ -1,6 +1,7 @@
 // The threads' blocks of free grains (world_state.hpp, freeBlockBegin and balanceBlocks): the
 // balanced blocks tile the free grains and split the work evenly, and the state after a run does
-// not depend on the blocks, however uneven.
+// not depend on the blocks, however uneven; and the pair list listed on threads
+// (verlet_list.cpp) is the one-thread list.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -64,6 +65,29 @@ TEST(ThreadBlocks, TheStateDoesNotDependOnTheBlocks) {
   }
   EXPECT_GT(one.state().profile.neighbourRebuilds, 1u);  // the blocks survived rebuilds
   EXPECT_EQ(lopsided.stateHash(), one.stateHash());
+}
+
+// The pair list built on three threads (each listing a block of first grains) is the one-thread
+// list, pair for pair, after the rebuilds of 500 steps of shear.
+TEST(ThreadBlocks, APairListBuiltOnThreadsIsTheOneThreadList) {
+  SceneDef scene = test::smallLayerScene();
+  World one(scene, compactedSmallLayer());
+  World three(scene, compactedSmallLayer(), threaded(3));
+  one.setPhase(Phase::kShear);
+  three.setPhase(Phase::kShear);
+  for (int k = 0; k < 500; ++k) {
+    one.step();
+    three.step();
+  }
+  const PairList& a = one.state().pairs;
+  const PairList& b = three.state().pairs;
+  EXPECT_GT(one.state().profile.neighbourRebuilds, 1u);
+  ASSERT_GT(a.size(), 0u);
+  EXPECT_EQ(a.i, b.i);
+  EXPECT_EQ(a.j, b.j);
+  EXPECT_EQ(a.shiftX, b.shiftX);
+  EXPECT_EQ(a.firstBegin, b.firstBegin);
+  EXPECT_EQ(a.secondPair, b.secondPair);
 }
 
 }  // namespace

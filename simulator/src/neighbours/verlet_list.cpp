@@ -4,6 +4,8 @@
 // cell (row-major in z, x) so that neighbours sit close in memory, and the contact law's
 // per-pair state (the contact history) is carried over through the permutation.
 // Reference: Allen & Tildesley, Computer Simulation of Liquids (2nd ed., 2017), section 5.3.
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -129,21 +131,20 @@ void sortAndBin(World::State& s, const CellGrid& cells) {
     s.cellGrains[s.cursor[s.cellOf[k]]++] = static_cast<std::uint32_t>(k);
 }
 
-// Step 5: pairs, each free grain i against grains j > i in the 3 x 3 cells around it.
-void listPairs(World::State& s, const CellGrid& cells) {
+// Step 5: pairs, each free grain i against grains j > i in the 3 x 3 cells around it, for the
+// free grains [a0, a1) into `out`; firstBegin[a] is set to a's first pair's index in `out`.
+void listPairsOf(const World::State& s, const CellGrid& cells, std::size_t a0, std::size_t a1,
+                 PairChunk& out, std::uint32_t* firstBegin) {
   const GrainArrays& g = s.g;
-  PairList& p = s.pairs;
-  const std::size_t n = g.size();
   const long ncx = cells.ncx, ncz = cells.ncz;
-  p.i.clear();
-  p.j.clear();
-  p.shiftX.clear();
-  p.firstBegin.assign(n + 1, 0);
+  out.i.clear();
+  out.j.clear();
+  out.shiftX.clear();
   long dxs[3] = {-1, 0, 1};
   int ndx = ncx >= 3 ? 3 : static_cast<int>(ncx);  // fewer columns: visit each once
   const long dxStart = ncx >= 3 ? 0 : 1;
-  for (std::size_t a = 0; a < s.nFree; ++a) {
-    p.firstBegin[a] = static_cast<std::uint32_t>(p.i.size());
+  for (std::size_t a = a0; a < a1; ++a) {
+    firstBegin[a] = static_cast<std::uint32_t>(out.i.size());
     const long cz = static_cast<long>(s.cellOf[a]) / ncx, cx = static_cast<long>(s.cellOf[a]) % ncx;
     for (long dz = -1; dz <= 1; ++dz) {
       const long z = cz + dz;
@@ -161,16 +162,48 @@ void listPairs(World::State& s, const CellGrid& cells) {
           const double dz2 = g.z[b] - g.z[a];
           const double reach = g.radius[a] + g.radius[b] + s.skin;
           if (dx * dx + dz2 * dz2 < reach * reach) {
-            p.i.push_back(static_cast<std::uint32_t>(a));
-            p.j.push_back(b);
-            p.shiftX.push_back(shift);
+            out.i.push_back(static_cast<std::uint32_t>(a));
+            out.j.push_back(b);
+            out.shiftX.push_back(shift);
           }
         }
       }
     }
   }
-  const std::size_t np = p.i.size();
-  for (std::size_t a = s.nFree; a <= n; ++a) p.firstBegin[a] = static_cast<std::uint32_t>(np);
+}
+
+// Step 5 over all free grains: on threads (options.threads, above parallelMinItems grains), each
+// listing a block of first grains, then the blocks' lists joined in order, so that the list is
+// the same for any thread count.
+void listPairs(World::State& s, const CellGrid& cells) {
+  PairList& p = s.pairs;
+  const std::size_t n = s.g.size();
+  p.firstBegin.assign(n + 1, 0);
+  const int nt = threadsFor(s, s.nFree);
+  s.pairChunks.resize(static_cast<std::size_t>(nt));
+  std::uint32_t* fb = p.firstBegin.data();
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    const int t = omp_get_thread_num();
+    listPairsOf(s, cells, blockBegin(s.nFree, nt, t), blockBegin(s.nFree, nt, t + 1),
+                s.pairChunks[static_cast<std::size_t>(t)], fb);
+  }
+  std::size_t np = 0;
+  for (const PairChunk& c : s.pairChunks) np += c.i.size();
+  p.i.resize(np);
+  p.j.resize(np);
+  p.shiftX.resize(np);
+  std::size_t at = 0;
+  for (int t = 0; t < nt; ++t) {
+    const PairChunk& c = s.pairChunks[static_cast<std::size_t>(t)];
+    std::copy(c.i.begin(), c.i.end(), p.i.begin() + static_cast<long>(at));
+    std::copy(c.j.begin(), c.j.end(), p.j.begin() + static_cast<long>(at));
+    std::copy(c.shiftX.begin(), c.shiftX.end(), p.shiftX.begin() + static_cast<long>(at));
+    for (std::size_t a = blockBegin(s.nFree, nt, t); a < blockBegin(s.nFree, nt, t + 1); ++a)
+      fb[a] += static_cast<std::uint32_t>(at);
+    at += c.i.size();
+  }
+  for (std::size_t a = s.nFree; a <= n; ++a) fb[a] = static_cast<std::uint32_t>(np);
 }
 
 // Step 6: the law's per-pair data (constants from the reduced mass, state carried over from the
