@@ -24,10 +24,11 @@ bool sameBits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-// Both builds of the kernel: the baseline and the best this CPU has (AVX2 where it has it).
+// Every build of the kernel this CPU can run: the best, the baseline, AVX2, AVX-512.
 class PairBatchKernel : public testing::TestWithParam<LinearKernel> {};
 
 TEST_P(PairBatchKernel, LinearKernelGivesTheBitsOfEvaluate) {
+  if (!linearKernelAvailable(GetParam())) GTEST_SKIP() << "this CPU lacks that build's ISA";
   SceneDef scene = test::smallLayerScene();
   const LinearSpringDashpot law = LinearSpringDashpot::fromScene(scene);
   const double dt = 1e-7;
@@ -103,7 +104,8 @@ TEST_P(PairBatchKernel, LinearKernelGivesTheBitsOfEvaluate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Builds, PairBatchKernel,
-                         testing::Values(LinearKernel::kBest, LinearKernel::kBaseline));
+                         testing::Values(LinearKernel::kBest, LinearKernel::kBaseline,
+                                         LinearKernel::kAvx2, LinearKernel::kAvx512));
 
 struct RunResult {
   std::uint64_t hash = 0;

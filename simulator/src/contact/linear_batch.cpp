@@ -10,9 +10,10 @@ namespace liqcrit::sim {
 
 namespace {
 
-// The one loop, inlined into a baseline (SSE2 on x86-64) and an AVX2 build of it; neither
-// contracts a multiply-add (-ffp-contract=off) nor reorders a sum. The grains' values are
-// gathered in the loop (vgatherdpd on AVX2).
+// The one loop, inlined into a baseline (SSE2 on x86-64), an AVX2 and an AVX-512 build of it;
+// none contracts a multiply-add (-ffp-contract=off) nor reorders a sum, and each lane does the
+// scalar arithmetic (IEEE, correctly rounded sqrt and division). The grains' values are
+// gathered in the loop.
 using PairConstants = LinearSpringDashpot::PairConstants;
 using PairState = LinearSpringDashpot::PairState;
 [[gnu::always_inline]] inline void linearPairLoop(
@@ -85,6 +86,9 @@ void linearPairLoopBaseline(LIQCRIT_LINEAR_PAIR_LOOP_PARAMETERS) {
 __attribute__((target("avx2"))) void linearPairLoopAvx2(LIQCRIT_LINEAR_PAIR_LOOP_PARAMETERS) {
   linearPairLoop(LIQCRIT_LINEAR_PAIR_LOOP_ARGUMENTS);
 }
+__attribute__((target("avx512f"))) void linearPairLoopAvx512(LIQCRIT_LINEAR_PAIR_LOOP_PARAMETERS) {
+  linearPairLoop(LIQCRIT_LINEAR_PAIR_LOOP_ARGUMENTS);
+}
 #endif
 
 #undef LIQCRIT_LINEAR_PAIR_LOOP_PARAMETERS
@@ -92,12 +96,20 @@ __attribute__((target("avx2"))) void linearPairLoopAvx2(LIQCRIT_LINEAR_PAIR_LOOP
 
 }  // namespace
 
-bool linearKernelHasAvx2() {
+bool linearKernelAvailable(LinearKernel kernel) {
 #if defined(__x86_64__) && defined(__GNUC__)
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2;
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  switch (kernel) {
+    case LinearKernel::kAvx2:
+      return avx2;
+    case LinearKernel::kAvx512:
+      return avx512;
+    default:
+      return true;
+  }
 #else
-  return false;
+  return kernel == LinearKernel::kBest || kernel == LinearKernel::kBaseline;
 #endif
 }
 
@@ -111,7 +123,12 @@ void evaluateLinearPairs(const LinearSpringDashpot& law, double dt, const Linear
          p.vx, p.vz, p.spin, p.radius, p.constants, p.state, p.fx, p.fz, p.ti, p.tj);
   };
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (kernel != LinearKernel::kBaseline && linearKernelHasAvx2()) return run(linearPairLoopAvx2);
+  // The best build the CPU has, or the one asked for (the baseline where the CPU lacks it).
+  const bool best = kernel == LinearKernel::kBest;
+  if ((best || kernel == LinearKernel::kAvx512) && linearKernelAvailable(LinearKernel::kAvx512))
+    return run(linearPairLoopAvx512);
+  if ((best || kernel == LinearKernel::kAvx2) && linearKernelAvailable(LinearKernel::kAvx2))
+    return run(linearPairLoopAvx2);
 #endif
   (void)kernel;
   run(linearPairLoopBaseline);

@@ -11,9 +11,9 @@
 // References: Cundall & Strack 1979 (Geotechnique 29, 47); Luding 2008 (Granular Matter 10,
 // 235). The same operations in the same order as LinearSpringDashpot::evaluate(), both
 // outcomes of each test computed and one selected, so the bits are those of evaluate() (the
-// build contracts no multiply-add); the loop then vectorises, and it is built for AVX2 as well
-// as for the baseline, chosen at run time by what the CPU has (the build assumes no more than
-// the baseline). tests/sim/test_pair_batch.cpp compares it
+// build contracts no multiply-add); the loop then vectorises, and it is built for AVX-512 and
+// AVX2 as well as for the baseline, chosen at run time by what the CPU has (the build assumes no
+// more than the baseline). tests/sim/test_pair_batch.cpp compares it
 // with evaluate() pair by pair and over whole runs.
 #pragma once
 
@@ -35,10 +35,10 @@ struct LinearPairArrays {
   double *fx, *fz, *ti, *tj;              // force on i, torques on i and j
 };
 
-// Which build of the kernel runs: the best the CPU has (AVX2 where it has it), or the baseline
-// (the tests run both).
-enum class LinearKernel { kBest, kBaseline };
-bool linearKernelHasAvx2();
+// Which build of the kernel runs: the best the CPU has (AVX-512, else AVX2, else the baseline),
+// or one of them (the tests run each the CPU has; one it lacks runs the baseline).
+enum class LinearKernel { kBest, kBaseline, kAvx2, kAvx512 };
+bool linearKernelAvailable(LinearKernel kernel);
 
 // Pairs [k0, k1) with time step dt: each pair's force and torques, and its state updated.
 void evaluateLinearPairs(const LinearSpringDashpot& law, double dt, const LinearPairArrays& p,
