@@ -9,12 +9,26 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "../world_state.hpp"
 
 namespace liqcrit::sim {
 
 namespace {
+
+// body(t) for every thread t of nt: in an OpenMP parallel region, or called directly when
+// nt == 1 (a region of one thread still costs a call into the runtime and its thread state:
+// about 3% of the drained scene's one-thread step, measured).
+template <class Body>
+void forEachThread(int nt, Body&& body) {
+  if (nt == 1) {
+    body(0);
+    return;
+  }
+#pragma omp parallel num_threads(nt)
+  body(omp_get_thread_num());
+}
 
 // Top wall: the vertical servo. The wall is a rigid body of mass M carrying the applied load:
 //   M dv_z/dt = F_z(grains) + F_z(fluid) - sigma_n lx - M g
@@ -35,12 +49,52 @@ void kickTopWall(World::State& s, double h) {
   }
 }
 
+// Half kick and drift of grains [k0, k1). Returns the largest squared displacement since the
+// last rebuild, or NaN when one is NaN (a NaN position must trigger the rebuild, which stops
+// the run). The update is restrict-qualified so that its loop vectorises; the maximum is taken
+// in a second, branch-free pass (GCC vectorises no floating-point maximum without fast-math).
+// The values are those of one scalar loop: a maximum does not depend on its order.
+double kickDrift(long k0, long k1, double h, double dt, double* __restrict x, double* __restrict z,
+                 double* __restrict vx, double* __restrict vz, double* __restrict w,
+                 double* __restrict a, const double* __restrict fx, const double* __restrict fz,
+                 const double* __restrict tq, const double* __restrict im,
+                 const double* __restrict ii, const double* __restrict x0,
+                 const double* __restrict z0) {
+  for (long k = k0; k < k1; ++k) {
+    vx[k] += h * fx[k] * im[k];
+    vz[k] += h * fz[k] * im[k];
+    w[k] += h * tq[k] * ii[k];
+    x[k] += dt * vx[k];
+    z[k] += dt * vz[k];
+    a[k] += dt * w[k];
+  }
+  double maxD2 = 0.0;
+  bool nan = false;
+  for (long k = k0; k < k1; ++k) {
+    const double ex = x[k] - x0[k], ez = z[k] - z0[k];
+    const double d2 = ex * ex + ez * ez;
+    maxD2 = d2 > maxD2 ? d2 : maxD2;
+    nan |= d2 != d2;
+  }
+  return nan ? std::numeric_limits<double>::quiet_NaN() : maxD2;
+}
+
+// The second half kick of grains [k0, k1).
+void kick(long k0, long k1, double h, double* __restrict vx, double* __restrict vz,
+          double* __restrict w, const double* __restrict fx, const double* __restrict fz,
+          const double* __restrict tq, const double* __restrict im, const double* __restrict ii) {
+  for (long k = k0; k < k1; ++k) {
+    vx[k] += h * fx[k] * im[k];
+    vz[k] += h * fz[k] * im[k];
+    w[k] += h * tq[k] * ii[k];
+  }
+}
+
 }  // namespace
 
 void integratePositions(World::State& s) {
   const double dt = s.scales.timeStep, h = 0.5 * dt;
   GrainArrays& g = s.g;
-  const long n = static_cast<long>(s.nFree);
   double* x = g.x.data();
   double* z = g.z.data();
   double* vx = g.vx.data();
@@ -57,25 +111,11 @@ void integratePositions(World::State& s) {
   const int nt = stepThreads(s);  // each thread integrates the block it computes forces for
   s.blockMax.resize(static_cast<std::size_t>(nt));
   double* blockMax = s.blockMax.data();
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    const int t = omp_get_thread_num();
-    const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
-    double maxD2 = 0.0;  // displacement since the last rebuild, for the Verlet criterion
-    for (long k = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)); k < k1; ++k) {
-      vx[k] += h * fx[k] * im[k];
-      vz[k] += h * fz[k] * im[k];
-      w[k] += h * tq[k] * ii[k];
-      x[k] += dt * vx[k];
-      z[k] += dt * vz[k];
-      a[k] += dt * w[k];
-      const double ex = x[k] - x0[k], ez = z[k] - z0[k];
-      const double d2 = ex * ex + ez * ez;
-      // Sticky for NaN (a NaN position must trigger the rebuild, which stops the run).
-      maxD2 = (d2 > maxD2 || d2 != d2) ? d2 : maxD2;
-    }
-    blockMax[t] = maxD2;
-  }
+  forEachThread(nt, [&](int t) {
+    const long k1 = static_cast<long>(freeBlockBegin(s, nt, t + 1));
+    const long k0 = static_cast<long>(freeBlockBegin(s, nt, t));
+    blockMax[t] = kickDrift(k0, k1, h, dt, x, z, vx, vz, w, a, fx, fz, tq, im, ii, x0, z0);
+  });
   s.freeMaxDisplacement2 = 0.0;
   for (int t = 0; t < nt; ++t) {
     const double b = blockMax[t];
@@ -98,7 +138,6 @@ void integratePositions(World::State& s) {
 void integrateVelocities(World::State& s) {
   const double h = 0.5 * s.scales.timeStep;
   GrainArrays& g = s.g;
-  const long n = static_cast<long>(s.nFree);
   double* vx = g.vx.data();
   double* vz = g.vz.data();
   double* w = g.spin.data();
@@ -108,16 +147,10 @@ void integrateVelocities(World::State& s) {
   const double* im = g.invMass.data();
   const double* ii = g.invInertia.data();
   const int nt = stepThreads(s);
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    const int t = omp_get_thread_num();
-    const long k1 = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t + 1));
-    for (long k = static_cast<long>(blockBegin(static_cast<std::size_t>(n), nt, t)); k < k1; ++k) {
-      vx[k] += h * fx[k] * im[k];
-      vz[k] += h * fz[k] * im[k];
-      w[k] += h * tq[k] * ii[k];
-    }
-  }
+  forEachThread(nt, [&](int t) {
+    kick(static_cast<long>(freeBlockBegin(s, nt, t)),
+         static_cast<long>(freeBlockBegin(s, nt, t + 1)), h, vx, vz, w, fx, fz, tq, im, ii);
+  });
   kickTopWall(s, h);
   const std::size_t topBegin = s.nFree + s.nBottom;
   for (std::size_t k = topBegin; k < g.size(); ++k) g.vz[k] = s.top.vz;
