@@ -41,6 +41,10 @@ bool couplingStable(const SceneDef& scene, const FluidOptions& o, const ContactS
   check.minGrainRadius = 0.5 * scene.grains.diameter_min;
   check.cellSize = o.cellSize;
   check.porosity = std::clamp(porosity, o.porosityMin, o.porosityMax);
+  // The top wall's glued grains: walls.grain_diameter, else drawn like the free grains.
+  const double wallRadius = 0.5 * (scene.walls.grain_diameter > 0.0 ? scene.walls.grain_diameter
+                                                                    : scene.grains.diameter_min);
+  check.wallMass = topWallMassBound(scene.grains.density, wallRadius, scene.walls.top_mass_scale);
   try {
     checkStability(o, check);
     return true;

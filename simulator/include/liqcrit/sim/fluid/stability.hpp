@@ -11,6 +11,14 @@
 //    so k_eff = k_f / (1 + 4 dt / tau_cell). Explicit DEM integration needs
 //    dt < 2 sqrt(m / (k_contact + k_eff)); refused when dt > sqrt(m_min / k_eff) (safety factor
 //    0.5 on 2 sqrt(m / k)). The stability stress test (docs/fluid.md) checks this boundary.
+//  - the top wall on the top row of cells, the mode that fails first in the sheared layer
+//    (docs/work-precision.md "Stability edge"): the wall of mass M per metre of wall, moved by
+//    delta, changes the top row's pressure by -delta / (beta Phi_s dz) and its fluid force by
+//    lx times that, so k_w = 1 / (beta Phi_s dz) per metre of wall. With the row's implicit
+//    relief r = dt / tau_top (flux through the face below; tau_top = beta Phi_s eta dz^2 / k),
+//    velocity Verlet with this held-pressure coupling is stable while
+//    dt^2 k_w / M <= 4 + 2 r (the period-2 root of the step's cubic). M is bounded below by the
+//    scene: a wall of touching discs of radius >= r_w has M >= top_mass_scale rho_s pi r_w / 2.
 #pragma once
 
 #include <string>
@@ -25,7 +33,21 @@ struct CouplingCheck {
   double minGrainRadius = 0.0;  // m
   double cellSize = 0.0;        // m
   double porosity = 0.2;        // 2D porosity at which to evaluate
+  double wallMass = 0.0;        // lower bound of the top wall's mass, kg per metre of wall
+                                // length per metre of depth (0: the wall mode not checked)
 };
+
+// Lower bound of the top wall's mass per metre of wall length (kg/m^2), M >= s rho_s pi r_w / 2,
+// for a wall of touching discs of radius >= rWall, density rho_s and mass scale s.
+double topWallMassBound(double density, double rWall, double massScale);
+
+// Fluid stiffness of the top wall on the top row of sealed cells, k_w = 1 / (beta Phi_s dz)
+// (Pa per metre of wall displacement; N/m per metre of wall length per metre of depth).
+double wallFluidStiffness(const FluidOptions& options, double cellSize, double porosity);
+
+// The largest step dt with dt^2 k_w / M <= 4 + 2 dt / tau_top (see above), s.
+double wallCouplingLimit(const FluidOptions& options, double cellSize, double porosity,
+                         double wallMass);
 
 // Fluid-added stiffness of the grain-in-a-sealed-cell mode, N/m per metre.
 double fluidGrainStiffness(const FluidOptions& options, double grainRadius, double cellSize,
