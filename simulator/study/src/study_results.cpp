@@ -64,7 +64,9 @@ RunSummary summariseRun(const std::string& runPath) {
     mu = run->series("mu_a").value_or(std::vector<double>{});
     pmax = run->series("p_max").value_or(std::vector<double>{});
     sigmaN = run->sigmaN().value_or(kNaN);
-    hasMaps = run->hasVariable("pore_pressure");
+    // A fluid run with output.frame_interval = 0 declares the maps but writes no frame.
+    const std::vector<double> frames = run->series("frame_time").value_or(std::vector<double>{1.0});
+    hasMaps = run->hasVariable("pore_pressure") && !frames.empty();
   }
   double sum = 0.0;
   bool below = false;
@@ -83,7 +85,8 @@ RunSummary summariseRun(const std::string& runPath) {
     s.timeMaxAbove = n * interval;
   }
   for (int q = 0; q < 3; ++q) s.planar[q] = s.surface[q] = kNaN;
-  // The best plane and surface of every pressure frame (a dry run has none).
+  // The best plane and surface of every pressure frame (a dry run, or one without frames, has
+  // none: NaN).
   if (!hasMaps) return s;
   io::ReadOptions ro;
   ro.variable = "pore_pressure";
