@@ -188,6 +188,24 @@ Key coarseGrainKey() {
           }};
 }
 
+// walls.friction: a coefficient, or contact (contact.friction, the default).
+Key wallFrictionKey() {
+  return {"walls.friction",
+          [](SceneDef& s, const std::string& v) -> std::string {
+            if (trim(v) == "contact") {
+              s.walls.friction.reset();
+              return "";
+            }
+            double d;
+            if (!parseReal(v, d)) return "expected a friction coefficient or contact";
+            s.walls.friction = d;
+            return "";
+          },
+          [](const SceneDef& s) -> std::string {
+            return s.walls.friction ? formatReal(*s.walls.friction) : "contact";
+          }};
+}
+
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = {
       integer("seed", [](SceneDef& s) -> std::uint64_t& { return s.seed; }),
@@ -223,6 +241,7 @@ const std::vector<Key>& keys() {
       real("contact.skin", [](SceneDef& s) -> double& { return s.contact.skin; }),
       real("walls.top_mass_scale", [](SceneDef& s) -> double& { return s.walls.top_mass_scale; }),
       real("walls.grain_diameter", [](SceneDef& s) -> double& { return s.walls.grain_diameter; }),
+      wallFrictionKey(),
       pressure("shear.normal_stress", [](SceneDef& s) -> double& { return s.shear.normal_stress; }),
       real("shear.velocity", [](SceneDef& s) -> double& { return s.shear.velocity; }),
       duration("shear.duration", [](SceneDef& s) -> double& { return s.shear.duration; }),
@@ -519,6 +538,9 @@ void checkMagnitudes(const SceneDef& s, SceneProblems& p) {
          "walls.grain_diameter", sig6(wd),
          "must be 0 (drawn like the free grains) or in [grains.diameter_min, 10 "
          "grains.diameter_max] and at most a third of grains.columns * grains.diameter_mean");
+  if (s.walls.friction)
+    p.need(*s.walls.friction >= 0.0 && *s.walls.friction <= 10.0, "walls.friction",
+           sig6(*s.walls.friction), "must be contact (contact.friction) or in [0, 10]");
 }
 
 void checkCriterionAndLimits(const SceneDef& s, SceneProblems& p) {

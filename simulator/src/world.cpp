@@ -57,6 +57,14 @@ void GrainArrays::permuteFront(const std::vector<std::uint32_t>& order,
 
 namespace {
 
+// The neighbour rebuild, then walls.friction on the free-wall pairs (the law's per-pair
+// constant; without the key every pair keeps contact.friction).
+void rebuildPairs(World::State& s) {
+  rebuildNeighbours(s);
+  if (s.scene.walls.friction)
+    s.pairs.law->setWallFriction(s.pairs.j, s.nFree, *s.scene.walls.friction);
+}
+
 void evaluateForces(World::State& s) {
   computeContacts(s);
   gatherForces(s);
@@ -116,7 +124,7 @@ World::World(const SceneDef& scene, const Packing& packing, WorldOptions options
     throw InputError("packing: periodic length " + std::to_string(s.lx) +
                      " m is shorter than twice the neighbour cut-off " + std::to_string(cut) +
                      " m");
-  rebuildNeighbours(s);
+  rebuildPairs(s);
   evaluateForces(s);
   s.top.sumShear = s.top.sumNormal = 0.0;
   s.top.sumSteps = 0;
@@ -137,7 +145,7 @@ void World::step() {
 
   integratePositions(s);
   mark(Stage::kIntegratePositions);
-  if (needsNeighbourRebuild(s)) rebuildNeighbours(s);
+  if (needsNeighbourRebuild(s)) rebuildPairs(s);
   mark(Stage::kUpdateNeighbours);
   computeContacts(s);
   mark(Stage::kComputeContacts);

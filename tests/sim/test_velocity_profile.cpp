@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -99,6 +100,31 @@ TEST(VelocityProfile, SummaryOfKnownProfiles) {
   EXPECT_LT(slips.shearRateBottom, v / h);
 }
 
+// Slip lengths from the bulk line: 0 for the no-slip line; for a layer that slides u along each
+// wall (every band at u + gamma' z, gamma' = (V - 2u) / H) both are u / gamma'; a layer whose
+// bottom rows move with the bottom wall (v = 0 below z_h, then linear to V at H) has
+// b_bottom = -z_h (the bulk's no-slip plane lies z_h inside the layer) and b_top = 0.
+TEST(VelocityProfile, SlipLengthsOfKnownProfiles) {
+  const double v = 0.76, h = 0.068;
+  const ProfileSummary none = summarise(linearProfile(v, h, 0.0), v);
+  EXPECT_NEAR(none.slipLengthBottom, 0.0, tol::kExactRel * h);
+  EXPECT_NEAR(none.slipLengthTop, 0.0, tol::kExactRel * h);
+  const double u = 0.1, rate = (v - 2.0 * u) / h;
+  ProfileMean sliding = linearProfile(v, h, 0.0);
+  for (std::size_t k = 0; k < sliding.vx.size(); ++k) sliding.vx[k] = u + rate * sliding.s[k] * h;
+  const ProfileSummary slides = summarise(sliding, v);
+  EXPECT_TRUE(tol::relClose(slides.slipLengthBottom, u / rate, tol::kExactRel));
+  EXPECT_TRUE(tol::relClose(slides.slipLengthTop, u / rate, tol::kExactRel));
+  EXPECT_GT(slides.slipBottom, 1.0);
+  const double zh = 0.1 * h;
+  ProfileMean held = linearProfile(v, h, 0.0);
+  for (std::size_t k = 0; k < held.vx.size(); ++k)
+    held.vx[k] = std::max(0.0, v * (held.s[k] * h - zh) / (h - zh));
+  const ProfileSummary holds = summarise(held, v);
+  EXPECT_TRUE(tol::relClose(holds.slipLengthBottom, -zh, tol::kExactRel));
+  EXPECT_NEAR(holds.slipLengthTop, 0.0, tol::kExactRel * h);
+}
+
 // A short sheared small layer with the profile sampled at each record, as `simulate` does:
 // the run file carries velocity_profile(frame, profile_z), the walls' slip per frame and
 // inertial_number over time, finite once the profile has samples.
@@ -164,7 +190,8 @@ TEST(VelocityProfile, RunFileCarriesTheProfileSlipAndInertialNumber) {
   EXPECT_EQ(readAll(nc, "wall_slip_bottom").size(), frames.size());
   for (const char* a :
        {"wall_slip_bottom", "wall_slip_top", "inertial_number_bulk", "inertial_number_bottom",
-        "inertial_number_top", "inertial_number_nominal"}) {
+        "inertial_number_top", "inertial_number_nominal", "wall_slip_length_bottom",
+        "wall_slip_length_top", "wall_friction", "wall_grain_diameter"}) {
     double v = std::nan("");
     EXPECT_EQ(nc_get_att_double(nc, NC_GLOBAL, a, &v), NC_NOERR) << a;
     EXPECT_TRUE(std::isfinite(v)) << a;

@@ -1,17 +1,22 @@
 // Walls as a component: the glued grains' size is a scene key (walls.grain_diameter), validated
 // with the rest, and the walls it builds are closed rows of grains of that size, clear of the free
-// grains; a layer between rough walls shears.
+// grains; a layer between rough walls shears. The free-wall contacts' friction (walls.friction)
+// is validated with the scene, set on exactly the free-wall pairs of the list and kept across
+// neighbour rebuilds, and a disc sliding on a wall grain slows at the analytic rate it gives.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "../../simulator/src/contact/pair_law_data.hpp"
+#include "../../simulator/src/world_state.hpp"
 #include "dem_support.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "tolerances.hpp"
 
 namespace liqcrit::sim {
 namespace {
@@ -27,6 +32,77 @@ TEST(Walls, GrainDiameterIsValidatedWithTheScene) {
     EXPECT_NE(m.find("t.ini"), std::string::npos) << bad << ": " << m;
     EXPECT_NE(m.find("walls.grain_diameter"), std::string::npos) << bad << ": " << m;
   }
+}
+
+TEST(Walls, FrictionIsValidatedWithTheScene) {
+  EXPECT_EQ(refusal("walls.friction=contact"), "");
+  EXPECT_EQ(refusal("walls.friction=0"), "");
+  EXPECT_EQ(refusal("walls.friction=1.5"), "");
+  for (const char* bad :
+       {"walls.friction=-0.1", "walls.friction=11", "walls.friction=nan", "walls.friction=rough"}) {
+    const std::string m = refusal(bad);
+    EXPECT_NE(m.find("t.ini"), std::string::npos) << bad << ": " << m;
+    EXPECT_NE(m.find("walls.friction"), std::string::npos) << bad << ": " << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << bad << ": " << m;
+  }
+  SceneDef scene = loadScene("", {"walls.friction=1.5"}, "t.ini");
+  ASSERT_TRUE(scene.walls.friction.has_value());
+  EXPECT_DOUBLE_EQ(*scene.walls.friction, 1.5);
+  EXPECT_NE(formatScene(scene).find("friction = 1.5"), std::string::npos);
+  EXPECT_FALSE(loadScene("", {}, "t.ini").walls.friction.has_value());
+}
+
+// Every pair of the list: walls.friction between a free grain and a glued one, contact.friction
+// between two free grains, after the compaction and after the shear has rebuilt the list.
+TEST(Walls, FrictionSitsOnTheFreeWallPairsAcrossRebuilds) {
+  SceneDef scene = test::smallLayerScene();
+  scene.contact.friction = 0.4;
+  scene.walls.friction = 1.25;
+  World w(scene, generateLoosePacking(scene));
+  auto check = [&](const char* when) {
+    auto& s = w.state();
+    const auto* law = dynamic_cast<const PairLawDataFor<LinearSpringDashpot>*>(s.pairs.law.get());
+    ASSERT_NE(law, nullptr);
+    std::size_t wallPairs = 0, freePairs = 0;
+    for (std::size_t k = 0; k < s.pairs.i.size(); ++k) {
+      const bool wall = s.pairs.i[k] >= s.nFree || s.pairs.j[k] >= s.nFree;
+      EXPECT_EQ(law->constants[k].friction, wall ? 1.25 : 0.4) << when << " pair " << k;
+      ++(wall ? wallPairs : freePairs);
+    }
+    EXPECT_GT(wallPairs, 0u) << when;
+    EXPECT_GT(freePairs, 0u) << when;
+  };
+  for (int k = 0; k < 20000; ++k) w.step();
+  check("after the compaction");
+  w.setPhase(Phase::kShear);
+  for (int k = 0; k < 4000; ++k) w.step();
+  check("after the shear");
+}
+
+// A disc sliding on a flat wall grain under gravity slows at mu_w g until it rolls, at
+// t* = v0 / (3 mu_w g) (I = m r^2 / 2), with mu_w = walls.friction, not contact.friction.
+TEST(Walls, DiscSlidingOnAWallGrainFeelsTheWallsFriction) {
+  SceneDef scene = test::unitScene(0.5, 0.2, 20.0);
+  scene.grains.gravity = 9.81;
+  scene.walls.friction = 0.6;
+  const double r = 0.5e-3, v0 = 0.1, big = 10.0;
+  const double m = scene.grains.density * M_PI * r * r;
+  const double overlap =
+      m * scene.grains.gravity / (scene.contact.stiffness_number * scene.shear.normal_stress);
+  Packing p;
+  p.lx = 100.0;
+  p.grains.push_back(test::grain(50.0, r - overlap, v0, 0.0, r));
+  p.grains.push_back(test::grain(50.0, -big, 0.0, 0.0, big, GrainKind::kBottom));
+  World w(scene, p);
+  const double tStar = v0 / (3.0 * 0.6 * scene.grains.gravity);
+  double tRoll = -1.0;
+  while (w.time() < 2.0 * tStar) {
+    w.step();
+    const GrainSnapshot s = w.snapshot();
+    if (tRoll < 0.0 && std::abs(s.vx[0] + s.spin[0] * r) < 1e-4 * v0) tRoll = w.time();
+  }
+  // The slide-to-roll time within 1% (the contact law test's tolerance for the same transient).
+  EXPECT_TRUE(liqcrit::test::relClose(tRoll, tStar, 1e-2)) << tRoll << " vs " << tStar;
 }
 
 // Glued grains of one size: ceil(lx / D) per wall, overlapping their neighbours (closed), on the

@@ -29,6 +29,11 @@ class PairLawData {
   // state is carried over; kNewContact: a fresh state) and has reduced mass reducedMass[k].
   virtual void rebuild(const std::vector<std::uint32_t>& previous,
                        const std::vector<double>& reducedMass) = 0;
+  // walls.friction: friction coefficient `mu` for every pair of the list whose second grain
+  // j[k] is a glued grain (index >= nFree; the list puts the glued grain of a free-wall pair
+  // second and holds no wall-wall pair). Called after each rebuild when the scene sets the key.
+  virtual void setWallFriction(const std::vector<std::uint32_t>& j, std::size_t nFree,
+                               double mu) = 0;
   // The pair loop: every pair's force and torques, and the per-grain sums (compute_contacts.cpp).
   virtual void computeContacts(World::State& s) = 0;
   // Elastic energy of pair k at overlap delta > 0 (J/m).
@@ -52,6 +57,10 @@ class PairLawDataFor final : public PairLawData {
       constants[k] = law_.pairConstants(reducedMass[k]);
       state[k] = previous[k] != kNewContact ? oldState_[previous[k]] : typename Law::PairState{};
     }
+  }
+  void setWallFriction(const std::vector<std::uint32_t>& j, std::size_t nFree, double mu) override {
+    for (std::size_t k = 0; k < constants.size(); ++k)
+      if (j[k] >= nFree) constants[k].friction = mu;
   }
   void computeContacts(World::State& s) override;  // compute_contacts.cpp
   double energy(std::size_t k, double delta, double ri, double rj) const override {

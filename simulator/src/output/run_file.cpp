@@ -126,6 +126,12 @@ RunFile::RunFile(const std::string& path, const World& world, const std::string&
   w.setAttribute("seed", static_cast<long long>(world.scene().seed));
   w.setAttribute("sigma_n", world.scene().shear.normal_stress);
   w.setAttribute("lx", world.lx());
+  // The walls' grip (docs/simulator.md "Walls"): the free-wall contacts' friction coefficient
+  // (walls.friction, or contact.friction when unset) and the glued grains' diameter (m; 0:
+  // drawn like the free grains).
+  const SceneDef& sc = world.scene();
+  w.setAttribute("wall_friction", sc.walls.friction ? *sc.walls.friction : sc.contact.friction);
+  w.setAttribute("wall_grain_diameter", sc.walls.grain_diameter);
   w.setAttribute("periodic", std::string("yes"));  // the layer wraps around in x (docs/io.md)
   w.setAttribute("scene", sceneText);
   w.setAttribute("run_id", runId_);

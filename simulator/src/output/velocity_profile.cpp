@@ -99,7 +99,15 @@ ProfileSummary summarise(const ProfileMean& m, double velocity) {
     c += 1.0;
   }
   const double den = c * szz - sz * sz;
-  if (c >= 2.0 && den > 0.0) r.shearRateBulk = (c * szv - sz * sv) / den;
+  if (c >= 2.0 && den > 0.0) {
+    r.shearRateBulk = (c * szv - sz * sv) / den;
+    // The bulk line v_B(z) = a + gamma z (z from the bottom centre line) at the centre lines.
+    const double a = (sv - r.shearRateBulk * sz) / c;
+    if (r.shearRateBulk != 0.0) {
+      r.slipLengthBottom = a / r.shearRateBulk;
+      r.slipLengthTop = (velocity - (a + r.shearRateBulk * h)) / r.shearRateBulk;
+    }
+  }
   return r;
 }
 
@@ -244,6 +252,8 @@ void writeProfileAttributes(io::RunWriter& w, const ProfileSummary& s, const Wor
   w.setAttribute("inertial_number_bottom", inertial(s.shearRateBottom));
   w.setAttribute("inertial_number_top", inertial(s.shearRateTop));
   w.setAttribute("inertial_number_nominal", inertial(s.shearRateNominal));
+  w.setAttribute("wall_slip_length_bottom", s.slipLengthBottom);
+  w.setAttribute("wall_slip_length_top", s.slipLengthTop);
   w.setAttribute("profile_samples", static_cast<long long>(samples));
   w.setAttribute("profile_window",
                  std::string("the series records of the second half of the shear"));

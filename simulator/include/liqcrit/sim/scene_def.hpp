@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,10 @@ struct WallsDef {
   /// distribution. Range: 0, or [grains.diameter_min, 10 grains.diameter_max] and at most a
   /// third of the period.
   double grain_diameter = 0.0;
+  /// walls.friction: Coulomb friction coefficient of the contacts between a free grain and a
+  /// glued one (the contact law's per-pair mu); unset (the default, or the value `contact`)
+  /// takes contact.friction. Range [0, 10].
+  std::optional<double> friction;
 };
 
 struct ShearDef {

@@ -17,6 +17,15 @@
 // 1: no slip; above 1 the row slides along the wall; below 1 the row is held and the shear sits
 // further in.
 //
+// Slip lengths (m), from the bulk line v_B(z) = a + gamma_B z (the least-squares line below, z
+// from the bottom centre line): how far beyond its wall's centre line the bulk line reaches the
+// wall's velocity,
+//   b_bottom = v_B(0) / gamma_B,   b_top = (V - v_B(H)) / gamma_B.
+// 0: the bulk shears as if both walls were no-slip rows of grains at their centre lines; b > 0
+// counts a wall's slide and a shear band next to it together (the velocity the bulk does not
+// carry, b gamma_B); b < 0: the wall drags rows along with it (the bulk's no-slip plane lies
+// inside the layer).
+//
 // Shear rates (1/s), for the inertial number (inertial_number.hpp):
 //   bulk:      least-squares slope of <v_x> against z = <s> H over the bands whose centre lies
 //              in the middle half of the gap;
@@ -61,6 +70,7 @@ struct ProfileSummary {
   double slipBottom = kNaN, slipTop = kNaN;
   double shearRateBulk = kNaN, shearRateBottom = kNaN, shearRateTop = kNaN;  // 1/s
   double shearRateNominal = kNaN;                                            // V / H (1/s)
+  double slipLengthBottom = kNaN, slipLengthTop = kNaN;                      // m
 };
 // The slips and shear rates of a mean profile for top-wall velocity `velocity` (m/s).
 ProfileSummary summarise(const ProfileMean& mean, double velocity);
@@ -109,7 +119,8 @@ class VelocityProfile {
 // be sampled before each series record is written and must outlive the file.
 void addProfileOutputs(RunFile& file, VelocityProfile& profile, const World& world);
 // The run's summary as global attributes (wall_slip_bottom, wall_slip_top, inertial_number_bulk,
-// inertial_number_bottom, inertial_number_top, inertial_number_nominal, profile_samples).
+// inertial_number_bottom, inertial_number_top, inertial_number_nominal, wall_slip_length_bottom,
+// wall_slip_length_top (m), profile_samples).
 void writeProfileAttributes(io::RunWriter& writer, const ProfileSummary& summary,
                             const World& world, std::size_t samples);
 

@@ -28,9 +28,9 @@
 // From the scene: k_h is set so that at the overlap under sigma_n of the linear law,
 // delta_ref = d / kappa (d = grains.diameter_mean, kappa = contact.stiffness_number), both laws
 // give the same force: k_h delta_ref^(3/2) = k_n delta_ref with k_n = kappa sigma_n, so
-// k_h = k_n / sqrt(delta_ref). r_k = contact.stiffness_ratio, mu = contact.friction,
-// r_gamma = contact.tangential_damping_ratio, and alpha from contact.restitution through the
-// scaled collision below (the force clamped at zero, as in the linear law).
+// k_h = k_n / sqrt(delta_ref). r_k = contact.stiffness_ratio, mu = contact.friction (walls.friction
+// at a wall), r_gamma = contact.tangential_damping_ratio, and alpha from contact.restitution
+// through the scaled collision below (the force clamped at zero, as in the linear law).
 //
 // Time step: collisionTime() is the duration of a collision at the speed that, undamped, would
 // reach delta_ref; maxStiffness() the tangent stiffness at delta_ref, (3/2) k_h delta_ref^(1/2)
@@ -117,7 +117,8 @@ struct HertzTsuji {
     bool operator==(const PairState& o) const { return xi == o.xi; }
   };
   struct PairConstants {
-    double gammaN = 0.0;  // alpha sqrt(m* k_h) of this pair
+    double gammaN = 0.0;    // alpha sqrt(m* k_h) of this pair
+    double friction = 0.0;  // mu of this pair: contact.friction, or walls.friction at a wall
   };
 
   static bool selectedBy(const ContactDef& c) { return c.law == kName; }
@@ -154,7 +155,7 @@ struct HertzTsuji {
     return std::max(tangent, 3.0 * stiffnessRatio * tangent);
   }
   PairConstants pairConstants(double reducedMass) const {
-    return {alpha * std::sqrt(reducedMass * kh)};
+    return {alpha * std::sqrt(reducedMass * kh), friction};
   }
 
   ContactForce evaluate(const ContactPair<HertzTsuji>& pair) const {
@@ -169,7 +170,7 @@ struct HertzTsuji {
     fn = fn > 0.0 ? fn : 0.0;
     const double kt = stiffnessRatio * 1.5 * kh * root;
     const double ft = tangentialSpringForce(pair.state.xi, kt, gammaTRatio * damping, f.vt,
-                                            pair.geometry.dt, friction * fn);
+                                            pair.geometry.dt, pair.constants.friction * fn);
     return frameForce(f, fn, ft);
   }
 

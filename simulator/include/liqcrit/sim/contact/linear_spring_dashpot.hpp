@@ -14,7 +14,8 @@
 // gamma_n = 2 zeta sqrt(m* k_n) with m* = m_i m_j / (m_i + m_j) (m* = m_i against a wall grain),
 // and zeta set by contact.restitution through the collision with the force clamped at zero.
 // From the scene: k_n = contact.stiffness_number * shear.normal_stress,
-// k_t = contact.stiffness_ratio * k_n, mu = contact.friction,
+// k_t = contact.stiffness_ratio * k_n, mu = contact.friction (walls.friction between a free grain
+// and a glued one: the pair's constant, set at each neighbour rebuild),
 // r_gamma = contact.tangential_damping_ratio.
 // References: Cundall & Strack 1979 (Geotechnique 29, 47); Schwager & Poeschel 2007 (Phys Rev E
 // 75, 051304) for the collision with the force clamped at zero, used for the damping below.
@@ -69,7 +70,8 @@ struct LinearSpringDashpot {
     bool operator==(const PairState& o) const { return xi == o.xi; }
   };
   struct PairConstants {
-    double gammaN = 0.0;  // normal damping of this pair (N s/m^2)
+    double gammaN = 0.0;    // normal damping of this pair (N s/m^2)
+    double friction = 0.0;  // mu of this pair: contact.friction, or walls.friction at a wall
   };
 
   // Without rolling resistance (with it, RollingSpringDashpot runs).
@@ -102,7 +104,7 @@ struct LinearSpringDashpot {
   double maxStiffness() const { return std::max(kn, 3.0 * kt); }
 
   double gammaN(double reducedMass) const { return 2.0 * zeta * std::sqrt(reducedMass * kn); }
-  PairConstants pairConstants(double reducedMass) const { return {gammaN(reducedMass)}; }
+  PairConstants pairConstants(double reducedMass) const { return {gammaN(reducedMass), friction}; }
 
   ContactForce evaluate(const ContactPair<LinearSpringDashpot>& pair) const {
     ContactFrame f;
@@ -114,7 +116,7 @@ struct LinearSpringDashpot {
     double fn = kn * f.delta + gammaN * f.vn;
     fn = fn > 0.0 ? fn : 0.0;
     const double ft = tangentialSpringForce(pair.state.xi, kt, gammaTRatio * gammaN, f.vt,
-                                            pair.geometry.dt, friction * fn);
+                                            pair.geometry.dt, pair.constants.friction * fn);
     return frameForce(f, fn, ft);
   }
 
