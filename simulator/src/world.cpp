@@ -505,6 +505,9 @@ void checkLoadedState(const World::State& s, const std::string& path) {
 void World::loadState(CheckpointReader& in) {
   archiveState(in, *s_);
   checkLoadedState(*s_, in.path());
+  State& s = *s_;
+  if (s.scene.walls.friction)
+    s.pairs.law->setWallFriction(s.pairs.j, s.nFree, *s.scene.walls.friction);
 }
 
 std::uint64_t World::stateHash() const {

@@ -4,15 +4,18 @@
 // is validated with the scene, set on exactly the free-wall pairs of the list and kept across
 // neighbour rebuilds, and a disc sliding on a wall grain slows at the analytic rate it gives.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "../../simulator/src/contact/pair_law_data.hpp"
 #include "../../simulator/src/world_state.hpp"
 #include "dem_support.hpp"
 #include "liqcrit/error.hpp"
+#include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
@@ -77,6 +80,41 @@ TEST(Walls, FrictionSitsOnTheFreeWallPairsAcrossRebuilds) {
   w.setPhase(Phase::kShear);
   for (int k = 0; k < 4000; ++k) w.step();
   check("after the shear");
+}
+
+// A checkpoint keeps gamma_n per pair (its format as before the key); the loaded World puts
+// walls.friction back on its wall pairs and runs on as the saved one does.
+TEST(Walls, FrictionSurvivesACheckpoint) {
+  SceneDef scene = test::smallLayerScene();
+  scene.walls.friction = 1.25;
+  World saved(scene, generateLoosePacking(scene));
+  for (int k = 0; k < 20000; ++k) saved.step();
+  CheckpointWriter out;
+  saved.saveState(out);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("liqcrit-test-walls-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "walls.checkpoint").string();
+  out.save(path);
+  World loaded(scene, generateLoosePacking(scene));
+  CheckpointReader in(path);
+  loaded.loadState(in);
+  std::filesystem::remove_all(dir);
+  auto& s = loaded.state();
+  const auto* law = dynamic_cast<const PairLawDataFor<LinearSpringDashpot>*>(s.pairs.law.get());
+  ASSERT_NE(law, nullptr);
+  std::size_t wallPairs = 0;
+  for (std::size_t k = 0; k < s.pairs.j.size(); ++k)
+    if (s.pairs.j[k] >= s.nFree) {
+      EXPECT_EQ(law->constants[k].friction, 1.25) << k;
+      ++wallPairs;
+    }
+  EXPECT_GT(wallPairs, 0u);
+  for (int k = 0; k < 2000; ++k) {
+    saved.step();
+    loaded.step();
+  }
+  EXPECT_EQ(saved.stateHash(), loaded.stateHash());
 }
 
 // A disc sliding on a flat wall grain under gravity slows at mu_w g until it rolls, at

@@ -66,12 +66,21 @@ class PairLawDataFor final : public PairLawData {
   double energy(std::size_t k, double delta, double ri, double rj) const override {
     return law_.energy(state[k], delta, ri, rj);
   }
+  // The checkpoint keeps each pair's gamma_n (block pair_constants, one double per pair, as
+  // before walls.friction); a pair's friction is the scene's, contact.friction on load, and
+  // the World sets walls.friction again (World::loadState).
   void save(CheckpointWriter& out) const override {
-    out.put("pair_constants", constants);
+    std::vector<double> gammaN(constants.size());
+    for (std::size_t k = 0; k < constants.size(); ++k) gammaN[k] = constants[k].gammaN;
+    out.put("pair_constants", gammaN);
     out.put("pair_state", state);
   }
   void load(CheckpointReader& in) override {
-    in.get("pair_constants", constants);
+    std::vector<double> gammaN;
+    in.get("pair_constants", gammaN);
+    const typename Law::PairConstants base = law_.pairConstants(1.0);
+    constants.assign(gammaN.size(), base);
+    for (std::size_t k = 0; k < gammaN.size(); ++k) constants[k].gammaN = gammaN[k];
     in.get("pair_state", state);
   }
   const Law& law() const { return law_; }
