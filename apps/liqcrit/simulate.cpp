@@ -363,10 +363,12 @@ int shearPhase(const ShearSetup& su, sim::CheckpointReader* resumed, Progress& p
     std::fprintf(stderr,
                  "inertial number over the second half: bulk %.3g, near the bottom wall %.3g, "
                  "near the top wall %.3g, nominal (V/H) %.3g; wall slip (first free row / no "
-                 "slip) bottom %.3g, top %.3g\n",
+                 "slip) bottom %.3g, top %.3g; slip length (bulk line, mean diameters) "
+                 "bottom %.3g, top %.3g\n",
                  inertial(ps.shearRateBulk), inertial(ps.shearRateBottom),
                  inertial(ps.shearRateTop), inertial(ps.shearRateNominal), ps.slipBottom,
-                 ps.slipTop);
+                 ps.slipTop, ps.slipLengthBottom / sc.grains.diameter_mean,
+                 ps.slipLengthTop / sc.grains.diameter_mean);
     if (file) std::fprintf(stderr, "wrote %s\n", su.out.c_str());
   }
   if (su.profile) {

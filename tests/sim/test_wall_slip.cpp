@@ -59,6 +59,9 @@ TEST(WallSlip, ShippedWallsSlipRoughWallsDoNot) {
   const ProfileSummary rough = shearSmallLayer(kRoughWall, 1, kDuration);
   std::printf("slip bottom / top: shipped walls %.3f / %.3f, 2.5 mm walls %.3f / %.3f\n",
               shipped.slipBottom, shipped.slipTop, rough.slipBottom, rough.slipTop);
+  std::printf("slip length bottom / top (mm): shipped %.3f / %.3f, 2.5 mm %.3f / %.3f\n",
+              shipped.slipLengthBottom * 1e3, shipped.slipLengthTop * 1e3,
+              rough.slipLengthBottom * 1e3, rough.slipLengthTop * 1e3);
   EXPECT_LE(rough.slipBottom, kNoSlipMargin);
   EXPECT_LE(rough.slipTop, kNoSlipMargin);
   // The layer still shears in its bulk between the rough walls.
