@@ -34,7 +34,7 @@ TEST_P(PairBatchKernel, LinearKernelGivesTheBitsOfEvaluate) {
   const double dt = 1e-7;
   const std::size_t n = 1000;  // not a multiple of any vector width
   Rng rng(20261222, 1);
-  std::vector<double> dx(n), dz(n), ri(n), rj(n), dvx(n), dvz(n), wi(n), wj(n), gn(n), xi(n);
+  std::vector<double> dx(n), dz(n), ri(n), rj(n), dvx(n), dvz(n), wi(n), wj(n), gn(n), mu(n), xi(n);
   for (std::size_t k = 0; k < n; ++k) {
     ri[k] = 4e-4 + 2e-4 * rng.uniform();
     rj[k] = 4e-4 + 2e-4 * rng.uniform();
@@ -48,6 +48,9 @@ TEST_P(PairBatchKernel, LinearKernelGivesTheBitsOfEvaluate) {
     wi[k] = 1e3 * rng.normal();
     wj[k] = 1e3 * rng.normal();
     gn[k] = law.gammaN(1e-3 * (0.5 + rng.uniform()));
+    // The pair's own Coulomb coefficient (walls.friction sets it on wall pairs): 0.5 to 1.5 of
+    // the law's, so that a kernel reading the law's value instead fails.
+    mu[k] = law.friction * (0.5 + rng.uniform());
     // Springs from none to beyond the Coulomb limit: both sticking and sliding pairs.
     xi[k] = k % 7 == 0 ? 0.0 : 1e-4 * rng.normal();
   }
@@ -69,6 +72,7 @@ TEST_P(PairBatchKernel, LinearKernelGivesTheBitsOfEvaluate) {
     radius[2 * k] = ri[k];
     radius[2 * k + 1] = rj[k];
     pc[k].gammaN = gn[k];
+    pc[k].friction = mu[k];
     state[k].xi = xi[k];
   }
   std::vector<double> fx(n), fz(n), ti(n), tj(n);
@@ -80,7 +84,7 @@ TEST_P(PairBatchKernel, LinearKernelGivesTheBitsOfEvaluate) {
   std::size_t apart = 0, sliding = 0, sticking = 0;
   for (std::size_t k = 0; k < n; ++k) {
     LinearSpringDashpot::PairState st{xi[k]};
-    const LinearSpringDashpot::PairConstants constants{gn[k]};
+    const LinearSpringDashpot::PairConstants constants{gn[k], mu[k]};
     const PairGeometry g{dx[k], dz[k], ri[k], rj[k], dvx[k], dvz[k], wi[k], wj[k], dt};
     const ContactForce f = law.evaluate(ContactPair<LinearSpringDashpot>{g, constants, st});
     ContactFrame frame;
@@ -89,7 +93,7 @@ TEST_P(PairBatchKernel, LinearKernelGivesTheBitsOfEvaluate) {
     } else {  // the spring's trial force against the Coulomb limit
       const double vt = frame.vt,
                    trial = -law.kt * (xi[k] + vt * dt) - law.gammaTRatio * gn[k] * vt;
-      ++(std::abs(trial) > law.friction * f.fn ? sliding : sticking);
+      ++(std::abs(trial) > mu[k] * f.fn ? sliding : sticking);
     }
     EXPECT_TRUE(sameBits(f.fx, fx[k])) << k << ": " << f.fx << " " << fx[k];
     EXPECT_TRUE(sameBits(f.fz, fz[k])) << k;

@@ -17,8 +17,8 @@ namespace {
 using PairConstants = LinearSpringDashpot::PairConstants;
 using PairState = LinearSpringDashpot::PairState;
 [[gnu::always_inline]] inline void linearPairLoop(
-    std::size_t k0, std::size_t k1, double kn, double kt, double friction, double gammaTRatio,
-    double dt, const std::uint32_t* __restrict pi, const std::uint32_t* __restrict pj,
+    std::size_t k0, std::size_t k1, double kn, double kt, double gammaTRatio, double dt,
+    const std::uint32_t* __restrict pi, const std::uint32_t* __restrict pj,
     const double* __restrict sx, const double* __restrict x, const double* __restrict z,
     const double* __restrict vx, const double* __restrict vz, const double* __restrict w,
     const double* __restrict r, const PairConstants* __restrict pc, PairState* __restrict st,
@@ -47,9 +47,9 @@ using PairState = LinearSpringDashpot::PairState;
     const double gammaN = pc[k].gammaN;
     double fn = kn * delta + gammaN * vn;
     fn = fn > 0.0 ? fn : 0.0;
-    // tangentialSpringForce(xi, kt, gammaTRatio * gammaN, vt, dt, friction * fn)
+    // tangentialSpringForce(xi, kt, gammaTRatio * gammaN, vt, dt, pair friction * fn)
     const double gammaT = gammaTRatio * gammaN;
-    const double fmax = friction * fn;
+    const double fmax = pc[k].friction * fn;
     const double xiStick = st[k].xi + vt * dt;
     const double ftStick = -kt * xiStick - gammaT * vt;
     const double ftSlide = std::copysign(fmax, ftStick);
@@ -67,16 +67,15 @@ using PairState = LinearSpringDashpot::PairState;
 }
 
 #define LIQCRIT_LINEAR_PAIR_LOOP_PARAMETERS                                                     \
-  std::size_t k0, std::size_t k1, double kn, double kt, double friction, double gammaTRatio,    \
-      double dt, const std::uint32_t *__restrict pi, const std::uint32_t *__restrict pj,        \
+  std::size_t k0, std::size_t k1, double kn, double kt, double gammaTRatio, double dt,          \
+      const std::uint32_t *__restrict pi, const std::uint32_t *__restrict pj,                   \
       const double *__restrict sx, const double *__restrict x, const double *__restrict z,      \
       const double *__restrict vx, const double *__restrict vz, const double *__restrict w,     \
       const double *__restrict r, const PairConstants *__restrict pc, PairState *__restrict st, \
       double *__restrict fxs, double *__restrict fzs, double *__restrict tis,                   \
       double *__restrict tjs
-#define LIQCRIT_LINEAR_PAIR_LOOP_ARGUMENTS                                                     \
-  k0, k1, kn, kt, friction, gammaTRatio, dt, pi, pj, sx, x, z, vx, vz, w, r, pc, st, fxs, fzs, \
-      tis, tjs
+#define LIQCRIT_LINEAR_PAIR_LOOP_ARGUMENTS \
+  k0, k1, kn, kt, gammaTRatio, dt, pi, pj, sx, x, z, vx, vz, w, r, pc, st, fxs, fzs, tis, tjs
 
 void linearPairLoopBaseline(LIQCRIT_LINEAR_PAIR_LOOP_PARAMETERS) {
   linearPairLoop(LIQCRIT_LINEAR_PAIR_LOOP_ARGUMENTS);
@@ -115,12 +114,13 @@ bool linearKernelAvailable(LinearKernel kernel) {
 
 void evaluateLinearPairs(const LinearSpringDashpot& law, double dt, const LinearPairArrays& p,
                          std::size_t k0, std::size_t k1, LinearKernel kernel) {
-  // The kernel reads gamma_n and xi alone: a new pair constant or state must reach it too.
-  static_assert(sizeof(PairConstants) == sizeof(double) && sizeof(PairState) == sizeof(double),
+  // The kernel reads gamma_n, the pair's friction and xi alone: a new pair constant or state
+  // must reach it too.
+  static_assert(sizeof(PairConstants) == 2 * sizeof(double) && sizeof(PairState) == sizeof(double),
                 "the linear law's pair data changed: extend linear_batch.cpp with it");
   auto run = [&](auto loop) {
-    loop(k0, k1, law.kn, law.kt, law.friction, law.gammaTRatio, dt, p.i, p.j, p.shiftX, p.x, p.z,
-         p.vx, p.vz, p.spin, p.radius, p.constants, p.state, p.fx, p.fz, p.ti, p.tj);
+    loop(k0, k1, law.kn, law.kt, law.gammaTRatio, dt, p.i, p.j, p.shiftX, p.x, p.z, p.vx, p.vz,
+         p.spin, p.radius, p.constants, p.state, p.fx, p.fz, p.ti, p.tj);
   };
 #if defined(__x86_64__) && defined(__GNUC__)
   // The best build the CPU has, or the one asked for (the baseline where the CPU lacks it).

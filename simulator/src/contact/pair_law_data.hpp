@@ -29,6 +29,11 @@ class PairLawData {
   // state is carried over; kNewContact: a fresh state) and has reduced mass reducedMass[k].
   virtual void rebuild(const std::vector<std::uint32_t>& previous,
                        const std::vector<double>& reducedMass) = 0;
+  // walls.friction: friction coefficient `mu` for every pair of the list whose second grain
+  // j[k] is a glued grain (index >= nFree; the list puts the glued grain of a free-wall pair
+  // second and holds no wall-wall pair). Called after each rebuild when the scene sets the key.
+  virtual void setWallFriction(const std::vector<std::uint32_t>& j, std::size_t nFree,
+                               double mu) = 0;
   // The pair loop: every pair's force and torques, and the per-grain sums (compute_contacts.cpp).
   virtual void computeContacts(World::State& s) = 0;
   // Elastic energy of pair k at overlap delta > 0 (J/m).
@@ -53,16 +58,29 @@ class PairLawDataFor final : public PairLawData {
       state[k] = previous[k] != kNewContact ? oldState_[previous[k]] : typename Law::PairState{};
     }
   }
+  void setWallFriction(const std::vector<std::uint32_t>& j, std::size_t nFree, double mu) override {
+    for (std::size_t k = 0; k < constants.size(); ++k)
+      if (j[k] >= nFree) constants[k].friction = mu;
+  }
   void computeContacts(World::State& s) override;  // compute_contacts.cpp
   double energy(std::size_t k, double delta, double ri, double rj) const override {
     return law_.energy(state[k], delta, ri, rj);
   }
+  // The checkpoint keeps each pair's gamma_n (block pair_constants, one double per pair, as
+  // before walls.friction); a pair's friction is the scene's, contact.friction on load, and
+  // the World sets walls.friction again (World::loadState).
   void save(CheckpointWriter& out) const override {
-    out.put("pair_constants", constants);
+    std::vector<double> gammaN(constants.size());
+    for (std::size_t k = 0; k < constants.size(); ++k) gammaN[k] = constants[k].gammaN;
+    out.put("pair_constants", gammaN);
     out.put("pair_state", state);
   }
   void load(CheckpointReader& in) override {
-    in.get("pair_constants", constants);
+    std::vector<double> gammaN;
+    in.get("pair_constants", gammaN);
+    const typename Law::PairConstants base = law_.pairConstants(1.0);
+    constants.assign(gammaN.size(), base);
+    for (std::size_t k = 0; k < gammaN.size(); ++k) constants[k].gammaN = gammaN[k];
     in.get("pair_state", state);
   }
   const Law& law() const { return law_; }
