@@ -1,8 +1,11 @@
 // The weakest surface of the contact network (simulator/src/output/contact_surface.hpp): the
-// exact dynamic programme against the enumeration of every surface (each through
-// contactTraction) on random small layers, with pairs spanning one and two column spacings and
-// slopes K = 0, 1, 2; a hand case; and on a settled dry layer, the weakest surface carries about
-// the wall load (no pressure) and is no stronger than any plane.
+// exact search on the grains' edge costs and the pair-window programme against the enumeration of
+// every surface (each through contactTraction) on random small layers, with pairs spanning one and
+// two column spacings and slopes K = 0, 1, 2, and on degenerate layers (grains on the levels and
+// the column centres, tied forces, one to three columns); the fast search against the pair
+// windows on random layers of the drained scene's size (12 columns, 34 levels, 1500 grains); a
+// hand case; and on a settled dry layer, the weakest surface carries about the wall load (no
+// pressure) and is no stronger than any plane.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,11 +78,14 @@ TEST(ContactSurface, ExactSearchEqualsEnumerationOnRandomLayers) {
         for (std::size_t r = 0; r < levels; ++r) f.levels.push_back(0.5 + static_cast<double>(r));
         const Contacts c = randomLayer(rng, columns, 1.0, static_cast<double>(levels), reach, 60);
         const WeakestContactSurface fast = weakestContactSurface(f, c.view());
+        const WeakestContactSurface pairs = weakestContactSurfaceByPairWindows(f, c.view());
         const WeakestContactSurface slow = weakestContactSurfaceByEnumeration(f, c.view());
         const double tol = kSumOrder * forceScale(c, static_cast<double>(columns));
         ASSERT_EQ(fast.rows.size(), columns);
         EXPECT_NEAR(fast.normal, slow.normal, tol) << "K " << k << " reach " << reach;
-        EXPECT_GE(fast.window, reach > 1.0 ? 3 : 2);
+        EXPECT_NEAR(pairs.normal, slow.normal, tol) << "K " << k << " reach " << reach;
+        EXPECT_EQ(fast.window, 2);
+        EXPECT_GE(pairs.window, reach > 1.0 ? 3 : 2);
         // The reported value is the traction across the reported rows, and they are admissible.
         SurfaceLine line{1.0, std::vector<double>(columns), true};
         for (std::size_t col = 0; col < columns; ++col) {
@@ -92,6 +98,84 @@ TEST(ContactSurface, ExactSearchEqualsEnumerationOnRandomLayers) {
     }
   }
   EXPECT_EQ(cases, 36);
+}
+
+// The fast search's reported rows: admissible (steps <= K, across x = 0 too), and the reported
+// value is the traction across them.
+void expectAdmissible(const WeakestContactSurface& w, const ContactSurfaceFamily& f,
+                      const Contacts& c) {
+  ASSERT_EQ(w.rows.size(), f.columns);
+  SurfaceLine line{f.dx, std::vector<double>(f.columns), true};
+  for (std::size_t col = 0; col < f.columns; ++col) {
+    ASSERT_GE(w.rows[col], 0);
+    ASSERT_LT(w.rows[col], static_cast<int>(f.levels.size()));
+    line.h[col] = f.levels[static_cast<std::size_t>(w.rows[col])];
+    EXPECT_LE(std::abs(w.rows[col] - w.rows[(col + 1) % f.columns]), f.slope);
+  }
+  EXPECT_DOUBLE_EQ(contactTraction(line, c.view()).normal, w.normal);
+}
+
+TEST(ContactSurface, FastSearchEqualsPairWindowsOnSceneSizedLayers) {
+  // The drained scene's grid (12 columns of 2 mm, 34 rows) in units of the column spacing, about
+  // its 1500 grains, pairs spanning one and two column spacings, K = 1 and 2.
+  Rng rng(20261222);
+  int cases = 0;
+  for (int k = 1; k <= 2; ++k) {
+    for (double reach : {0.9, 1.9}) {
+      for (int trial = 0; trial < 2; ++trial) {
+        ContactSurfaceFamily f;
+        f.dx = 1.0;
+        f.columns = 12;
+        f.slope = k;
+        for (int r = 0; r < 34; ++r) f.levels.push_back(0.5 + r);
+        const Contacts c = randomLayer(rng, f.columns, 1.0, 34.0, reach, 1500);
+        const WeakestContactSurface fast = weakestContactSurface(f, c.view());
+        const WeakestContactSurface ref = weakestContactSurfaceByPairWindows(f, c.view());
+        const double tol = kSumOrder * forceScale(c, 12.0);
+        EXPECT_NEAR(fast.normal, ref.normal, tol) << "K " << k << " reach " << reach;
+        expectAdmissible(fast, f, c);
+        ++cases;
+      }
+    }
+  }
+  EXPECT_EQ(cases, 8);
+}
+
+TEST(ContactSurface, FastSearchEqualsEnumerationOnDegenerateLayers) {
+  // Grains exactly on the levels and on the column centres or halfway between them (where the
+  // side test z > h is decided by equality), forces of a few integer values (many surfaces tie),
+  // and the smallest cycles: one, two and three columns.
+  Rng rng(7);
+  int cases = 0;
+  for (std::size_t columns = 1; columns <= 3; ++columns) {
+    for (int k = 0; k <= 2; ++k) {
+      Contacts c;
+      const double lx = static_cast<double>(columns);
+      for (int g = 0; g < 40; ++g) {
+        c.x.push_back(0.5 * static_cast<double>(rng.below(2 * columns)));
+        c.z.push_back(0.25 * static_cast<double>(rng.below(17)));
+      }
+      for (std::uint32_t a = 0; a + 1 < 40; ++a) {
+        c.i.push_back(a);
+        c.j.push_back(a + 1 + static_cast<std::uint32_t>(rng.below(39 - a)));
+        c.shift.push_back(0.0);
+        c.fx.push_back(0.0);
+        c.fz.push_back(static_cast<double>(rng.below(4)) - 1.0);
+      }
+      ContactSurfaceFamily f;
+      f.dx = 1.0;
+      f.columns = columns;
+      f.slope = k;
+      for (int r = 0; r < 8; ++r) f.levels.push_back(0.5 * r);
+      const WeakestContactSurface fast = weakestContactSurface(f, c.view());
+      const WeakestContactSurface slow = weakestContactSurfaceByEnumeration(f, c.view());
+      EXPECT_NEAR(fast.normal, slow.normal, kSumOrder * forceScale(c, lx))
+          << columns << " columns, K " << k;
+      expectAdmissible(fast, f, c);
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 9);
 }
 
 TEST(ContactSurface, HandCaseFindsTheGapInTheForceChain) {
@@ -129,6 +213,8 @@ TEST(ContactSurface, RefusesAnEmptyFamily) {
   EXPECT_THROW(weakestContactSurface({1.0, 4, {}, 1}, c.view()), std::invalid_argument);
   EXPECT_THROW(weakestContactSurface({0.0, 4, {0.5}, 1}, c.view()), std::invalid_argument);
   EXPECT_THROW(weakestContactSurface({1.0, 4, {0.5}, -1}, c.view()), std::invalid_argument);
+  EXPECT_THROW(weakestContactSurface({1.0, 4, {0.5, 0.5}, 1}, c.view()), std::invalid_argument);
+  EXPECT_THROW(weakestContactSurface({1.0, 4, {1.5, 0.5}, 1}, c.view()), std::invalid_argument);
 }
 
 TEST(ContactSurface, SettledDryLayerCarriesTheWallLoadOnItsWeakestSurface) {

@@ -1,5 +1,5 @@
-// The weakest surface of the contact network (contact_surface.hpp): the exact dynamic programme
-// over the columns and its reference by enumeration.
+// The weakest surface of the contact network (contact_surface.hpp): the exact search on the
+// grains' net forces, and its two references (the pair-window programme and the enumeration).
 #include "contact_surface.hpp"
 
 #include <algorithm>
@@ -19,6 +19,10 @@ void checkFamily(const ContactSurfaceFamily& f) {
   if (f.columns == 0 || f.levels.empty() || !(f.dx > 0.0) || f.slope < 0) {
     throw std::invalid_argument(
         "contact surface: the family needs columns, levels, dx > 0, K >= 0");
+  }
+  for (std::size_t r = 1; r < f.levels.size(); ++r) {
+    if (!(f.levels[r] > f.levels[r - 1]))
+      throw std::invalid_argument("contact surface: the levels must increase");
   }
 }
 
@@ -144,8 +148,8 @@ WeakestContactSurface weakestContactSurfaceByEnumeration(const ContactSurfaceFam
   return finish(f, c, best, 0);
 }
 
-WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
-                                            const ContactForcesView& c) {
+WeakestContactSurface weakestContactSurfaceByPairWindows(const ContactSurfaceFamily& f,
+                                                         const ContactForcesView& c) {
   checkFamily(f);
   const std::size_t n = f.columns, nz = f.levels.size();
   const int k = f.slope;
@@ -324,6 +328,109 @@ WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
     }
   }
   return finish(f, c, best, static_cast<int>(m));
+}
+
+WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
+                                            const ContactForcesView& c) {
+  checkFamily(f);
+  const std::size_t n = f.columns, nz = f.levels.size();
+  const int k = f.slope, levels = static_cast<int>(nz);
+  const auto b = static_cast<std::size_t>(2 * k + 1);
+
+  // The net contact F_z on each grain: sum over pairs of F_z(A_i - A_j) = sum over grains of
+  // F_g A_g, A = 1 above the surface.
+  std::vector<double> net(c.grains, 0.0);
+  for (std::size_t p = 0; p < c.pairs; ++p) {
+    net[c.i[p]] += c.fz[p];
+    net[c.j[p]] -= c.fz[p];
+  }
+  // The cost of edge e (columns e and e + 1 mod Nx) at heights (h, h + s): the net force of the
+  // grains between those columns that lie above the line joining the two levels. Stored at
+  // cost[(e b + s + K) (Nz + 1) + h]; first as buckets (each grain at the first h that puts it
+  // below), then summed from the top: the predicate z > H(h) is true up to a cut, because H(h)
+  // increases with h (rounding keeps it monotone: H is a sum of products with weights >= 0).
+  const std::size_t stride = nz + 1;
+  std::vector<double> cost(n * b * stride, 0.0);
+  const double* level = f.levels.data();
+  for (std::size_t g = 0; g < c.grains; ++g) {
+    if (net[g] == 0.0) continue;
+    const Place at = place(c.x[g], f.dx, n);
+    const double z = c.z[g], w = at.w;
+    for (int s = -k; s <= k; ++s) {
+      int lo = std::max(0, -s), hi = std::min(levels, levels - s);
+      if (lo >= hi) continue;
+      while (lo < hi) {  // the first h in [lo, hi) with the grain not above (as surfaceHeight)
+        const int mid = lo + (hi - lo) / 2;
+        if (z > (1.0 - w) * level[mid] + w * level[mid + s]) {
+          lo = mid + 1;
+        } else {
+          hi = mid;
+        }
+      }
+      cost[(at.a * b + static_cast<std::size_t>(s + k)) * stride + static_cast<std::size_t>(lo)] +=
+          net[g];
+    }
+  }
+  for (std::size_t e = 0; e < n * b; ++e) {  // cost(h) = sum of the buckets above h
+    double* row = cost.data() + e * stride;
+    double acc = 0.0;
+    for (std::size_t h = stride; h-- > 0;) {
+      const double v = row[h];
+      row[h] = acc;
+      acc += v;
+    }
+  }
+  const auto edge = [&](std::size_t e, int from, int to) {
+    return cost[(e * b + static_cast<std::size_t>(to - from + k)) * stride +
+                static_cast<std::size_t>(from)];
+  };
+
+  std::vector<int> best;
+  double bestValue = kInf;
+  if (n == 1) {  // one column: the grains' line joins the column to itself
+    for (int h = 0; h < levels; ++h) {
+      const double v = edge(0, h, h);
+      if (v < bestValue) bestValue = v, best.assign(1, h);
+    }
+    return finish(f, c, best, 2);
+  }
+  // Around the cycle for each first height h0: the state is the height of the current column;
+  // back[col Nz + h] is the best height of column col - 1 on the way to h at col.
+  std::vector<double> cur(nz), nxt(nz);
+  std::vector<int> back(n * nz, 0);
+  for (int h0 = 0; h0 < levels; ++h0) {
+    std::fill(cur.begin(), cur.end(), kInf);
+    for (int h = std::max(0, h0 - k); h <= std::min(levels - 1, h0 + k); ++h) {
+      cur[static_cast<std::size_t>(h)] = edge(0, h0, h);
+    }
+    for (std::size_t e = 1; e + 1 < n; ++e) {
+      std::fill(nxt.begin(), nxt.end(), kInf);
+      int* bk = back.data() + (e + 1) * nz;
+      for (int h = 0; h < levels; ++h) {
+        const double from = cur[static_cast<std::size_t>(h)];
+        if (from == kInf) continue;
+        for (int t = std::max(0, h - k); t <= std::min(levels - 1, h + k); ++t) {
+          const double v = from + edge(e, h, t);
+          if (v < nxt[static_cast<std::size_t>(t)]) {
+            nxt[static_cast<std::size_t>(t)] = v;
+            bk[t] = h;
+          }
+        }
+      }
+      cur.swap(nxt);
+    }
+    for (int h = std::max(0, h0 - k); h <= std::min(levels - 1, h0 + k); ++h) {
+      if (cur[static_cast<std::size_t>(h)] == kInf) continue;
+      const double v = cur[static_cast<std::size_t>(h)] + edge(n - 1, h, h0);
+      if (!(v < bestValue)) continue;
+      bestValue = v;
+      best.assign(n, 0);
+      best[0] = h0;
+      best[n - 1] = h;
+      for (std::size_t col = n - 1; col > 1; --col) best[col - 1] = back[col * nz + best[col]];
+    }
+  }
+  return finish(f, c, best, 2);
 }
 
 }  // namespace liqcrit::sim

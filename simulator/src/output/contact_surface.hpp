@@ -13,13 +13,20 @@
 // t_n,min departs from that, the contacts carry what the pressure criterion neglects (inertia,
 // force chains). docs/validation.md ("The contact truth") uses it as the criterion's check.
 //
-// Exact algorithm. A grain's side depends on the heights of the two column centres around it, so a
-// pair's term depends on at most m consecutive heights (m = 3 when no touching pair spans more
-// than one column spacing). t_n is then a sum of terms on windows of m consecutive columns around
-// a cycle; a dynamic programme over the columns, with the last m - 1 heights as its state and the
-// first m - 1 heights fixed in turn (the cycle), finds the minimum in
-// O(S^2 (2K+1) Nx), S = Nz (2K+1)^(m-2). weakestContactSurfaceByEnumeration is the slow reference
-// beside it (every surface, each through contactTraction).
+// Exact algorithm. A pair's term F_z (A_i - A_j), with A = 1 for a grain above the surface, sums
+// over the pairs to sum over grains of A_g F_g, F_g the net contact F_z on grain g (the traction
+// is the contact force on the upper block). A grain's side depends only on the heights of the two
+// column centres around it, so t_n is a sum of edge costs around the cycle of columns,
+// C_e(h_e, h_(e+1)): the net force of the grains between columns e and e + 1 above the line
+// joining the two levels. For each grain and step the levels that put it above form a prefix (the
+// line rises with the levels), found by bisection; the edge costs are then running sums, in
+// O(G (2K+1) log Nz + Nx Nz (2K+1)) for G grains. A dynamic programme around the cycle, the first
+// height fixed in turn, finds the minimum in O(Nz^2 (2K+1) Nx). The value returned is then
+// recomputed through contactTraction on the rows found. Two slow references sit beside it:
+// weakestContactSurfaceByPairWindows, the earlier exact programme on pair terms (each pair's term
+// depends on the at most m = 3 or 4 consecutive heights around its grains; state: m - 1 heights;
+// O(S^2 (2K+1) Nx), S = Nz (2K+1)^(m-2)), for layers too large to enumerate, and
+// weakestContactSurfaceByEnumeration (every surface, each through contactTraction).
 #pragma once
 
 #include <cstddef>
@@ -40,14 +47,19 @@ struct WeakestContactSurface {
   double normal = 0.0;    // t_n,min (Pa); +inf when the family is empty
   std::vector<int> rows;  // the surface's row in each column (empty when the family is empty)
   std::size_t pairs = 0;  // touching pairs across it
-  int window = 0;         // m, the consecutive columns a pair's term depends on at most
+  int window = 0;  // the consecutive columns a term of the search depends on: 2 for the grains'
+                   // edge costs, m for the pair windows, 0 for the enumeration
 };
 
-// Throws std::invalid_argument for a family without columns, levels or spacing, a negative slope,
-// or one whose exact search would take more than about 10^10 operations (large K with pairs that
-// span several columns).
+// Throws std::invalid_argument for a family without columns, levels or spacing, with levels that
+// do not increase, or with a negative slope.
 WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& family,
                                             const ContactForcesView& contacts);
+// The earlier exact programme on pair windows (the reference at the scene's size). Throws as
+// above, and for a family whose search would take more than about 10^10 operations (large K
+// with pairs that span several columns).
+WeakestContactSurface weakestContactSurfaceByPairWindows(const ContactSurfaceFamily& family,
+                                                         const ContactForcesView& contacts);
 // The reference: every surface of the family, each through contactTraction. Only for small
 // families (it refuses more than 10^6 surfaces).
 WeakestContactSurface weakestContactSurfaceByEnumeration(const ContactSurfaceFamily& family,
