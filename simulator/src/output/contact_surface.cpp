@@ -394,41 +394,75 @@ WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
     }
     return finish(f, c, best, 2);
   }
+  // A lower bound for each first height h0: the cycle opened at x = 0 (the closing edge ends at
+  // any admissible height instead of h0), one backward pass for all h0. The exact programme then
+  // runs for the first heights in increasing bound until the bound passes the best.
+  const auto admissible = [&](int h, auto&& visit) {
+    for (int t = std::max(0, h - k); t <= std::min(levels - 1, h + k); ++t) visit(t);
+  };
+  std::vector<double> ahead(nz), behind(nz);
+  for (int h = 0; h < levels; ++h) {
+    double v = kInf;
+    admissible(h, [&](int t) { v = std::min(v, edge(n - 1, h, t)); });
+    ahead[static_cast<std::size_t>(h)] = v;
+  }
+  for (std::size_t e = n - 1; e-- > 1;) {
+    for (int h = 0; h < levels; ++h) {
+      double v = kInf;
+      admissible(
+          h, [&](int t) { v = std::min(v, edge(e, h, t) + ahead[static_cast<std::size_t>(t)]); });
+      behind[static_cast<std::size_t>(h)] = v;
+    }
+    ahead.swap(behind);
+  }
+  std::vector<std::pair<double, int>> order;
+  double scale = 0.0;  // sum of |net F_z|: bounds every partial sum of edge costs
+  for (double v : net) scale += std::abs(v);
+  for (int h0 = 0; h0 < levels; ++h0) {
+    double v = kInf;
+    admissible(
+        h0, [&](int t) { v = std::min(v, edge(0, h0, t) + ahead[static_cast<std::size_t>(t)]); });
+    order.emplace_back(v, h0);
+  }
+  std::sort(order.begin(), order.end());
+  // The bound and the path add the same costs in another order: a start is left out only when
+  // its bound exceeds the best by more than that rounding can explain.
+  const double tolerance = 1e-9 * scale;
+
   // Around the cycle for each first height h0: the state is the height of the current column;
   // back[col Nz + h] is the best height of column col - 1 on the way to h at col.
   std::vector<double> cur(nz), nxt(nz);
   std::vector<int> back(n * nz, 0);
-  for (int h0 = 0; h0 < levels; ++h0) {
+  for (const auto& [bound, h0] : order) {
+    if (bound > bestValue + tolerance) break;
     std::fill(cur.begin(), cur.end(), kInf);
-    for (int h = std::max(0, h0 - k); h <= std::min(levels - 1, h0 + k); ++h) {
-      cur[static_cast<std::size_t>(h)] = edge(0, h0, h);
-    }
+    admissible(h0, [&](int t) { cur[static_cast<std::size_t>(t)] = edge(0, h0, t); });
     for (std::size_t e = 1; e + 1 < n; ++e) {
       std::fill(nxt.begin(), nxt.end(), kInf);
       int* bk = back.data() + (e + 1) * nz;
       for (int h = 0; h < levels; ++h) {
         const double from = cur[static_cast<std::size_t>(h)];
         if (from == kInf) continue;
-        for (int t = std::max(0, h - k); t <= std::min(levels - 1, h + k); ++t) {
+        admissible(h, [&](int t) {
           const double v = from + edge(e, h, t);
           if (v < nxt[static_cast<std::size_t>(t)]) {
             nxt[static_cast<std::size_t>(t)] = v;
             bk[t] = h;
           }
-        }
+        });
       }
       cur.swap(nxt);
     }
-    for (int h = std::max(0, h0 - k); h <= std::min(levels - 1, h0 + k); ++h) {
-      if (cur[static_cast<std::size_t>(h)] == kInf) continue;
+    admissible(h0, [&](int h) {
+      if (cur[static_cast<std::size_t>(h)] == kInf) return;
       const double v = cur[static_cast<std::size_t>(h)] + edge(n - 1, h, h0);
-      if (!(v < bestValue)) continue;
+      if (!(v < bestValue)) return;
       bestValue = v;
       best.assign(n, 0);
       best[0] = h0;
       best[n - 1] = h;
       for (std::size_t col = n - 1; col > 1; --col) best[col - 1] = back[col * nz + best[col]];
-    }
+    });
   }
   return finish(f, c, best, 2);
 }

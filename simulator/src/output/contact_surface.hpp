@@ -21,7 +21,9 @@
 // joining the two levels. For each grain and step the levels that put it above form a prefix (the
 // line rises with the levels), found by bisection; the edge costs are then running sums, in
 // O(G (2K+1) log Nz + Nx Nz (2K+1)) for G grains. A dynamic programme around the cycle, the first
-// height fixed in turn, finds the minimum in O(Nz^2 (2K+1) Nx). The value returned is then
+// height fixed in turn, finds the minimum in O(Nz^2 (2K+1) Nx) at most; the first heights are
+// taken in increasing lower bound (the cycle opened at x = 0, one backward pass) and the search
+// stops when the bound passes the best, so that few are run. The value returned is then
 // recomputed through contactTraction on the rows found. Two slow references sit beside it:
 // weakestContactSurfaceByPairWindows, the earlier exact programme on pair terms (each pair's term
 // depends on the at most m = 3 or 4 consecutive heights around its grains; state: m - 1 heights;
