@@ -5,7 +5,7 @@
 // the column centres, tied forces, one to three columns); the fast search against the pair
 // windows on random layers of the drained scene's size (12 columns, 34 levels, 1500 grains); a
 // hand case; and on a settled dry layer, the weakest surface carries about the wall load (no
-// pressure) and is no stronger than any plane.
+// pressure), is no stronger than any plane, and equals the pair windows' on its contact network.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -238,6 +238,13 @@ TEST(ContactSurface, SettledDryLayerCarriesTheWallLoadOnItsWeakestSurface) {
     w.step();
     const ContactForcesView c = w.contactForces();
     const WeakestContactSurface ws = weakestContactSurface(f, c);
+    if (k % 40 == 0) {  // a real contact network, wall grains included: against the pair windows
+      double scale = 0.0;
+      for (std::size_t p = 0; p < c.pairs; ++p) scale += std::abs(c.fz[p]);
+      EXPECT_NEAR(ws.normal, weakestContactSurfaceByPairWindows(f, c).normal,
+                  kSumOrder * scale / s.lx)
+          << "step " << k;
+    }
     weakest += ws.normal;
     double plane = INFINITY;
     for (double z : f.levels) {
