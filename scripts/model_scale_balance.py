@@ -20,7 +20,9 @@ the best plane and the middle plane: the median of B over the pooled frames with
 interval over runs (2000 replicates, seed 1), the range of the runs' own medians, and the number
 of runs and frames; then, as diagnostics of the surface's departure, its median by the surface's
 number of steps, on the map filtered 1-2-1 in x as well, and the map's roughness in x (the rms
-of S P minus its 1-2-1 filter in x, over sigma_n); then each run's median. The target of issue 21 item 3(a): the surface's
+of S P minus its 1-2-1 filter in x, over sigma_n), and the same balance on the contact
+network's weakest surface (contact_weakest_normal + <S P> on contact_weakest_rows, at the records
+at frame times: a stepped surface no pressure search chose); then each run's median. The target of issue 21 item 3(a): the surface's
 median within 1 +- 0.02.
 
 Usage: scripts/model_scale_balance.py [--skip SECONDS] RUN.nc...
@@ -67,9 +69,14 @@ def per_run(path, skip):
     stn = np.asarray(d["surface_contact_normal"][:], float)
     mid = np.asarray(d["middle_contact_normal"][:], float)
     maps = np.asarray(d["pore_pressure"][:], float)
+    t = np.asarray(d["time"][:], float)
+    has_weakest = "contact_weakest_rows" in d.variables
+    if has_weakest:
+        wrows = np.asarray(d["contact_weakest_rows"][:])
+        wn = np.asarray(d["contact_weakest_normal"][:], float)
     t0 = ft[0]
     out = {"surface": [], "plane": [], "middle": [], "surface_zx": [], "steps": [],
-           "x_rough": []}
+           "x_rough": [], "weakest": []}
     cols = np.arange(maps.shape[2])
     for f in range(1, len(ft)):
         if ft[f] - t0 < skip or rows[f] < 0 or np.any(srows[f] < 0):
@@ -85,6 +92,11 @@ def per_run(path, skip):
         out["surface_zx"].append(stn[f] + mx[r, cols].mean() / sn)
         out["steps"].append(np.abs(np.diff(np.r_[r, r[:1]])).sum())
         out["x_rough"].append(np.sqrt(np.mean((mo - mx) ** 2)) / sn)  # the map's roughness in x
+        # The control no pressure search chose: the contact network's weakest surface at the
+        # record of the frame's time, with S P on its rows.
+        i = int(np.argmin(np.abs(t - ft[f])))
+        if has_weakest and abs(t[i] - ft[f]) <= 1e-9 and np.all(wrows[i] >= 0):
+            out["weakest"].append(wn[i] + mo[np.asarray(wrows[i], int), cols].mean() / sn)
     return k, {key: np.asarray(v, float) for key, v in out.items()}
 
 
@@ -124,8 +136,8 @@ def main():
     print("diagnostics, best surface: median balance by its steps (sum of |row change|), and on "
           "the map filtered 1-2-1 in x as well")
     print("| k (m^2) | steps 0-4 | steps 5-8 | steps >= 9 | z and x filtered | "
-          "rms(S P - its x filter) / sigma_n |")
-    print("|---|---|---|---|---|---|")
+          "rms(S P - its x filter) / sigma_n | weakest contact surface (frames) |")
+    print("|---|---|---|---|---|---|---|")
     for k in sorted(groups, key=lambda v: -(v or 0)):
         runs = [r for _, r in groups[k]]
         b = np.concatenate([r["surface"] for r in runs])
@@ -138,6 +150,12 @@ def main():
         cells.append(f"{m:.4f} [{lo:.4f}, {hi:.4f}]")
         m, lo, hi = boot(runs, "x_rough", rng)
         cells.append(f"{m:.4f} [{lo:.4f}, {hi:.4f}]")
+        if all(len(r["weakest"]) for r in runs):
+            m, lo, hi = boot(runs, "weakest", rng)
+            n = sum(len(r["weakest"]) for r in runs)
+            cells.append(f"{m:.4f} [{lo:.4f}, {hi:.4f}] ({n})")
+        else:
+            cells.append("-")
         print(f"| {k:g} | " + " | ".join(cells) + " |")
     print()
     for k in sorted(groups, key=lambda v: -(v or 0)):
