@@ -7,9 +7,9 @@
 # Then scripts/model_scale_balance.py on all of them.
 #
 # Usage: scripts/model_scale_balance.sh [OUTDIR] [SEEDS] [DURATION] [FRAME]
-#   defaults: build/model-scale-balance, "1 2 3 4", 0.2, 2.5e-3 (docs/validation.md used seeds 1-8); LIQCRIT_EXE names the liqcrit
-#   (default build/release/apps/liqcrit), LIQCRIT_BALANCE_SKIP the seconds of shear left out
-#   of the analysis (default 0.05).
+#   defaults: build/model-scale-balance, "1 2 3 4", 0.2, 2.5e-3 (docs/validation.md: seeds 1-8);
+#   LIQCRIT_EXE names the liqcrit (default build/release/apps/liqcrit), LIQCRIT_BALANCE_SKIP
+#   the seconds of shear left out of the analysis (default 0.05).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/build/model-scale-balance}
