@@ -3,7 +3,10 @@
 #include <boost/program_options.hpp>
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <sys/mman.h>
 #endif
+#include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -20,6 +23,36 @@ namespace po = boost::program_options;
 static_assert(liqcrit::kDefaultTolerance == 0.04, "--help prints the default tolerance as 0.04");
 
 namespace liqcrit::app {
+namespace {
+
+#if defined(__GLIBC__)
+void* heapPad = nullptr;  // see adviseHugePagesInHeap; kept for the life of the process
+
+// Asks the kernel for transparent huge pages (2 MiB) in the next `bytes` of the heap, where the
+// frame, the criteria's workspaces and the readers' buffers will lie. On a virtual machine a first
+// touch of a 4 KiB page costs several us, and a 1024^2 map touches thousands of them; a huge page
+// is one fault (docs/surfaces.md, "One-shot analyze"). Only address space is reserved: memory is
+// committed as it is touched, in 2 MiB steps. Where THP is off, or the block does not come from
+// the heap, madvise changes nothing and the run is as before. Needs the mallopt thresholds below
+// (blocks from the heap, kept there after free).
+void adviseHugePagesInHeap(std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  void* probe = std::malloc(bytes);
+  if (probe == nullptr) return;
+  const auto start = reinterpret_cast<std::uintptr_t>(probe);
+  const std::uintptr_t first = (start + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (start + bytes) & ~(kHuge - 1);
+  std::free(probe);  // back to the top of the heap, not to the system (M_TRIM_THRESHOLD)
+  if (last <= first) return;
+  if (madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE) != 0) return;
+  // The next blocks would start at `start`, in a 2 MiB range that already has 4 KiB pages: a
+  // block that ends at `first` (never used, never touched beyond its header) moves them there.
+  const std::size_t gap = first - start;
+  if (gap > 4 * sizeof(void*)) heapPad = std::malloc(gap - 2 * sizeof(void*));
+}
+#endif
+
+}  // namespace
 
 int runAnalyze(int argc, char** argv) {
   analysis::AnalysisOptions opt;
@@ -107,6 +140,7 @@ int runAnalyze(int argc, char** argv) {
   // a page (docs/surfaces.md, "One-shot analyze"). The live set, not this, bounds the memory.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  adviseHugePagesInHeap(std::size_t{128} << 20);
 #endif
   return analysis::analyzeFile(opt);
 }
