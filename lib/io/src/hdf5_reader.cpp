@@ -588,23 +588,34 @@ void prepareHdf5() {
   silenceHdf5();
 }
 
-void refuseOutsideData(const std::string& path) {
+namespace {
+
+Hid openForChecks(const std::string& path) {
   silenceHdf5();
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid())
     throw InputError(path + ": cannot open as HDF5 or netCDF-4 (truncated or corrupt file?)");
+  return file;
+}
+
+void refuseOutsideDataIn(hid_t file, const std::string& path) {
   OutsideState st;
-  H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, findOutsideData, &st);
+  H5Lvisit(file, H5_INDEX_NAME, H5_ITER_INC, findOutsideData, &st);
   if (!st.what.empty())
     throw InputError(path + ": " + st.what + "; liqcrit reads only data stored in the file itself");
 }
 
+}  // namespace
+
+void refuseOutsideData(const std::string& path) {
+  const Hid file = openForChecks(path);
+  refuseOutsideDataIn(file.get(), path);
+}
+
 bool isNetcdf4(const std::string& path) {
-  silenceHdf5();
-  refuseOutsideData(path);
-  Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.valid())
-    throw InputError(path + ": cannot open as HDF5 or netCDF-4 (truncated or corrupt file?)");
+  // One open for both checks (each HDF5 open of a file costs its metadata reads again).
+  const Hid file = openForChecks(path);
+  refuseOutsideDataIn(file.get(), path);
   Hid root = openObject(file.get(), "/");
   if (root.valid() && (hasAttr(root.get(), "_NCProperties") || hasAttr(root.get(), "_nc3_strict")))
     return true;
