@@ -11,6 +11,10 @@ target_link_libraries(liqcrit PRIVATE liqcrit::analysis liqcrit::validation liqc
 if(TARGET liqcrit_sim)
   target_link_libraries(liqcrit PRIVATE liqcrit::sim liqcrit::study)
   target_compile_definitions(liqcrit PRIVATE LIQCRIT_HAVE_SIMULATOR=1)
+  # `study` under MPI loads this plugin from beside the executable (simulator/study).
+  if(TARGET liqcrit_study_mpi)
+    add_dependencies(liqcrit liqcrit_study_mpi)
+  endif()
 endif()
 target_compile_definitions(liqcrit PRIVATE LIQCRIT_VERSION="${PROJECT_VERSION}")
 liqcrit_setup_target(liqcrit)

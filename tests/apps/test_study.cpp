@@ -1,7 +1,8 @@
 // Checkpoints, resume and studies, end to end: a stopped and resumed run equals the uninterrupted
 // one bit for bit (dry and with the grid fluid, stopped in the shear or in the compaction; a
 // study stopped in a variant's compaction); a study with a failing variant completes the
-// others; the same study on a local pool and under mpirun -n 2 gives identical runs; every bad
+// others; the same study on a local pool and under mpirun -n 2 gives identical runs, and only a
+// study under MPI loads the MPI plugin; every bad
 // study key gives one line; the index opens in xarray.
 #include <gtest/gtest.h>
 
@@ -330,6 +331,33 @@ TEST(Study, MpiRanksGiveTheSameRunsAsTheLocalPool) {
     const std::string name = "variant_000" + std::to_string(v) + ".nc";
     EXPECT_TRUE(dataOf(dir, "local/" + name) == dataOf(dir, "mpi/" + name)) << name;
   }
+}
+
+// MPI lives in a plugin that only a study under mpirun or srun loads: the executable itself maps
+// no MPI library (analyze and simulate start without it), and a rank that cannot find the
+// plugin stops with one line instead of running the whole study on its own.
+TEST(Study, OnlyAStudyUnderMpiLoadsTheMpiPlugin) {
+  const std::filesystem::path exe(kExe);
+  if (!std::filesystem::exists(exe.parent_path() / "liqcrit_study_mpi.so"))
+    GTEST_SKIP() << "built without MPI";
+  const auto dir = scratchDir("study-mpi-plugin");
+  const CommandResult deps = runShell("ldd " + kExe, dir);
+  ASSERT_EQ(deps.exitCode, 0) << deps.err;
+  EXPECT_NE(deps.out.find("libnetcdf"), std::string::npos) << deps.out;  // ldd lists them
+  EXPECT_EQ(deps.out.find("libmpi"), std::string::npos) << deps.out;
+  writeSmallScene(dir);
+  writeStudy(dir, "s.ini", "[study]\nscene = small.ini\n[vary]\nseed = 1:2\n");
+  std::filesystem::create_directory(dir / "bin");
+  std::filesystem::copy_file(exe, dir / "bin" / "liqcrit",
+                             std::filesystem::copy_options::overwrite_existing);
+  // As a rank of two: the launcher's variable, without the plugin beside the copy.
+  const CommandResult r =
+      runShell("OMPI_COMM_WORLD_SIZE=2 bin/liqcrit study s.ini --out s -q", dir);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("MPI plugin liqcrit_study_mpi.so is not installed"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "s" / "variant_0000.nc"));
 }
 
 }  // namespace

@@ -17,7 +17,7 @@
 #include "scheduler.hpp"
 
 #ifdef LIQCRIT_HAVE_MPI
-#include <mpi.h>
+#include "mpi_calls.hpp"
 #endif
 
 namespace liqcrit::study {
@@ -115,7 +115,8 @@ void runVariants(detail::Scheduler& s, [[maybe_unused]] bool mpi, [[maybe_unused
                  [[maybe_unused]] int ranks) {
 #ifdef LIQCRIT_HAVE_MPI
   if (mpi) {
-    MPI_Barrier(MPI_COMM_WORLD);
+    const LiqcritMpiCalls& calls = detail::mpiCalls();
+    calls.barrier();
     if (ranks > 1) {
       if (rank == 0) {
         s.runMpiRoot(ranks);
@@ -125,8 +126,8 @@ void runVariants(detail::Scheduler& s, [[maybe_unused]] bool mpi, [[maybe_unused
     } else {
       s.runLocal();
     }
-    MPI_Barrier(MPI_COMM_WORLD);
-    MPI_Finalize();
+    calls.barrier();
+    calls.finalize();
     return;
   }
 #endif
@@ -184,12 +185,7 @@ int runStudy(const StudyOptions& options, const StudyHooks& hooks) {
   int rank = 0, ranks = 1;
   const bool mpi = launchedUnderMpi();
 #ifdef LIQCRIT_HAVE_MPI
-  if (mpi) {
-    // MPI-2 and later accept no arguments; the launcher passes what it needs in the environment.
-    MPI_Init(nullptr, nullptr);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  }
+  if (mpi) detail::mpiCalls().init(&rank, &ranks);
 #else
   if (mpi)
     report(hooks.progress,

@@ -22,7 +22,7 @@
 #include "liqcrit/error.hpp"
 
 #ifdef LIQCRIT_HAVE_MPI
-#include <mpi.h>
+#include "mpi_calls.hpp"
 #endif
 
 extern char** environ;
@@ -229,6 +229,7 @@ void Scheduler::runLocal() {
 
 #ifdef LIQCRIT_HAVE_MPI
 void Scheduler::runMpiRoot(int ranks) {
+  const LiqcritMpiCalls& mpi = mpiCalls();
   std::vector<std::size_t> q = queue();
   std::reverse(q.begin(), q.end());
   int workers = ranks - 1;
@@ -242,22 +243,17 @@ void Scheduler::runMpiRoot(int ranks) {
   };
   while (workers > 0 || own) {
     // A worker reports (its last result, or none) and asks for more.
-    int flag = 0;
-    MPI_Status st;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagReport, MPI_COMM_WORLD, &flag, &st);
-    if (flag) {
-      int len = 0;
-      MPI_Get_count(&st, MPI_CHAR, &len);
+    int source = 0, len = 0;
+    if (mpi.probe(kTagReport, &source, &len)) {
       std::string msg(static_cast<std::size_t>(len), '\0');
-      MPI_Recv(msg.data(), len, MPI_CHAR, st.MPI_SOURCE, kTagReport, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
+      mpi.receiveText(msg.data(), len, source, kTagReport);
       const auto nl = msg.find('\n');
       const long done = std::strtol(msg.substr(0, nl).c_str(), nullptr, 10);
       VariantResult r;
       if (done >= 0 && nl != std::string::npos && parseResult(msg.substr(nl + 1), r))
         record(static_cast<std::size_t>(done), r);
       long v = next();
-      MPI_Send(&v, 1, MPI_LONG, st.MPI_SOURCE, kTagAssign, MPI_COMM_WORLD);
+      mpi.sendLong(v, source, kTagAssign);
       if (v < 0) --workers;
       continue;
     }
@@ -286,12 +282,11 @@ void Scheduler::runMpiRoot(int ranks) {
 
 // A SIGTERM reaches the child through the process group (mpirun and srun signal every rank).
 void Scheduler::runMpiWorker() {
+  const LiqcritMpiCalls& mpi = mpiCalls();
   std::string message = "-1\n";
   for (;;) {
-    MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kTagReport,
-             MPI_COMM_WORLD);
-    long v = -1;
-    MPI_Recv(&v, 1, MPI_LONG, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    mpi.sendText(message.data(), static_cast<int>(message.size()), 0, kTagReport);
+    const long v = mpi.receiveLong(0, kTagAssign);
     if (v < 0) return;
     const Running r = runner_.start(static_cast<std::size_t>(v));
     int status = 0;
