@@ -60,7 +60,7 @@ TEST(FrameDecodeFastPath, TakenOnlyWhenStoredOrderIsTheOutputOrder) {
 }
 
 std::vector<ValueDecoder> decoders() {
-  std::vector<ValueDecoder> d(9);
+  std::vector<ValueDecoder> d(12);
   d[1].scale = 0.5;
   d[1].offset = -3.0;
   d[1].unitFactor = 1e3;
@@ -73,6 +73,10 @@ std::vector<ValueDecoder> decoders() {
   d[7].missing = {std::numeric_limits<double>::quiet_NaN()};
   d[7].scale = 2.0;
   d[8].validMax = 0.0;
+  d[9].missing = {9.969209968386869e36};  // a netCDF variable's default _FillValue
+  d[9].scale = 0.25;
+  d[10].missing = {-1.0, std::numeric_limits<double>::quiet_NaN(), 9.969209968386869e36};
+  d[11].missing = {-1.0, 9.969209968386869e36, 0.0};  // three markers: decode() per value
   return d;
 }
 
@@ -98,7 +102,7 @@ TEST(FrameDecodeFastPath, DecodeInPlaceEqualsScatterBitForBit) {
     }
     for (std::size_t k = 0; k < all.size(); ++k) {
       const ValueDecoder& dec = all[k];
-      if (trial == 0 && dec.arithmeticOnly()) ++fastDecoders;
+      if (trial == 0 && dec.branchFree()) ++fastDecoders;
       std::vector<double> reference;
       layout.scatter(raw.data(), dec, reference);
       std::vector<double> fast = raw;
@@ -110,7 +114,7 @@ TEST(FrameDecodeFastPath, DecodeInPlaceEqualsScatterBitForBit) {
             << " fast " << fast[c] << " reference " << reference[c];
     }
   }
-  // Both branches of decodeInPlace ran: the arithmetic-only loop and decode() per value.
+  // Both branches of decodeInPlace ran: the branch-free loop and decode() per value.
   EXPECT_GE(fastDecoders, 4);
   EXPECT_LT(fastDecoders, static_cast<int>(all.size()));
 }

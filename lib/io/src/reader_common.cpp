@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -169,11 +170,12 @@ double ValueDecoder::decode(double raw) const {
   return std::isfinite(v) ? v : kMissing;
 }
 
-bool ValueDecoder::arithmeticOnly() const {
+bool ValueDecoder::branchFree() const {
   // A NaN marker never equals a stored value (decode() maps NaN to missing anyway).
+  int markers = 0;
   for (double m : missing)
-    if (!std::isnan(m)) return false;
-  return unsignedBits == 0 && !validMin && !validMax;
+    if (!std::isnan(m)) ++markers;
+  return markers <= 2 && unsignedBits == 0 && !validMin && !validMax;
 }
 
 void checkRoleOptionCount(std::size_t rank, const ReadOptions& options, const std::string& where) {
@@ -466,15 +468,23 @@ void FrameLayout::scatter(const double* raw, const ValueDecoder& decoder,
 }
 
 void FrameLayout::decodeInPlace(const ValueDecoder& decoder, std::vector<double>& values) {
-  if (!decoder.arithmeticOnly()) {
+  if (!decoder.branchFree()) {
     for (double& v : values) v = decoder.decode(v);
     return;
   }
-  // decode() without the marker, range and unsigned tests (a loop the compiler vectorises).
+  // decode() as one loop without branches, which the compiler vectorises: a NaN value decodes
+  // to NaN and so fails the finiteness test; the (at most two) markers are compared with every
+  // value, a missing one being NaN, which equals nothing (a file's default _FillValue is the
+  // common case).
+  std::array<double, 2> marker = {kMissing, kMissing};
+  std::size_t markers = 0;
+  for (double m : decoder.missing)
+    if (!std::isnan(m)) marker[markers++] = m;
+  const double m0 = marker[0], m1 = marker[1];
   const double scale = decoder.scale, offset = decoder.offset, factor = decoder.unitFactor;
   for (double& v : values) {
     const double d = (v * scale + offset) * factor;
-    v = std::isfinite(d) ? d : kMissing;
+    v = std::isfinite(d) && v != m0 && v != m1 ? d : kMissing;
   }
 }
 

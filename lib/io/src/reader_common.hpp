@@ -86,10 +86,10 @@ struct ValueDecoder {
   std::optional<std::string> unitsText;  // the `units` attribute as stored (nullopt: none)
 
   double decode(double raw) const;
-  // True when decode() is only the scale, offset and unit factor and the finiteness check (no
-  // missing marker that a number can equal, no valid range, no unsigned reinterpretation): the
-  // case decodeInPlace() runs without the per-value tests.
-  bool arithmeticOnly() const;
+  // True when decode() is only the scale, offset and unit factor, the finiteness check and at
+  // most two missing markers that a number can equal (no valid range, no unsigned
+  // reinterpretation): the case decodeInPlace() runs as one loop without branches.
+  bool branchFree() const;
 };
 
 // Reads one attribute of the variable being decoded: its numbers, or its text.
