@@ -4,7 +4,9 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #endif
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -37,6 +39,11 @@ void* heapPad = nullptr;  // see adviseHugePagesInHeap; kept for the life of the
 // (blocks from the heap, kept there after free).
 void adviseHugePagesInHeap(std::size_t bytes) {
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  // Under an address-space limit (--isolate) the heap keeps the reserved range after free: an
+  // eighth of the limit at most, so that a large map's own blocks still fit.
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+    bytes = std::min<std::size_t>(bytes, static_cast<std::size_t>(limit.rlim_cur / 8));
   void* probe = std::malloc(bytes);
   if (probe == nullptr) return;
   const auto start = reinterpret_cast<std::uintptr_t>(probe);
