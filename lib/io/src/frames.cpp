@@ -101,8 +101,9 @@ std::unique_ptr<FrameSource> openFrames(const std::string& path, const ReadOptio
     }
     if (hasHdf5Signature(in, size)) {
       in.close();
-      return detail::isNetcdf4(path) ? detail::openNetcdf(path, options)
-                                     : detail::openHdf5(path, options);
+      // Held open while the reader opens the file again (it then shares HDF5's state of it).
+      const detail::CheckedHdf5 checked = detail::checkHdf5(path);
+      return checked.netcdf4 ? detail::openNetcdf(path, options) : detail::openHdf5(path, options);
     }
     if (looksBinary(head))
       throw InputError(path +

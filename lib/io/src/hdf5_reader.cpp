@@ -612,16 +612,33 @@ void refuseOutsideData(const std::string& path) {
   refuseOutsideDataIn(file.get(), path);
 }
 
+namespace {
+
+bool hasNetcdf4Metadata(hid_t file) {
+  Hid root = openObject(file, "/");
+  if (root.valid() && (hasAttr(root.get(), "_NCProperties") || hasAttr(root.get(), "_nc3_strict")))
+    return true;
+  NcMarkerState st;
+  H5Lvisit(file, H5_INDEX_NAME, H5_ITER_INC, findNcMarker, &st);
+  return st.found;
+}
+
+}  // namespace
+
 bool isNetcdf4(const std::string& path) {
   // One open for both checks (each HDF5 open of a file costs its metadata reads again).
   const Hid file = openForChecks(path);
   refuseOutsideDataIn(file.get(), path);
-  Hid root = openObject(file.get(), "/");
-  if (root.valid() && (hasAttr(root.get(), "_NCProperties") || hasAttr(root.get(), "_nc3_strict")))
-    return true;
-  NcMarkerState st;
-  H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, findNcMarker, &st);
-  return st.found;
+  return hasNetcdf4Metadata(file.get());
+}
+
+CheckedHdf5 checkHdf5(const std::string& path) {
+  Hid file = openForChecks(path);
+  refuseOutsideDataIn(file.get(), path);
+  CheckedHdf5 c;
+  c.netcdf4 = hasNetcdf4Metadata(file.get());
+  c.file = std::make_shared<Hid>(std::move(file));
+  return c;
 }
 
 }  // namespace liqcrit::io::detail

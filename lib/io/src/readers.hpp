@@ -15,6 +15,14 @@ std::unique_ptr<FrameSource> openCsv(const std::string& path, const ReadOptions&
 // True when an HDF5 file carries netCDF-4 metadata (_NCProperties, or netCDF's dimension
 // bookkeeping attributes). Throws InputError when HDF5 cannot open it at all.
 bool isNetcdf4(const std::string& path);
+// isNetcdf4, with the file left open in HDF5 until the returned handle goes: a reader that opens
+// the same file meanwhile (nc_open, H5Fopen) shares HDF5's state of it (the superblock read and
+// the metadata cache) instead of building it again.
+struct CheckedHdf5 {
+  bool netcdf4 = false;
+  std::shared_ptr<void> file;  // closes the file
+};
+CheckedHdf5 checkHdf5(const std::string& path);
 // Throws InputError when an HDF5 file keeps data outside itself (external raw storage, virtual
 // datasets, external or user-defined links). isNetcdf4 calls it on every HDF5 file.
 void refuseOutsideData(const std::string& path);
