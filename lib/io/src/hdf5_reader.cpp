@@ -588,29 +588,57 @@ void prepareHdf5() {
   silenceHdf5();
 }
 
-void refuseOutsideData(const std::string& path) {
+namespace {
+
+Hid openForChecks(const std::string& path) {
   silenceHdf5();
   Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid())
     throw InputError(path + ": cannot open as HDF5 or netCDF-4 (truncated or corrupt file?)");
+  return file;
+}
+
+void refuseOutsideDataIn(hid_t file, const std::string& path) {
   OutsideState st;
-  H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, findOutsideData, &st);
+  H5Lvisit(file, H5_INDEX_NAME, H5_ITER_INC, findOutsideData, &st);
   if (!st.what.empty())
     throw InputError(path + ": " + st.what + "; liqcrit reads only data stored in the file itself");
 }
 
-bool isNetcdf4(const std::string& path) {
-  silenceHdf5();
-  refuseOutsideData(path);
-  Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.valid())
-    throw InputError(path + ": cannot open as HDF5 or netCDF-4 (truncated or corrupt file?)");
-  Hid root = openObject(file.get(), "/");
+}  // namespace
+
+void refuseOutsideData(const std::string& path) {
+  const Hid file = openForChecks(path);
+  refuseOutsideDataIn(file.get(), path);
+}
+
+namespace {
+
+bool hasNetcdf4Metadata(hid_t file) {
+  Hid root = openObject(file, "/");
   if (root.valid() && (hasAttr(root.get(), "_NCProperties") || hasAttr(root.get(), "_nc3_strict")))
     return true;
   NcMarkerState st;
-  H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, findNcMarker, &st);
+  H5Lvisit(file, H5_INDEX_NAME, H5_ITER_INC, findNcMarker, &st);
   return st.found;
+}
+
+}  // namespace
+
+bool isNetcdf4(const std::string& path) {
+  // One open for both checks (each HDF5 open of a file costs its metadata reads again).
+  const Hid file = openForChecks(path);
+  refuseOutsideDataIn(file.get(), path);
+  return hasNetcdf4Metadata(file.get());
+}
+
+CheckedHdf5 checkHdf5(const std::string& path) {
+  Hid file = openForChecks(path);
+  refuseOutsideDataIn(file.get(), path);
+  CheckedHdf5 c;
+  c.netcdf4 = hasNetcdf4Metadata(file.get());
+  c.file = std::make_shared<Hid>(std::move(file));
+  return c;
 }
 
 }  // namespace liqcrit::io::detail
