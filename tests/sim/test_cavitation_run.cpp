@@ -4,11 +4,9 @@
 // limit on no cell ends a step below the floor.
 #include <gtest/gtest.h>
 #include <netcdf.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -19,6 +17,7 @@
 #include "liqcrit/sim/protocol.hpp"
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "scratch_file.hpp"
 
 namespace liqcrit::sim {
 namespace {
@@ -134,9 +133,9 @@ TEST(CavitationRun, TheRunFileReportsTheShareOfCellsAtTheFloor) {
     scene.fluid.cavitation = on;
     scene.fluid.cavitation_pressure = scene.fluid.ambient_pressure - 1e3;
     const double floor = scene.fluid.cavitation_pressure - scene.fluid.ambient_pressure;
-    // A name of this process's own (two checkouts' suites may run side by side), removed below.
-    const std::string path = testing::TempDir() + "liqcrit_cavitation_" +
-                             std::to_string(::getpid()) + (on ? "_on" : "_off") + ".nc";
+    const liqcrit::test::ScratchFile scratch(std::string("cavitation_") + (on ? "on" : "off") +
+                                             ".nc");
+    const std::string& path = scratch.path();
     runFluid(scene, path);
     int nc = -1;
     ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &nc), NC_NOERR);
@@ -153,7 +152,6 @@ TEST(CavitationRun, TheRunFileReportsTheShareOfCellsAtTheFloor) {
     EXPECT_EQ(nc_get_att_double(nc, NC_GLOBAL, "ambient_pressure", &attribute), NC_NOERR);
     EXPECT_EQ(attribute, 101325.0);
     nc_close(nc);
-    std::remove(path.c_str());
     int held = 0;
     for (std::size_t k = 0; k < pMin.size(); ++k) {
       EXPECT_LE(pMin[k], pMean[k]) << k;

@@ -22,6 +22,7 @@
 #include "liqcrit/sim/fluid/pressure_step.hpp"
 #include "liqcrit/sim/fluid/scene_fluid.hpp"
 #include "liqcrit/sim/fluid/storage_porosity.hpp"
+#include "scratch_file.hpp"
 #include "test_fluid_support.hpp"
 #include "tolerances.hpp"
 
@@ -387,7 +388,8 @@ TEST(CavitationGrid, CheckpointCarriesTheVapour) {
     GridPressureModel a(o, whole.grid);
     for (int s = 0; s < 15; ++s) a.advance(whole.grains.view(), whole.step(path.dt), path.dt);
     ASSERT_GT(a.vapourArea(), 0.0) << path.name;
-    const std::string file = testing::TempDir() + "liqcrit_cavitation_checkpoint.bin";
+    const liqcrit::test::ScratchFile scratch("cavitation_checkpoint.bin");
+    const std::string& file = scratch.path();
     CheckpointWriter out;
     a.save(out);
     out.save(file);

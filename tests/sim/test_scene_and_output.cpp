@@ -15,6 +15,7 @@
 #include "liqcrit/sim/protocol.hpp"
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "scratch_file.hpp"
 #include "tolerances.hpp"
 
 namespace liqcrit::sim {
@@ -175,7 +176,8 @@ std::vector<double> readVar(int nc, const char* name) {
 }
 
 TEST(RunWriter, InterruptedWriterLeavesEveryRecordSoFar) {
-  const std::string path = testing::TempDir() + "liqcrit_interrupted.nc";
+  const liqcrit::test::ScratchFile scratch("interrupted.nc");
+  const std::string& path = scratch.path();
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -284,7 +286,8 @@ TEST(LayerDiagnostics, UpperMomentumIsTheUpperFreeGrainsMomentum) {
 }
 
 TEST(RunFile, HoldsTheContractVariablesAndAttributes) {
-  const std::string path = testing::TempDir() + "liqcrit_small_run.nc";
+  const liqcrit::test::ScratchFile scratch("small_run.nc");
+  const std::string& path = scratch.path();
   runSmallScene(1, path);
   int nc;
   ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &nc), NC_NOERR);
@@ -308,8 +311,9 @@ TEST(RunFile, HoldsTheContractVariablesAndAttributes) {
 // output.grain_snapshots = false: the frames keep their times (and, with a fluid, the maps) but
 // no grain variables; the dynamics are the same.
 TEST(RunFile, FramesWithoutGrainSnapshots) {
-  const std::string with = testing::TempDir() + "liqcrit_small_run_grains.nc";
-  const std::string without = testing::TempDir() + "liqcrit_small_run_nograins.nc";
+  const liqcrit::test::ScratchFile withFile("small_run_grains.nc"),
+      withoutFile("small_run_nograins.nc");
+  const std::string &with = withFile.path(), &without = withoutFile.path();
   EXPECT_EQ(runSmallScene(1, with, 2e-3, true), runSmallScene(1, without, 2e-3, false));
   int a, b, id;
   ASSERT_EQ(nc_open(with.c_str(), NC_NOWRITE, &a), NC_NOERR);

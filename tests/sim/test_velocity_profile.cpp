@@ -18,6 +18,7 @@
 #include "liqcrit/sim/run_file.hpp"
 #include "liqcrit/sim/velocity_profile.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "scratch_file.hpp"
 #include "tolerances.hpp"
 
 namespace liqcrit::sim {
@@ -164,7 +165,8 @@ TEST(VelocityProfile, RunFileCarriesTheProfileSlipAndInertialNumber) {
   scene.grains.rows = 8;
   World w(scene, generateLoosePacking(scene));
   compact(w);
-  const std::string path = testing::TempDir() + "liqcrit_profile_run.nc";
+  const liqcrit::test::ScratchFile scratch("profile_run.nc");
+  const std::string& path = scratch.path();
   VelocityProfile profile(w, w.diagnostics().wallHeight);
   {
     RunFile file(path, w, formatScene(scene));
