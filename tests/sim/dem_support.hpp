@@ -9,7 +9,9 @@
 
 #include "liqcrit/error.hpp"
 #include "liqcrit/sim/packing.hpp"
+#include "liqcrit/sim/protocol.hpp"
 #include "liqcrit/sim/scene_def.hpp"
+#include "liqcrit/sim/world.hpp"
 
 namespace liqcrit::sim::test {
 
@@ -49,6 +51,18 @@ inline SceneDef smallLayerScene() {
   s.output.series_interval = 1e-4;
   s.output.frame_interval = 1e-3;
   return s;
+}
+
+// smallLayerScene()'s loose packing compacted once per test process (compact() with the scene's
+// own criteria), for tests that start many worlds from one settled state.
+inline const Packing& compactedSmallLayer() {
+  static const Packing p = [] {
+    const SceneDef scene = smallLayerScene();
+    World w(scene, generateLoosePacking(scene));
+    compact(w);
+    return w.packing();
+  }();
+  return p;
 }
 
 // The message of loadScene's InputError for the override `set` ("" when the scene is valid).

@@ -34,16 +34,6 @@ SceneDef fluidScene(bool drained) {
   return s;
 }
 
-const Packing& preparedPacking() {
-  static const Packing p = [] {
-    const SceneDef scene = test::smallLayerScene();
-    World w(scene, generateLoosePacking(scene));
-    compact(w);
-    return w.packing();
-  }();
-  return p;
-}
-
 struct FluidRun {
   std::uint64_t hash = 0;
 };
@@ -51,7 +41,7 @@ struct FluidRun {
 // Shears the prepared small layer for `duration` with the scene's fluid; optionally writes the
 // run file. The hash mixes the grains' state (World::stateHash) with the last pressure map.
 FluidRun runFluid(const SceneDef& scene, const std::string& out = "") {
-  World w(scene, preparedPacking());
+  World w(scene, test::compactedSmallLayer());
   std::unique_ptr<FluidCoupling> stage = makeFluidStage(scene, w);
   FluidCoupling* fluid = stage.get();
   w.setFluidCoupling(std::move(stage));

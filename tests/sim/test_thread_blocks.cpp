@@ -15,16 +15,6 @@
 namespace liqcrit::sim {
 namespace {
 
-const Packing& compactedSmallLayer() {
-  static const Packing p = [] {
-    const SceneDef scene = test::smallLayerScene();
-    World w(scene, generateLoosePacking(scene));
-    compact(w);
-    return w.packing();
-  }();
-  return p;
-}
-
 WorldOptions threaded(int threads) {
   WorldOptions o;
   o.threads = threads;
@@ -33,7 +23,7 @@ WorldOptions threaded(int threads) {
 }
 
 TEST(ThreadBlocks, BalancedBlocksTileTheFreeGrainsAndSplitTheWork) {
-  World w(test::smallLayerScene(), compactedSmallLayer(), threaded(3));
+  World w(test::smallLayerScene(), test::compactedSmallLayer(), threaded(3));
   const World::State& s = w.state();
   ASSERT_EQ(s.freeBlocks.size(), 4u);
   EXPECT_EQ(s.freeBlocks.front(), 0u);
@@ -51,8 +41,8 @@ TEST(ThreadBlocks, BalancedBlocksTileTheFreeGrainsAndSplitTheWork) {
 
 TEST(ThreadBlocks, TheStateDoesNotDependOnTheBlocks) {
   SceneDef scene = test::smallLayerScene();
-  World one(scene, compactedSmallLayer());
-  World lopsided(scene, compactedSmallLayer(), threaded(2));
+  World one(scene, test::compactedSmallLayer());
+  World lopsided(scene, test::compactedSmallLayer(), threaded(2));
   one.setPhase(Phase::kShear);
   lopsided.setPhase(Phase::kShear);
   World::State& s = lopsided.state();
@@ -71,8 +61,8 @@ TEST(ThreadBlocks, TheStateDoesNotDependOnTheBlocks) {
 // list, pair for pair, after the rebuilds of 500 steps of shear.
 TEST(ThreadBlocks, APairListBuiltOnThreadsIsTheOneThreadList) {
   SceneDef scene = test::smallLayerScene();
-  World one(scene, compactedSmallLayer());
-  World three(scene, compactedSmallLayer(), threaded(3));
+  World one(scene, test::compactedSmallLayer());
+  World three(scene, test::compactedSmallLayer(), threaded(3));
   one.setPhase(Phase::kShear);
   three.setPhase(Phase::kShear);
   for (int k = 0; k < 500; ++k) {

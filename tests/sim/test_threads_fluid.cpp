@@ -28,12 +28,7 @@ SceneDef fluidLayer(double compressibility) {
 }
 
 std::uint64_t hashAfterSteps(const SceneDef& scene, int threads) {
-  static const Packing prepared = [] {
-    const SceneDef s = test::smallLayerScene();
-    World w(s, generateLoosePacking(s));
-    compact(w);
-    return w.packing();
-  }();
+  const Packing& prepared = test::compactedSmallLayer();
   WorldOptions o;
   o.threads = threads;
   o.parallelMinItems = 0;  // the threaded loops even on this small layer
