@@ -433,7 +433,11 @@ WeakestContactSurface weakestContactSurface(const ContactSurfaceFamily& f,
   // back[col Nz + h] is the best height of column col - 1 on the way to h at col.
   std::vector<double> cur(nz), nxt(nz);
   std::vector<int> back(n * nz, 0);
-  for (const auto& [bound, h0] : order) {
+  for (const auto& start : order) {
+    // Plain names, not a structured binding: the lambdas below capture h0 (C++17 forbids
+    // capturing a binding, which clang enforces).
+    const double bound = start.first;
+    const int h0 = start.second;
     if (bound > bestValue + tolerance) break;
     std::fill(cur.begin(), cur.end(), kInf);
     admissible(h0, [&](int t) { cur[static_cast<std::size_t>(t)] = edge(0, h0, t); });
