@@ -5,20 +5,23 @@
 # declustered at 5 ms, lead times, run-bootstrap intervals and the sensitivity table; then the
 # contact network's weakest surface at the events (its lowest value within one window of each
 # onset) against every record.
-# Usage: scripts/testbed_scores.sh STUDY_DIR   (writes STUDY_DIR/score_walls_VALUE.{txt,json})
+# Usage: scripts/testbed_scores.sh STUDY_DIR [KEY]   (one validate per value of the study key KEY,
+# default walls.grain_diameter; writes STUDY_DIR/score_walls_VALUE.{txt,json}, or for another
+# key STUDY_DIR/score_<KEY's last part>_VALUE.{txt,json}, e.g. score_permeability_1e-14.txt)
 # LIQCRIT_EXE names the liqcrit to run (default: build/release/apps/liqcrit).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-dir=${1:?usage: scripts/testbed_scores.sh STUDY_DIR}
+dir=${1:?usage: scripts/testbed_scores.sh STUDY_DIR [KEY]}
+key=${2:-walls.grain_diameter}
 exe=${LIQCRIT_EXE:-$root/build/release/apps/liqcrit}
 [[ -f $dir/study.nc ]] || { echo "testbed_scores.sh: $dir/study.nc: no study index" >&2; exit 2; }
-/usr/bin/python3 - "$dir" "$exe" <<'PY'
+/usr/bin/python3 - "$dir" "$exe" "$key" <<'PY'
 import os, subprocess, sys
 import netCDF4
 import numpy as np
-out, exe = sys.argv[1], sys.argv[2]
+out, exe, key = sys.argv[1], sys.argv[2], sys.argv[3]
 d = netCDF4.Dataset(os.path.join(out, "study.nc"))
-key = "walls.grain_diameter"
+short = "walls" if key == "walls.grain_diameter" else key.split(".")[-1]
 groups = {}
 for i in range(len(d["status"])):
     if d["status"][i] != 1:
@@ -26,7 +29,7 @@ for i in range(len(d["status"])):
     value = f"{float(d[key][i]):g}" if key in d.variables else "all"
     groups.setdefault(value, []).append(os.path.join(out, str(d["run_file"][i])))
 for value, runs in sorted(groups.items()):
-    tag = os.path.join(out, f"score_walls_{value}")
+    tag = os.path.join(out, f"score_{short}_{value}")
     args = [exe, "validate", *runs, "--null", "time-shift,phase", "--roc", "--decluster", "5 ms",
             "--leads", "--run-bootstrap", "--sensitivity", "--json", tag + ".json"]
     with open(tag + ".txt", "w") as f:
@@ -56,5 +59,5 @@ for value, runs in sorted(groups.items()):
             e = np.asarray(every)
             f.write(f"contact truth over {len(e)} records: median {np.median(e):.3f}, 1% "
                     f"{np.percentile(e, 1):.3f}, share <= 0.04: {np.mean(e <= 0.04):.4f}\n")
-    print(f"walls.grain_diameter = {value}: {len(runs)} runs -> {tag}.txt")
+    print(f"{key} = {value}: {len(runs)} runs -> {tag}.txt")
 PY
