@@ -20,28 +20,21 @@ Prints one table; writes nothing but a scratch folder it removes.
 """
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
 
 import netCDF4
 import numpy as np
 
+from run_stats import analyze_frames, fmt, mean_band
+
 TOLERANCE = 0.04  # liqcrit's default tolerance (validate --tolerance)
 
 
 def frame_rows(exe, run, scale, scratch):
-    out = os.path.join(scratch, "a.nc")
-    if os.path.exists(out):
-        os.remove(out)
-    slope = int(netCDF4.Dataset(run).getncattr("criterion_slope"))
-    subprocess.run([exe, "analyze", run, "--criteria", "surface", "--coarse-grain", scale,
-                    "--slope", str(slope), "--out", out, "-q"], check=True,
-                   stderr=subprocess.DEVNULL)
-    with netCDF4.Dataset(out) as a:
-        rows = np.asarray(a["surface_rows"][:], float)
-        liquefied = np.asarray(a["surface_liquefied"][:], int) == 1
-    return rows, liquefied
+    rows, liquefied = analyze_frames(exe, run, scale, "surface", scratch,
+                                     ["surface_rows", "surface_liquefied"])
+    return rows, liquefied == 1
 
 
 def contact_at_frames(run):
@@ -62,13 +55,8 @@ def distance(a, b):
     return np.nanmean(np.where(np.isfinite(d), d, np.nan), axis=1)
 
 
-def band(per_run, rng, stat=np.mean):
-    v = np.asarray(per_run, float)
-    v = v[np.isfinite(v)]
-    if len(v) == 0:
-        return "-"
-    boots = [stat(rng.choice(v, len(v))) for _ in range(2000)]
-    return f"{stat(v):.3g} [{np.percentile(boots, 2.5):.3g}, {np.percentile(boots, 97.5):.3g}]"
+def band(per_run, rng):
+    return fmt(mean_band(per_run, rng))
 
 
 def main():

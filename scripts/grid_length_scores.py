@@ -27,30 +27,14 @@ import tempfile
 import netCDF4
 import numpy as np
 
+from run_stats import analyze_frames, fmt, mean_band
+
 
 def per_frame(exe, run, scale, scratch):
-    out = os.path.join(scratch, "a.nc")
-    if os.path.exists(out):
-        os.remove(out)
-    with netCDF4.Dataset(run) as r:
-        slope = int(r.getncattr("criterion_slope"))
-    subprocess.run([exe, "analyze", run, "--criteria", "p_max,planar,surface", "--coarse-grain",
-                    scale, "--slope", str(slope), "--out", out, "-q"], check=True,
-                   stderr=subprocess.DEVNULL)
-    with netCDF4.Dataset(out) as a:
-        sig = np.asarray(a["sigma_n"][:], float)
-        get = lambda n: np.asarray(a[n][:], float)[1:] / sig[1:]
-        return get("p_max_best_average"), get("planar_best_average"), get("surface_best_average")
-
-
-def band(values, rng):
-    v = np.asarray(values, float)
-    boots = [np.mean(rng.choice(v, len(v))) for _ in range(2000)]
-    return np.mean(v), np.percentile(boots, 2.5), np.percentile(boots, 97.5)
-
-
-def fmt(b, digits=3):
-    return f"{b[0]:.{digits}g} [{b[1]:.{digits}g}, {b[2]:.{digits}g}]"
+    sig, pmax, plane, surf = analyze_frames(
+        exe, run, scale, "p_max,planar,surface", scratch,
+        ["sigma_n", "p_max_best_average", "planar_best_average", "surface_best_average"])
+    return pmax[1:] / sig[1:], plane[1:] / sig[1:], surf[1:] / sig[1:]
 
 
 def main():
@@ -87,8 +71,8 @@ def main():
                 rec = {c["name"]: c["recall"] for c in v["criteria"]}
                 r = lambda n: fmt((rec[n]["value"], rec[n]["lo"], rec[n]["hi"])) \
                     if rec[n]["value"] is not None else "-"
-                print(f"{h * 1e3:g} mm | {scale} | {len(runs)} | {fmt(band(share, rng))} | "
-                      f"{fmt(band(p99, rng), 4)} | {fmt(band(plane, rng), 4)} | "
+                print(f"{h * 1e3:g} mm | {scale} | {len(runs)} | {fmt(mean_band(share, rng))} | "
+                      f"{fmt(mean_band(p99, rng), 4)} | {fmt(mean_band(plane, rng), 4)} | "
                       f"{r('surface')} ({len(v['events'])}) | {r('planar')}")
 
 
