@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "scratch_dir.hpp"
+
 namespace liqcrit::test {
 
 struct CommandResult {
@@ -46,16 +48,6 @@ inline CommandResult runShell(const std::string& command, const std::filesystem:
 inline std::string sourceDir() {
   const char* s = std::getenv("LIQCRIT_SOURCE_DIR");
   return s ? s : ".";
-}
-
-// A fresh folder of the test's own: the process id keeps two test runs at once (ctest -j, two
-// checkouts on one machine) out of each other's files.
-inline std::filesystem::path scratchDir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() /
-           ("liqcrit-test-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
 }
 
 inline bool havePython(const std::string& modules) {

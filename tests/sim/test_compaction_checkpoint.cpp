@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dem_support.hpp"
+#include "scratch_dir.hpp"
 #include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/protocol.hpp"
@@ -43,21 +44,13 @@ SceneDef scene512() {
   return s;
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("liqcrit-test-" + std::to_string(::getpid()) + "-" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-
 TEST(CompactionCheckpoint, StoppedSavedAndResumedEqualsTheUninterruptedCompaction) {
   const SceneDef scene = scene512();
   World whole(scene, generateLoosePacking(scene));
   const CompactionResult full = compact(whole);
   ASSERT_TRUE(full.settled);
   ASSERT_GT(full.steps, 2048u);
-  const auto dir = scratch("compaction-checkpoint");
+  const auto dir = liqcrit::test::scratchDir("compaction-checkpoint");
   // 768: half way through window 2; 1024: at the end of window 2, not yet judged.
   for (const std::uint64_t at : {std::uint64_t{768}, std::uint64_t{1024}}) {
     World first(scene, generateLoosePacking(scene));
@@ -129,7 +122,7 @@ TEST(CompactionCheckpoint, AVersion2ShearCheckpointStillLoads) {
 TEST(CompactionCheckpoint, AnInconsistentPhaseIsRefused) {
   const SceneDef scene = test::smallLayerScene();
   World world(scene, generateLoosePacking(scene));
-  const auto dir = scratch("compaction-checkpoint-bad");
+  const auto dir = liqcrit::test::scratchDir("compaction-checkpoint-bad");
   const std::string path = (dir / "run.nc.checkpoint").string();
   RunCheckpoint ck;
   ck.scene = formatScene(scene);
