@@ -10,13 +10,13 @@
 #include <string>
 
 #include "dem_support.hpp"
-#include "scratch_dir.hpp"
 #include "liqcrit/sim/checkpoint.hpp"
 #include "liqcrit/sim/packing.hpp"
 #include "liqcrit/sim/protocol.hpp"
 #include "liqcrit/sim/run_checkpoint.hpp"
 #include "liqcrit/sim/scene_def.hpp"
 #include "liqcrit/sim/world.hpp"
+#include "scratch_dir.hpp"
 
 namespace liqcrit::sim {
 namespace {
