@@ -3,6 +3,7 @@
 // bootstrap's determinism, and the run reader (sigma_n_units, dry runs, refusals).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "liqcrit/criteria.hpp"
 #include "liqcrit/error.hpp"
 #include "liqcrit/io/run_writer.hpp"
+#include "liqcrit/loading.hpp"
 #include "liqcrit/rng.hpp"
 #include "liqcrit/validation/events.hpp"
 #include "liqcrit/validation/report.hpp"
@@ -45,6 +47,27 @@ TEST(Events, BelowTheThresholdOnly) {
   EXPECT_EQ(ev[0].end, 2u);
   EXPECT_EQ(ev[1].begin, 3u);
   EXPECT_EQ(ev[1].end, 5u);
+}
+
+// A run starts its shear from rest: the records below the threshold before the layer first
+// reaches half its median mu_a are its loading, not a drop; a drop after that counts, and so does
+// a run that never carries a load.
+TEST(Events, TheLoadingFromRestIsNotADrop) {
+  const std::vector<double> mu = {0.0, 0.005, 0.02, 0.004, 0.2, 0.3, 0.3, 0.0, 0.3, 0.3, 0.3};
+  EXPECT_EQ(loadedFrom(mu), 4u);  // median 0.3: the first record at 0.15 or more
+  const std::vector<Interval> ev = eventsOf(mu, 0.01);
+  ASSERT_EQ(ev.size(), 1u);  // [0, 2) and [3, 4) are the loading
+  EXPECT_EQ(ev[0].begin, 7u);
+  EXPECT_EQ(ev[0].end, 8u);
+  // Even count: the median is the mean of the two middle values (0.07 and 0.08 here; the lower
+  // or the upper middle value alone would give 1 and 2).
+  EXPECT_EQ(loadedFrom({0.0, 0.03, 0.11, 0.3}), 2u);
+  EXPECT_EQ(loadedFrom({0.0, 0.05, 0.11, 0.3}), 1u);
+  // A layer that never carries a load (median <= 0), or no finite record: nothing is skipped.
+  EXPECT_EQ(loadedFrom({0.0, -0.01, 0.0}), 0u);
+  EXPECT_EQ(eventsOf({0.0, -0.01, 0.0}, 0.01).size(), 1u);
+  EXPECT_EQ(loadedFrom({NAN, NAN}), 0u);
+  EXPECT_EQ(loadedFrom({NAN, 0.0, 0.3, NAN}), 2u);  // median of {0, 0.3}: 0.15
 }
 
 TEST(Statistics, QuantilesInterpolateAndDropNonFinite) {
@@ -155,8 +178,12 @@ TEST(Scores, AgainstBruteForce) {
     Counts sum;
     for (const Counts& c : scoreRun(1.0, events, on, w, 1 + rng.below(50))) sum.add(c);
     double explained = 0, trueEpisodes = 0, episodes = 0, covered = 0, withLead = 0;
+    // An onset is a drop entered from a loaded record (mu = 0.3, above half the median): a run
+    // of drops at the start is the loading, unless the run never carries a load at all.
+    const bool everLoaded = std::find(drop.begin(), drop.end(), 0) != drop.end();
+    auto isOnset = [&](std::size_t k) { return drop[k] && (k == 0 ? !everLoaded : !drop[k - 1]); };
     for (std::size_t k = 0; k < n; ++k) {
-      const bool onset = drop[k] && (k == 0 || !drop[k - 1]);
+      const bool onset = isOnset(k);
       const bool start = on[k] && (k == 0 || !on[k - 1]);
       // An episode overlaps [onset - w, onset] exactly when one of its records lies there.
       if (onset) {
@@ -173,7 +200,7 @@ TEST(Scores, AgainstBruteForce) {
         while (end < n && on[end]) ++end;
         bool hit = false;
         for (std::size_t j = k; j < std::min(n, end + w); ++j)
-          if (drop[j] && (j == 0 || !drop[j - 1])) hit = true;
+          if (isOnset(j)) hit = true;
         trueEpisodes += hit;
       }
       // Covered: within [start, end + w) of an episode, i.e. an episode record in [k - w, k].

@@ -1,5 +1,7 @@
 #include "liqcrit/validation/events.hpp"
 
+#include "liqcrit/loading.hpp"
+
 namespace liqcrit::validation {
 
 std::vector<Interval> intervalsOf(const std::vector<char>& on) {
@@ -20,7 +22,13 @@ std::vector<Interval> intervalsOf(const std::vector<char>& on) {
 std::vector<Interval> eventsOf(const std::vector<double>& mu, double threshold) {
   std::vector<char> below(mu.size());
   for (std::size_t k = 0; k < below.size(); ++k) below[k] = mu[k] < threshold;
-  return intervalsOf(below);
+  std::vector<Interval> all = intervalsOf(below);
+  // Intervals that begin before the layer is first loaded are its loading from rest.
+  const std::size_t loaded = loadedFrom(mu);
+  std::vector<Interval> out;
+  for (const Interval& e : all)
+    if (e.begin >= loaded) out.push_back(e);
+  return out;
 }
 
 std::vector<Interval> declustered(const std::vector<Interval>& events, std::size_t minSeparation) {

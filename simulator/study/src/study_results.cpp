@@ -1,6 +1,8 @@
 // Per-variant results, run summaries and the study index (study_results.hpp).
 #include "liqcrit/study/study_results.hpp"
 
+#include "liqcrit/loading.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -70,10 +72,11 @@ RunSummary summariseRun(const std::string& runPath) {
   }
   double sum = 0.0;
   bool below = false;
-  for (double m : mu) {
-    sum += m;
-    if (m < kEventMuA && !below) s.eventCount += 1.0;
-    below = m < kEventMuA;
+  const std::size_t loaded = loadedFrom(mu);  // as validate's events: not the loading from rest
+  for (std::size_t k = 0; k < mu.size(); ++k) {
+    sum += mu[k];
+    if (mu[k] < kEventMuA && !below && k >= loaded) s.eventCount += 1.0;
+    below = mu[k] < kEventMuA;
   }
   s.meanMuA = mu.empty() ? kNaN : sum / static_cast<double>(mu.size());
   const double interval = t.size() >= 2 ? t[1] - t[0] : kNaN;

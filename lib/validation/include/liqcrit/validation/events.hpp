@@ -1,5 +1,6 @@
 // Events and episodes: maximal runs of consecutive records where an indicator holds.
-//   events    records with mu_a < the threshold (a friction drop); the onset is the first;
+//   events    records with mu_a < the threshold (a friction drop) once the layer is loaded;
+//             the onset is the first;
 //             optionally declustered (events closer than a time merged)
 //   episodes  records where a criterion is liquefied
 #pragma once
@@ -16,7 +17,8 @@ struct Interval {
 // The maximal intervals where `on` is non-zero, in order.
 std::vector<Interval> intervalsOf(const std::vector<char>& on);
 
-// The intervals of records with mu < threshold.
+// The intervals of records with mu < threshold that begin once the layer is loaded (at or after
+// loadedFrom(mu), liqcrit/loading.hpp: the first record at half the run's median mu or more).
 std::vector<Interval> eventsOf(const std::vector<double>& mu, double threshold);
 
 // Declustering (validate --decluster T, minSeparation = round(T / dt) records): an event whose
