@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Old binary against new, interleaved on the same machine, on the drained scene
 # (datasets/scenes/drained.ini, from a prepared packing: no compaction) and on the dry scene
-# (datasets/scenes/dry.ini). CPU time (user + sys of the process, /usr/bin/time), so that a
+# (datasets/scenes/dry.ini), and the drained scene's grains without their fluid (the row
+# "nofluid": drained.ini with fluid.model = none, the same packing), whose ratio to the
+# drained row is the coupled step's speed over the dry one's (coupled / dry). CPU time (user + sys of the process, /usr/bin/time), so that a
 # loaded machine slows both alike; the runs alternate old, new, old, new...
 # Usage (from the repository root, after building the release preset and an old one):
 #   simulator/bench/run_old_new_bench.sh OLD_LIQCRIT [REPEATS] [DURATION] [OUTDIR]
@@ -26,15 +28,17 @@ for scene in drained dry; do
       --set "output.packing=$packing" --overwrite --out "$out/prepare.nc" > /dev/null
   fi
 done
-cpu() {  # binary scene -> CPU seconds of one run (time's line is the last of stderr)
-  /usr/bin/time -f "%U %S" "$1" simulate "$root/datasets/scenes/$2.ini" \
-    --set "grains.packing=$out/$2.packing" --set "shear.duration=$duration" --overwrite \
+cpu() {  # binary case -> CPU seconds of one run (time's line is the last of stderr)
+  local scene=$2 extra=()
+  [[ $2 == nofluid ]] && scene=drained extra=(--set fluid.model=none)
+  /usr/bin/time -f "%U %S" "$1" simulate "$root/datasets/scenes/$scene.ini" "${extra[@]}" \
+    --set "grains.packing=$out/$scene.packing" --set "shear.duration=$duration" --overwrite \
     --out "$out/run.nc" > /dev/null 2> "$out/run.err"
   tail -1 "$out/run.err" | awk '{printf "%.3f", $1 + $2}'
 }
 median() { sort -g | awk '{v[NR]=$1} END {print (NR%2 ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2)}'; }
 echo "scene,binary,run,cpu_s" > "$out/results.csv"
-for scene in drained dry; do
+for scene in drained nofluid dry; do
   for ((r = 1; r <= repeats; r++)); do
     for b in old new; do
       bin=$old
@@ -46,8 +50,15 @@ done
 echo
 echo "| scene | old CPU s (median of $repeats) | new CPU s | old / new |"
 echo "|---|---|---|---|"
-for scene in drained dry; do
+for scene in drained nofluid dry; do
   o=$(awk -F, -v s=$scene '$1==s && $2=="old" {print $4}' "$out/results.csv" | median)
   n=$(awk -F, -v s=$scene '$1==s && $2=="new" {print $4}' "$out/results.csv" | median)
   awk -v s=$scene -v o="$o" -v n="$n" 'BEGIN {printf "| %s | %.3f | %.3f | %.2fx |\n", s, o, n, o/n}'
+done
+echo
+echo "coupled / dry (CPU of the drained scene's grains without fluid over with it):"
+for b in old new; do
+  c=$(awk -F, -v b=$b '$1=="drained" && $2==b {print $4}' "$out/results.csv" | median)
+  d=$(awk -F, -v b=$b '$1=="nofluid" && $2==b {print $4}' "$out/results.csv" | median)
+  awk -v b=$b -v c="$c" -v d="$d" 'BEGIN {printf "  %s: %.2fx\n", b, d/c}'
 done
