@@ -4,7 +4,7 @@
 # grain diameter, with the time-shift and phase nulls, the equal-alarm-rate comparison, events
 # declustered at 5 ms, lead times, run-bootstrap intervals and the sensitivity table; then the
 # contact network's weakest surface at the events (its lowest value within one window of each
-# onset) against every record.
+# onset, and how far from a wall it lies) against every record.
 # Usage: scripts/testbed_scores.sh STUDY_DIR [KEY]   (one validate per value of the study key KEY,
 # default walls.grain_diameter; writes STUDY_DIR/score_walls_VALUE.{txt,json}, or for another
 # key STUDY_DIR/score_<KEY's last part>_VALUE.{txt,json}, e.g. score_permeability_1e-14.txt)
@@ -34,9 +34,11 @@ for value, runs in sorted(groups.items()):
             "--leads", "--run-bootstrap", "--sensitivity", "--json", tag + ".json"]
     with open(tag + ".txt", "w") as f:
         subprocess.run(args, stdout=f, stderr=subprocess.STDOUT, check=True)
-    # The contact truth around the events: mu_a < 0.01 onsets (not declustered), the lowest
-    # contact_weakest_normal_low within 1 ms of each.
-    at, every = [], []
+    # The contact truth around the events: the onsets as validate counts them (mu_a < 0.01 once
+    # the layer is loaded, declustered at 5 ms), the lowest contact_weakest_normal_low within
+    # 1 ms of each, and where that weakest surface lies at the onset: its mean row (over x), as a
+    # distance in pressure rows to the nearer wall row.
+    at, every, wall_rows = [], [], []
     for path in runs:
         r = netCDF4.Dataset(path)
         if "contact_weakest_normal_low" not in r.variables:
@@ -44,17 +46,40 @@ for value, runs in sorted(groups.items()):
         mu = np.asarray(r["mu_a"][:], float)
         cw = np.asarray(r["contact_weakest_normal_low"][:], float)
         t = np.asarray(r["time"][:], float)
-        w = max(1, int(round(1e-3 / ((t[-1] - t[0]) / (len(t) - 1)))))
+        dt = (t[-1] - t[0]) / (len(t) - 1)
+        w = max(1, int(round(1e-3 / dt)))
+        finite = mu[np.isfinite(mu)]
+        median = np.median(finite) if len(finite) else 0.0
+        loaded = np.where(mu >= 0.5 * median)[0] if median > 0 else np.array([0])
+        first = loaded[0] if len(loaded) else 0  # liqcrit/loading.hpp's loadedFrom
         below = mu < 0.01
-        onsets = np.where(below & ~np.r_[False, below[:-1]])[0]
+        onsets, last = [], None
+        for k in np.where(below & ~np.r_[False, below[:-1]])[0]:
+            if k < first:
+                continue
+            if last is None or k - last >= int(round(5e-3 / dt)):
+                onsets.append(k)
+            last = k
         at += [np.nanmin(cw[max(0, k - w):k + w + 1]) for k in onsets]
         every += list(cw[np.isfinite(cw)])
+        if "contact_weakest_rows" in r.variables:
+            rows = np.asarray(r["contact_weakest_rows"][:], float)
+            nz = len(r.dimensions["z"])
+            for k in onsets:
+                m = np.nanmean(rows[k])
+                wall_rows.append(min(m, nz - 1 - m))
     with open(tag + ".txt", "a") as f:
         if at:
             q = np.percentile(at, [0, 25, 50, 75, 100])
             f.write(f"contact truth at {len(at)} events (lowest within 1 ms of the onset, "
                     f"/ sigma_n): min {q[0]:.3f}, quartiles {q[1]:.3f} {q[2]:.3f} {q[3]:.3f}, "
                     f"max {q[4]:.3f}\n")
+        if wall_rows:
+            q = np.percentile(wall_rows, [0, 50, 100])
+            f.write(f"contact-weakest surface at {len(wall_rows)} onsets: mean row's distance to "
+                    f"the nearer wall row, min {q[0]:.1f}, median {q[1]:.1f}, max {q[2]:.1f}; "
+                    f"within 3 rows: {np.mean(np.asarray(wall_rows) <= 3):.2f} (a uniform "
+                    f"place: {min(1, 8 / nz):.2f})\n")
         if every:
             e = np.asarray(every)
             f.write(f"contact truth over {len(e)} records: median {np.median(e):.3f}, 1% "
