@@ -18,7 +18,8 @@ Each group (one value of the study key KEY, or the whole study) is printed as th
 [min, max] over its runs. With --svg FILE, the groups' median profiles are drawn against the
 no-slip line (one curve per study and group).
 
-Usage: scripts/testbed_walls.py STUDY_DIR [STUDY_DIR ...] [--key KEY] [--svg FILE]
+Usage: scripts/testbed_walls.py STUDY_DIR[:KEY] [STUDY_DIR[:KEY] ...] [--key KEY] [--svg FILE]
+(STUDY_DIR:KEY groups that study by its own key, e.g. rk:fluid.permeability)
 """
 import argparse
 import os
@@ -156,10 +157,11 @@ def main():
     curves = []
     print("| study, group | runs | " + " | ".join(c[0] for c in COLUMNS) + " |")
     print("|---|---|" + "---|" * len(COLUMNS))
-    for study in a.studies:
+    for arg in a.studies:
+        study, _, key = arg.partition(":")
         if not os.path.isfile(os.path.join(study, "study.nc")):
             sys.exit(f"testbed_walls.py: {study}/study.nc: no study index")
-        for value, runs in sorted(groups_of(study, a.key).items()):
+        for value, runs in sorted(groups_of(study, key or a.key).items()):
             rs = [run_summary(p) for p in runs]
             cells = [" / ".join(fmt([r[k] for r in rs]) for k in keys) for _, keys in COLUMNS]
             label = f"{os.path.basename(os.path.normpath(study))}, {value}"
