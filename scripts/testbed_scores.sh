@@ -5,29 +5,37 @@
 # declustered at 5 ms, lead times, run-bootstrap intervals and the sensitivity table; then the
 # contact network's weakest surface at the events (its lowest value within one window of each
 # onset, and how far from a wall it lies) against every record.
-# Usage: scripts/testbed_scores.sh STUDY_DIR [KEY]   (one validate per value of the study key KEY,
-# default walls.grain_diameter; writes STUDY_DIR/score_walls_VALUE.{txt,json}, or for another
-# key STUDY_DIR/score_<KEY's last part>_VALUE.{txt,json}, e.g. score_permeability_1e-14.txt)
+# Usage: scripts/testbed_scores.sh STUDY_DIR [STUDY_DIR ...] [KEY]   (one validate per value of
+# the study key KEY, default walls.grain_diameter, over the runs of all the studies given, which
+# are pooled; writes FIRST_DIR/score_walls_VALUE.{txt,json}, or for another key
+# FIRST_DIR/score_<KEY's last part>_VALUE.{txt,json}, e.g. score_permeability_1e-14.txt)
 # LIQCRIT_EXE names the liqcrit to run (default: build/release/apps/liqcrit).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-dir=${1:?usage: scripts/testbed_scores.sh STUDY_DIR [KEY]}
-key=${2:-walls.grain_diameter}
+[[ $# -ge 1 ]] || { echo "usage: scripts/testbed_scores.sh STUDY_DIR [STUDY_DIR ...] [KEY]" >&2; exit 2; }
+dirs=() key=walls.grain_diameter
+for a in "$@"; do  # a folder with a study index is a study; the last other argument is the key
+  if [[ -f $a/study.nc ]]; then dirs+=("$a"); elif [[ -d $a ]]; then
+    echo "testbed_scores.sh: $a/study.nc: no study index" >&2; exit 2
+  else key=$a; fi
+done
+[[ ${#dirs[@]} -ge 1 ]] || { echo "testbed_scores.sh: no study folder given" >&2; exit 2; }
 exe=${LIQCRIT_EXE:-$root/build/release/apps/liqcrit}
-[[ -f $dir/study.nc ]] || { echo "testbed_scores.sh: $dir/study.nc: no study index" >&2; exit 2; }
-/usr/bin/python3 - "$dir" "$exe" "$key" <<'PY'
+/usr/bin/python3 - "$exe" "$key" "${dirs[@]}" <<'PY'
 import os, subprocess, sys
 import netCDF4
 import numpy as np
-out, exe, key = sys.argv[1], sys.argv[2], sys.argv[3]
-d = netCDF4.Dataset(os.path.join(out, "study.nc"))
+exe, key, studies = sys.argv[1], sys.argv[2], sys.argv[3:]
+out = studies[0]
 short = "walls" if key == "walls.grain_diameter" else key.split(".")[-1]
 groups = {}
-for i in range(len(d["status"])):
-    if d["status"][i] != 1:
-        continue
-    value = f"{float(d[key][i]):g}" if key in d.variables else "all"
-    groups.setdefault(value, []).append(os.path.join(out, str(d["run_file"][i])))
+for study in studies:
+    d = netCDF4.Dataset(os.path.join(study, "study.nc"))
+    for i in range(len(d["status"])):
+        if d["status"][i] != 1:
+            continue
+        value = f"{float(d[key][i]):g}" if key in d.variables else "all"
+        groups.setdefault(value, []).append(os.path.join(study, str(d["run_file"][i])))
 for value, runs in sorted(groups.items()):
     tag = os.path.join(out, f"score_{short}_{value}")
     args = [exe, "validate", *runs, "--null", "time-shift,phase", "--roc", "--decluster", "5 ms",
