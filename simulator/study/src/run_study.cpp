@@ -30,9 +30,12 @@ using detail::formatLine;
 using detail::gStudyStop;
 using detail::report;
 
-// Particle-steps per second used for the cost estimate (the dry layer on one core of the
-// development machine, docs/simulator.md "Speed"); the grid fluid costs about 1.5x more.
-constexpr double kEstimatedRate = 3.0e7;
+// Particle-steps per second used for the cost estimate, and the factor a fluid adds: drained.ini's
+// layer from a prepared packing on one core of the development machine, with its run file, at
+// 5.8e7 without its fluid and 3.1e7 with it (docs/simulator.md "Issue 25's starting point against
+// now"). The quasi-static test bed's 16 runs took 0.67-1.03x the estimate (2 jobs on 2 cores).
+constexpr double kEstimatedRate = 5.8e7;
+constexpr double kFluidFactor = 1.85;
 
 extern "C" void onStudySignal(int sig) {
   gStudyStop = sig;
@@ -151,7 +154,7 @@ void StudyOptions::validate() const {
 }
 
 double estimatedSeconds(const Variant& v) {
-  const double fluid = v.scene.fluid.model == sim::FluidModel::kNone ? 1.0 : 1.5;
+  const double fluid = v.scene.fluid.model == sim::FluidModel::kNone ? 1.0 : kFluidFactor;
   return fluid * v.cost.steps * v.cost.grains / kEstimatedRate;
 }
 
