@@ -153,26 +153,36 @@ def main():
                     help="study key to group by (default walls.grain_diameter; a study without "
                          "it is one group)")
     ap.add_argument("--svg", help="write the groups' median profiles to this SVG file")
+    ap.add_argument("--label", action="append", default=[], metavar="'STUDY, GROUP=TEXT'",
+                    help="a group's name in the table and the SVG's legend (its default name, "
+                         "e.g. 'rr, 0=shipped walls'); groups given one name are pooled; when any "
+                         "is given, the SVG draws only the named groups")
     a = ap.parse_args()
-    curves = []
-    print("| study, group | runs | " + " | ".join(c[0] for c in COLUMNS) + " |")
-    print("|---|---|" + "---|" * len(COLUMNS))
+    labels = dict(x.split("=", 1) for x in a.label)
+    # Groups with the same --label text are pooled (e.g. two studies of the same scene).
+    pooled = {}
     for arg in a.studies:
         study, _, key = arg.partition(":")
         if not os.path.isfile(os.path.join(study, "study.nc")):
             sys.exit(f"testbed_walls.py: {study}/study.nc: no study index")
         for value, runs in sorted(groups_of(study, key or a.key).items()):
-            rs = [run_summary(p) for p in runs]
-            cells = [" / ".join(fmt([r[k] for r in rs]) for k in keys) for _, keys in COLUMNS]
             label = f"{os.path.basename(os.path.normpath(study))}, {value}"
-            print(f"| {label} | {len(rs)} | " + " | ".join(cells) + " |")
-            # Runs differ in their band count (the gap over the mean diameter): the median of
-            # the profiles interpolated onto one grid of s.
-            grid = np.linspace(0.0, 1.0, 101)
-            lo = max(r["s"][0] for r in rs)
-            hi = min(r["s"][-1] for r in rs)
-            inner = grid[(grid >= lo) & (grid <= hi)]
-            prof = [np.interp(inner, r["s"], r["profile"]) for r in rs]
+            pooled.setdefault(labels.get(label, label), []).extend(runs)
+    curves = []
+    print("| group | runs | " + " | ".join(c[0] for c in COLUMNS) + " |")
+    print("|---|---|" + "---|" * len(COLUMNS))
+    for label, runs in pooled.items():
+        rs = [run_summary(p) for p in runs]
+        cells = [" / ".join(fmt([r[k] for r in rs]) for k in keys) for _, keys in COLUMNS]
+        print(f"| {label} | {len(rs)} | " + " | ".join(cells) + " |")
+        # Runs differ in their band count (the gap over the mean diameter): the median of the
+        # profiles interpolated onto one grid of s.
+        grid = np.linspace(0.0, 1.0, 101)
+        lo = max(r["s"][0] for r in rs)
+        hi = min(r["s"][-1] for r in rs)
+        inner = grid[(grid >= lo) & (grid <= hi)]
+        prof = [np.interp(inner, r["s"], r["profile"]) for r in rs]
+        if not labels or label in labels.values():
             curves.append((label, inner, np.nanmedian(prof, axis=0)))
     if a.svg and curves:
         svg(curves, a.svg)
