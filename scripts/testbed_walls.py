@@ -11,6 +11,8 @@ the frames of the second half of the shear (frame_time >= half the last frame ti
   least-squares line through the middle half of the bands, extended to each wall's centre line;
   b_bottom = v_B(0) / gamma_B and b_top = (V - v_B(1)) / gamma_B, in mean diameters (H = the mean
   `wall_height` over the same frames);
+- the mean <P> / sigma_n and the share of cells at or below the cavitation floor
+  (`cavitation_fraction`) over the second half;
 - the run file's attributes inertial_number_bulk, _bottom, _top, _nominal (the simulator's own
   values over the second half), and the mean mu_a over the second half.
 
@@ -51,6 +53,9 @@ def run_summary(path):
         t = np.asarray(d["time"][:], float)
         half = t >= 0.5 * t[-1]
         mu = float(np.nanmean(np.asarray(d["mu_a"][:], float)[half]))
+        sigma_n = float(d.getncattr("sigma_n"))
+        series = lambda name: (float(np.nanmean(np.asarray(d[name][:], float)[half]))
+                               if name in d.variables else float("nan"))
         h = float(np.nanmean(np.asarray(d["wall_height"][:], float)[half]))
         dmean = 2.0 * float(np.mean(np.asarray(d["grain_radius"][:], float)))
         n = len(s)
@@ -61,6 +66,8 @@ def run_summary(path):
             "profile": v,
             "s": s,
             "mu_a": mu,
+            "p_mean": series("p_mean") / sigma_n,
+            "cavitation_fraction": series("cavitation_fraction"),
             "slip_length_bottom": icpt / slope * h / dmean,
             "slip_length_top": (1.0 - (icpt + slope)) / slope * h / dmean,
         }
@@ -105,6 +112,8 @@ COLUMNS = [
     ("I bottom / top", ("inertial_number_bottom", "inertial_number_top")),
     ("I nominal", ("inertial_number_nominal",)),
     ("mean mu_a", ("mu_a",)),
+    ("mean <P> / sigma_n", ("p_mean",)),
+    ("cells at or below cavitation", ("cavitation_fraction",)),
 ]
 
 
