@@ -108,12 +108,16 @@ void integratePositions(World::State& s) {
   const double* ii = g.invInertia.data();
   const double* x0 = g.x0.data();
   const double* z0 = g.z0.data();
-  const int nt = stepThreads(s);  // each thread integrates the block it computes forces for
+  // Even blocks of grains: the integration costs the same per grain, whereas the force blocks
+  // (freeBlockBegin) are balanced by pairs. In compaction, where the loose top has few pairs a
+  // grain, this was 5% of the two-thread run (0.82 against 0.86 s wall, 3 repeats each, 13,440
+  // grains; shear unchanged). Per-grain updates and a maximum: the same bits for any blocks.
+  const int nt = stepThreads(s);
   s.blockMax.resize(static_cast<std::size_t>(nt));
   double* blockMax = s.blockMax.data();
   forEachThread(nt, [&](int t) {
-    const long k1 = static_cast<long>(freeBlockBegin(s, nt, t + 1));
-    const long k0 = static_cast<long>(freeBlockBegin(s, nt, t));
+    const long k1 = static_cast<long>(blockBegin(s.nFree, nt, t + 1));
+    const long k0 = static_cast<long>(blockBegin(s.nFree, nt, t));
     blockMax[t] = kickDrift(k0, k1, h, dt, x, z, vx, vz, w, a, fx, fz, tq, im, ii, x0, z0);
   });
   s.freeMaxDisplacement2 = 0.0;
@@ -148,8 +152,8 @@ void integrateVelocities(World::State& s) {
   const double* ii = g.invInertia.data();
   const int nt = stepThreads(s);
   forEachThread(nt, [&](int t) {
-    kick(static_cast<long>(freeBlockBegin(s, nt, t)),
-         static_cast<long>(freeBlockBegin(s, nt, t + 1)), h, vx, vz, w, fx, fz, tq, im, ii);
+    kick(static_cast<long>(blockBegin(s.nFree, nt, t)),
+         static_cast<long>(blockBegin(s.nFree, nt, t + 1)), h, vx, vz, w, fx, fz, tq, im, ii);
   });
   kickTopWall(s, h);
   const std::size_t topBegin = s.nFree + s.nBottom;
