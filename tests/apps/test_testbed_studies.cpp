@@ -24,6 +24,7 @@ TEST(TestbedStudies, DryRunAcceptsEachStudyFile) {
       {"testbed_quasistatic.ini", "seed=8"},
       {"testbed_quasistatic_cavitation.ini", "seed=8"},
       {"testbed_quasistatic_cavitation_9_16.ini", "seed=16"},
+      {"testbed_quasistatic_cavitation_17_24.ini", "seed=24"},
       {"testbed_walls_tight.ini", "seed=8 walls.grain_diameter=2.5e-3"},
       {"testbed_shipped_k14.ini", "seed=8 walls.grain_diameter=0"},
       {"grid_length.ini", "seed=4 fluid.grid_spacing=1e-3"},
