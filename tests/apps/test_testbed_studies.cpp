@@ -1,7 +1,7 @@
 // Issue 26's test bed from the command line: the studies (datasets/studies/testbed_*.ini, and
 // issue 21's grid_length.ini) are valid study files (`liqcrit study FILE --dry-run` parses,
-// expands and validates every variant and lists them), and `simulate` prints the inertial number and the walls' slip at the end of
-// the shear and records them in the run file.
+// expands and validates every variant and lists them), and `simulate` prints the inertial number
+// and the walls' slip at the end of the shear and records them in the run file.
 #include <gtest/gtest.h>
 
 #include <string>
