@@ -42,32 +42,24 @@ for value, runs in sorted(groups.items()):
             "--leads", "--run-bootstrap", "--sensitivity", "--json", tag + ".json"]
     with open(tag + ".txt", "w") as f:
         subprocess.run(args, stdout=f, stderr=subprocess.STDOUT, check=True)
-    # The contact truth around the events: the onsets as validate counts them (mu_a < 0.01 once
-    # the layer is loaded, declustered at 5 ms), the lowest contact_weakest_normal_low within
-    # 1 ms of each, and where that weakest surface lies at the onset: its mean row (over x), as a
-    # distance in pressure rows to the nearer wall row.
+    # The contact truth around the events: the onsets validate counted (its JSON: mu_a < 0.01
+    # once the layer is loaded, declustered at 5 ms), the lowest contact_weakest_normal_low
+    # within 1 ms of each, and where that weakest surface lies at the onset: its mean row (over
+    # x), as a distance in pressure rows to the nearer wall row.
+    import json
+    scored = json.load(open(tag + ".json"))
+    onsets_of = {}
+    for e in scored["events"]:
+        onsets_of.setdefault(scored["runs"][e["run"]], []).append(e["onset"])
     at, every, wall_rows = [], [], []
     for path in runs:
         r = netCDF4.Dataset(path)
         if "contact_weakest_normal_low" not in r.variables:
             continue
-        mu = np.asarray(r["mu_a"][:], float)
         cw = np.asarray(r["contact_weakest_normal_low"][:], float)
         t = np.asarray(r["time"][:], float)
-        dt = (t[-1] - t[0]) / (len(t) - 1)
-        w = max(1, int(round(1e-3 / dt)))
-        finite = mu[np.isfinite(mu)]
-        median = np.median(finite) if len(finite) else 0.0
-        loaded = np.where(mu >= 0.5 * median)[0] if median > 0 else np.array([0])
-        first = loaded[0] if len(loaded) else 0  # liqcrit/loading.hpp's loadedFrom
-        below = mu < 0.01
-        onsets, last = [], None
-        for k in np.where(below & ~np.r_[False, below[:-1]])[0]:
-            if k < first:
-                continue
-            if last is None or k - last >= int(round(5e-3 / dt)):
-                onsets.append(k)
-            last = k
+        w = max(1, int(round(1e-3 / ((t[-1] - t[0]) / (len(t) - 1)))))
+        onsets = [int(np.argmin(np.abs(t - o))) for o in onsets_of.get(path, [])]
         at += [np.nanmin(cw[max(0, k - w):k + w + 1]) for k in onsets]
         every += list(cw[np.isfinite(cw)])
         if "contact_weakest_rows" in r.variables:
