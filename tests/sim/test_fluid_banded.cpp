@@ -148,6 +148,46 @@ TEST(FluidJacobi, MatchesTheSparseDirectSolverWhereStorageDominates) {
   EXPECT_GE(iterated, 8);  // the small steps are dominated by storage
 }
 
+// The vectorised sweeps (padded rows, four cells at a time) against the cell-by-cell reference:
+// the same sweeps and the same bits, for row widths around the vector's (1 to 13 columns, so
+// whole vectors, tails and the periodic ends of one- and two-column rows), cold and warm
+// starts, capped sweeps and the cavitation floor.
+TEST(FluidJacobi, VectorisedSweepsGiveTheReferenceBits) {
+  int compared = 0;
+  for (int nx = 1; nx <= 13; ++nx) {
+    for (const int nz : {1, 3, 7}) {
+      const FluidGrid g = layer(nx, nz);
+      const auto seed = static_cast<std::uint64_t>(100 * nx + nz);
+      const PressureSystem s = randomSystem(g, seed, nx % 2 == 0, nz != 3, 1e-7, 2e-5);
+      JacobiPressureSolver fast, reference;
+      if (fast.setup(g, s.storageDiagonal(), s.faces()) > kJacobiMaxRatio) continue;
+      reference.setup(g, s.storageDiagonal(), s.faces());
+      Rng rng(seed, 9);
+      std::vector<double> start(g.cells());
+      for (double& v : start) v = 1e5 * rng.normal();
+      const double floor = -0.5e5;
+      const std::vector<const double*> floors = {nullptr, &floor};
+      for (const double* f : floors) {
+        for (const int maxSweeps : {1, 3, 200}) {
+          for (const bool warm : {false, true}) {
+            std::vector<double> a(g.cells(), 0.0), b(g.cells(), 0.0);
+            if (warm) a = b = start;
+            const int na = fast.solve(s.rhs().data(), a.data(), 1e-13, maxSweeps, f);
+            const bool ca = fast.lastConverged();
+            const int nb = reference.solveReference(s.rhs().data(), b.data(), 1e-13, maxSweeps, f);
+            EXPECT_EQ(na, nb) << "nx " << nx << " nz " << nz;
+            EXPECT_EQ(ca, reference.lastConverged()) << "nx " << nx << " nz " << nz;
+            for (std::size_t c = 0; c < a.size(); ++c)
+              ASSERT_EQ(a[c], b[c]) << "nx " << nx << " nz " << nz << " cell " << c;
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(compared, 200);
+}
+
 // A sheared, compacting layer: grains with random velocities, the top wall moving down.
 struct MovingLayer {
   FluidGrid grid = layer(12, 8);

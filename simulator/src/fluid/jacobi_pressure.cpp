@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 
 namespace liqcrit::sim::fluid {
 
@@ -19,7 +21,6 @@ double JacobiPressureSolver::setup(const FluidGrid& grid,
   west_.resize(n);
   north_.resize(n);
   south_.resize(n);
-  next_.resize(n);
   double ratio = 0.0;
   for (int k = 0; k < nz_; ++k) {
     for (int i = 0; i < nx_; ++i) {
@@ -39,15 +40,30 @@ double JacobiPressureSolver::setup(const FluidGrid& grid,
     }
   }
   ratio_ = ratio;
+  // The same coefficients in padded rows (ghost columns: weight 0) for the fast sweep.
+  const auto unx = static_cast<std::size_t>(nx_), unz = static_cast<std::size_t>(nz_);
+  const std::size_t padded = (unx + 2) * unz;
+  for (auto* v : {&paddedEast_, &paddedWest_, &paddedNorth_, &paddedSouth_, &paddedInverse_,
+                  &paddedB_, &paddedX_, &paddedNext_})
+    v->assign(padded, 0.0);
+  for (std::size_t k = 0; k < unz; ++k) {
+    for (std::size_t i = 0; i < unx; ++i) {
+      const std::size_t c = k * unx + i, p = k * (unx + 2) + i + 1;
+      paddedEast_[p] = east_[c];
+      paddedWest_[p] = west_[c];
+      paddedNorth_[p] = north_[c];
+      paddedSouth_[p] = south_[c];
+      paddedInverse_[p] = inverseDiagonal_[c];
+    }
+  }
   ++setups_;
   return ratio;
 }
 
 namespace {
 
-// One Jacobi sweep from `x` into `out`; returns max |out - x| and max |out| through the
-// references. The periodic end columns are done apart, so the interior of each row is a plain
-// contiguous loop.
+// The reference sweep (solveReference): one Jacobi sweep from `x` into `out`, cell by cell; the
+// periodic end columns are done apart, so the interior of each row is a plain contiguous loop.
 struct SweepRow {
   const double *b, *x, *up, *down, *east, *west, *north, *south, *inverse;
 };
@@ -58,15 +74,142 @@ inline double cellValue(const SweepRow& r, std::size_t c, std::size_t e, std::si
          r.inverse[c];
 }
 
+// The fast sweep works on rows padded with one ghost column at each end (width nx + 2; column 0
+// holds the image of column nx, column nx + 1 that of column 1), so every cell of a row has the
+// same stencil and the row is done four cells at a time. GCC/Clang vector extension: lane-wise
+// IEEE arithmetic in the reference's order (this library builds with -ffp-contract=off), so each
+// cell gets the reference's bits; the maxima are exact, so their order does not matter.
+typedef double Double4 __attribute__((vector_size(32)));
+typedef long long Long4 __attribute__((vector_size(32)));
+
+inline Double4 load4(const double* p) {
+  Double4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store4(double* p, Double4 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+inline Double4 abs4(Double4 v) {
+  Long4 bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits &= ~(Long4{} + static_cast<long long>(1ULL << 63));
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+struct PaddedSweep {
+  const double *b, *east, *west, *north, *south, *inverse;
+  std::size_t nx, nz, width;
+};
+
+// One sweep of the padded rows from `from` into `to` (ghost columns of `to` refreshed); returns
+// max |to - from| and max |to| over the real cells. std::max's rule throughout: max(a, v) keeps
+// a unless a < v, so a NaN never enters.
+__attribute__((target_clones("avx2", "default"))) void paddedSweep(const PaddedSweep& s,
+                                                                   const double* from, double* to,
+                                                                   const double* floor,
+                                                                   double& change, double& size) {
+  const Double4 zero4 = {0.0, 0.0, 0.0, 0.0};
+  Double4 change4 = zero4, size4 = zero4;
+  double change1 = 0.0, size1 = 0.0;
+  const double fl = floor ? *floor : 0.0;
+  const Double4 floor4 = zero4 + fl;
+  const std::size_t w = s.width;
+  for (std::size_t k = 0; k < s.nz; ++k) {
+    const std::size_t row = k * w;
+    // The neighbours above and below (weight 0 at the walls, where they point at the row itself).
+    const std::ptrdiff_t upOffset = k + 1 < s.nz ? static_cast<std::ptrdiff_t>(w) : 0;
+    const std::ptrdiff_t downOffset = k > 0 ? -static_cast<std::ptrdiff_t>(w) : 0;
+    std::size_t c = row + 1;
+    for (; c + 4 <= row + s.nx + 1; c += 4) {
+      Double4 v = (load4(s.b + c) + load4(s.east + c) * load4(from + c + 1) +
+                   load4(s.west + c) * load4(from + c - 1) +
+                   load4(s.north + c) * load4(from + c + upOffset) +
+                   load4(s.south + c) * load4(from + c + downOffset)) *
+                  load4(s.inverse + c);
+      if (floor) v = v < floor4 ? floor4 : v;
+      const Double4 d = abs4(v - load4(from + c)), a = abs4(v);
+      change4 = change4 < d ? d : change4;
+      size4 = size4 < a ? a : size4;
+      store4(to + c, v);
+    }
+    for (; c <= row + s.nx; ++c) {
+      double v = (s.b[c] + s.east[c] * from[c + 1] + s.west[c] * from[c - 1] +
+                  s.north[c] * from[c + upOffset] + s.south[c] * from[c + downOffset]) *
+                 s.inverse[c];
+      if (floor) v = std::max(v, fl);
+      change1 = std::max(change1, std::abs(v - from[c]));
+      size1 = std::max(size1, std::abs(v));
+      to[c] = v;
+    }
+    to[row] = to[row + s.nx];
+    to[row + s.nx + 1] = to[row + 1];
+  }
+  for (int l = 0; l < 4; ++l) {
+    change1 = std::max(change1, change4[l]);
+    size1 = std::max(size1, size4[l]);
+  }
+  change = change1;
+  size = size1;
+}
+
 }  // namespace
 
 int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance, int maxSweeps,
                                 const double* floor) {
+  const auto nx = static_cast<std::size_t>(nx_), nz = static_cast<std::size_t>(nz_);
+  const std::size_t w = nx + 2;
+  const double bound = ratio_ / (1.0 - ratio_);
+  // b and the warm start into the padded rows.
+  for (std::size_t k = 0; k < nz; ++k) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      paddedB_[k * w + i + 1] = b[k * nx + i];
+      paddedX_[k * w + i + 1] = x[k * nx + i];
+    }
+    paddedX_[k * w] = paddedX_[k * w + nx];
+    paddedX_[k * w + nx + 1] = paddedX_[k * w + 1];
+  }
+  const PaddedSweep s{paddedB_.data(),
+                      paddedEast_.data(),
+                      paddedWest_.data(),
+                      paddedNorth_.data(),
+                      paddedSouth_.data(),
+                      paddedInverse_.data(),
+                      nx,
+                      nz,
+                      w};
+  double* from = paddedX_.data();
+  double* to = paddedNext_.data();
+  int sweep = 0;
+  bool converged = false;
+  while (sweep < maxSweeps) {
+    ++sweep;
+    double change = 0.0, size = 0.0;
+    paddedSweep(s, from, to, floor, change, size);
+    std::swap(from, to);
+    if (bound * change <= relTolerance * size) {
+      converged = true;
+      break;
+    }
+  }
+  lastConverged_ = converged;
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t i = 0; i < nx; ++i) x[k * nx + i] = from[k * w + i + 1];
+  lastSweeps_ = sweep;
+  return sweep;
+}
+
+int JacobiPressureSolver::solveReference(const double* b, double* x, double relTolerance,
+                                         int maxSweeps, const double* floor) {
   const auto nx = static_cast<std::size_t>(nx_);
   const std::size_t n = nx * static_cast<std::size_t>(nz_);
   const double bound = ratio_ / (1.0 - ratio_);
+  std::vector<double> next(n);
   double* from = x;
-  double* to = next_.data();
+  double* to = next.data();
   int sweep = 0;
   bool converged = false;
   while (sweep < maxSweeps) {
@@ -74,8 +217,6 @@ int JacobiPressureSolver::solve(const double* b, double* x, double relTolerance,
     double change = 0.0, size = 0.0;
     for (int k = 0; k < nz_; ++k) {
       const std::size_t row = static_cast<std::size_t>(k) * nx;
-      // Rows are offset so that up[c] and down[c] are the neighbours of cell c (weight 0 at the
-      // walls, where they point at the row itself).
       const double* up = k + 1 < nz_ ? from + nx : from;
       const double* down = k > 0 ? from - nx : from;
       const SweepRow r{b,

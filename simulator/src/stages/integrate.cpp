@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 #include "../world_state.hpp"
@@ -52,14 +53,20 @@ void kickTopWall(World::State& s, double h) {
 // Half kick and drift of grains [k0, k1). Returns the largest squared displacement since the
 // last rebuild, or NaN when one is NaN (a NaN position must trigger the rebuild, which stops
 // the run). The update is restrict-qualified so that its loop vectorises; the maximum is taken
-// in a second, branch-free pass (GCC vectorises no floating-point maximum without fast-math).
-// The values are those of one scalar loop: a maximum does not depend on its order.
-double kickDrift(long k0, long k1, double h, double dt, double* __restrict x, double* __restrict z,
-                 double* __restrict vx, double* __restrict vz, double* __restrict w,
-                 double* __restrict a, const double* __restrict fx, const double* __restrict fz,
-                 const double* __restrict tq, const double* __restrict im,
-                 const double* __restrict ii, const double* __restrict x0,
-                 const double* __restrict z0) {
+// in a second pass, four grains at a time with the GCC/Clang vector extension (GCC vectorises
+// no floating-point maximum without fast-math, and the scalar pass was half of this function's
+// time). Each lane does the scalar arithmetic (no contraction: -ffp-contract=off), and a maximum
+// does not depend on its order, so the values are those of one scalar loop. An AVX-512 and an
+// AVX2 clone are chosen at run time.
+typedef double Double4 __attribute__((vector_size(32)));
+typedef long long Long4 __attribute__((vector_size(32)));
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) double kickDrift(
+    long k0, long k1, double h, double dt, double* __restrict x, double* __restrict z,
+    double* __restrict vx, double* __restrict vz, double* __restrict w, double* __restrict a,
+    const double* __restrict fx, const double* __restrict fz, const double* __restrict tq,
+    const double* __restrict im, const double* __restrict ii, const double* __restrict x0,
+    const double* __restrict z0) {
   for (long k = k0; k < k1; ++k) {
     vx[k] += h * fx[k] * im[k];
     vz[k] += h * fz[k] * im[k];
@@ -68,9 +75,27 @@ double kickDrift(long k0, long k1, double h, double dt, double* __restrict x, do
     z[k] += dt * vz[k];
     a[k] += dt * w[k];
   }
+  Double4 max4 = {0.0, 0.0, 0.0, 0.0};
+  Long4 nan4 = {0, 0, 0, 0};
+  long k = k0;
+  for (; k + 4 <= k1; k += 4) {
+    Double4 xs, zs, xr, zr;
+    std::memcpy(&xs, x + k, sizeof xs);
+    std::memcpy(&zs, z + k, sizeof zs);
+    std::memcpy(&xr, x0 + k, sizeof xr);
+    std::memcpy(&zr, z0 + k, sizeof zr);
+    const Double4 ex = xs - xr, ez = zs - zr;
+    const Double4 d2 = ex * ex + ez * ez;
+    max4 = d2 > max4 ? d2 : max4;
+    nan4 |= d2 != d2;
+  }
   double maxD2 = 0.0;
   bool nan = false;
-  for (long k = k0; k < k1; ++k) {
+  for (int l = 0; l < 4; ++l) {
+    maxD2 = max4[l] > maxD2 ? max4[l] : maxD2;
+    nan |= nan4[l] != 0;
+  }
+  for (; k < k1; ++k) {
     const double ex = x[k] - x0[k], ez = z[k] - z0[k];
     const double d2 = ex * ex + ez * ez;
     maxD2 = d2 > maxD2 ? d2 : maxD2;
@@ -79,10 +104,11 @@ double kickDrift(long k0, long k1, double h, double dt, double* __restrict x, do
   return nan ? std::numeric_limits<double>::quiet_NaN() : maxD2;
 }
 
-// The second half kick of grains [k0, k1).
-void kick(long k0, long k1, double h, double* __restrict vx, double* __restrict vz,
-          double* __restrict w, const double* __restrict fx, const double* __restrict fz,
-          const double* __restrict tq, const double* __restrict im, const double* __restrict ii) {
+// The second half kick of grains [k0, k1) (clones as kickDrift's).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void kick(
+    long k0, long k1, double h, double* __restrict vx, double* __restrict vz, double* __restrict w,
+    const double* __restrict fx, const double* __restrict fz, const double* __restrict tq,
+    const double* __restrict im, const double* __restrict ii) {
   for (long k = k0; k < k1; ++k) {
     vx[k] += h * fx[k] * im[k];
     vz[k] += h * fz[k] * im[k];

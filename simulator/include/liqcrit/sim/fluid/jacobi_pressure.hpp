@@ -34,6 +34,10 @@ class JacobiPressureSolver {
   // cavitation limit (cavitation.hpp); the same contraction ratio and error bound hold.
   int solve(const double* b, double* x, double relTolerance, int maxSweeps = 200,
             const double* floor = nullptr);
+  // The same sweeps cell by cell, without the padded rows and vectors: the reference the tests
+  // hold solve() to, bit for bit (it is what solve() was before its rows were vectorised).
+  int solveReference(const double* b, double* x, double relTolerance, int maxSweeps = 200,
+                     const double* floor = nullptr);
 
   double ratio() const { return ratio_; }
   int setups() const { return setups_; }
@@ -49,7 +53,9 @@ class JacobiPressureSolver {
   // Per cell: 1 / A_cc and the transmissibilities to the east, west, north and south neighbour
   // (zero where there is none).
   std::vector<double> inverseDiagonal_, east_, west_, north_, south_;
-  std::vector<double> next_;
+  // The padded rows of the fast sweep (solve()): width nx + 2, one ghost column at each end.
+  std::vector<double> paddedEast_, paddedWest_, paddedNorth_, paddedSouth_, paddedInverse_;
+  std::vector<double> paddedB_, paddedX_, paddedNext_;
 };
 
 }  // namespace liqcrit::sim::fluid
