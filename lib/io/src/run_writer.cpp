@@ -165,19 +165,26 @@ void RunWriter::write(const std::string& var, std::span<const double> values) {
 void RunWriter::writeRecord(const std::string& var, std::size_t record,
                             std::span<const double> values) {
   defineMode(false);
-  const int id = varId(var);
-  std::vector<std::size_t> count = dimensionLengths(id, var);
-  if (count.empty())
-    throw InputError("netCDF " + path_ + ": variable " + var + " has no record dim");
-  std::vector<std::size_t> start(count.size(), 0);
-  start[0] = record;
-  count[0] = 1;
-  std::size_t total = 1;
-  for (std::size_t k = 1; k < count.size(); ++k) total *= count[k];
-  if (values.size() != total)
+  auto found = recordShapes_.find(var);
+  if (found == recordShapes_.end()) {
+    RecordShape shape;
+    shape.id = varId(var);
+    shape.count = dimensionLengths(shape.id, var);
+    if (shape.count.empty())
+      throw InputError("netCDF " + path_ + ": variable " + var + " has no record dim");
+    shape.count[0] = 1;
+    shape.start.assign(shape.count.size(), 0);
+    for (std::size_t k = 1; k < shape.count.size(); ++k) shape.values *= shape.count[k];
+    found = recordShapes_.emplace(var, std::move(shape)).first;
+  }
+  RecordShape& shape = found->second;
+  if (values.size() != shape.values)
     throw InputError("netCDF " + path_ + ": variable " + var + ": record of " +
-                     std::to_string(values.size()) + " values for " + std::to_string(total));
-  check(nc_put_vara_double(ncid_, id, start.data(), count.data(), values.data()), "writing " + var);
+                     std::to_string(values.size()) + " values for " + std::to_string(shape.values));
+  shape.start[0] = record;
+  const int status =
+      nc_put_vara_double(ncid_, shape.id, shape.start.data(), shape.count.data(), values.data());
+  if (status != NC_NOERR) check(status, "writing " + var);
 }
 
 void RunWriter::writeText(const std::string& var, std::size_t index, const std::string& text) {

@@ -21,6 +21,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -95,6 +96,16 @@ class RunWriter {
   std::string path_;
   int ncid_ = -1;
   bool defining_ = true;
+  // Per variable written by writeRecord: its id and one record's shape (count[0] = 1), looked up
+  // once. A variable's id and its fixed dimensions never change once defined, and the record
+  // dimension's length is not needed to write a record: the lookups (the unlimited dimension's
+  // length scans every variable using it) were a fifth of a series record's cost.
+  struct RecordShape {
+    int id = -1;
+    std::vector<std::size_t> start, count;
+    std::size_t values = 1;
+  };
+  std::unordered_map<std::string, RecordShape> recordShapes_;
 };
 
 // Copies into `to` the data of the run file `from` that both define: of the variables over the
