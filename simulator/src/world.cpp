@@ -147,7 +147,10 @@ void World::step() {
   mark(Stage::kIntegratePositions);
   if (needsNeighbourRebuild(s)) rebuildPairs(s);
   mark(Stage::kUpdateNeighbours);
+  // Nothing but the contacts forces the free grains: the threaded contact loop may kick them.
+  s.kickInContacts = !s.fluid && s.scene.grains.gravity == 0.0;
   computeContacts(s);
+  s.kickInContacts = false;  // no kick from a force evaluation outside the step
   mark(Stage::kComputeContacts);
   gatherForces(s);
   mark(Stage::kGatherForces);

@@ -101,6 +101,13 @@ struct World::State {
   // The pair loop through the law's per-pair evaluate() even where a batched kernel exists (the
   // reference the tests compare the kernels with; compute_contacts.cpp).
   bool referencePairLoop = false;
+  // On several threads, where nothing but the contacts forces the free grains (no fluid, no
+  // gravity), each thread gives its own grains their second half kick right after summing their
+  // forces, in the contact loop's parallel region: one parallel region less per step
+  // (World::step sets kickInContacts; the contact loop sets freeKicked when it did the kick, and
+  // integrateVelocities then kicks only the top wall).
+  bool kickInContacts = false;
+  bool freeKicked = false;
   // Scratch reused across rebuilds (no allocation per step).
   std::vector<std::uint32_t> cellStart, cellGrains, cellOf, order, scratchId;
   std::vector<double> scratch;
@@ -151,6 +158,8 @@ void computeContacts(World::State& s);
 void gatherForces(World::State& s);
 void applyGravity(World::State& s);
 void integrateVelocities(World::State& s);  // second half kick + servo
+// The second half kick of free grains [k0, k1) (integrateVelocities' per-grain update).
+void kickFreeGrains(World::State& s, std::size_t k0, std::size_t k1);
 
 // The slow obvious reference for the pair list: all pairs by brute force with the minimum
 // image in x, the same inclusion rule as rebuildNeighbours. Returns (id_i, id_j, shift) as

@@ -148,6 +148,8 @@ void computeContactsWith(World::State& s, const Law lawValue, const typename Law
   double* gfz = s.g.fz.data();
   double* gtq = s.g.torque.data();
   const std::size_t nFree = s.nFree, nAll = s.g.size();
+  const bool kickHere = s.kickInContacts;
+  s.freeKicked = kickHere;
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
@@ -161,6 +163,9 @@ void computeContactsWith(World::State& s, const Law lawValue, const typename Law
       gtq[g] = f.torque;
     };
     for (std::size_t g = g0; g < g1; ++g) gather(g);
+    // This thread's grains have their forces: their second half kick (a vectorised pass over
+    // the block measured faster than the kick inside the gather loop).
+    if (kickHere) kickFreeGrains(s, g0, g1);
     const std::size_t nWall = nAll - nFree;
     for (std::size_t g = nFree + blockBegin(nWall, nt, t); g < nFree + blockBegin(nWall, nt, t + 1);
          ++g)

@@ -165,22 +165,23 @@ void integratePositions(World::State& s) {
   s.time += dt;
 }
 
+void kickFreeGrains(World::State& s, std::size_t k0, std::size_t k1) {
+  GrainArrays& g = s.g;
+  kick(static_cast<long>(k0), static_cast<long>(k1), 0.5 * s.scales.timeStep, g.vx.data(),
+       g.vz.data(), g.spin.data(), g.fx.data(), g.fz.data(), g.torque.data(), g.invMass.data(),
+       g.invInertia.data());
+}
+
 void integrateVelocities(World::State& s) {
   const double h = 0.5 * s.scales.timeStep;
   GrainArrays& g = s.g;
-  double* vx = g.vx.data();
-  double* vz = g.vz.data();
-  double* w = g.spin.data();
-  const double* fx = g.fx.data();
-  const double* fz = g.fz.data();
-  const double* tq = g.torque.data();
-  const double* im = g.invMass.data();
-  const double* ii = g.invInertia.data();
-  const int nt = stepThreads(s);
-  forEachThread(nt, [&](int t) {
-    kick(static_cast<long>(blockBegin(s.nFree, nt, t)),
-         static_cast<long>(blockBegin(s.nFree, nt, t + 1)), h, vx, vz, w, fx, fz, tq, im, ii);
-  });
+  if (!s.freeKicked) {  // else the contact loop kicked the free grains (World::State)
+    const int nt = stepThreads(s);
+    forEachThread(nt, [&](int t) {
+      kickFreeGrains(s, blockBegin(s.nFree, nt, t), blockBegin(s.nFree, nt, t + 1));
+    });
+  }
+  s.freeKicked = false;
   kickTopWall(s, h);
   const std::size_t topBegin = s.nFree + s.nBottom;
   for (std::size_t k = topBegin; k < g.size(); ++k) g.vz[k] = s.top.vz;
