@@ -7,7 +7,8 @@
 // Deposit: the padded batch kernel (solid_deposit.cpp) vs the scalar per-grain kernel with the
 // wall fold (tent_kernel.hpp). Forces: the padded interpolation from kept stencils vs the scalar
 // kernel per grain. Jacobi: the drained layer's pressure step vs Eigen's SimplicialLDLT of the
-// same matrix, refactorised (the reference) and with its factorisation reused.
+// same matrix, refactorised (the reference) and with its factorisation reused, and the
+// vectorised sweeps vs the same sweeps cell by cell (solveReference).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseCholesky>
@@ -197,6 +198,19 @@ void BM_PressureJacobi(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PressureJacobi);
+
+// The same sweeps cell by cell (the vectorised sweep's reference, the same bits).
+void BM_PressureJacobiCellByCell(benchmark::State& state) {
+  DrainedStep d;
+  JacobiPressureSolver jacobi;
+  jacobi.setup(d.l.grid, d.diagonal, d.faces);
+  std::vector<double> x;
+  for (auto _ : state) {
+    x = d.pressure;
+    benchmark::DoNotOptimize(jacobi.solveReference(d.rhs.data(), x.data(), 1e-13));
+  }
+}
+BENCHMARK(BM_PressureJacobiCellByCell);
 
 void BM_PressureLdltReference(benchmark::State& state) {
   DrainedStep d;

@@ -18,11 +18,10 @@ struct BatchArgs {
 // (then the stencils of those grains are not valid and the caller redoes them). In padded
 // coordinates s = x / dx + 1/2 one period is nx: s in [-nx, 2 nx) is brought into [0, nx] by
 // adding or subtracting nx once (s = nx itself gives the ghost column, fx = 0). Lane-wise IEEE
-// arithmetic: the AVX2 clone gives the same bits as the default one.
-__attribute__((target_clones("avx2", "default"))) bool paddedLoop(const BatchArgs& a, std::size_t n,
-                                                                  const double* x, const double* z,
-                                                                  std::uint32_t* base, double* fx,
-                                                                  double* fz) {
+// arithmetic: the AVX-512 and AVX2 clones give the same bits as the default one.
+__attribute__((target_clones("avx512f", "avx2", "default"))) bool paddedLoop(
+    const BatchArgs& a, std::size_t n, const double* x, const double* z, std::uint32_t* base,
+    double* fx, double* fz) {
   int outside = 0;
   for (std::size_t p = 0; p < n; ++p) {
     const double s = x[p] * a.invDx + 0.5;
