@@ -18,15 +18,18 @@ duration=${3:-0.2}
 frame=${4:-2.5e-3}
 exe=${LIQCRIT_EXE:-$root/build/release/apps/liqcrit}
 scene=$root/datasets/scenes/drained.ini
+# The step the documented balance was measured at (drained.ini's default was 10 until
+# docs/work-precision.md "Steps per contact" moved it to 7).
+step=(--set contact.steps_per_contact=10)
 mkdir -p "$out"
 for s in $seeds; do
-  [[ -f $out/packed_$s.nc ]] || nice "$exe" simulate "$scene" --set seed="$s" \
+  [[ -f $out/packed_$s.nc ]] || nice "$exe" simulate "$scene" "${step[@]}" --set seed="$s" \
     --set shear.duration=0.001 --set output.packing="$out/packed_$s.nc" \
     --out "$out/prepare_$s.nc" --overwrite -q
   for k in 1e-14 1.2e-15; do
     run=$out/balance_k${k}_s$s.nc
     [[ -f $run ]] && continue
-    nice "$exe" simulate "$scene" --set seed="$s" --set grains.packing="$out/packed_$s.nc" \
+    nice "$exe" simulate "$scene" "${step[@]}" --set seed="$s" --set grains.packing="$out/packed_$s.nc" \
       --set shear.duration="$duration" --set fluid.permeability="$k" \
       --set criterion.coarse_grain=model --set output.frame_interval="$frame" \
       --set output.grain_snapshots=false --out "$out/part.nc" --overwrite -q

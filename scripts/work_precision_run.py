@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Runs one work-precision study on one core and records each variant's CPU time.
+"""Runs one work-precision study (on one core by default) and records each variant's CPU time.
 
 `liqcrit study` records each variant's wall time; on a shared machine that mostly measures the
 other users. This runs `nice liqcrit study STUDY.ini --jobs 1 --out OUT -q` and, every 0.2 s,
@@ -9,7 +9,11 @@ OUT/cpu_seconds.tsv (variant, cpu seconds, wall seconds seen), which scripts/wor
 uses as the cost when present. The last poll before a process ends is at most 0.2 s old, so a
 variant's CPU time is short by at most that.
 
+With --jobs N the study runs N variants at a time (each variant is still one process on one core,
+so its CPU time is its own; on a machine with N cores the runs then share its memory bandwidth).
+
 Usage: scripts/work_precision_run.py STUDY.ini OUT [--exe build/release/apps/liqcrit] [--resume]
+       [--jobs N]
 """
 import argparse
 import os
@@ -48,8 +52,9 @@ def main():
     ap.add_argument("--exe", default=os.path.join(os.path.dirname(__file__), "..", "build",
                                                   "release", "apps", "liqcrit"))
     ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--jobs", type=int, default=1)
     a = ap.parse_args()
-    cmd = ["nice", a.exe, "study", a.study, "--jobs", "1", "--out", a.out, "-q"]
+    cmd = ["nice", a.exe, "study", a.study, "--jobs", str(a.jobs), "--out", a.out, "-q"]
     if a.resume:
         cmd.append("--resume")
     study = subprocess.Popen(cmd)

@@ -12,6 +12,10 @@
 #   REPEATS      runs of each binary per scene (default 5)
 #   DURATION     seconds of shear per run (default 0.01: 22,000 steps of the drained scene)
 # Prints each run's CPU seconds, then per scene the median of each binary and their ratio.
+# OLD_DRAINED_SET="KEY=VALUE ..." gives the old binary's drained runs (drained and nofluid) these
+# --set overrides, to time the drained scene as it was shipped at the old commit against the
+# scene now (e.g. OLD_DRAINED_SET=contact.steps_per_contact=10, the step drained.ini had until
+# docs/work-precision.md "Steps per contact" moved it to 7).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 old=${1:?usage: run_old_new_bench.sh OLD_LIQCRIT [REPEATS] [DURATION] [OUTDIR]}
@@ -31,6 +35,9 @@ done
 cpu() {  # binary case -> CPU seconds of one run (time's line is the last of stderr)
   local scene=$2 extra=()
   [[ $2 == nofluid ]] && scene=drained extra=(--set fluid.model=none)
+  if [[ $1 == "$old" && $scene == drained ]]; then
+    for kv in ${OLD_DRAINED_SET:-}; do extra+=(--set "$kv"); done
+  fi
   /usr/bin/time -f "%U %S" "$1" simulate "$root/datasets/scenes/$scene.ini" "${extra[@]}" \
     --set "grains.packing=$out/$scene.packing" --set "shear.duration=$duration" --overwrite \
     --out "$out/run.nc" > /dev/null 2> "$out/run.err"

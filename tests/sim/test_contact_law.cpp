@@ -93,19 +93,24 @@ TEST(ContactLawCollision, RestitutionAndDurationMatchClampedAnalyticValues) {
   }
 }
 
-// The time steps of the scenes: at 20 steps per contact (dry.ini) and 10 (the paper's two
-// scenes; dt = 4.5e-7 s for the lightest pair, the paper layer's 4.7e-7 s) the restitution of a
-// collision of two of the lightest grains stays within kSceneStepRel of the analytic value
-// (measured: 0.65% at 20, 2.5% at 10; the error of one collision also depends on where in a
-// step the contact starts and ends, so it is not monotone in the step).
+// The time steps of the scenes: at 20 steps per contact (dry.ini, undrained.ini) and 10
+// (drained_rough.ini, drained_quasistatic.ini; dt = 4.5e-7 s for the lightest pair, the paper
+// layer's 4.7e-7 s) the restitution of a collision of two of the lightest grains stays within
+// kSceneStepRel of the analytic value (measured: 0.65% at 20, 2.5% at 10), and at 7 (drained.ini
+// since the eight-seed test of docs/work-precision.md; dt = 6.5e-7 s) within kCoarseSceneStepRel
+// (measured 4.9%). The error of one collision also depends on where in a step the contact starts
+// and ends, so it is not monotone in the step: 8 and 9 steps give 7% and 9%, 10 happens to give
+// 2.5%.
 constexpr double kSceneStepRel = 0.03;
+constexpr double kCoarseSceneStepRel = 0.06;
 
 TEST(ContactLawCollision, SceneTimeStepsKeepRestitution) {
-  for (double steps : {10.0, 20.0}) {
+  for (double steps : {7.0, 10.0, 20.0}) {
     SceneDef scene = test::unitScene(0.5, 0.5, steps);
     scene.grains.diameter_min = 0.8e-3;
     const Collision c = collide(scene, 0.4e-3, 0.4e-3);
-    EXPECT_TRUE(relClose(c.restitution, 0.5, kSceneStepRel)) << steps << " " << c.restitution;
+    const double tolerance = steps < 10.0 ? kCoarseSceneStepRel : kSceneStepRel;
+    EXPECT_TRUE(relClose(c.restitution, 0.5, tolerance)) << steps << " " << c.restitution;
   }
 }
 

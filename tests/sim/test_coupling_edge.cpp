@@ -9,6 +9,7 @@
 // compared with the slow reference: the wall and the top row stepped as the World steps them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -24,9 +25,16 @@
 namespace liqcrit::sim {
 namespace {
 
-std::string refusalOfDrained(const std::vector<std::string>& sets) {
+// The drained scene with `sets`, at the 10 steps per contact of the coupling-edge study
+// (docs/work-precision.md "Stability edge"; drained.ini's default is now 7) unless the sets give
+// a step, or with `shipped` at the scene's own step.
+std::string refusalOfDrained(std::vector<std::string> sets, bool shipped = false) {
   const std::string text = test::readFile(test::sourcePath("datasets/scenes/drained.ini"));
   EXPECT_FALSE(text.empty());
+  const bool givesStep = std::any_of(sets.begin(), sets.end(), [](const std::string& s) {
+    return s.rfind("contact.steps_per_contact=", 0) == 0;
+  });
+  if (!shipped && !givesStep) sets.insert(sets.begin(), "contact.steps_per_contact=10");
   try {
     loadScene(text, sets, "drained.ini");
   } catch (const InputError& e) {
@@ -57,9 +65,10 @@ TEST(CouplingEdge, TheSettingsThatRanAreAccepted) {
       {},
   };
   for (const auto& sets : ran) {
-    SCOPED_TRACE(sets.empty() ? std::string("shipped") : sets.back());
+    SCOPED_TRACE(sets.empty() ? std::string("at 10 steps per contact") : sets.back());
     EXPECT_EQ(refusalOfDrained(sets), "");
   }
+  EXPECT_EQ(refusalOfDrained({}, true), "");  // the shipped scene, at its own step
 }
 
 // Slow reference: velocity Verlet of a wall of mass m (per metre of wall) whose force is the top
