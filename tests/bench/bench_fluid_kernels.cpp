@@ -8,7 +8,7 @@
 // wall fold (tent_kernel.hpp). Forces: the padded interpolation from kept stencils vs the scalar
 // kernel per grain. Jacobi: the drained layer's pressure step vs Eigen's SimplicialLDLT of the
 // same matrix, refactorised (the reference) and with its factorisation reused, and the
-// vectorised sweeps vs the same sweeps cell by cell (solveReference).
+// vectorised sweeps vs the same sweeps cell by cell (solveReference; reference:1).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseCholesky>
@@ -187,30 +187,21 @@ struct DrainedStep {
   }
 };
 
+// reference:0 the vectorised sweeps, reference:1 the same sweeps cell by cell (its reference,
+// the same bits).
 void BM_PressureJacobi(benchmark::State& state) {
   DrainedStep d;
   JacobiPressureSolver jacobi;
   jacobi.setup(d.l.grid, d.diagonal, d.faces);
+  const bool reference = state.range(0) != 0;
   std::vector<double> x;
   for (auto _ : state) {
     x = d.pressure;  // warm start P^n
-    benchmark::DoNotOptimize(jacobi.solve(d.rhs.data(), x.data(), 1e-13));
+    benchmark::DoNotOptimize(reference ? jacobi.solveReference(d.rhs.data(), x.data(), 1e-13)
+                                       : jacobi.solve(d.rhs.data(), x.data(), 1e-13));
   }
 }
-BENCHMARK(BM_PressureJacobi);
-
-// The same sweeps cell by cell (the vectorised sweep's reference, the same bits).
-void BM_PressureJacobiCellByCell(benchmark::State& state) {
-  DrainedStep d;
-  JacobiPressureSolver jacobi;
-  jacobi.setup(d.l.grid, d.diagonal, d.faces);
-  std::vector<double> x;
-  for (auto _ : state) {
-    x = d.pressure;
-    benchmark::DoNotOptimize(jacobi.solveReference(d.rhs.data(), x.data(), 1e-13));
-  }
-}
-BENCHMARK(BM_PressureJacobiCellByCell);
+BENCHMARK(BM_PressureJacobi)->Arg(0)->Arg(1)->ArgName("reference");
 
 void BM_PressureLdltReference(benchmark::State& state) {
   DrainedStep d;
