@@ -19,11 +19,6 @@ if(LIQCRIT_SIM_SOURCES)
   # distance), so that its loop vectorises.
   set_source_files_properties(src/contact/linear_batch.cpp PROPERTIES COMPILE_OPTIONS
                               "-fno-trapping-math;-fno-math-errno")
-  # The four-lane vectors (GCC vector extension) of the Jacobi sweep and the integration stay
-  # inside their files' own functions, never across a call between files: the ABI note does not
-  # apply.
-  set_source_files_properties(src/fluid/jacobi_pressure.cpp src/stages/integrate.cpp
-                              PROPERTIES COMPILE_OPTIONS -Wno-psabi)
   liqcrit_setup_target(liqcrit_sim)
   # Pore fluid (src/fluid): FFTW for the FFT-preconditioned pressure solve along periodic x.
   find_library(FFTW3_LIBRARY fftw3 REQUIRED)

@@ -82,23 +82,8 @@ inline double cellValue(const SweepRow& r, std::size_t c, std::size_t e, std::si
 typedef double Double4 __attribute__((vector_size(32)));
 typedef long long Long4 __attribute__((vector_size(32)));
 
-inline Double4 load4(const double* p) {
-  Double4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-inline void store4(double* p, Double4 v) {
-  std::memcpy(p, &v, sizeof v);
-}
-
-inline Double4 abs4(Double4 v) {
-  Long4 bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  bits &= ~(Long4{} + static_cast<long long>(1ULL << 63));
-  std::memcpy(&v, &bits, sizeof v);
-  return v;
-}
+// |v| lane by lane: the sign bit cleared.
+constexpr long long kNoSign = static_cast<long long>(~(1ULL << 63));
 
 struct PaddedSweep {
   const double *b, *east, *west, *north, *south, *inverse;
@@ -125,16 +110,33 @@ __attribute__((target_clones("avx2", "default"))) void paddedSweep(const PaddedS
     const std::ptrdiff_t downOffset = k > 0 ? -static_cast<std::ptrdiff_t>(w) : 0;
     std::size_t c = row + 1;
     for (; c + 4 <= row + s.nx + 1; c += 4) {
-      Double4 v = (load4(s.b + c) + load4(s.east + c) * load4(from + c + 1) +
-                   load4(s.west + c) * load4(from + c - 1) +
-                   load4(s.north + c) * load4(from + c + upOffset) +
-                   load4(s.south + c) * load4(from + c + downOffset)) *
-                  load4(s.inverse + c);
+      // Loads into locals (no helper returns a vector: in the default clone, without AVX, Clang
+      // refuses a call that returns one).
+      Double4 b4, e4, xe, w4, xw, n4, xn, s4, xs, i4, x4;
+      std::memcpy(&b4, s.b + c, sizeof b4);
+      std::memcpy(&e4, s.east + c, sizeof e4);
+      std::memcpy(&xe, from + c + 1, sizeof xe);
+      std::memcpy(&w4, s.west + c, sizeof w4);
+      std::memcpy(&xw, from + c - 1, sizeof xw);
+      std::memcpy(&n4, s.north + c, sizeof n4);
+      std::memcpy(&xn, from + c + upOffset, sizeof xn);
+      std::memcpy(&s4, s.south + c, sizeof s4);
+      std::memcpy(&xs, from + c + downOffset, sizeof xs);
+      std::memcpy(&i4, s.inverse + c, sizeof i4);
+      std::memcpy(&x4, from + c, sizeof x4);
+      Double4 v = (b4 + e4 * xe + w4 * xw + n4 * xn + s4 * xs) * i4;
       if (floor) v = v < floor4 ? floor4 : v;
-      const Double4 d = abs4(v - load4(from + c)), a = abs4(v);
+      Double4 d = v - x4, a = v;
+      Long4 bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      bits &= kNoSign;
+      std::memcpy(&d, &bits, sizeof d);
+      std::memcpy(&bits, &a, sizeof bits);
+      bits &= kNoSign;
+      std::memcpy(&a, &bits, sizeof a);
       change4 = change4 < d ? d : change4;
       size4 = size4 < a ? a : size4;
-      store4(to + c, v);
+      std::memcpy(to + c, &v, sizeof v);
     }
     for (; c <= row + s.nx; ++c) {
       double v = (s.b[c] + s.east[c] * from[c + 1] + s.west[c] * from[c - 1] +
