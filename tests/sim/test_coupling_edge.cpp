@@ -9,7 +9,6 @@
 // compared with the slow reference: the wall and the top row stepped as the World steps them.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -26,15 +25,12 @@ namespace liqcrit::sim {
 namespace {
 
 // The drained scene with `sets`, at the 10 steps per contact of the coupling-edge study
-// (docs/work-precision.md "Stability edge"; drained.ini's default is now 7) unless the sets give
-// a step, or with `shipped` at the scene's own step.
+// (docs/work-precision.md "Stability edge"; drained.ini's default is now 7: the pin goes first, so
+// a step in `sets` overrides it), or with `shipped` at the scene's own step.
 std::string refusalOfDrained(std::vector<std::string> sets, bool shipped = false) {
   const std::string text = test::readFile(test::sourcePath("datasets/scenes/drained.ini"));
   EXPECT_FALSE(text.empty());
-  const bool givesStep = std::any_of(sets.begin(), sets.end(), [](const std::string& s) {
-    return s.rfind("contact.steps_per_contact=", 0) == 0;
-  });
-  if (!shipped && !givesStep) sets.insert(sets.begin(), "contact.steps_per_contact=10");
+  if (!shipped) sets.insert(sets.begin(), "contact.steps_per_contact=10");
   try {
     loadScene(text, sets, "drained.ini");
   } catch (const InputError& e) {

@@ -40,12 +40,13 @@ double JacobiPressureSolver::setup(const FluidGrid& grid,
     }
   }
   ratio_ = ratio;
-  // The same coefficients in padded rows (ghost columns: weight 0) for the fast sweep.
+  // The same coefficients in padded rows (ghost columns: weight 0) for the fast sweep; b, x and
+  // the next sweep are scratch that solve() fills before it reads them.
   const auto unx = static_cast<std::size_t>(nx_), unz = static_cast<std::size_t>(nz_);
   const std::size_t padded = (unx + 2) * unz;
-  for (auto* v : {&paddedEast_, &paddedWest_, &paddedNorth_, &paddedSouth_, &paddedInverse_,
-                  &paddedB_, &paddedX_, &paddedNext_})
+  for (auto* v : {&paddedEast_, &paddedWest_, &paddedNorth_, &paddedSouth_, &paddedInverse_})
     v->assign(padded, 0.0);
+  for (auto* v : {&paddedB_, &paddedX_, &paddedNext_}) v->resize(padded);
   for (std::size_t k = 0; k < unz; ++k) {
     for (std::size_t i = 0; i < unx; ++i) {
       const std::size_t c = k * unx + i, p = k * (unx + 2) + i + 1;
