@@ -65,6 +65,27 @@ std::vector<std::string> nearestOptions(const std::string& given,
   return out;
 }
 
+namespace {
+
+// A copy of the error whose substitutions (the quoted arguments) hold no '%', so that what()
+// cannot find a placeholder in what it substitutes.
+struct QuotedWithoutPercent : po::error_with_option_name {
+  explicit QuotedWithoutPercent(const po::error_with_option_name& e)
+      : po::error_with_option_name(e) {
+    for (auto& entry : m_substitutions)
+      for (char& c : entry.second)
+        if (c == '%') c = '?';
+  }
+};
+
+}  // namespace
+
+std::string optionsErrorMessage(const po::error& e) {
+  if (const auto* named = dynamic_cast<const po::error_with_option_name*>(&e))
+    return QuotedWithoutPercent(*named).what();
+  return e.what();
+}
+
 std::string shortenedArguments(std::string message, int argc, char** argv) {
   std::vector<std::string> values;
   for (int a = 0; a < argc; ++a) {
@@ -103,11 +124,11 @@ po::variables_map parseCommandLine(int argc, char** argv, const po::options_desc
     std::string hint;
     for (const std::string& n : nearestOptions(e.get_option_name(), visible))
       hint += (hint.empty() ? "; did you mean " : " or ") + n;
-    throw InputError(command + ": " + shortenedArguments(e.what(), argc, argv) +
+    throw InputError(command + ": " + shortenedArguments(optionsErrorMessage(e), argc, argv) +
                      (hint.empty() ? "" : hint + "?") + " (see liqcrit " + command + " --help)");
   } catch (const po::error& e) {
-    throw InputError(command + ": " + shortenedArguments(e.what(), argc, argv) + " (see liqcrit " +
-                     command + " --help)");
+    throw InputError(command + ": " + shortenedArguments(optionsErrorMessage(e), argc, argv) +
+                     " (see liqcrit " + command + " --help)");
   }
   return vm;
 }

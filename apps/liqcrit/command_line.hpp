@@ -28,6 +28,12 @@ std::vector<std::string> nearestOptions(const std::string& given,
 // messages, and any the library did not cut, echo a 5,000-character value whole otherwise.
 std::string shortenedArguments(std::string message, int argc, char** argv);
 
+// The message of a Boost.Program_options error, with every '%' in what it quotes of the command
+// line turned into '?'. Boost 1.74 builds what() by substituting the quoted argument into its
+// message template until no placeholder is left, so an argument that holds one (such as
+// "--x%canonical_option%") made what() loop forever.
+std::string optionsErrorMessage(const boost::program_options::error& e);
+
 // A command-line time: seconds, or a number with a unit ("0.02 s", "20 ms", "2 min";
 // io::parseDuration). po::value<Seconds>() reads it.
 struct Seconds {

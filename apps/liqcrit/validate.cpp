@@ -141,9 +141,10 @@ int runValidate(int argc, char** argv) {
     std::string hint;
     for (const std::string& n : nearestOptions(e.get_option_name(), opts))
       hint += (hint.empty() ? "; did you mean " : " or ") + n;
-    throw InputError(std::string("validate: ") + e.what() + (hint.empty() ? "" : hint + "?"));
+    throw InputError(std::string("validate: ") + optionsErrorMessage(e) +
+                     (hint.empty() ? "" : hint + "?"));
   } catch (const po::error& e) {
-    throw InputError(std::string("validate: ") + e.what());
+    throw InputError(std::string("validate: ") + optionsErrorMessage(e));
   }
   if (vm.count("help")) {
     std::cout << opts;

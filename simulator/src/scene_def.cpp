@@ -392,6 +392,14 @@ std::string lineNumberOf(const std::string& text, const std::string& line) {
 }
 }  // namespace
 
+std::string iniSyntaxProblem(const std::string& text, const std::string& invalidLine) {
+  return "syntax: line " + lineNumberOf(text, invalidLine) + " is not 'key = value' or '[section]'";
+}
+
+std::string iniFormatProblem() {
+  return "syntax: not a file of 'key = value' lines under '[section]' headers";
+}
+
 SceneDef parseScene(const std::string& textIn, const std::vector<std::string>& overrides,
                     std::vector<std::string>& problems) {
   SceneDef s;
@@ -407,12 +415,10 @@ SceneDef parseScene(const std::string& textIn, const std::vector<std::string>& o
       apply(s, o.string_key, value, "", problems);
     }
   } catch (const po::invalid_config_file_syntax& e) {
-    // By its line number, never its text: the file may not be a scene at all (a study's scene
-    // path pointing at another file), and its content is not to be echoed.
-    problems.push_back("syntax: line " + lineNumberOf(textIn, e.tokens()) +
-                       " is not 'key = value' or '[section]'");
-  } catch (const po::error& e) {
-    problems.push_back(std::string("syntax: ") + e.what());
+    // A study's scene path may point at another file: never its text (iniSyntaxProblem).
+    problems.push_back(iniSyntaxProblem(textIn, e.tokens()));
+  } catch (const po::error&) {
+    problems.push_back(iniFormatProblem());
   }
   for (const std::string& ov : overrides) {
     const auto eq = ov.find('=');

@@ -256,6 +256,24 @@ TEST(AnalyzeCli, TableVerdictDiagnosticsAndSurfaceColumns) {
   EXPECT_NE(r.out.find("# planar       liquefied in 1 of 1 frames"), std::string::npos);
 }
 
+// An argument holding one of Boost.Program_options' placeholders made its error message substitute
+// the argument into itself forever (the command hung); it is quoted with '?' for each '%'.
+TEST(AnalyzeCli, AnArgumentHoldingABoostPlaceholderIsReportedNotLoopedOn) {
+  auto d = scratchDir("placeholder");
+  auto r = analyze(maps() + "small_grid.csv --x%canonical_option%", d);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err,
+            "liqcrit: analyze: unrecognised option '--x?canonical_option?' (see liqcrit analyze "
+            "--help)\n");
+  r = analyze(maps() + "small_grid.csv --slope %value%", d);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("the argument ('?value?') for option '--slope' is invalid"),
+            std::string::npos)
+      << r.err;
+  r = runShell(kExe + " validate --x%canonical_option%", d);
+  EXPECT_EQ(r.err, "liqcrit: validate: unrecognised option '--x?canonical_option?'\n");
+}
+
 TEST(AnalyzeCli, UnknownOptionsGetSuggestionsAndTimesTakeUnits) {
   auto d = scratchDir("suggest");
   auto r = analyze(maps() + "small_grid.csv --sigman 2", d);

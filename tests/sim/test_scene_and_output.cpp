@@ -89,6 +89,15 @@ TEST(Scene, EveryProblemIsReportedAtOnce) {
   EXPECT_EQ(msg.find('\n'), std::string::npos);  // one line
 }
 
+// A line holding a Boost.Program_options placeholder is reported by its number, not echoed (its
+// error's own message would substitute the line into itself forever).
+TEST(Scene, ALineHoldingABoostPlaceholderIsASyntaxErrorByItsNumber) {
+  const std::string msg = errorOf("[grains]\n%invalid_line%\n", {});
+  EXPECT_NE(msg.find("syntax: line 2 is not 'key = value' or '[section]'"), std::string::npos)
+      << msg;
+  EXPECT_EQ(msg.find("%invalid_line%"), std::string::npos) << msg;
+}
+
 // Times and pressures take units as the command line's do; a typo gets the nearest keys.
 TEST(Scene, TimesAndPressuresTakeUnitsAndTyposGetASuggestion) {
   const SceneDef s =

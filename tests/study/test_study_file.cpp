@@ -94,6 +94,19 @@ TEST(StudyFile, NoAxesIsOneBaseVariant) {
   EXPECT_EQ(v[0].scene.seed, 3u);
 }
 
+// A line that holds one of Boost.Program_options' own placeholders made its error message
+// substitute that line into itself forever (a fuzzing finding: parseStudy hung). It is a syntax
+// error by its line number, as in scene files.
+TEST(StudyFile, ALineHoldingABoostPlaceholderIsASyntaxErrorByItsNumber) {
+  ScratchDir dir;
+  for (const std::string line : {"%invalid_line%", "x %canonical_option% y", "%value%"}) {
+    const std::string path = dir.write("p.ini", "[study]\n" + line + "\n");
+    const std::string msg = errorOf([&] { parseStudy(path); });
+    EXPECT_EQ(msg, "study " + path + ": syntax: line 2 is not 'key = value' or '[section]'")
+        << line;
+  }
+}
+
 TEST(StudyFile, BadKeyIsReportedOnceByName) {
   ScratchDir dir;
   dir.write("small.ini", kSmallScene);

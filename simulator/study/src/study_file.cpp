@@ -127,8 +127,10 @@ StudyDef parseStudy(const std::string& path) {
   po::parsed_options parsed(nullptr);
   try {
     parsed = po::parse_config_file(in, po::options_description(), true);
-  } catch (const po::error& e) {
-    throw InputError("study " + path + ": " + e.what());
+  } catch (const po::invalid_config_file_syntax& e) {
+    throw InputError("study " + path + ": " + sim::iniSyntaxProblem(text, e.tokens()));
+  } catch (const po::error&) {  // never what(): it can loop on the file's text (scene_def.hpp)
+    throw InputError("study " + path + ": " + sim::iniFormatProblem());
   }
   const std::vector<std::string> keyList = sim::sceneKeys();
   const std::set<std::string> sceneKeys(keyList.begin(), keyList.end());

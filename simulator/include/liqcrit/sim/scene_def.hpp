@@ -255,4 +255,16 @@ std::string formatScene(const SceneDef& scene);
 // All keys, in the order formatScene writes them (for --help and tests).
 std::vector<std::string> sceneKeys();
 
+// The problem for an INI file's line that is neither "key = value" nor "[section]" (what
+// Boost.Program_options' invalid_config_file_syntax carries in tokens()): "syntax: line N is not
+// 'key = value' or '[section]'", N the first line of `text` equal to it, trimmed ("?" if none).
+// By its line number, never its text: the file may not be an INI file at all, and its content is
+// not to be echoed. Scene and study files use it alike.
+std::string iniSyntaxProblem(const std::string& text, const std::string& invalidLine);
+
+// The problem for any other Boost.Program_options error while reading an INI file. Never the
+// error's what(): Boost 1.74 substitutes the file's own text into that message, and a line that
+// holds one of its placeholders (such as "%invalid_line%") makes the substitution loop forever.
+std::string iniFormatProblem();
+
 }  // namespace liqcrit::sim
